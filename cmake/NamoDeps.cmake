@@ -1,0 +1,47 @@
+# Third-party dependencies, all from Debian's packages. Host builds use the
+# installed libraries; cross builds use libccd built from Debian's source
+# package by tools/deps/build_libccd.sh into build/deps/<target> (see README).
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Debian's ccd config calls itself 2.0 although the package is 2.1: ask for no
+# version. The target is plain `ccd`. Double precision is required.
+find_package(ccd REQUIRED CONFIG)
+if(NOT TARGET ccd)
+  message(FATAL_ERROR "libccd found but it exports no target 'ccd'")
+endif()
+get_target_property(_ccd_inc ccd INTERFACE_INCLUDE_DIRECTORIES)
+if(NOT _ccd_inc)
+  set(_ccd_inc ${CCD_INCLUDE_DIRS})
+endif()
+find_file(NAMO_CCD_CONFIG_H ccd/config.h PATHS ${_ccd_inc} NO_DEFAULT_PATH)
+if(NAMO_CCD_CONFIG_H)
+  file(STRINGS ${NAMO_CCD_CONFIG_H} _ccd_double REGEX "#define CCD_DOUBLE")
+  if(NOT _ccd_double)
+    message(FATAL_ERROR "libccd at ${NAMO_CCD_CONFIG_H} is single precision; "
+                        "the project needs CCD_DOUBLE")
+  endif()
+endif()
+
+if(NAMO_BUILD_TESTS)
+  if(NAMO_TARGET STREQUAL "host")
+    find_package(GTest REQUIRED)
+  else()
+    # Debian's libgtest is amd64 only: build it from its source for the target.
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    set(BUILD_GMOCK ON CACHE BOOL "" FORCE)
+    add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+    add_library(GTest::gtest ALIAS gtest)
+    add_library(GTest::gtest_main ALIAS gtest_main)
+    add_library(GTest::gmock ALIAS gmock)
+  endif()
+  include(GoogleTest)
+endif()
+
+if(NAMO_HOST_TOOLS)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3.11 REQUIRED)
+  find_package(benchmark REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+endif()

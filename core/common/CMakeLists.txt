@@ -1,0 +1,2 @@
+namo_core_library(namo_common
+  SOURCES status.cpp assert.cpp dmath.cpp)

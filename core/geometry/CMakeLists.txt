@@ -1,0 +1,1 @@
+namo_core_library(namo_geometry DEPS namo_common Eigen3::Eigen ccd)

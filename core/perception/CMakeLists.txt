@@ -1,0 +1,1 @@
+namo_core_library(namo_perception DEPS namo_common)

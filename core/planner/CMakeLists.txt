@@ -1,0 +1,1 @@
+namo_core_library(namo_planner DEPS namo_geometry namo_common)

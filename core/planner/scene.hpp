@@ -1,0 +1,52 @@
+// The planner's input: a NAMO scene (../shared/spec/scene-plan.md, version 1)
+// in fixed-capacity form. World frame, z up, lengths [m], angles [rad].
+#pragma once
+
+#include <cstdint>
+
+#include "core/common/fixed_vector.hpp"
+#include "core/common/limits.hpp"
+#include "core/geometry/polygon.hpp"
+#include "core/geometry/vec2.hpp"
+
+namespace namo::planner {
+
+// A NUL-terminated name (object ids, scene names).
+struct Name {
+  char text[limits::kMaxIdLength] = {};
+};
+
+enum class ObjectClass : std::uint8_t {
+  kSmall = 0,  // one hand, pushed or pulled along one of 8 world directions
+  kLarge = 1,  // two hands, walked perpendicular to the contact line
+};
+
+struct SceneObject {
+  Name id;
+  bool movable = false;
+  ObjectClass objectClass = ObjectClass::kSmall;
+  // Footprint polygon as given (any order); the planner uses its convex hull.
+  common::FixedVector<geometry::Vec2, limits::kMaxFootprintVertices> footprint;
+  double zMin = 0.0;  // [m]
+  double zMax = 0.8;  // [m]
+  double mass = 0.0;  // [kg]; 0 when the scene gives none
+};
+
+struct RobotSpec {
+  geometry::Pose2 start;  // T_world_torso at the start
+  double radius = 0.3;    // [m] vertical cylinder enclosing the torso
+  double reach = 0.8;     // [m] torso centre to grasp point, horizontal
+};
+
+struct Scene {
+  Name name;
+  geometry::Box2 bounds;  // outside is blocked
+  RobotSpec robot;
+  geometry::Vec2 goal;    // torso centre target
+  bool goalHasYaw = false;
+  double goalYaw = 0.0;         // [rad], when goalHasYaw
+  double goalTolerance = 0.1;   // [m], xy
+  common::FixedVector<SceneObject, limits::kMaxObjects> objects;
+};
+
+}  // namespace namo::planner
