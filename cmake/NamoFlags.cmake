@@ -13,7 +13,10 @@ target_compile_definitions(namo_determinism INTERFACE
 # Project code (core, port, firmware, sim_host, tests): warnings are errors.
 add_library(namo_warnings INTERFACE)
 target_compile_options(namo_warnings INTERFACE -Wall -Wextra -Werror -Wshadow
-  -Wno-psabi)  # aarch64 GCC notes ABI changes of old releases; not ours
+  -Wno-psabi     # aarch64 GCC notes ABI changes of old releases; not ours
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+  # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string
+  # at -O3 (GCC bug 105329); host code uses std::string.
 
 # core/ and firmware/: no exceptions, no RTTI, no thread-safe statics (they
 # pull in __cxa_guard_* and a lock); sections so the linker drops the unused.

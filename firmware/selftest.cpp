@@ -79,7 +79,9 @@ std::uint64_t selfTestHash() {
     const double t = 10.0 * rng.next();
     hash.add(common::dsin(t));
     hash.add(common::dcos(t));
-    hash.add(common::datan2(rng.next(), rng.next()));
+    const double y = rng.next();  // draws sequenced: argument order is unspecified
+    const double xr = rng.next();
+    hash.add(common::datan2(y, xr));
   }
 
   // libccd: GJK intersection and MPR penetration of box pairs.

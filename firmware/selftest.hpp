@@ -9,7 +9,7 @@
 namespace namo::firmware {
 
 // The hash every target must produce (x86-64, aarch64, Cortex-M7).
-inline constexpr std::uint64_t kSelfTestHash = 0xbb6d986290dc493cULL;
+inline constexpr std::uint64_t kSelfTestHash = 0x38ad17f4e216739cULL;
 
 [[nodiscard]] std::uint64_t selfTestHash();
 

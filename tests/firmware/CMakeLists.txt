@@ -1,0 +1,1 @@
+namo_add_test(firmware_test SOURCES selftest_test.cpp LIBS namo_firmware_core)
