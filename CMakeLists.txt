@@ -13,6 +13,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(NAMO_TARGET "host" CACHE STRING "host | aarch64 | cortex-m7")
 option(NAMO_BUILD_TESTS "Build unit tests" ON)
 option(NAMO_SANITIZE "Build with ASan + UBSan (host only)" OFF)
+option(NAMO_BUILD_BENCHMARKS "Build the Google Benchmark programs (host only)" ON)
 
 if(NAMO_TARGET STREQUAL "host")
   set(NAMO_HOST_TOOLS ON)   # CLI, simulation, parsers, drawing: host only

@@ -24,7 +24,7 @@ endfunction()
 # Benchmarks print figures; they are never run as pass/fail tests.
 function(namo_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  if(NOT NAMO_HOST_TOOLS)
+  if(NOT NAMO_HOST_TOOLS OR NOT NAMO_BUILD_BENCHMARKS)
     return()
   endif()
   add_executable(${name} ${ARG_SOURCES})

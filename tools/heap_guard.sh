@@ -13,7 +13,7 @@ for lib in "$@"; do
   # -A prefixes each line with archive:member, so the message names the file.
   hits=$("$nm_tool" -A -u --format=posix "$lib" 2>/dev/null | awk '{print $1, $2}' |
          while read -r where sym; do
-           if [[ $sym =~ $forbidden ]]; then echo "  ${where%:} references $sym"; fi
+           if [[ $sym =~ $forbidden ]]; then w=${where%:}; echo "  ${w##*/} references $sym"; fi
          done)
   if [ -n "$hits" ]; then
     echo "heap_guard: FAIL $(basename "$lib")"

@@ -18,5 +18,5 @@ add_test(NAME heap_guard.rejects_new
 # Passes only when the guard names operator new (_Znwm / _Znwj on 32-bit) in
 # the fixture: a missing library or a crash of the script does not count.
 set_tests_properties(heap_guard.rejects_new PROPERTIES
-  PASS_REGULAR_EXPRESSION "FAIL libheap_guard_bad_fixture.a.*bad_new.cpp.o references _Znw[mj]"
+  PASS_REGULAR_EXPRESSION "libheap_guard_bad_fixture.a\\[bad_new.cpp.o\\] references _Znw[mj]"
   LABELS "heap;${NAMO_TARGET}")
