@@ -10,7 +10,7 @@ if(NAMO_HOST_TOOLS)
   add_library(namo_port_host STATIC ${NAMO_PORT_HOST_SOURCES})
   target_include_directories(namo_port_host PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(namo_port_host PUBLIC namo_port namo_warnings namo_determinism
-                        nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+                        nlohmann_json::nlohmann_json PkgConfig::CAIRO tinyxml2::tinyxml2)
   # Core libraries the host port needs are linked by the folders that add them.
   get_property(_core GLOBAL PROPERTY NAMO_CORE_LIBRARIES)
   target_link_libraries(namo_port_host PUBLIC ${_core})

@@ -22,6 +22,25 @@ inline constexpr std::size_t kMaxHullVertices = 128;
 inline constexpr std::size_t kMaxIdLength = 32;
 
 // --- geometry --------------------------------------------------------------
+// Points one exact hull or one mesh projection takes (HullWorkspace,
+// MeshWorkspace hold this many, 64 KiB each): raw object meshes before the
+// 0.5 m voxel reduction of tools/mesh_prep have a few thousand vertices.
+inline constexpr std::size_t kMaxHullInputPoints = 4096;
+// The workspace-free convexHull overload copies its input into a stack
+// buffer of this many points (4 KiB): enough for footprints (64) and hulls.
+inline constexpr std::size_t kMaxSmallHullInput = 256;
+// Vertices of an object mesh (model frame) that projection and contact
+// search accept; same reasoning as kMaxHullInputPoints.
+inline constexpr std::size_t kMaxMeshVertices = 4096;
+// BFP strips: 1% tolerance needs 100; 256 allows 0.4% (the approximate hull
+// has at most 2k + 4 vertices, so finer strips rarely fit a Polygon anyway).
+inline constexpr std::size_t kMaxBfpStrips = 256;
+// C-space obstacle (hull (+) robot disc): up to a few dozen hull vertices
+// times a few segments per arc; 256 vertices are 4 KiB.
+inline constexpr std::size_t kMaxCSpaceVertices = 256;
+// Contact reference points along one hull: 0.2 m spacing on a perimeter of
+// up to 12.8 m (a 4 m x 2.4 m table); walls get no contacts.
+inline constexpr std::size_t kMaxContactPoints = 64;
 
 // --- perception ------------------------------------------------------------
 // Marker templates: 3 to 8 markers per object (3 fix a rigid pose; more than
@@ -31,6 +50,21 @@ inline constexpr std::size_t kMaxMarkersPerObject = 8;
 // One tracker frame: every object's markers plus spurious reflections. The
 // TRC recordings in the repo have 41 markers; 256 covers 48 objects of 5.
 inline constexpr std::size_t kMaxMarkersPerFrame = 256;
+// Objects with a marker template that one labelling pass handles: every
+// object of the largest scene plus the robot.
+inline constexpr std::size_t kMaxTrackedObjects = kMaxObjects + 1;
+// Marker pairs closer than the largest template diameter that the labeller
+// keeps per frame. 48 objects of 8 markers give 48 * 28 = 1344 pairs inside
+// objects; 8192 leaves room for clutter and spurious reflections (the
+// labeller workspace holds 3 entries per pair, 128 KiB).
+inline constexpr std::size_t kMaxLabelPairs = 8192;
+// Frame markers that may stand for one template marker given one anchor
+// marker; more than this many is treated as ambiguity, never truncated.
+inline constexpr std::size_t kMaxLabelCandidates = 16;
+// Equally good assignments of one object the labeller verifies by rigid fit
+// (a left-right symmetric marker layout gives 2: the labelling and its
+// mirror image); more is ambiguity.
+inline constexpr std::size_t kMaxLabelTies = 4;
 
 // --- search / planner ------------------------------------------------------
 // A plan moves at most 16 objects (the paper's scenes move 1 or 2; the
@@ -39,10 +73,72 @@ inline constexpr std::size_t kMaxPlanSteps = 33;
 // All poses of a plan, shared by its steps. Paths are simplified polylines
 // (a few dozen vertices each); 1024 poses are 24 KiB.
 inline constexpr std::size_t kMaxPlanPoses = 1024;
+// Occupancy-grid presets (cells). 25 m^2 at 5 cm is 10,000 cells; 102 x 102
+// leaves a row and column of rounding on each side of a 5 m x 5 m room.
+inline constexpr std::size_t kGridCells25 = 102 * 102;
+// At least 100 m^2 at 5 cm (10 m x 10 m = 40,000 cells), same rounding.
+inline constexpr std::size_t kGridCells100 = 202 * 202;
+// Free-space components are labelled with 16 bits; more components than
+// this in one grid only happens on pathological input and is refused.
+inline constexpr std::size_t kMaxComponents = 65535;
+// NAMO-PLAN recursion: one level per manipulation, as many as a plan holds.
+inline constexpr std::size_t kMaxPlanDepth = (kMaxPlanSteps - 1) / 2;
+// (object, component) pairs the heuristic avoids at one level: every object
+// against a few components each; 128 is above what the suite ever needs.
+inline constexpr std::size_t kMaxAvoidEntries = 128;
+// Grasps of one object: contacts every 0.2 m along the hull times up to three
+// headings; a 6 m perimeter object gives 90. 512 covers long movable walls.
+inline constexpr std::size_t kMaxGrasps = 512;
+// Cells of the heuristic path between leaving Acc(r) and entering C_j: the
+// crossing of one obstacle region (a few metres at 5 cm). Only a hint for
+// ordering placements, so a longer crossing is truncated, never refused.
+inline constexpr std::size_t kMaxCrossingCells = 256;
 
 // --- locomotion ------------------------------------------------------------
+// Lattice navigation search nodes (32 B each, 2 MiB): a 5 m x 5 m room at
+// 5 cm x 1.5 deg resolution has 2.4 M states, but weighted A* with the
+// Euclidean heuristic creates about 3 nodes per expansion and the paper's
+// scenes need a few thousand expansions; 65536 covers the default budget of
+// 20000 expansions in most scenes (beyond: kCapacityExceeded, never UB).
+inline constexpr std::size_t kMaxNavNodes = 65536;
+// Closed/duplicate table of the lattice search: a power of two, twice the
+// node count so linear probing stays short (load factor <= 0.5).
+inline constexpr std::size_t kNavHashSlots = 131072;
+// Open list entries (24 B): lazy deletion pushes a node again when its cost
+// improves; improvements are rare (under 10 % of pushes in the benchmarks).
+inline constexpr std::size_t kMaxNavOpen = 65536;
+// Obstacles the lattice checks: every scene object plus the four bounds.
+inline constexpr std::size_t kMaxNavObstacles = kMaxObjects;
+// Poses of one lattice path: 0.2 m steps, a 100 m^2 room diagonal is about
+// 70 steps; turns in place add some. 512 covers a long detour.
+inline constexpr std::size_t kMaxNavPathPoses = 512;
+// Footsteps of one walk: one per lattice pose, plus the two initial feet and
+// the closing step.
+inline constexpr std::size_t kMaxFootsteps = kMaxNavPathPoses + 3;
+// Preview samples: 1.6 s horizon at 5 ms is 320; 512 allows 2.5 s at 5 ms or
+// 1.6 s at 3.2 ms.
+inline constexpr std::size_t kMaxPreviewSamples = 512;
+// Knots of a fixed-hand cubic spline (one per 0.1 s of walk by default): 100
+// s of walking.
+inline constexpr std::size_t kMaxHandKnots = 1024;
+// Hands a fixed-hand trajectory carries (one for small objects, two for large).
+inline constexpr std::size_t kMaxHands = 2;
+// Cells of the lattice planner's free-space distance grid (its 2D
+// heuristic; 8 B per cell): 10 m x 8 m at 5 cm. Larger bounds coarsen the
+// cell so the grid always fits.
+inline constexpr std::size_t kNavHeuristicCells = 32768;
 
 // --- control ---------------------------------------------------------------
+// Kinematic chain segments (URDF joints, fixed ones included) between two
+// links: JVRC-1's longest useful chain, pelvis to wrist, has 3 waist + 7 arm
+// joints plus fixed tip joints; 16 leaves room for hands or a neck.
+inline constexpr std::size_t kMaxChainSegments = 16;
+// Moving joints of one chain: 10 for waist + arm; 12 keeps the solver's
+// fixed-size matrices small (6 x 12 Jacobian) yet allows a 12-DOF chain.
+inline constexpr std::size_t kMaxChainDof = 12;
+// Knots of one cubic spline: a grasp or hand path has a handful of via
+// points; 32 knots of 12 joints is about 13 KiB of spline state.
+inline constexpr std::size_t kMaxSplineKnots = 32;
 
 // --- exec ------------------------------------------------------------------
 

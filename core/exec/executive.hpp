@@ -1,0 +1,300 @@
+// The executive (paper sections 6 and 7): carries out a NAMO plan as walk,
+// grasp, manipulate, release, ..., walk to the goal, on a fixed-rate control
+// tick (200 Hz default) with tracker updates in between (30 Hz).
+//
+// Per action (a plan step), from the current belief of the world
+// (WorldEstimate, refreshed from every tracker frame):
+//   navigate:   the 41-action lattice (core/locomotion) plans a path from
+//               the estimated torso pose in the current world; footsteps,
+//               preview-control walking and the ZMP balancer execute it.
+//               A path that cannot be planned is "blocked": NAMO replans.
+//   manipulate: the object must be within replanDistance of where the plan
+//               expects it (else NAMO replans from the current state); the
+//               grasp sequence (core/control) runs per hand on the contact
+//               moved by the object's small measured offset; the robot then
+//               walks the step's straight path with the hands fixed to the
+//               object (fixed-hand IK, wrist compliance), and releases.
+// NAMO replanning (core/planner planNamo) builds a scene from the belief:
+// movable footprints moved by their estimated motion, the robot at its
+// estimated pose.
+//
+// Frames. The robot executes torso and foot commands in its odometry frame
+// (T_odom_torso); the tracker measures the true T_world_torso. The executive
+// keeps T_world_odom, low-pass filtered from every frame in which the robot
+// is seen, and commands T_odom_torso = T_world_odom^-1 T_world_torso(plan),
+// which closes the loop on odometry drift.
+//
+// Determinism: every Event and every tick's command are added to a Hash64
+// (hash()); the same sensor and tracker inputs give the same hash on every
+// target. Settings / Workspace / ExecStatus as the other solvers; no heap.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "core/common/fixed_vector.hpp"
+#include "core/common/hash.hpp"
+#include "core/common/limits.hpp"
+#include "core/common/status.hpp"
+#include "core/control/compliance.hpp"
+#include "core/control/fixed_hands.hpp"
+#include "core/control/grasp.hpp"
+#include "core/control/kinematics.hpp"
+#include "core/exec/event.hpp"
+#include "core/exec/world_estimate.hpp"
+#include "core/geometry/vec2.hpp"
+#include "core/locomotion/balancer.hpp"
+#include "core/locomotion/clearance.hpp"
+#include "core/locomotion/footsteps.hpp"
+#include "core/locomotion/nav_lattice.hpp"
+#include "core/locomotion/preview_control.hpp"
+#include "core/locomotion/walk_generator.hpp"
+#include "core/perception/marker_frame.hpp"
+#include "core/perception/marker_labeler.hpp"
+#include "core/planner/namo_planner.hpp"
+#include "core/planner/namo_settings.hpp"
+#include "core/planner/plan.hpp"
+#include "core/planner/scene.hpp"
+
+namespace namo::exec {
+
+enum class Phase : std::uint8_t {
+  kIdle = 0,     // not started
+  kSettle = 1,   // standing, letting the estimate converge before an action
+  kWalk = 2,     // walking a navigate step
+  kGrasp = 3,    // grasp sequence
+  kCarry = 4,    // walking a manipulate step holding the object
+  kRelease = 5,  // opening the hands, arms back to the ready posture
+  kDone = 6,     // goal reached
+  kFailed = 7,   // stopped; ExecResult::status says why
+};
+
+[[nodiscard]] const char* toString(Phase phase);
+
+struct ExecSettings {
+  std::int64_t controlPeriodUs = 5000;   // [us] the tick; must match preview.dt
+  planner::NamoSettings namo;
+  locomotion::NavSettings nav = navDefaults();
+  locomotion::FootstepSettings footsteps;
+  locomotion::PreviewSettings preview;
+  locomotion::BalancerSettings balancer;
+  control::GraspSettings grasp;
+  control::FixedHandsSettings fixedHands;
+  control::ComplianceSettings compliance;
+  perception::LabelSettings label;
+
+  double navTolerance = 0.05;      // [m] lattice goal tolerance before a manipulation
+  double navYawTolerance = 0.05;   // [rad]
+  // An object farther than this from where the plan expects it [m] (or
+  // turned by more than replanYaw [rad]) invalidates the rest of the plan.
+  double replanDistance = 0.05;
+  double replanYaw = 0.1;
+  int maxReplans = 8;              // then kFailed with kBudgetExhausted
+  double pelvisHeight = 0.8;       // [m] of PELVIS_S above the floor while walking
+  double localisationGain = 0.2;   // per tracker frame in which the robot is seen
+  // The applied correction follows the tracker's estimate through a first-
+  // order filter at the tick rate, so commanded torso motion stays smooth
+  // (a step would show as a ZMP spike) [s].
+  double localisationTime = 0.5;
+  double settleTime = 0.5;         // [s] standing before each action
+  double releaseTime = 1.0;        // [s] opening the hands and returning the arms
+  double maxObjectAge = 1.0;       // [s] an object unseen longer is waited for ...
+  double lostTimeout = 6.0;        // [s] ... this long, then the executive fails (kNotSeen)
+  double stepLift = 0.05;          // [m] swing foot height (commanded to the plant)
+
+  static locomotion::NavSettings navDefaults() {
+    locomotion::NavSettings s;
+    s.expansionBudget = 60000;
+    s.heuristicWeight = 2.0;
+    return s;
+  }
+};
+
+// Sensor values of one tick, as the firmware derives them from the port.
+struct ExecSensors {
+  std::int64_t timeUs = 0;
+  geometry::Pose2 T_odom_torso;          // odometry
+  bool zmpValid = false;
+  geometry::Vec2 zmp_odom;               // measured ZMP of both feet, odometry frame [m]
+  double handForce_world[2][3] = {};     // wrist force [N], [0] right, [1] left
+  double fingerForce[2] = {};            // grip force [N], right, left
+};
+
+// Commands of one tick (and what the plots show).
+struct ExecCommand {
+  std::int64_t timeUs = 0;
+  Phase phase = Phase::kIdle;
+  std::int32_t step = -1;
+  geometry::Pose2 T_odom_torso;          // commanded torso (pelvis) pose, odometry frame
+  geometry::Pose2 T_world_torso;         // the same in the world estimate
+  geometry::Pose2 T_odom_foot[2];        // [0] left, [1] right (locomotion::Foot order)
+  double footLift[2] = {};               // [m] swing height, 0 in contact
+  geometry::Vec2 com_world;              // planned COM [m]
+  geometry::Vec2 zmpReference_world;     // r(k) [m]
+  geometry::Vec2 zmpModel_world;         // cart-table ZMP of the plan [m]
+  geometry::Vec2 zmpMeasured_world;      // from the feet [m]
+  geometry::Vec2 balancerOffset_world;   // [m]
+  control::JointVector qRight = control::JointVector::Zero();  // WAIST_Y, _P, _R + right arm (7) [rad]
+  control::JointVector qLeft = control::JointVector::Zero();   // left arm (7) [rad]
+  double handClose[2] = {};              // right, left: 0 open .. 1 closed
+  double handTarget_world[2][3] = {};    // desired hand positions [m] (0 when free)
+  std::int32_t heldObject = -1;          // scene object in the hands, -1 none
+};
+
+void hashCommand(const ExecCommand& command, common::Hash64* hash);
+
+// What the run did.
+struct ExecResult {
+  common::Status status = common::Status::kOk;  // kOk while running or done
+  Phase phase = Phase::kIdle;
+  std::int32_t replans = 0;
+  std::int32_t plans = 0;                 // NAMO plans made (1 + replans)
+  std::int32_t navQueries = 0;
+  std::int64_t navExpansions = 0;
+  std::int64_t planExpansions = 0;
+  std::int32_t stepsDone = 0;             // plan steps completed (all plans)
+  std::int32_t manipulations = 0;
+  std::int32_t ikWarnings = 0;
+  std::uint64_t movedMask = 0;            // bit i: scene object i was manipulated (i < 64)
+  double goalDistance = 0.0;              // [m] at the end
+  std::int64_t startUs = -1;              // first tick
+  std::int64_t endUs = -1;                // tick of kDone / kFailed
+};
+
+// Caller-owned big buffers (static storage on the firmware). The NAMO and
+// lattice workspaces come in as references: NamoWorkspace<kCells> is sized
+// by its template parameter, NavWorkspace has one fixed size (3.5 MiB).
+struct ExecWorkspace {
+  ExecWorkspace(planner::NamoWorkspaceBase& namoWs, locomotion::NavWorkspace& navWs) : namo(namoWs), nav(navWs) {}
+  planner::NamoWorkspaceBase& namo;
+  locomotion::NavWorkspace& nav;
+  perception::LabelWorkspace label;
+  planner::Scene planScene;       // the belief as a scene, for replanning
+  planner::Plan plan;
+  locomotion::NavObstacles obstacles;
+  locomotion::NavResult navResult;
+  locomotion::WalkPlan walk;
+  common::FixedVector<geometry::Pose2, limits::kMaxNavPathPoses> walkPath;
+  locomotion::PreviewGains gains;
+};
+
+class Executive {
+ public:
+  // Validates and prepares (gains, chains, labeller). scene and templates
+  // are copied; the workspace and sink must outlive the executive.
+  // kInvalidArgument for inconsistent settings or templates.
+  [[nodiscard]] common::Status configure(const planner::Scene& scene, const TrackingTemplates& templates,
+                                         const ExecSettings& settings, ExecWorkspace* workspace, EventSink* sink);
+
+  // A tracker frame (positions in the world frame) received at nowUs.
+  // The robot's odometry at the frame's time is taken from the recent ticks.
+  [[nodiscard]] common::Status perceive(const perception::MarkerFrame& frame, std::int64_t nowUs);
+
+  // One control tick. Returns kOk while running and when done; the first
+  // failure otherwise (the command then holds the robot standing).
+  [[nodiscard]] common::Status tick(const ExecSensors& sensors, ExecCommand* command);
+
+  [[nodiscard]] bool finished() const { return m_phase == Phase::kDone || m_phase == Phase::kFailed; }
+  [[nodiscard]] const ExecResult& result() const { return m_result; }
+  [[nodiscard]] std::uint64_t hash() const { return m_hash.value(); }
+  [[nodiscard]] const planner::Plan& plan() const { return m_ws->plan; }
+  [[nodiscard]] const planner::Scene& scene() const { return m_scene; }
+  [[nodiscard]] const WorldEstimate& world() const { return m_world; }
+  [[nodiscard]] geometry::Pose2 worldFromOdom() const { return m_T_world_odom; }
+  [[nodiscard]] Phase phase() const { return m_phase; }
+
+ private:
+  void emit(EventType type, common::Status status = common::Status::kOk, double a = 0.0, double b = 0.0,
+            double c = 0.0, std::int32_t value = 0);
+  void fail(common::Status status);
+  [[nodiscard]] geometry::Pose2 torsoEstimate() const;  // T_world_torso now
+  void buildPlanScene();
+  [[nodiscard]] bool replan();
+  [[nodiscard]] bool objectDrifted(std::int32_t object, double* distance) const;
+  [[nodiscard]] bool objectStale(std::int32_t object) const;
+  void nextAction();
+  [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
+  [[nodiscard]] bool startWalk(Phase phase);
+  [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
+  void startCarry();
+  void startRelease();
+  void finishStep();
+  void buildObstacles(std::int32_t skip);
+  void tickWalk(const ExecSensors& sensors, ExecCommand* command);
+  void tickGrasp(const ExecSensors& sensors, ExecCommand* command);
+  void tickRelease(ExecCommand* command);
+  void feetAt(double t);
+  void standing(ExecCommand* command);
+  [[nodiscard]] control::Pose3 pelvisPose(const geometry::Pose2& T_world_torso) const;
+
+  ExecSettings m_settings;
+  planner::Scene m_scene;          // as given (object footprints at the start)
+  ExecWorkspace* m_ws = nullptr;
+  EventSink* m_sink = nullptr;
+  WorldEstimate m_world;
+  common::Hash64 m_hash;
+  ExecResult m_result;
+  Phase m_phase = Phase::kIdle;
+  std::int64_t m_nowUs = 0;
+  std::int64_t m_phaseStartUs = 0;
+  std::int64_t m_waitStartUs = -1;
+
+  // Localisation.
+  geometry::Pose2 m_T_world_odom;   // applied (smoothed)
+  geometry::Pose2 m_T_world_odom_target;  // from the tracker
+  geometry::Pose2 m_odomNow;
+  static constexpr std::size_t kOdomHistory = 32;
+  std::int64_t m_odomTimeUs[kOdomHistory] = {};
+  geometry::Pose2 m_odomHistory[kOdomHistory];
+  std::size_t m_odomCount = 0;
+  std::size_t m_odomHead = 0;
+
+  // Plan progress.
+  bool m_havePlan = false;
+  std::size_t m_stepIndex = 0;
+  geometry::Pose2 m_expected[limits::kMaxObjects];  // object motion the plan expects now
+  std::int32_t m_heldObject = -1;
+  geometry::Pose2 m_standPose;     // torso command while standing (world)
+  geometry::Pose2 m_feetWorld[2];  // current foot poses (world), [0] left
+  double m_footLift[2] = {};
+  int m_finalRetries = 0;
+  bool m_ikWarned = false;
+
+  // Walking.
+  locomotion::WalkGenerator m_walker;
+  locomotion::ZmpBalancer m_balancer;
+  locomotion::WalkSample m_sample;
+  bool m_carrying = false;
+  geometry::Vec2 m_carryStart;     // straight carry path, world
+  geometry::Vec2 m_carryDir;       // unit
+  double m_carryLength = 0.0;
+  double m_carryYaw = 0.0;
+
+  // Arms.
+  control::Chain m_pelvisToRight;  // waist + right arm
+  control::Chain m_pelvisToWaist;
+  control::Chain m_waistToRight;
+  control::Chain m_waistToLeft;
+  control::JointVector m_readyRight = control::JointVector::Zero();
+  control::JointVector m_readyLeft = control::JointVector::Zero();
+  control::JointVector m_qRight = control::JointVector::Zero();
+  control::JointVector m_qLeft = control::JointVector::Zero();
+  control::JointVector m_releaseFromRight = control::JointVector::Zero();
+  control::JointVector m_releaseFromLeft = control::JointVector::Zero();
+  control::Pose3 m_T_pelvis_waist;
+  Eigen::Matrix3d m_R_waist_handRight = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d m_R_waist_handLeft = Eigen::Matrix3d::Identity();
+  control::GraspSequence m_grasp[2];  // [0] right, [1] left
+  bool m_graspActive[2] = {};
+  double m_handClose[2] = {};
+  control::FixedHandsController m_fixedHands;
+  control::FixedHandsWorkspace m_fixedWs;
+  control::FixedHandsOutput m_fixedOut;
+  control::Pose3 m_T_torso_hand[2];   // grasp offsets in the torso (pelvis) frame
+  control::Compliance m_compliance[2];
+  Eigen::Vector3d m_handTarget[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+};
+
+}  // namespace namo::exec

@@ -1,0 +1,159 @@
+#include "core/geometry/intersect.hpp"
+
+#include <ccd/ccd.h>
+
+#include "core/geometry/predicates.hpp"
+
+namespace namo::geometry {
+namespace {
+
+// --- libccd: polygons as prisms P x [-1, 1] --------------------------------
+
+struct Prism {
+  const Vec2* v;
+  std::size_t n;
+};
+
+void prismSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+  const Prism& p = *static_cast<const Prism*>(obj);
+  const double dx = dir->v[0];
+  const double dy = dir->v[1];
+  std::size_t best = 0;
+  double bestDot = p.v[0].x * dx + p.v[0].y * dy;
+  for (std::size_t i = 1; i < p.n; ++i) {
+    const double d = p.v[i].x * dx + p.v[i].y * dy;
+    if (d > bestDot) {  // ties keep the lowest index: deterministic
+      bestDot = d;
+      best = i;
+    }
+  }
+  out->v[0] = p.v[best].x;
+  out->v[1] = p.v[best].y;
+  out->v[2] = dir->v[2] >= 0.0 ? 1.0 : -1.0;
+}
+
+void prismCenter(const void* obj, ccd_vec3_t* center) {
+  const Prism& p = *static_cast<const Prism*>(obj);
+  double sx = 0.0;
+  double sy = 0.0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    sx += p.v[i].x;
+    sy += p.v[i].y;
+  }
+  const double inv = 1.0 / static_cast<double>(p.n);
+  center->v[0] = sx * inv;
+  center->v[1] = sy * inv;
+  center->v[2] = 0.0;
+}
+
+// --- exact helpers ----------------------------------------------------------
+
+inline bool boxesDisjoint(const PolygonBase& a, const PolygonBase& b) {
+  Box2 ba{a[0], a[0]};
+  for (const Vec2& p : a) {
+    ba.min.x = p.x < ba.min.x ? p.x : ba.min.x;
+    ba.min.y = p.y < ba.min.y ? p.y : ba.min.y;
+    ba.max.x = p.x > ba.max.x ? p.x : ba.max.x;
+    ba.max.y = p.y > ba.max.y ? p.y : ba.max.y;
+  }
+  Box2 bb{b[0], b[0]};
+  for (const Vec2& p : b) {
+    bb.min.x = p.x < bb.min.x ? p.x : bb.min.x;
+    bb.min.y = p.y < bb.min.y ? p.y : bb.min.y;
+    bb.max.x = p.x > bb.max.x ? p.x : bb.max.x;
+    bb.max.y = p.y > bb.max.y ? p.y : bb.max.y;
+  }
+  return !overlaps(ba, bb);
+}
+
+// True when some edge of `a` has every vertex of `b` strictly outside.
+bool separatedByEdgeOf(const PolygonBase& a, const PolygonBase& b) {
+  const std::size_t na = a.size();
+  for (std::size_t i = 0; i < na; ++i) {
+    const Vec2& p = a[i];
+    const Vec2& q = a[(i + 1) % na];
+    if (p == q) continue;
+    bool allOutside = true;
+    for (const Vec2& v : b) {
+      if (orient2d(p, q, v) >= 0) {
+        allOutside = false;
+        break;
+      }
+    }
+    if (allOutside) return true;
+  }
+  return false;
+}
+
+inline bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  // p collinear with ab (checked by the caller) and within its box.
+  return (a.x <= b.x ? (a.x <= p.x && p.x <= b.x) : (b.x <= p.x && p.x <= a.x)) &&
+         (a.y <= b.y ? (a.y <= p.y && p.y <= b.y) : (b.y <= p.y && p.y <= a.y));
+}
+
+bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const int o1 = orient2d(a, b, c);
+  const int o2 = orient2d(a, b, d);
+  const int o3 = orient2d(c, d, a);
+  const int o4 = orient2d(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  if (o1 == 0 && onSegment(a, b, c)) return true;
+  if (o2 == 0 && onSegment(a, b, d)) return true;
+  if (o3 == 0 && onSegment(c, d, a)) return true;
+  if (o4 == 0 && onSegment(c, d, b)) return true;
+  return false;
+}
+
+// Point in the convex hull of `s` (a point, a segment or a convex polygon).
+bool pointInSet(const PolygonBase& s, const Vec2& p) {
+  if (s.size() == 1) return s[0] == p;
+  if (s.size() == 2) return orient2d(s[0], s[1], p) == 0 && onSegment(s[0], s[1], p);
+  return containsPoint(s, p);
+}
+
+// Exact test for sets of any size >= 1: a vertex inside the other set or
+// two crossing edges.
+bool intersectGeneral(const PolygonBase& a, const PolygonBase& b) {
+  for (const Vec2& p : a) {
+    if (pointInSet(b, p)) return true;
+  }
+  for (const Vec2& p : b) {
+    if (pointInSet(a, p)) return true;
+  }
+  const std::size_t na = a.size() >= 3 ? a.size() : a.size() - 1;
+  const std::size_t nb = b.size() >= 3 ? b.size() : b.size() - 1;
+  for (std::size_t i = 0; i < na; ++i) {
+    for (std::size_t j = 0; j < nb; ++j) {
+      if (segmentsIntersect(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool intersectCcd(const PolygonBase& a, const PolygonBase& b, const CcdSettings& settings) {
+  if (a.empty() || b.empty()) return false;
+  const Prism pa{a.data(), a.size()};
+  const Prism pb{b.data(), b.size()};
+  ccd_t ccd;
+  CCD_INIT(&ccd);
+  ccd.support1 = prismSupport;
+  ccd.support2 = prismSupport;
+  ccd.center1 = prismCenter;
+  ccd.center2 = prismCenter;
+  ccd.max_iterations = settings.maxIterations;
+  ccd.mpr_tolerance = settings.mprTolerance;
+  if (settings.method == CcdMethod::kMpr) return ccdMPRIntersect(&pa, &pb, &ccd) != 0;
+  return ccdGJKIntersect(&pa, &pb, &ccd) != 0;
+}
+
+bool intersectSat(const PolygonBase& a, const PolygonBase& b) {
+  if (a.empty() || b.empty()) return false;
+  if (boxesDisjoint(a, b)) return false;
+  if (a.size() < 3 || b.size() < 3) return intersectGeneral(a, b);
+  // Convex polygons are disjoint iff an edge of one separates them.
+  return !separatedByEdgeOf(a, b) && !separatedByEdgeOf(b, a);
+}
+
+}  // namespace namo::geometry

@@ -1,0 +1,34 @@
+// Convex-convex intersection tests. Two independent methods that must agree:
+// libccd (GJK or MPR; each polygon a vertical prism, support over vertices)
+// for the planner's general collision path, and an exact 2D separating-axis
+// test (orient2d) that serves as reference and fast path for small polygons.
+// Touching polygons count as intersecting. World frame [m].
+#pragma once
+
+#include <cstddef>
+
+#include "core/geometry/polygon.hpp"
+
+namespace namo::geometry {
+
+enum class CcdMethod : unsigned char { kGjk, kMpr };
+
+struct CcdSettings {
+  CcdMethod method = CcdMethod::kGjk;
+  unsigned long maxIterations = 100;  // per query; planar prisms need < 20
+  double mprTolerance = 1e-9;         // [m], MPR portal tolerance
+};
+
+// libccd intersection of the prisms a x [-1, 1] and b x [-1, 1]. Polygons
+// must be convex (any order); empty polygons never intersect. Allocation-free
+// (only ccdGJKIntersect / ccdMPRIntersect are used). Near-touching pairs
+// (gap below ~1e-9 m) may be reported either way.
+[[nodiscard]] bool intersectCcd(const PolygonBase& a, const PolygonBase& b,
+                                const CcdSettings& settings = {});
+
+// Exact separating-axis test of two convex CCW polygons (isConvexCcw):
+// true when the closed regions share a point. O(n m). Polygons with fewer
+// than 3 vertices are treated as point/segment sets (still exact).
+[[nodiscard]] bool intersectSat(const PolygonBase& a, const PolygonBase& b);
+
+}  // namespace namo::geometry

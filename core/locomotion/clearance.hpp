@@ -1,0 +1,44 @@
+// Clearance of the torso centre from obstacle footprints, for the lattice
+// planner's collision check (scene-plan.md rule 2: the torso centre keeps at
+// least radius - 1 cm from every footprint and from the bounds). Distances
+// are exact for straight segments, so a segment that passes is clear at
+// every point, not only at 1 cm samples. World frame, [m].
+#pragma once
+
+#include "core/common/fixed_vector.hpp"
+#include "core/common/limits.hpp"
+#include "core/common/status.hpp"
+#include "core/geometry/polygon.hpp"
+#include "core/geometry/vec2.hpp"
+
+namespace namo::locomotion {
+
+// A convex footprint (counter-clockwise, no repeated vertex) with its box.
+struct ConvexObstacle {
+  geometry::Polygon hull_world;
+  geometry::Box2 box_world;
+};
+
+// What the torso centre must stay clear of.
+struct NavObstacles {
+  bool hasBounds = false;
+  geometry::Box2 bounds_world;  // the centre stays inside, `clearance` from each side
+  common::FixedVector<ConvexObstacle, limits::kMaxNavObstacles> obstacles;
+};
+
+// Adds a convex CCW polygon (3+ finite vertices, positive area). Collinear or
+// clockwise input is refused with kDegenerate; callers pass hulls.
+[[nodiscard]] common::Status addConvexObstacle(NavObstacles* set, const geometry::PolygonBase& hull_world);
+
+// Distance [m] from point p to the convex polygon (0 inside).
+[[nodiscard]] double pointPolygonDistance(const geometry::Vec2& p, const geometry::PolygonBase& hull);
+// Distance [m] from segment ab to the convex polygon (0 if they meet).
+[[nodiscard]] double segmentPolygonDistance(const geometry::Vec2& a, const geometry::Vec2& b,
+                                            const geometry::PolygonBase& hull);
+
+// True when every point of segment ab is at least `clearance` [m] from every
+// obstacle and inside the bounds by `clearance`.
+[[nodiscard]] bool segmentClear(const NavObstacles& set, const geometry::Vec2& a,
+                                const geometry::Vec2& b, double clearance);
+
+}  // namespace namo::locomotion

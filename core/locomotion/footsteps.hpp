@@ -1,0 +1,73 @@
+// Footsteps and the ZMP reference of a walk along a torso path (paper 6.1).
+//
+// Feet: for each torso pose P_i of the path (i >= 1) the next foot, left and
+// right alternating, is placed footOffset (0.09 m) to its side of P_i,
+// orthogonal to P_i's heading, with P_i's yaw. The walk starts in double
+// support with both feet beside P_0 and ends with a closing step that puts
+// the other foot beside the last pose. The first swing foot is the left one
+// unless the first motion turns clockwise (then the right one leads, which
+// opens the turn rather than crossing the legs).
+//
+// Timing and ZMP reference r(t), world frame [m], t [s] from the walk start:
+//   hold the midpoint of the initial feet for initialHold, then for each
+//   swing: a linear double-support transition of doubleSupport to the
+//   stance foot, held for singleSupport while the other foot swings and
+//   lands; after the closing step a transition to the midpoint of the final
+//   feet, held for finalHold.
+// The torso yaw turns linearly from P_{i-1}'s to P_i's yaw during the
+// single support of the swing that places P_i's foot.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/common/fixed_vector.hpp"
+#include "core/common/limits.hpp"
+#include "core/common/status.hpp"
+#include "core/geometry/vec2.hpp"
+
+namespace namo::locomotion {
+
+enum class Foot : std::uint8_t { kLeft = 0, kRight = 1 };
+
+struct Footstep {
+  geometry::Pose2 T_world_foot;  // sole centre, heading
+  Foot foot = Foot::kLeft;
+  double tLand = 0.0;  // [s] when it touches down (0 for the initial feet)
+};
+
+// A ZMP support phase: hold `zmp_world` over [tHoldStart, tHoldEnd], then
+// move linearly to the next phase's point by its tHoldStart.
+struct ZmpPhase {
+  geometry::Vec2 zmp_world;
+  double tHoldStart = 0.0;  // [s]
+  double tHoldEnd = 0.0;    // [s]
+  double torsoYawStart = 0.0;  // [rad] torso yaw at tHoldStart (unwrapped)
+  double torsoYawEnd = 0.0;    // [rad] at tHoldEnd
+};
+
+struct FootstepSettings {
+  double footOffset = 0.09;     // [m] sole centre from the torso path
+  double singleSupport = 0.7;   // [s]
+  double doubleSupport = 0.1;   // [s] linear ZMP transition
+  double initialHold = 1.0;     // [s] standing before the first transition
+  double finalHold = 1.6;       // [s] standing at the end (the preview horizon)
+};
+
+struct WalkPlan {
+  common::FixedVector<Footstep, limits::kMaxFootsteps> footsteps;  // [0], [1]: initial feet
+  common::FixedVector<ZmpPhase, limits::kMaxFootsteps + 1> phases;
+  double duration = 0.0;  // [s] end of the final hold
+};
+
+// kInvalidArgument (empty path, non-finite poses or settings),
+// kCapacityExceeded (more poses than kMaxNavPathPoses allows).
+[[nodiscard]] common::Status planFootsteps(const common::VectorBase<geometry::Pose2>& torsoPath_world,
+                                           const FootstepSettings& settings, WalkPlan* plan);
+
+// r(t) [m]; before 0 and after duration it holds the first / last point.
+[[nodiscard]] geometry::Vec2 zmpReferenceAt(const WalkPlan& plan, double t);
+// Planned torso yaw [rad], wrapped.
+[[nodiscard]] double torsoYawAt(const WalkPlan& plan, double t);
+
+}  // namespace namo::locomotion

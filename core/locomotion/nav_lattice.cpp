@@ -1,0 +1,417 @@
+#include "core/locomotion/nav_lattice.hpp"
+
+#include <cmath>
+
+#include "core/common/dmath.hpp"
+
+namespace namo::locomotion {
+
+using common::Status;
+using geometry::Pose2;
+using geometry::Vec2;
+
+NavAction navAction(std::size_t index) {
+  NavAction a;
+  if (index == 0) {
+    a.kind = NavActionKind::kBackward;
+    a.turnBins = 0;
+  } else if (index <= 20) {
+    a.kind = NavActionKind::kRotate;
+    const int i = static_cast<int>(index) - 1;  // 0..19
+    a.turnBins = i < 10 ? i - 10 : i - 9;       // -10..-1, 1..10
+  } else if (index <= 40) {
+    a.kind = NavActionKind::kForward;
+    a.turnBins = static_cast<int>(index) - 31;  // -10..9
+  }
+  return a;
+}
+
+Pose2 applyNavAction(const Pose2& from, const NavAction& action) {
+  double s = 0.0;
+  double c = 0.0;
+  common::dsincos(from.yaw, &s, &c);
+  Pose2 to = from;
+  switch (action.kind) {
+    case NavActionKind::kBackward:
+      to.x = from.x - kBackwardStep * c;
+      to.y = from.y - kBackwardStep * s;
+      break;
+    case NavActionKind::kRotate:
+      break;
+    case NavActionKind::kForward:
+      to.x = from.x + kForwardStep * c;
+      to.y = from.y + kForwardStep * s;
+      break;
+  }
+  to.yaw = common::wrapAngle(from.yaw + action.turnBins * kYawBinRad);
+  return to;
+}
+
+namespace {
+
+constexpr std::int32_t kEmptySlot = -1;
+constexpr std::int64_t kCellOffset = 1 << 20;  // cells are 21-bit fields
+
+std::uint64_t makeKey(std::int64_t cx, std::int64_t cy, int yawBin) {
+  const std::uint64_t ux = static_cast<std::uint64_t>(cx + kCellOffset) & 0x1FFFFFu;
+  const std::uint64_t uy = static_cast<std::uint64_t>(cy + kCellOffset) & 0x1FFFFFu;
+  return (ux << 29) | (uy << 8) | static_cast<std::uint64_t>(yawBin);
+}
+
+std::size_t slotOf(std::uint64_t key) {
+  // Fibonacci hashing: the top bits of key * 2^64 / phi.
+  static_assert((limits::kNavHashSlots & (limits::kNavHashSlots - 1)) == 0, "power of two");
+  std::size_t bits = 0;
+  while ((std::size_t{1} << bits) < limits::kNavHashSlots) ++bits;
+  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> (64 - bits));
+}
+
+bool finitePose(const Pose2& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
+}
+
+struct Search {
+  const NavObstacles& obstacles;
+  const NavQuery& query;
+  const NavSettings& settings;
+  NavWorkspace& ws;
+  double clearance = 0.0;
+  std::size_t nodeCount = 0;
+  // Grid heuristic.
+  bool grid = false;
+  Vec2 gridOrigin;       // world position of cell (0, 0)'s corner
+  double gridCell = 0.0;
+  std::int64_t gridNx = 0;
+  std::int64_t gridNy = 0;
+
+  // Cell index of a point, or -1 outside the grid.
+  [[nodiscard]] std::int64_t gridIndex(double x, double y) const {
+    const std::int64_t i = static_cast<std::int64_t>(std::floor((x - gridOrigin.x) / gridCell));
+    const std::int64_t j = static_cast<std::int64_t>(std::floor((y - gridOrigin.y) / gridCell));
+    if (i < 0 || j < 0 || i >= gridNx || j >= gridNy) return -1;
+    return j * gridNx + i;
+  }
+  // Lower bound on the length still to walk from the grid, [m]; negative
+  // when the goal is unreachable from here.
+  [[nodiscard]] double gridBound(double x, double y) const {
+    const std::int64_t c = gridIndex(x, y);
+    if (c < 0) return 0.0;  // outside: no information (cannot happen with bounds)
+    const std::int32_t d = ws.gridDistance[c];
+    if (d < 0) return -1.0;
+    return d > 1 ? static_cast<double>(d - 1) * gridCell : 0.0;
+  }
+  void buildGrid();
+
+  [[nodiscard]] std::int64_t cellOf(double v, double origin) const {
+    return static_cast<std::int64_t>(std::floor((v - origin) / settings.cellSize));
+  }
+  [[nodiscard]] std::uint64_t keyOf(double x, double y, int yawBin) const {
+    return makeKey(cellOf(x, query.start_world.x), cellOf(y, query.start_world.y), yawBin);
+  }
+  // -1 when the state cannot reach the goal.
+  [[nodiscard]] std::int32_t heuristic(double x, double y, int yawBin) const {
+    double dist = geometry::norm(Vec2{x, y} - query.goal_world) - query.goalTolerance;
+    if (grid) {
+      const double g = gridBound(x, y);
+      if (g < 0.0) return -1;
+      dist = std::fmax(dist, g);
+    }
+    double h = dist > 0.0 ? 1000.0 * dist : 0.0;
+    if (query.goalHasYaw) {
+      const double yaw = common::wrapAngle(query.start_world.yaw + yawBin * kYawBinRad);
+      const double turn = std::fabs(common::wrapAngle(yaw - query.goalYaw)) - query.yawTolerance;
+      if (turn > 0.0) h += static_cast<double>(settings.turnCost) * (turn / kYawBinRad);
+    }
+    return static_cast<std::int32_t>(std::floor(settings.heuristicWeight * h));
+  }
+  [[nodiscard]] bool isGoal(const NavWorkspace::Node& n) const {
+    if (geometry::norm(Vec2{n.x, n.y} - query.goal_world) > query.goalTolerance) return false;
+    if (!query.goalHasYaw) return true;
+    const double yaw = common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad);
+    return std::fabs(common::wrapAngle(yaw - query.goalYaw)) <= query.yawTolerance;
+  }
+  // Finds the node of `key` or the empty slot where it goes. False when full.
+  [[nodiscard]] bool probe(std::uint64_t key, std::size_t* slot) const {
+    std::size_t s = slotOf(key);
+    for (std::size_t i = 0; i < limits::kNavHashSlots; ++i) {
+      const std::int32_t idx = ws.slots[s];
+      if (idx == kEmptySlot || ws.nodes[idx].key == key) {
+        *slot = s;
+        return true;
+      }
+      s = (s + 1) & (limits::kNavHashSlots - 1);
+    }
+    return false;
+  }
+};
+
+void Search::buildGrid() {
+  grid = false;
+  if (!settings.gridHeuristic || !obstacles.hasBounds) return;
+  const geometry::Box2& b = obstacles.bounds_world;
+  const double w = b.max.x - b.min.x;
+  const double h = b.max.y - b.min.y;
+  if (!(w > 0.0) || !(h > 0.0) || !std::isfinite(w) || !std::isfinite(h)) return;
+  double cell = settings.gridCellSize;
+  for (;;) {
+    gridNx = static_cast<std::int64_t>(std::ceil(w / cell));
+    gridNy = static_cast<std::int64_t>(std::ceil(h / cell));
+    if (gridNx * gridNy <= static_cast<std::int64_t>(limits::kNavHeuristicCells)) break;
+    cell *= 1.25;
+  }
+  gridCell = cell;
+  gridOrigin = b.min;
+  const std::int64_t n = gridNx * gridNy;
+  // Free when the centre's clearance reaches clearance - half the diagonal:
+  // then every cell that holds a clear point is free.
+  const double need = clearance - cell * 0.70710678118654757;
+  for (std::int64_t j = 0; j < gridNy; ++j) {
+    const double cy = gridOrigin.y + (static_cast<double>(j) + 0.5) * cell;
+    for (std::int64_t i = 0; i < gridNx; ++i) {
+      const double cx = gridOrigin.x + (static_cast<double>(i) + 0.5) * cell;
+      const bool inside = cx - b.min.x >= need && b.max.x - cx >= need && cy - b.min.y >= need &&
+                          b.max.y - cy >= need;
+      ws.gridDistance[j * gridNx + i] = inside ? -2 : -1;  // -2: free, not reached yet
+    }
+  }
+  for (const ConvexObstacle& o : obstacles.obstacles) {
+    const std::int64_t i0 = static_cast<std::int64_t>(std::floor((o.box_world.min.x - need - gridOrigin.x) / cell));
+    const std::int64_t i1 = static_cast<std::int64_t>(std::floor((o.box_world.max.x + need - gridOrigin.x) / cell));
+    const std::int64_t j0 = static_cast<std::int64_t>(std::floor((o.box_world.min.y - need - gridOrigin.y) / cell));
+    const std::int64_t j1 = static_cast<std::int64_t>(std::floor((o.box_world.max.y + need - gridOrigin.y) / cell));
+    for (std::int64_t j = j0 < 0 ? 0 : j0; j <= j1 && j < gridNy; ++j) {
+      for (std::int64_t i = i0 < 0 ? 0 : i0; i <= i1 && i < gridNx; ++i) {
+        std::int32_t& d = ws.gridDistance[j * gridNx + i];
+        if (d == -1) continue;
+        const Vec2 c{gridOrigin.x + (static_cast<double>(i) + 0.5) * cell,
+                     gridOrigin.y + (static_cast<double>(j) + 0.5) * cell};
+        if (pointPolygonDistance(c, o.hull_world) < need) d = -1;
+      }
+    }
+  }
+  // Goal cells: free cells whose centre is within tolerance + half diagonal
+  // of the goal (every cell holding a goal-region point).
+  std::size_t head = 0;
+  std::size_t tail = 0;
+  const double reach = query.goalTolerance + cell * 0.70710678118654757;
+  for (std::int64_t c = 0; c < n; ++c) {
+    if (ws.gridDistance[c] != -2) continue;
+    const Vec2 p{gridOrigin.x + (static_cast<double>(c % gridNx) + 0.5) * cell,
+                 gridOrigin.y + (static_cast<double>(c / gridNx) + 0.5) * cell};
+    if (geometry::norm(p - query.goal_world) <= reach) {
+      ws.gridDistance[c] = 0;
+      ws.gridQueue[tail++] = static_cast<std::int32_t>(c);
+    }
+  }
+  // Breadth-first search, king moves, in a fixed neighbour order.
+  while (head < tail) {
+    const std::int32_t c = ws.gridQueue[head++];
+    const std::int64_t ci = c % gridNx;
+    const std::int64_t cj = c / gridNx;
+    const std::int32_t next = ws.gridDistance[c] + 1;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        if (di == 0 && dj == 0) continue;
+        const std::int64_t i = ci + di;
+        const std::int64_t j = cj + dj;
+        if (i < 0 || j < 0 || i >= gridNx || j >= gridNy) continue;
+        std::int32_t& d = ws.gridDistance[j * gridNx + i];
+        if (d != -2) continue;
+        d = next;
+        ws.gridQueue[tail++] = static_cast<std::int32_t>(j * gridNx + i);
+      }
+    }
+  }
+  for (std::int64_t c = 0; c < n; ++c) {
+    if (ws.gridDistance[c] == -2) ws.gridDistance[c] = -1;  // cut off from the goal
+  }
+  grid = true;
+}
+
+}  // namespace
+
+void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const NavSettings& settings,
+                    NavWorkspace* workspace, NavResult* result) {
+  if (result == nullptr) return;
+  result->status = Status::kInternal;
+  result->expansions = 0;
+  result->nodes = 0;
+  result->cost = 0;
+  result->path.poses_world.clear();
+  result->path.actions.clear();
+  if (workspace == nullptr || !finitePose(query.start_world) || !geometry::isFinite(query.goal_world) ||
+      !std::isfinite(query.goalTolerance) || query.goalTolerance < 0.0 ||
+      !std::isfinite(query.robotRadius) || query.robotRadius < 0.0 ||
+      (query.goalHasYaw && (!std::isfinite(query.goalYaw) || !std::isfinite(query.yawTolerance))) ||
+      !std::isfinite(settings.cellSize) || settings.cellSize <= 0.0 ||
+      !std::isfinite(settings.gridCellSize) || settings.gridCellSize <= 0.0 ||
+      !std::isfinite(settings.clearanceMargin) || !std::isfinite(settings.heuristicWeight) ||
+      settings.heuristicWeight < 1.0 || settings.turnCost < 0 || settings.rotateCost <= 0 ||
+      settings.forwardCost < 200 || settings.backwardCost < 100) {
+    // The cost floors keep 1000 units per metre, which the heuristic needs.
+    result->status = Status::kInvalidArgument;
+    return;
+  }
+  // Coordinates beyond 10 km would overflow the 21-bit cell fields.
+  if (std::fabs(query.start_world.x) > 1e4 || std::fabs(query.start_world.y) > 1e4 ||
+      std::fabs(query.goal_world.x) > 1e4 || std::fabs(query.goal_world.y) > 1e4) {
+    result->status = Status::kInvalidArgument;
+    return;
+  }
+  NavWorkspace& ws = *workspace;
+  Search search{obstacles, query, settings, ws, 0.0, 0, false, Vec2{}, 0.0, 0, 0};
+  search.clearance = query.robotRadius - 0.01 + settings.clearanceMargin;
+  const Vec2 start = query.start_world.position();
+  if (!segmentClear(obstacles, start, start, search.clearance)) {
+    result->status = Status::kCollision;
+    return;
+  }
+  for (int b = 0; b < kYawBins; ++b) {
+    common::dsincos(common::wrapAngle(query.start_world.yaw + b * kYawBinRad), &ws.sinTable[b],
+                    &ws.cosTable[b]);
+  }
+  for (std::size_t i = 0; i < limits::kNavHashSlots; ++i) ws.slots[i] = kEmptySlot;
+  ws.open.clear();
+  search.buildGrid();
+  const std::int32_t hStart = search.heuristic(start.x, start.y, 0);
+  if (hStart < 0) {
+    result->status = Status::kNoSolution;  // no free-space route to the goal
+    return;
+  }
+
+  // Root.
+  {
+    NavWorkspace::Node& root = ws.nodes[0];
+    root = NavWorkspace::Node{};
+    root.x = start.x;
+    root.y = start.y;
+    root.key = search.keyOf(start.x, start.y, 0);
+    std::size_t slot = 0;
+    (void)search.probe(root.key, &slot);
+    ws.slots[slot] = 0;
+    search.nodeCount = 1;
+    if (ws.open.push({hStart, 0, 0}) != Status::kOk) {
+      result->status = Status::kCapacityExceeded;
+      return;
+    }
+  }
+
+  std::size_t expansions = 0;
+  NavWorkspace::OpenEntry top;
+  std::int32_t goalNode = -1;
+  Status failure = Status::kNoSolution;
+  while (ws.open.pop(&top) == Status::kOk) {
+    NavWorkspace::Node& n = ws.nodes[top.node];
+    if (n.closed != 0 || top.g != n.g) continue;  // stale entry
+    if (search.isGoal(n)) {
+      goalNode = top.node;
+      break;
+    }
+    if (expansions >= settings.expansionBudget) {
+      failure = Status::kBudgetExhausted;
+      break;
+    }
+    n.closed = 1;
+    ++expansions;
+    const double nx = n.x;
+    const double ny = n.y;
+    const int nb = n.yawBin;
+    const std::int32_t ng = n.g;
+    const double c = ws.cosTable[nb];
+    const double s = ws.sinTable[nb];
+    bool capacity = false;
+    for (std::size_t ai = 0; ai < kNavActionCount && !capacity; ++ai) {
+      const NavAction a = navAction(ai);
+      double x = nx;
+      double y = ny;
+      std::int32_t cost = 0;
+      const int turn = a.turnBins < 0 ? -a.turnBins : a.turnBins;
+      switch (a.kind) {
+        case NavActionKind::kBackward:
+          x = nx - kBackwardStep * c;
+          y = ny - kBackwardStep * s;
+          cost = settings.backwardCost;
+          break;
+        case NavActionKind::kRotate:
+          cost = settings.rotateCost + settings.turnCost * turn;
+          break;
+        case NavActionKind::kForward:
+          x = nx + kForwardStep * c;
+          y = ny + kForwardStep * s;
+          cost = settings.forwardCost + settings.turnCost * turn;
+          break;
+      }
+      int b = nb + a.turnBins;
+      if (b < 0) b += kYawBins;
+      if (b >= kYawBins) b -= kYawBins;
+      const std::int32_t g = ng + cost;
+      const std::uint64_t key = search.keyOf(x, y, b);
+      std::size_t slot = 0;
+      if (!search.probe(key, &slot)) {
+        capacity = true;
+        break;
+      }
+      std::int32_t idx = ws.slots[slot];
+      if (idx != kEmptySlot) {
+        const NavWorkspace::Node& old = ws.nodes[idx];
+        if (old.closed != 0 || old.g <= g) continue;
+      }
+      if (a.kind != NavActionKind::kRotate &&
+          !segmentClear(obstacles, Vec2{nx, ny}, Vec2{x, y}, search.clearance)) {
+        continue;
+      }
+      const std::int32_t h = search.heuristic(x, y, b);
+      if (h < 0) continue;  // cut off from the goal
+      if (idx == kEmptySlot) {
+        if (search.nodeCount >= limits::kMaxNavNodes) {
+          capacity = true;
+          break;
+        }
+        idx = static_cast<std::int32_t>(search.nodeCount++);
+        ws.slots[slot] = idx;
+      }
+      NavWorkspace::Node& m = ws.nodes[idx];
+      m.x = x;
+      m.y = y;
+      m.key = key;
+      m.g = g;
+      m.parent = top.node;
+      m.yawBin = static_cast<std::int16_t>(b);
+      m.action = static_cast<std::uint8_t>(ai);
+      m.closed = 0;
+      if (ws.open.push({g + h, g, idx}) != Status::kOk) capacity = true;
+    }
+    if (capacity) {
+      failure = Status::kCapacityExceeded;
+      break;
+    }
+  }
+  result->expansions = expansions;
+  result->nodes = search.nodeCount;
+  if (goalNode < 0) {
+    result->status = failure;
+    return;
+  }
+  // Reconstruct: count, then fill back to front.
+  std::size_t count = 0;
+  for (std::int32_t i = goalNode; i >= 0; i = ws.nodes[i].parent) ++count;
+  if (count > limits::kMaxNavPathPoses) {
+    result->status = Status::kCapacityExceeded;
+    return;
+  }
+  NavPath& path = result->path;
+  (void)path.poses_world.resize(count);
+  (void)path.actions.resize(count - 1);
+  std::size_t k = count;
+  for (std::int32_t i = goalNode; i >= 0; i = ws.nodes[i].parent) {
+    --k;
+    const NavWorkspace::Node& n = ws.nodes[i];
+    path.poses_world[k] =
+        Pose2{n.x, n.y, common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad)};
+    if (k > 0) path.actions[k - 1] = n.action;
+  }
+  result->cost = ws.nodes[goalNode].g;
+  result->status = Status::kOk;
+}
+
+}  // namespace namo::locomotion

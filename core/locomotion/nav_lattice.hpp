@@ -1,0 +1,155 @@
+// Lattice navigation planner over torso poses T_world_torso = (x, y, yaw),
+// paper section 6.1: best-first search with 41 actions.
+//
+// Discretisation. Yaw lives on a lattice of 1.5 deg bins (240 per turn)
+// anchored at the start yaw: every yaw the search reaches is
+// start.yaw + k * 1.5 deg exactly, so every action lands on a lattice state.
+// Positions are continuous (each action moves the centre by an exact step);
+// two states are the same search node when they share a yaw bin and a
+// `cellSize` square (5 cm default) measured from the start position.
+//
+// The 41 actions (turn k in units of 1.5 deg, + is counter-clockwise):
+//   index 0       backward 0.1 m along -heading, no turn;
+//   index 1..20   rotate in place by k in {-10..-1, 1..10} (-15..+15 deg,
+//                 a 30 deg range; k = 0 would be no motion);
+//   index 21..40  forward 0.2 m along the heading, then turn by k in
+//                 {-10..9} (-15..+13.5 deg: twenty 1.5 deg bins that include
+//                 walking straight; 20 symmetric values cannot include 0).
+// A translation moves the torso centre along the straight segment between
+// the two states, which is how the plan's polyline is walked and checked.
+//
+// Collision: every translated segment keeps at least
+// robotRadius - 0.01 m + clearanceMargin from every obstacle and from the
+// bounds (exactly, not at samples). Rotations in place do not move the
+// centre. Costs are integers (1 unit = 1 mm of forward walking):
+//   forward 200 + turnCost*|k|, rotate rotateCost + turnCost*|k|, backward 300.
+// Heuristic (admissible, then multiplied by heuristicWeight >= 1: weighted
+// A*, cost within that factor of the lattice optimum). Every action costs at
+// least 1000 units per metre of centre motion plus turnCost per bin turned,
+// so with L the length still to walk and dYaw the turn still needed,
+//   h = 1000 * max(hEuclid, hGrid) + turnCost * max(0, dYaw - yawTolerance) / 1.5 deg
+// where hEuclid = |goal - p| - tolerance, and hGrid comes from a free-space
+// grid over the bounds (cells of gridCellSize h, marked free when their
+// centre has clearance - h/sqrt(2), i.e. whenever any point in them could be
+// clear) by breadth-first search from the goal cells with king moves:
+// a path of length L visits cells at most ceil(L / h) king moves apart, so
+// L >= (kingDistance - 1) * h = hGrid. A state whose cell has no king path
+// to the goal cannot reach it and is not generated; a start without one
+// ends at once with kNoSolution. The grid is what makes detours around walls
+// cheap to find (the Euclidean term alone floods the space behind a wall).
+// Ties: lower f, then higher g (deeper), then insertion order.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/common/binary_heap.hpp"
+#include "core/common/fixed_vector.hpp"
+#include "core/common/limits.hpp"
+#include "core/common/status.hpp"
+#include "core/geometry/vec2.hpp"
+#include "core/locomotion/clearance.hpp"
+
+namespace namo::locomotion {
+
+inline constexpr int kYawBins = 240;                          // per full turn
+inline constexpr double kYawBinRad = 1.5 * 3.14159265358979311600 / 180.0;  // [rad]
+inline constexpr std::size_t kNavActionCount = 41;
+inline constexpr double kForwardStep = 0.2;   // [m]
+inline constexpr double kBackwardStep = 0.1;  // [m]
+
+enum class NavActionKind : std::uint8_t { kBackward = 0, kRotate = 1, kForward = 2 };
+
+struct NavAction {
+  NavActionKind kind = NavActionKind::kBackward;
+  int turnBins = 0;  // yaw change in 1.5 deg bins
+};
+
+// The action with index 0..40 (see above).
+[[nodiscard]] NavAction navAction(std::size_t index);
+
+// The pose reached from `from` by `action` (yaw wrapped to [-pi, pi)).
+[[nodiscard]] geometry::Pose2 applyNavAction(const geometry::Pose2& from, const NavAction& action);
+
+struct NavSettings {
+  double cellSize = 0.05;           // [m] duplicate-detection square
+  double clearanceMargin = 0.002;   // [m] kept beyond rule 2's radius - 1 cm
+  double heuristicWeight = 1.5;     // >= 1; 1 is plain A* (optimal)
+  std::size_t expansionBudget = 20000;  // expansions before kBudgetExhausted
+  std::int32_t turnCost = 4;        // per 1.5 deg bin
+  std::int32_t rotateCost = 60;     // fixed part of a rotation in place
+  std::int32_t forwardCost = 200;   // 0.2 m forward
+  std::int32_t backwardCost = 300;  // 0.1 m backward
+  bool gridHeuristic = true;        // needs bounds; false: Euclidean only
+  double gridCellSize = 0.05;       // [m]; grown when the bounds need more than kNavHeuristicCells
+};
+
+// One query, world frame.
+struct NavQuery {
+  geometry::Pose2 start_world;   // T_world_torso at the start
+  geometry::Vec2 goal_world;     // torso centre target [m]
+  double goalTolerance = 0.1;    // [m]
+  bool goalHasYaw = false;
+  double goalYaw = 0.0;          // [rad]
+  double yawTolerance = 0.035;   // [rad]; must exceed half a bin (0.013) to be reachable
+  double robotRadius = 0.3;      // [m]
+};
+
+struct NavPath {
+  common::FixedVector<geometry::Pose2, limits::kMaxNavPathPoses> poses_world;  // T_world_torso
+  // actions[i] is the index (0..40) that leads from poses[i] to poses[i+1].
+  common::FixedVector<std::uint8_t, limits::kMaxNavPathPoses> actions;
+};
+
+struct NavResult {
+  common::Status status = common::Status::kInternal;
+  std::size_t expansions = 0;
+  std::size_t nodes = 0;    // search nodes created
+  std::int64_t cost = 0;    // path cost [units above]
+  NavPath path;
+};
+
+// Caller-owned search memory (about 4 MiB): static on firmware.
+class NavWorkspace {
+ public:
+  struct Node {
+    double x = 0.0;           // [m] world
+    double y = 0.0;
+    std::uint64_t key = 0;    // cell and yaw bin
+    std::int32_t g = 0;
+    std::int32_t parent = -1;
+    std::int16_t yawBin = 0;  // relative to the start yaw, 0..239
+    std::uint8_t action = 0;
+    std::uint8_t closed = 0;
+  };
+  struct OpenEntry {
+    std::int32_t f = 0;
+    std::int32_t g = 0;
+    std::int32_t node = 0;
+  };
+  struct OpenLess {
+    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+      if (a.f != b.f) return a.f < b.f;
+      return a.g > b.g;
+    }
+  };
+
+  Node nodes[limits::kMaxNavNodes];
+  std::int32_t slots[limits::kNavHashSlots];
+  common::BinaryHeap<OpenEntry, limits::kMaxNavOpen, OpenLess> open;
+  double sinTable[kYawBins];
+  double cosTable[kYawBins];
+  // Free-space king-move distance to the goal cells (-1: blocked or cut off).
+  std::int32_t gridDistance[limits::kNavHeuristicCells];
+  std::int32_t gridQueue[limits::kNavHeuristicCells];
+};
+
+// Plans from query.start_world to the goal region. result->status:
+// kOk (path filled), kNoSolution (the lattice reachable within the
+// obstacles holds no goal state), kBudgetExhausted, kCapacityExceeded
+// (nodes, open list or path poses), kCollision (start not clear),
+// kInvalidArgument (non-finite input, bad settings).
+void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const NavSettings& settings,
+                    NavWorkspace* workspace, NavResult* result);
+
+}  // namespace namo::locomotion

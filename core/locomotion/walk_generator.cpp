@@ -1,0 +1,51 @@
+#include "core/locomotion/walk_generator.hpp"
+
+#include <cmath>
+
+namespace namo::locomotion {
+
+using common::Status;
+
+Status WalkGenerator::start(const WalkPlan* plan, const PreviewGains* gains) {
+  m_done = true;
+  if (plan == nullptr || gains == nullptr || plan->phases.empty() || gains->count == 0 ||
+      !(gains->dt > 0.0)) {
+    return Status::kInvalidArgument;
+  }
+  m_plan = plan;
+  m_gains = gains;
+  const geometry::Vec2 z0 = zmpReferenceAt(*plan, 0.0);
+  NAMO_TRY(m_controller.reset(gains, z0, z0));
+  for (std::size_t i = 1; i <= gains->count; ++i) {
+    NAMO_TRY(m_controller.setReference(i, zmpReferenceAt(*plan, static_cast<double>(i) * gains->dt)));
+  }
+  m_tick = 0;
+  m_lastTick = static_cast<std::int64_t>(std::ceil(plan->duration / gains->dt));
+  m_done = false;
+  return Status::kOk;
+}
+
+std::int64_t WalkGenerator::tickCount() const { return m_lastTick + 1; }
+
+Status WalkGenerator::tick(WalkSample* sample) {
+  if (m_done || m_plan == nullptr) return Status::kOutOfRange;
+  const double dt = m_gains->dt;
+  const CartState& s = m_controller.state();
+  if (sample != nullptr) {
+    sample->tick = m_tick;
+    sample->t = static_cast<double>(m_tick) * dt;
+    sample->zmpReference_world = m_controller.reference();
+    sample->zmpModel_world = m_controller.modelZmp();
+    sample->com_world = {s.x[0], s.y[0]};
+    sample->comVelocity_world = {s.x[1], s.y[1]};
+    sample->comAcceleration_world = {s.x[2], s.y[2]};
+    sample->T_world_torso = {s.x[0], s.y[0], torsoYawAt(*m_plan, sample->t)};
+  }
+  const double tFuture = static_cast<double>(m_tick + 1 + static_cast<std::int64_t>(m_gains->count)) * dt;
+  m_controller.tick(zmpReferenceAt(*m_plan, tFuture));
+  if (m_tick >= m_lastTick) m_done = true;
+  ++m_tick;
+  return Status::kOk;
+}
+
+}  // namespace namo::locomotion

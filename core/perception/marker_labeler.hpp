@@ -1,0 +1,134 @@
+// Marker labelling (paper section 4.2): which markers of an unlabelled frame
+// belong to which object, and each object's pose from them.
+//
+// For every object the labeller enumerates all assignments of frame markers
+// to template markers whose pairwise distances match the template's within
+// a tolerance (markers may be missing, spurious markers may be present). The
+// assignment with the most markers wins; a different assignment with as
+// many markers is ambiguity, and a marker claimed by two objects is a
+// conflict: both give "not seen", never a guessed pose. The winner must
+// then fit rigidly (Kabsch) within the residual threshold, which also
+// rejects mirror-image matches that distances alone cannot tell apart.
+// Three markers carry only three distances: a match of exactly three is
+// refused when that triangle of the template is congruent (within twice
+// the tolerance plus noise, 3 tol) to a triangle of another template, because three markers
+// of the other object would match it just as well.
+// Search order is fixed (template index, then frame index), so results are
+// deterministic; they do not depend on the order of markers in the frame.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/common/limits.hpp"
+#include "core/common/status.hpp"
+#include "core/perception/marker_frame.hpp"
+#include "core/perception/marker_template.hpp"
+#include "core/perception/rigid_fit.hpp"
+
+namespace namo::perception {
+
+struct LabelSettings {
+  // Largest |frame distance - template distance| for a marker pair [m].
+  // With 1 mm noise per axis a distance has about 1.4 mm standard
+  // deviation: 6 mm is 4.2 sigma. Templates should keep their pairwise
+  // distances more than twice this apart from each other's.
+  double distanceTolerance = 0.006;
+  // Fewest matched markers that make an object seen (3 .. 8). Three carry
+  // only three distances: in heavy clutter a spurious marker can complete
+  // two real ones into a false triangle; 4 removes that at the cost of
+  // objects with only three markers in view.
+  std::size_t minMatchedMarkers = 3;
+  RigidFitSettings fit;
+};
+
+enum class LabelOutcome : std::uint8_t {
+  kSeen = 0,
+  kTooFewMarkers = 1,    // fewer than minMatchedMarkers (at least 3) matched
+  kAmbiguous = 2,        // two different assignments explain the frame equally well (distances and fit)
+  kConflict = 3,         // a marker was also claimed by another object
+  kResidualTooHigh = 4,  // the best assignment does not fit rigidly
+  kDegenerate = 5,       // the matched markers are collinear or too close to fix the rotation
+};
+
+[[nodiscard]] const char* toString(LabelOutcome outcome);
+
+// One object's labelling result.
+struct ObjectObservation {
+  LabelOutcome outcome = LabelOutcome::kTooFewMarkers;
+  std::size_t matchedCount = 0;
+  // Frame marker index for each template marker; -1 where unmatched. Filled
+  // for kSeen, kResidualTooHigh and kDegenerate, else all -1.
+  std::int16_t frameIndex[limits::kMaxMarkersPerObject] = {-1, -1, -1, -1, -1, -1, -1, -1};
+  RigidTransform3 T_tracker_model;  // valid for kSeen only
+  double rmsResidual = 0.0;         // [m], for kSeen and kResidualTooHigh
+  double rotationSigma = 0.0;       // [rad] predicted rotation error of the fit (RigidFitResult)
+
+  [[nodiscard]] bool seen() const { return outcome == LabelOutcome::kSeen; }
+};
+static_assert(limits::kMaxMarkersPerObject == 8, "frameIndex initialiser lists 8 entries");
+
+struct LabelResult {
+  std::size_t objectCount = 0;
+  std::size_t seenCount = 0;
+  ObjectObservation objects[limits::kMaxTrackedObjects];
+};
+
+// Per-frame scratch: nearby marker pairs as an adjacency list. Big (about
+// 130 KiB): the caller owns it (static storage on the firmware).
+struct LabelWorkspace {
+  std::size_t pairCount = 0;
+  std::uint16_t pairA[limits::kMaxLabelPairs];
+  std::uint16_t pairB[limits::kMaxLabelPairs];
+  double pairDistanceSquared[limits::kMaxLabelPairs];  // [m^2]
+  // Neighbours of marker m: entries neighbourOffset[m] .. [m + 1] of
+  // neighbourPair (pair indices, by ascending distance, ties by pair index).
+  std::uint16_t neighbourOffset[limits::kMaxMarkersPerFrame + 1];
+  std::uint16_t neighbourPair[2 * limits::kMaxLabelPairs];
+};
+
+class MarkerLabeler {
+ public:
+  // Prepares templates (copied). kInvalidArgument for a bad template or
+  // settings, kCapacityExceeded for more than kMaxTrackedObjects.
+  [[nodiscard]] common::Status configure(const MarkerTemplate* templates, std::size_t count,
+                                         const LabelSettings& settings);
+
+  // Labels one frame (positions in the tracker frame [m]). Every configured
+  // object gets an observation in result->objects, in template order.
+  // kInvalidArgument: frame count above capacity or a valid marker with a
+  // non-finite coordinate; kCapacityExceeded: more than kMaxLabelPairs
+  // nearby pairs (a pathologically dense cloud). On failure no object is seen.
+  [[nodiscard]] common::Status label(const MarkerFrame& frame, LabelWorkspace* workspace,
+                                     LabelResult* result) const;
+
+  [[nodiscard]] std::size_t objectCount() const { return m_count; }
+  [[nodiscard]] const MarkerTemplate& markerTemplate(std::size_t i) const { return m_templates[i].tmpl; }
+  [[nodiscard]] const LabelSettings& settings() const { return m_settings; }
+
+ private:
+  struct Prepared {
+    MarkerTemplate tmpl;
+    // Accepted squared frame distance band per template pair [m^2].
+    double lowSquared[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+    double highSquared[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+    // Bit t set: triangle t (see triangleIndex) is congruent to one of
+    // another template, so three markers alone cannot identify this object.
+    std::uint64_t sharedTriangles = 0;
+    // For anchor marker a: the markers b > a sorted by template distance
+    // (count - 1 - a entries), to merge against distance-sorted neighbours.
+    std::uint8_t byDistance[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+  };
+
+  void labelObject(std::size_t object, const MarkerFrame& frame, const LabelWorkspace& ws,
+                   ObjectObservation* out) const;
+  void fitAssignment(const Prepared& p, const MarkerFrame& frame, const std::int16_t* assign,
+                     ObjectObservation* out) const;
+
+  Prepared m_templates[limits::kMaxTrackedObjects];
+  std::size_t m_count = 0;
+  LabelSettings m_settings;
+  double m_neighbourRadiusSquared = 0.0;  // [m^2] largest diameter plus tolerance, squared
+};
+
+}  // namespace namo::perception

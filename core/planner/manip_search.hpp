@@ -1,0 +1,84 @@
+// MANIP-SEARCH (Stilman et al. 2007, section 5.2): move one object so that
+// the free component C_j (or the goal) becomes reachable from the robot.
+//
+// Grasps. Small objects: contacts every contactSpacing along the hull
+// outline; for each, every heading that is a multiple of 45 degrees and
+// faces the object (within 60 degrees of the inward edge normal); the torso
+// stands behind the contact along the heading, moved back until it keeps
+// radius + cellMargin from the object, at most reach from the contact.
+// Large objects: for each hull edge that the centroid projects onto with
+// room for both hands, two contacts handSeparation apart centred on the
+// centroid's projection; the torso faces the edge on the line through the
+// centroid along the inward normal (so the centroid is on the line of
+// action), moved back until clear. A grasp is kept when the torso pose is
+// exactly clear of every other footprint and the bounds and joins a free
+// cell of Acc(r).
+//
+// Actions. The torso walks forward (push) or backward (pull) along its
+// heading (small) or the edge normal (large) with the object at a fixed
+// offset, by k * manipStep up to maxManipDistance. Every increment is checked
+// exactly: the object's swept hull keeps objectClearance from every other
+// footprint and stays inside the bounds; the torso's segment keeps radius -
+// pathSlack from every other footprint and the bounds.
+//
+// Order and goal test. Work = the object's displacement [m] (times its
+// mass, the same for every candidate of one call, so the order is by
+// displacement), ties by grasp index then push before pull. A placement
+// succeeds when, in the grid with the object at its new place, the torso's
+// end pose joins a free cell connected to a cell of C_j that stays free
+// (or to the goal cell). Placements whose
+// C-space region still covers the cells where the heuristic path crossed the
+// object are tested in a second pass, after all others (they rarely open the
+// way and cost a full flood to refute). Before any of that, the target must
+// be reachable with the object removed altogether, or no placement can work.
+#pragma once
+
+#include <cstdint>
+
+#include "core/common/status.hpp"
+#include "core/planner/plan.hpp"
+#include "core/planner/planner_context.hpp"
+
+namespace namo::planner {
+
+struct Grasp {
+  Vec2 torso;           // T_world_torso position at grasping [m]
+  double yaw = 0.0;     // torso heading [rad]
+  Vec2 heading;         // unit vector of yaw (exact for the 8 directions)
+  Contact contacts[2];  // world frame at grasping
+  std::uint8_t contactCount = 0;
+  std::int32_t attachCell = -1;  // free cell of Acc(r) the torso pose joins
+};
+
+struct ManipTarget {
+  std::int32_t object = -1;
+  std::int32_t targetCell = -1;       // a cell of C_j, or the goal cell
+  std::uint16_t targetLabel = 0;      // C_j's label (0 when the target is the goal)
+  const std::int32_t* crossing = nullptr;  // heuristic path cells inside the obstacle
+  std::size_t crossingCount = 0;
+  // Motion directions (unit vectors) already tried for this pair: skipped.
+  const Vec2* excludedDirections = nullptr;
+  std::size_t excludedCount = 0;
+};
+
+struct Manipulation {
+  std::int32_t object = -1;
+  Grasp grasp;
+  Vec2 delta;                 // translation of object and torso [m]
+  double work = 0.0;          // displacement [m] x max(mass, 1 kg)
+  std::int32_t placementsTried = 0;
+};
+
+// Workspace of MANIP-SEARCH (part of the planner workspace).
+struct ManipWorkspace {
+  Grasp grasps[limits::kMaxGrasps];
+  std::int16_t reachedStep[2 * limits::kMaxGrasps];  // largest clear step per (grasp, direction)
+};
+
+// found is false when no placement works (a normal outcome). Errors:
+// kBudgetExhausted, kCapacityExceeded (more grasps than kMaxGrasps).
+[[nodiscard]] common::Status manipSearch(PlannerContext& ctx, ManipWorkspace& ws,
+                                         std::int32_t robotCell, const ManipTarget& target,
+                                         bool* found, Manipulation* out);
+
+}  // namespace namo::planner

@@ -1,0 +1,52 @@
+// Settings of NAMO-PLAN and its parts (heuristic P, MANIP-SEARCH, paths).
+// Lengths [m]. Defaults follow ../shared/spec/scene-plan.md's tolerances
+// with a few millimetres of margin so plans pass the checker exactly.
+#pragma once
+
+#include <cstdint>
+
+namespace namo::planner {
+
+inline constexpr std::int32_t kMaxPlacementsPerPair = 8;
+
+struct NamoSettings {
+  // --- grid ---
+  double resolution = 0.05;  // [m] cell side
+  // A cell is free when its centre keeps robot radius + cellMargin [m] from
+  // every footprint and the bounds. The grid steps then keep more than
+  // radius - pathSlack even across corners (a 7 cm diagonal dips < 2 mm).
+  double cellMargin = 0.005;
+  // Exact checks of simplified path segments and manipulation motions keep
+  // the torso radius - pathSlack [m] from footprints and bounds (the checker
+  // accepts radius - 1 cm).
+  double pathSlack = 0.004;
+  // A moved object keeps this gap [m] (separating-axis, conservative) to
+  // every other footprint and inside the bounds.
+  double objectClearance = 0.002;
+  // Off-grid points (start, grasp poses, goal) connect to a free cell within
+  // this many cells by an exactly checked straight segment.
+  std::int32_t attachCells = 3;
+
+  // --- heuristic planner P ---
+  // Cost of entering one movable obstacle's C-space region, as metres of
+  // path [m]; entering a static one is forbidden.
+  double obstacleWeight = 2.0;
+
+  // --- MANIP-SEARCH ---
+  double contactSpacing = 0.2;   // [m] contacts along the hull outline (small objects)
+  double handSeparation = 0.4;   // [m] between the two contacts (large objects)
+  double handHeight = 0.7;       // [m] contact z, clamped to the object's height
+  double standoffStep = 0.01;    // [m] grasp torso moved back from the contact until clear
+  double manipStep = 0.1;        // [m] placements are tried every manipStep
+  double maxManipDistance = 3.0; // [m] longest push or pull
+
+  // --- NAMO-PLAN ---
+  std::int32_t maxDepth = 8;           // manipulations per plan (<= kMaxPlanDepth)
+  // Placements of one (O_i, C_j) pair tried when the search below the
+  // previous one fails, each in a motion direction not tried before.
+  std::int32_t placementsPerPair = 3;  // 1 .. kMaxPlacementsPerPair
+  std::int64_t maxExpansions = 4000000;  // work budget: search states expanded
+                                         // plus placements evaluated
+};
+
+}  // namespace namo::planner

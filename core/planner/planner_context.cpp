@@ -1,0 +1,89 @@
+#include "core/planner/planner_context.hpp"
+
+#include <cmath>
+
+namespace namo::planner {
+
+namespace {
+
+search::Aabb shifted(const search::Aabb& b, Vec2 d) { return {b.min + d, b.max + d}; }
+
+bool insideBounds(const PlannerContext& ctx, Vec2 p, double need) {
+  const geometry::Box2& b = ctx.scene->bounds;
+  return p.x - b.min.x >= need && b.max.x - p.x >= need && p.y - b.min.y >= need &&
+         b.max.y - p.y >= need;
+}
+
+}  // namespace
+
+bool pointClear(const PlannerContext& ctx, Vec2 p, int skip, double need) {
+  if (!isFinite(p) || !insideBounds(ctx, p, need)) return false;
+  const search::Aabb pb{p, p};
+  for (std::size_t i = 0; i < ctx.objectCount; ++i) {
+    if (static_cast<int>(i) == skip) continue;
+    if (!search::aabbOverlap(pb, shifted(ctx.objects[i].box, ctx.offset[i]), need)) continue;
+    if (search::distanceToConvex(ctx.ref(i), p) < need) return false;
+  }
+  return true;
+}
+
+bool segmentClear(const PlannerContext& ctx, Vec2 a, Vec2 b, int skip, double need) {
+  if (!isFinite(a) || !isFinite(b)) return false;
+  if (!insideBounds(ctx, a, need) || !insideBounds(ctx, b, need)) return false;
+  const search::Aabb sb{{a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y},
+                        {a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y}};
+  for (std::size_t i = 0; i < ctx.objectCount; ++i) {
+    if (static_cast<int>(i) == skip) continue;
+    if (!search::aabbOverlap(sb, shifted(ctx.objects[i].box, ctx.offset[i]), need)) continue;
+    if (search::segmentDistanceToConvex(ctx.ref(i), a, b) < need) return false;
+  }
+  return true;
+}
+
+std::int32_t attachPoint(const PlannerContext& ctx, Vec2 p, std::uint16_t requiredLabel,
+                         search::CellMask ignore, const search::ExtraObstacle* extra) {
+  constexpr std::int32_t kMaxRadius = 7;
+  constexpr std::int32_t kMaxCandidates = (2 * kMaxRadius + 1) * (2 * kMaxRadius + 1);
+  const search::GridSpec& s = ctx.grid->spec();
+  if (!isFinite(p)) return -1;
+  std::int32_t radius = ctx.settings->attachCells;
+  if (radius < 0) radius = 0;
+  if (radius > kMaxRadius) radius = kMaxRadius;
+  const double fx = std::floor((p.x - s.origin.x) / s.resolution);
+  const double fy = std::floor((p.y - s.origin.y) / s.resolution);
+  if (!(fx > -radius - 1 && fy > -radius - 1 && fx < s.width + radius && fy < s.height + radius)) {
+    return -1;
+  }
+  const auto cx = static_cast<std::int32_t>(fx);
+  const auto cy = static_cast<std::int32_t>(fy);
+  std::int32_t cells[kMaxCandidates];
+  double dist2[kMaxCandidates];
+  std::int32_t count = 0;
+  for (std::int32_t y = cy - radius; y <= cy + radius; ++y) {
+    if (y < 0 || y >= s.height) continue;
+    for (std::int32_t x = cx - radius; x <= cx + radius; ++x) {
+      if (x < 0 || x >= s.width) continue;
+      const std::int32_t c = y * s.width + x;
+      if (!ctx.grid->isFree(c, ignore)) continue;
+      if (extra != nullptr && extra->covers(s, c)) continue;
+      if (requiredLabel != 0 && ctx.buffers.labels[c] != requiredLabel) continue;
+      const Vec2 d = s.centre(c) - p;
+      const double d2 = dot(d, d);
+      // Insertion by (distance, cell index): cells arrive in index order.
+      std::int32_t k = count++;
+      while (k > 0 && dist2[k - 1] > d2) {
+        cells[k] = cells[k - 1];
+        dist2[k] = dist2[k - 1];
+        --k;
+      }
+      cells[k] = c;
+      dist2[k] = d2;
+    }
+  }
+  for (std::int32_t k = 0; k < count; ++k) {
+    if (segmentClear(ctx, p, s.centre(cells[k]), -1, ctx.pathNeed())) return cells[k];
+  }
+  return -1;
+}
+
+}  // namespace namo::planner

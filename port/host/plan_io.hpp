@@ -1,0 +1,63 @@
+// Plan files (*.plan.json, ../shared/spec/scene-plan.md version 1) to and
+// from planner::Plan. Object names are resolved against the scene the plan
+// belongs to. Host only; nothing throws out of these functions.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "core/planner/plan.hpp"
+#include "core/planner/plan_check.hpp"
+#include "core/planner/scene.hpp"
+
+namespace namo::port::host {
+
+// Why reading a plan failed: kUnreadable is bad input (no file, malformed
+// JSON, capacity); kFormat is a well-formed JSON document that breaks the
+// plan format (the checkers call such a plan invalid, not unreadable).
+enum class PlanReadError { kNone, kUnreadable, kFormat };
+
+struct PlanReadInfo {
+  PlanReadError kind = PlanReadError::kNone;
+  std::string sceneName;       // "scene" field
+  std::string errorCode;       // status "error": error.code as written
+  std::string errorMessage;    // status "error": error.message
+  std::string unknownObject;   // first manipulate step naming an object the scene lacks
+};
+
+// Plan to JSON. `errorMessage` fills error.message when status is error
+// (default: the status code's name).
+[[nodiscard]] std::string planToJson(const planner::Scene& scene, const planner::Plan& plan,
+                                     std::string_view errorMessage = "");
+[[nodiscard]] bool savePlanFile(const std::string& path, const planner::Scene& scene,
+                                const planner::Plan& plan, std::string& error,
+                                std::string_view errorMessage = "");
+
+// JSON text to `plan`. A manipulate step naming an unknown object gets
+// object == -1 (and info.unknownObject) so that the checker reports it in
+// order; every other format problem fails here with a message naming the
+// field ("steps[2].path[0]: expected [x, y, yaw] numbers").
+[[nodiscard]] bool parsePlan(std::string_view text, const planner::Scene& scene, planner::Plan& plan,
+                             std::string& error, PlanReadInfo* info = nullptr, std::string_view source = "");
+[[nodiscard]] bool loadPlanFile(const std::string& path, const planner::Scene& scene, planner::Plan& plan,
+                                std::string& error, PlanReadInfo* info = nullptr);
+
+// One line in namo_check.py's style: "rule 2: step 1 (navigate): torso at
+// (1.200, 2.500) is 0.150 m from 'chair' (needs 0.290)"; "ok: ..." if valid.
+[[nodiscard]] std::string describePlanCheck(const planner::Scene& scene, const planner::Plan& plan,
+                                            const planner::PlanCheckResult& result);
+
+// `namo check` as a function: loads both files, runs planner::checkPlan.
+// exitCode 0 valid, 1 invalid (rule broken or plan format), 2 unreadable;
+// rule is "ok", "format", "1".."6" or "unreadable"; message is one line.
+struct PlanFileCheck {
+  int exitCode = 2;
+  std::string rule;
+  std::string message;
+};
+[[nodiscard]] PlanFileCheck checkPlanFiles(const std::string& scenePath, const std::string& planPath);
+
+// "solved", "no_plan", "error".
+[[nodiscard]] const char* toString(planner::PlanStatus status);
+
+}  // namespace namo::port::host

@@ -1,0 +1,27 @@
+// Drawing of a scene and optionally a plan with cairo, as SVG or PNG (by the
+// output's extension), in the spirit of Stilman et al. 2007, Figure 4: static
+// obstacles dark, movable ones coloured, the robot-radius C-space outlines
+// dashed, navigation and manipulation paths, contact points, where each
+// moved object ends (outlined) and its displacement, start and goal.
+#pragma once
+
+#include <string>
+
+#include "core/planner/plan.hpp"
+#include "core/planner/scene.hpp"
+
+namespace namo::port::host {
+
+struct RenderOptions {
+  double pixelsPerMetre = 120.0;
+  bool cspace = true;        // dashed robot-radius outlines
+  bool labels = true;        // object ids
+  bool title = true;         // scene name and plan status
+};
+
+// `plan` may be null. Returns false with `error` on an unknown extension or
+// a cairo failure.
+[[nodiscard]] bool renderToFile(const planner::Scene& scene, const planner::Plan* plan, const std::string& path,
+                                std::string& error, const RenderOptions& options = {});
+
+}  // namespace namo::port::host

@@ -1,0 +1,474 @@
+// `namo walk SCENE.json PLAN.json -o DIR`: the walking layer of a plan.
+// Every navigate step is re-planned on the 41-action lattice (from where the
+// robot actually stands), manipulate steps walk their straight path at
+// constant yaw; footsteps, ZMP reference and the preview-control COM follow.
+// Writes into DIR:
+//   lattice_paths.csv  step,index,x,y,yaw,action   (action: 0..40, -1 start,
+//                      -2 the final adjustment onto the plan's next pose)
+//   footsteps.csv      segment,step,index,foot,x,y,yaw,t_land
+//   walk.csv           one row per 5 ms tick: t, ZMP reference, model ZMP,
+//                      COM, torso pose, lateral values used by the plot
+//   hands.csv          fixed-hand targets of manipulate steps (0.1 s knots, 5 ms rows)
+//   lattice.plan.json  the plan with its navigate paths replaced by the lattice
+//                      paths (check it with namo check / namo_check.py)
+//   walk.png           lateral torso, ZMP and feet against time (paper Fig. 6a)
+// Exit: 0 all steps walked, 3 a lattice query failed (no solution), 4 budget
+// or capacity, 2 unreadable input.
+#include <cairo.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/common/dmath.hpp"
+#include "core/common/status.hpp"
+#include "core/geometry/hull.hpp"
+#include "core/locomotion/clearance.hpp"
+#include "core/locomotion/footsteps.hpp"
+#include "core/locomotion/hand_trajectory.hpp"
+#include "core/locomotion/nav_lattice.hpp"
+#include "core/locomotion/walk_generator.hpp"
+#include "core/planner/plan_check.hpp"
+#include "port/host/plan_io.hpp"
+#include "port/host/scene_io.hpp"
+#include "sim_host/command.hpp"
+
+namespace namo::sim_host {
+namespace {
+
+using geometry::Pose2;
+using geometry::Vec2;
+namespace loco = locomotion;
+
+struct Segment {
+  int step = 0;
+  bool manipulate = false;
+  common::Status latticeStatus = common::Status::kOk;
+  std::size_t expansions = 0;
+  std::vector<Pose2> lattice;       // navigate: the lattice path
+  std::vector<int> actions;         // per lattice pose (first: -1)
+  std::vector<Pose2> walkPath;      // what the feet follow
+  std::unique_ptr<loco::WalkPlan> plan;
+  std::vector<loco::WalkSample> samples;
+  double t0 = 0.0;                  // start on the global clock [s]
+  double maxMidSsError = 0.0;       // [m]
+  std::vector<loco::HandPoint> handStart;
+  std::unique_ptr<loco::FixedHandTrajectory> hands;
+};
+
+std::vector<Vec2> transformed(const std::vector<Vec2>& pts, const Pose2& T_new_old) {
+  std::vector<Vec2> out;
+  out.reserve(pts.size());
+  for (const Vec2& p : pts) out.push_back(T_new_old.apply(p));
+  return out;
+}
+
+Pose2 relative(const Pose2& to, const Pose2& from) {  // T_to * T_from^-1
+  return to.compose(from.inverse());
+}
+
+bool buildObstacles(const planner::Scene& scene, const std::vector<std::vector<Vec2>>& footprints, int skip,
+                    loco::NavObstacles* obs) {
+  obs->obstacles.clear();
+  obs->hasBounds = true;
+  obs->bounds_world = scene.bounds;
+  for (std::size_t i = 0; i < footprints.size(); ++i) {
+    if (static_cast<int>(i) == skip) continue;
+    geometry::Polygon hull;
+    if (geometry::convexHull(footprints[i].data(), footprints[i].size(), hull) != common::Status::kOk) return false;
+    if (loco::addConvexObstacle(obs, hull) != common::Status::kOk) return false;
+  }
+  return true;
+}
+
+// Straight constant-yaw walking poses from a to b: steps of at most 0.2 m
+// forward, 0.1 m otherwise.
+std::vector<Pose2> straightPoses(const Pose2& a, const Pose2& b) {
+  const Vec2 d = b.position() - a.position();
+  const double len = geometry::norm(d);
+  double c = 0.0;
+  double s = 0.0;
+  common::dsincos(a.yaw, &s, &c);
+  const bool forward = len > 0.0 && (d.x * c + d.y * s) / len > 0.99;
+  const double maxStep = forward ? loco::kForwardStep : loco::kBackwardStep;
+  const int n = std::max(1, static_cast<int>(std::ceil(len / maxStep - 1e-9)));
+  std::vector<Pose2> out;
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    out.push_back({a.x + t * d.x, a.y + t * d.y, a.yaw});
+  }
+  return out;
+}
+
+double lateralIn(const Pose2& frame, const Vec2& p) { return frame.inverse().apply(p).y; }
+
+void writePlot(const std::string& path, const std::vector<Segment>& segs, double footOffset) {
+  double tEnd = 0.0;
+  double yMin = -0.15;
+  double yMax = 0.15;
+  for (const Segment& s : segs) {
+    if (!s.samples.empty()) tEnd = std::max(tEnd, s.t0 + s.samples.back().t);
+  }
+  if (tEnd <= 0.0) tEnd = 1.0;
+  const int w = 1400;
+  const int h = 520;
+  const double left = 70, right = 20, top = 40, bottom = 50;
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(surf);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  const auto X = [&](double t) { return left + (w - left - right) * t / tEnd; };
+  const auto Y = [&](double y) { return top + (h - top - bottom) * (yMax - y) / (yMax - yMin); };
+  cairo_set_font_size(cr, 12);
+  // Grid and labels.
+  cairo_set_line_width(cr, 0.5);
+  for (double y = -0.15; y <= 0.1501; y += 0.05) {
+    cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+    cairo_move_to(cr, left, Y(y));
+    cairo_line_to(cr, w - right, Y(y));
+    cairo_stroke(cr);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", y);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, 15, Y(y) + 4);
+    cairo_show_text(cr, buf);
+  }
+  const double tick = tEnd > 40 ? 5.0 : 1.0;
+  for (double t = 0.0; t <= tEnd + 1e-9; t += tick) {
+    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+    cairo_move_to(cr, X(t), top);
+    cairo_line_to(cr, X(t), h - bottom);
+    cairo_stroke(cr);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", t);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, X(t) - 6, h - bottom + 18);
+    cairo_show_text(cr, buf);
+  }
+  cairo_move_to(cr, w / 2.0 - 40, h - 10);
+  cairo_show_text(cr, "time [s]");
+  cairo_move_to(cr, left, 20);
+  cairo_show_text(cr,
+                  "lateral position in each segment's start frame [m]: feet (black), ZMP reference "
+                  "(green), model ZMP (red), torso/COM (blue)");
+  for (const Segment& s : segs) {
+    if (s.samples.empty() || !s.plan) continue;
+    const Pose2 frame = s.walkPath.front();
+    // Segment boundary.
+    cairo_set_source_rgb(cr, 0.5, 0.5, 0.5);
+    cairo_set_line_width(cr, 1.0);
+    cairo_move_to(cr, X(s.t0), top);
+    cairo_line_to(cr, X(s.t0), h - bottom);
+    cairo_stroke(cr);
+    // Feet: a bar from touch-down to lift-off (next step of that foot's swing start).
+    const auto& fs = s.plan->footsteps;
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 4.0);
+    for (std::size_t i = 0; i < fs.size(); ++i) {
+      double tOff = s.plan->duration;
+      for (std::size_t j = i + 1; j < fs.size(); ++j) {
+        if (fs[j].foot == fs[i].foot) {
+          tOff = fs[j].tLand - 0.7;  // lift-off: a single support before it lands
+          break;
+        }
+      }
+      const double y = lateralIn(frame, fs[i].T_world_foot.position());
+      cairo_move_to(cr, X(s.t0 + fs[i].tLand), Y(y));
+      cairo_line_to(cr, X(s.t0 + std::max(tOff, fs[i].tLand)), Y(y));
+      cairo_stroke(cr);
+    }
+    const auto curve = [&](double r, double g, double b, double width, auto value) {
+      cairo_set_source_rgb(cr, r, g, b);
+      cairo_set_line_width(cr, width);
+      bool firstPoint = true;
+      for (const loco::WalkSample& smp : s.samples) {
+        const double x = X(s.t0 + smp.t);
+        const double y = Y(value(smp));
+        if (firstPoint) {
+          cairo_move_to(cr, x, y);
+          firstPoint = false;
+        } else {
+          cairo_line_to(cr, x, y);
+        }
+      }
+      cairo_stroke(cr);
+    };
+    curve(0.1, 0.6, 0.1, 1.5, [&](const loco::WalkSample& m) { return lateralIn(frame, m.zmpReference_world); });
+    curve(0.85, 0.1, 0.1, 1.0, [&](const loco::WalkSample& m) { return lateralIn(frame, m.zmpModel_world); });
+    curve(0.1, 0.2, 0.9, 2.0, [&](const loco::WalkSample& m) { return lateralIn(frame, m.com_world); });
+  }
+  (void)footOffset;
+  cairo_surface_write_to_png(surf, path.c_str());
+  cairo_destroy(cr);
+  cairo_surface_destroy(surf);
+}
+
+}  // namespace
+
+void registerCommand_walk(CLI::App& app) {
+  struct Args {
+    std::string scene;
+    std::string plan;
+    std::string out = "walk_out";
+    double navTolerance = 0.05;
+    std::size_t budget = 20000;
+    double weight = loco::NavSettings{}.heuristicWeight;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("walk", "lattice paths, footsteps, ZMP and COM of a plan");
+  cmd->add_option("scene", args->scene, "scene file (*.scene.json)")->required();
+  cmd->add_option("plan", args->plan, "plan file (*.plan.json)")->required();
+  cmd->add_option("-o,--out", args->out, "output directory")->capture_default_str();
+  cmd->add_option("--nav-tolerance", args->navTolerance,
+                  "lattice goal tolerance before a manipulation [m]")->capture_default_str();
+  cmd->add_option("--budget", args->budget, "lattice expansion budget per query")->capture_default_str();
+  cmd->add_option("--weight", args->weight, "heuristic weight (1: A*)")->capture_default_str();
+  cmd->callback([args] {
+    auto scene = std::make_unique<planner::Scene>();
+    std::string error;
+    if (!port::host::loadSceneFile(args->scene, *scene, error)) {
+      std::printf("unreadable input: %s\n", error.c_str());
+      setExitCode(kExitBadInput);
+      return;
+    }
+    auto plan = std::make_unique<planner::Plan>();
+    if (!port::host::loadPlanFile(args->plan, *scene, *plan, error)) {
+      std::printf("unreadable input: %s\n", error.c_str());
+      setExitCode(kExitBadInput);
+      return;
+    }
+    if (plan->status != planner::PlanStatus::kSolved) {
+      std::printf("plan is not solved (%s): nothing to walk\n", port::host::toString(plan->status));
+      setExitCode(kExitFailure);
+      return;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(args->out, ec);
+    if (ec) {
+      std::printf("cannot create %s: %s\n", args->out.c_str(), ec.message().c_str());
+      setExitCode(kExitBadInput);
+      return;
+    }
+
+    auto gains = std::make_unique<loco::PreviewGains>();
+    if (loco::computePreviewGains(loco::PreviewSettings{}, gains.get()) != common::Status::kOk) {
+      std::printf("preview gains failed\n");
+      setExitCode(kExitFailure);
+      return;
+    }
+    const loco::FootstepSettings footSettings;
+    auto ws = std::make_unique<loco::NavWorkspace>();
+    auto result = std::make_unique<loco::NavResult>();
+    auto obs = std::make_unique<loco::NavObstacles>();
+
+    std::vector<std::vector<Vec2>> footprints;
+    for (const planner::SceneObject& o : scene->objects) footprints.emplace_back(o.footprint.begin(), o.footprint.end());
+
+    // The plan rewritten with lattice navigation paths.
+    auto latticePlan = std::make_unique<planner::Plan>();
+    latticePlan->status = planner::PlanStatus::kSolved;
+    latticePlan->stats = plan->stats;
+
+    std::vector<Segment> segs;
+    Pose2 robot = scene->robot.start;
+    int exit = kExitOk;
+    double clock = 0.0;
+    for (std::size_t si = 0; si < plan->steps.size(); ++si) {
+      const planner::PlanStep& step = plan->steps[si];
+      const Pose2* poses = plan->poses.data() + step.firstPose;
+      Segment seg;
+      seg.step = static_cast<int>(si);
+      seg.manipulate = step.type == planner::StepType::kManipulate;
+      planner::PlanStep outStep = step;
+      outStep.firstPose = static_cast<std::uint32_t>(latticePlan->poses.size());
+      if (!seg.manipulate) {
+        const bool last = si + 1 == plan->steps.size();
+        loco::NavQuery q;
+        q.start_world = robot;
+        q.goal_world = poses[step.poseCount - 1].position();
+        q.robotRadius = scene->robot.radius;
+        q.goalTolerance = last ? scene->goalTolerance : args->navTolerance;
+        q.goalHasYaw = last ? scene->goalHasYaw : true;
+        q.goalYaw = last ? scene->goalYaw : poses[step.poseCount - 1].yaw;
+        if (last) q.goal_world = scene->goal;
+        loco::NavSettings ns;
+        ns.clearanceMargin = 0.0;  // the check is exact: rule 2's limit itself is allowed
+        ns.expansionBudget = args->budget;
+        ns.heuristicWeight = args->weight;
+        if (!buildObstacles(*scene, footprints, -1, obs.get())) {
+          std::printf("step %zu: footprint hull failed\n", si);
+          setExitCode(kExitBadInput);
+          return;
+        }
+        loco::planNavigation(*obs, q, ns, ws.get(), result.get());
+        seg.latticeStatus = result->status;
+        seg.expansions = result->expansions;
+        if (result->status != common::Status::kOk) {
+          std::printf("step %zu navigate: lattice %s after %zu expansions\n", si,
+                      common::toString(result->status), result->expansions);
+          exit = result->status == common::Status::kNoSolution ? kExitNoPlan : kExitBudget;
+          break;
+        }
+        for (std::size_t i = 0; i < result->path.poses_world.size(); ++i) {
+          seg.lattice.push_back(result->path.poses_world[i]);
+          seg.actions.push_back(i == 0 ? -1 : result->path.actions[i - 1]);
+        }
+        seg.walkPath = seg.lattice;
+        // Onto the next step's exact start (a small shuffle, not a lattice action).
+        if (!last) {
+          const Pose2 target = poses[step.poseCount - 1];
+          const Pose2 end = seg.lattice.back();
+          if (geometry::norm(target.position() - end.position()) > 1e-6 ||
+              std::fabs(common::wrapAngle(target.yaw - end.yaw)) > 1e-9) {
+            if (!loco::segmentClear(*obs, end.position(), target.position(), scene->robot.radius - 0.01)) {
+              std::printf("step %zu navigate: adjustment onto the plan pose is not clear\n", si);
+            }
+            seg.walkPath.push_back(target);
+            seg.actions.push_back(-2);
+            seg.lattice.push_back(target);
+          }
+        }
+      } else {
+        const Pose2 a = poses[0];
+        const Pose2 b = poses[step.poseCount - 1];
+        seg.walkPath = straightPoses(a, b);
+        seg.lattice = seg.walkPath;
+        for (int c = 0; c < step.contactCount; ++c) {
+          seg.handStart.push_back({step.contacts[c].x, step.contacts[c].y, step.contacts[c].z});
+        }
+        if (step.object >= 0) footprints[step.object] = transformed(footprints[step.object], relative(b, a));
+      }
+      for (const Pose2& p : seg.lattice) {
+        if (latticePlan->poses.pushBack(p) != common::Status::kOk) {
+          std::printf("lattice plan: too many poses\n");
+          break;
+        }
+      }
+      outStep.poseCount = static_cast<std::uint32_t>(latticePlan->poses.size() - outStep.firstPose);
+      (void)latticePlan->steps.pushBack(outStep);
+      robot = seg.walkPath.back();
+
+      // Footsteps and the preview-control walk.
+      common::FixedVector<Pose2, limits::kMaxNavPathPoses> path;
+      for (const Pose2& p : seg.walkPath) (void)path.pushBack(p);
+      seg.plan = std::make_unique<loco::WalkPlan>();
+      if (loco::planFootsteps(path, footSettings, seg.plan.get()) != common::Status::kOk) {
+        std::printf("step %zu: footsteps failed\n", si);
+        exit = kExitFailure;
+        break;
+      }
+      loco::WalkGenerator gen;
+      if (gen.start(seg.plan.get(), gains.get()) != common::Status::kOk) {
+        exit = kExitFailure;
+        break;
+      }
+      loco::WalkSample smp;
+      std::size_t phase = 1;
+      const Pose2 frame = seg.walkPath.front();
+      while (!gen.done()) {
+        if (gen.tick(&smp) != common::Status::kOk) break;
+        seg.samples.push_back(smp);
+        const auto& phases = seg.plan->phases;
+        while (phase + 1 < phases.size() && smp.t > phases[phase].tHoldEnd) ++phase;
+        const double qd = 0.25 * (phases[phase].tHoldEnd - phases[phase].tHoldStart);
+        if (phase + 1 < phases.size() && smp.t >= phases[phase].tHoldStart + qd &&
+            smp.t <= phases[phase].tHoldEnd - qd) {
+          seg.maxMidSsError =
+              std::max(seg.maxMidSsError, geometry::norm(smp.zmpModel_world - smp.zmpReference_world));
+        }
+      }
+      if (seg.manipulate && !seg.handStart.empty()) {
+        std::vector<double> kt;
+        std::vector<Pose2> kp;
+        for (std::size_t i = 0; i < seg.samples.size(); i += 20) {
+          kt.push_back(seg.samples[i].t);
+          kp.push_back(seg.samples[i].T_world_torso);
+        }
+        seg.hands = std::make_unique<loco::FixedHandTrajectory>();
+        if (seg.hands->build(kt.data(), kp.data(), std::min(kt.size(), limits::kMaxHandKnots),
+                             seg.handStart.data(), seg.handStart.size()) != common::Status::kOk) {
+          seg.hands.reset();
+        }
+      }
+      seg.t0 = clock;
+      clock += seg.samples.empty() ? 0.0 : seg.samples.back().t + gains->dt;
+      std::printf("step %zu %s: %zu poses%s, %zu footsteps, %zu ticks, max mid-SS ZMP error %.4f m\n",
+                  si, seg.manipulate ? "manipulate" : "navigate", seg.walkPath.size(),
+                  seg.manipulate ? "" : (" (lattice, " + std::to_string(seg.expansions) + " expansions)").c_str(),
+                  seg.plan->footsteps.size(), seg.samples.size(), seg.maxMidSsError);
+      segs.push_back(std::move(seg));
+    }
+
+    const std::string dir = args->out + "/";
+    if (FILE* f = std::fopen((dir + "lattice_paths.csv").c_str(), "w")) {
+      std::fprintf(f, "step,index,x,y,yaw,action\n");
+      for (const Segment& s : segs) {
+        if (s.manipulate) continue;
+        for (std::size_t i = 0; i < s.lattice.size(); ++i) {
+          std::fprintf(f, "%d,%zu,%.9g,%.9g,%.9g,%d\n", s.step, i, s.lattice[i].x, s.lattice[i].y,
+                       s.lattice[i].yaw, s.actions[i]);
+        }
+      }
+      std::fclose(f);
+    }
+    if (FILE* f = std::fopen((dir + "footsteps.csv").c_str(), "w")) {
+      std::fprintf(f, "segment,step,index,foot,x,y,yaw,t_land\n");
+      for (std::size_t k = 0; k < segs.size(); ++k) {
+        const auto& fs = segs[k].plan->footsteps;
+        for (std::size_t i = 0; i < fs.size(); ++i) {
+          std::fprintf(f, "%zu,%d,%zu,%s,%.9g,%.9g,%.9g,%.6f\n", k, segs[k].step, i,
+                       fs[i].foot == loco::Foot::kLeft ? "left" : "right", fs[i].T_world_foot.x,
+                       fs[i].T_world_foot.y, fs[i].T_world_foot.yaw, segs[k].t0 + fs[i].tLand);
+        }
+      }
+      std::fclose(f);
+    }
+    if (FILE* f = std::fopen((dir + "walk.csv").c_str(), "w")) {
+      std::fprintf(f,
+                   "segment,step,t,zmp_ref_x,zmp_ref_y,zmp_x,zmp_y,com_x,com_y,torso_x,torso_y,torso_yaw,"
+                   "lateral_zmp_ref,lateral_zmp,lateral_com\n");
+      for (std::size_t k = 0; k < segs.size(); ++k) {
+        const Pose2 frame = segs[k].walkPath.front();
+        for (const loco::WalkSample& m : segs[k].samples) {
+          std::fprintf(f, "%zu,%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", k,
+                       segs[k].step, segs[k].t0 + m.t, m.zmpReference_world.x, m.zmpReference_world.y,
+                       m.zmpModel_world.x, m.zmpModel_world.y, m.com_world.x, m.com_world.y, m.T_world_torso.x,
+                       m.T_world_torso.y, m.T_world_torso.yaw, lateralIn(frame, m.zmpReference_world),
+                       lateralIn(frame, m.zmpModel_world), lateralIn(frame, m.com_world));
+        }
+      }
+      std::fclose(f);
+    }
+    if (FILE* f = std::fopen((dir + "hands.csv").c_str(), "w")) {
+      std::fprintf(f, "segment,step,t,hand,x,y,z\n");
+      for (std::size_t k = 0; k < segs.size(); ++k) {
+        if (!segs[k].hands) continue;
+        for (const loco::WalkSample& m : segs[k].samples) {
+          for (std::size_t hnd = 0; hnd < segs[k].hands->handCount(); ++hnd) {
+            const loco::HandPoint p = segs[k].hands->position(hnd, m.t);
+            std::fprintf(f, "%zu,%d,%.3f,%zu,%.6f,%.6f,%.6f\n", k, segs[k].step, segs[k].t0 + m.t, hnd, p.x, p.y,
+                         p.z);
+          }
+        }
+      }
+      std::fclose(f);
+    }
+    if (!segs.empty()) writePlot(dir + "walk.png", segs, footSettings.footOffset);
+    if (exit == kExitOk) {
+      std::string err;
+      if (!port::host::savePlanFile(dir + "lattice.plan.json", *scene, *latticePlan, err)) {
+        std::printf("lattice plan: %s\n", err.c_str());
+      }
+      auto cws = std::make_unique<planner::PlanCheckWorkspace>();
+      const planner::PlanCheckResult r = planner::checkPlan(*scene, *latticePlan, *cws);
+      std::printf("lattice plan check: %s\n", port::host::describePlanCheck(*scene, *latticePlan, r).c_str());
+    }
+    std::printf("wrote %s{lattice_paths,footsteps,walk,hands}.csv, walk.png\n", dir.c_str());
+    setExitCode(exit);
+  });
+}
+
+}  // namespace namo::sim_host

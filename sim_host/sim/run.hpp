@@ -1,0 +1,49 @@
+// Host simulation and replay of a whole NAMO run through the firmware loop
+// (`namo sim`, `namo replay`). See sim_host/commands/sim.cpp for the files
+// a run directory receives.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "firmware/sim_plant.hpp"
+
+namespace namo::sim_host {
+
+struct SimOptions {
+  std::string scenePath;
+  std::string runDir;
+  std::uint64_t seed = 1;
+  bool noise = true;
+  firmware::SimFault fault = firmware::SimFault::kNone;
+  bool pictures = true;
+  bool progress = true;
+  double maxSimTime = 900.0;  // [s] of simulated time before giving up
+};
+
+// What a run did (also written to RUN_DIR/result.txt).
+struct SimSummary {
+  bool goalReached = false;
+  std::string status;          // executive status
+  std::string moved;           // ids of the objects manipulated, comma-separated
+  int replans = 0;
+  int manipulations = 0;
+  double planTimeS = 0.0;      // wall time in NAMO planning
+  double navTimeS = 0.0;       // wall time in lattice queries
+  double execTimeS = 0.0;      // simulated time from the start to the end
+  std::int64_t robotCollisionTicks = 0;
+  std::int64_t objectCollisionTicks = 0;
+  double minRobotClearance = 0.0;
+  std::uint64_t hash = 0;
+  std::string faultInfo;
+};
+
+// "slip", "occlude", "swap"; anything else is kNone.
+firmware::SimFault parseFaultName(const std::string& name);
+
+// Runs the simulation; exit code (0 goal reached, 1 stopped short, 2 bad input).
+int runSimulation(const SimOptions& options, SimSummary* summary);
+// Replays RUN_DIR; exit 0 when the hash equals the live run's.
+int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHash, std::uint64_t* liveHash);
+
+}  // namespace namo::sim_host

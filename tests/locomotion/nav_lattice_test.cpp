@@ -1,0 +1,316 @@
+#include "core/locomotion/nav_lattice.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "core/common/dmath.hpp"
+#include "tests/locomotion/nav_test_scenes.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace namo::locomotion {
+namespace {
+
+using common::Status;
+using test_scenes::TestScene;
+
+NavWorkspace g_ws;  // 3.5 MiB: static, as on the target
+
+// The action index whose application to `from` gives `to`, or -1.
+int matchingAction(const geometry::Pose2& from, const geometry::Pose2& to) {
+  for (std::size_t i = 0; i < kNavActionCount; ++i) {
+    const geometry::Pose2 p = applyNavAction(from, navAction(i));
+    if (std::fabs(p.x - to.x) < 1e-9 && std::fabs(p.y - to.y) < 1e-9 &&
+        std::fabs(common::wrapAngle(p.yaw - to.yaw)) < 1e-9) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+void expectLatticePath(const NavPath& path) {
+  ASSERT_EQ(path.actions.size() + 1, path.poses_world.size());
+  for (std::size_t i = 0; i + 1 < path.poses_world.size(); ++i) {
+    const int a = matchingAction(path.poses_world[i], path.poses_world[i + 1]);
+    ASSERT_GE(a, 0) << "transition " << i << " is none of the 41 actions";
+    EXPECT_EQ(a, path.actions[i]);
+  }
+}
+
+TEST(NavActions, FortyOneDistinctActionsAsDocumented) {
+  std::set<std::pair<int, int>> seen;
+  int backward = 0, rotate = 0, forward = 0;
+  for (std::size_t i = 0; i < kNavActionCount; ++i) {
+    const NavAction a = navAction(i);
+    seen.insert({static_cast<int>(a.kind), a.turnBins});
+    if (a.kind == NavActionKind::kBackward) ++backward;
+    if (a.kind == NavActionKind::kRotate) {
+      ++rotate;
+      EXPECT_NE(a.turnBins, 0);
+      EXPECT_LE(std::abs(a.turnBins), 10);  // within +-15 deg
+    }
+    if (a.kind == NavActionKind::kForward) {
+      ++forward;
+      EXPECT_GE(a.turnBins, -10);
+      EXPECT_LE(a.turnBins, 9);
+    }
+  }
+  EXPECT_EQ(seen.size(), 41u);
+  EXPECT_EQ(backward, 1);
+  EXPECT_EQ(rotate, 20);
+  EXPECT_EQ(forward, 20);
+  const geometry::Pose2 p = applyNavAction({1.0, 2.0, common::kHalfPi}, navAction(31));  // straight
+  EXPECT_NEAR(p.x, 1.0, 1e-12);
+  EXPECT_NEAR(p.y, 2.2, 1e-12);
+  const geometry::Pose2 b = applyNavAction({1.0, 2.0, 0.0}, navAction(0));
+  EXPECT_NEAR(b.x, 0.9, 1e-12);
+}
+
+TEST(NavPlanner, FreeRoomPathReachesGoalWithLatticeActions) {
+  TestScene scene;
+  scene.bounds = {{0.0, 0.0}, {5.0, 5.0}};
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {0.8, 0.8, 0.3};
+  q.goal_world = {4.0, 3.5};
+  NavResult r;
+  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+  ASSERT_EQ(r.status, Status::kOk);
+  expectLatticePath(r.path);
+  const auto& last = r.path.poses_world.back();
+  EXPECT_LE(std::hypot(last.x - 4.0, last.y - 3.5), q.goalTolerance);
+  EXPECT_EQ(r.path.poses_world[0].x, 0.8);
+  EXPECT_GT(test_scenes::minRule2Margin(scene, r.path, q.robotRadius), 0.0);
+}
+
+TEST(NavPlanner, Figure1SceneGoesThroughTheGapClearByRule2) {
+  const TestScene scene = test_scenes::figure1Scene();
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {0.8, 1.2, 0.0};
+  q.goal_world = {4.2, 3.8};
+  NavResult r;
+  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+  ASSERT_EQ(r.status, Status::kOk) << common::toString(r.status);
+  expectLatticePath(r.path);
+  EXPECT_GT(test_scenes::minRule2Margin(scene, r.path, q.robotRadius), 0.0);
+  bool crossed = false;
+  for (const auto& p : r.path.poses_world) crossed |= p.x > 2.4 && p.x < 2.6 && p.y > 2.1 && p.y < 2.9;
+  EXPECT_TRUE(crossed);
+}
+
+TEST(NavPlanner, ManyRandomQueriesAreClearAndOnTheLattice) {
+  const unsigned seed = 12345u;
+  std::printf("seed=%u\n", seed);
+  const TestScene scene = test_scenes::figure4Scene();
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  std::uint64_t state = seed;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int solved = 0;
+  for (int i = 0; i < 12; ++i) {
+    NavQuery q;
+    q.start_world = {uniform(0.4, 4.6), uniform(0.4, 4.6), uniform(-3.0, 3.0)};
+    q.goal_world = {uniform(0.4, 4.6), uniform(0.4, 4.6)};
+    NavResult r;
+    planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+    if (r.status == Status::kCollision) continue;  // sampled start inside clutter
+    EXPECT_TRUE(r.status == Status::kOk || r.status == Status::kNoSolution ||
+                r.status == Status::kBudgetExhausted) << common::toString(r.status);
+    if (r.status != Status::kOk) continue;
+    ++solved;
+    expectLatticePath(r.path);
+    EXPECT_GT(test_scenes::minRule2Margin(scene, r.path, q.robotRadius), 0.0) << "query " << i;
+  }
+  EXPECT_GE(solved, 5);
+}
+
+TEST(NavPlanner, GoalYawIsReached) {
+  TestScene scene;
+  scene.bounds = {{0.0, 0.0}, {4.0, 4.0}};
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {1.0, 1.0, 0.0};
+  q.goal_world = {2.0, 1.0};
+  q.goalHasYaw = true;
+  q.goalYaw = common::kHalfPi;
+  NavResult r;
+  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+  ASSERT_EQ(r.status, Status::kOk);
+  EXPECT_LE(std::fabs(common::wrapAngle(r.path.poses_world.back().yaw - common::kHalfPi)), q.yawTolerance);
+}
+
+TEST(NavPlanner, EnclosedStartEndsWithNoSolutionWithinBudget) {
+  // A pocket where the centre has a 0.2 m square to move in.
+  TestScene scene;
+  scene.bounds = {{0.0, 0.0}, {5.0, 5.0}};
+  scene.boxes = {{0.5, 0.5, 1.0, 2.5}, {1.0, 0.5, 1.8, 0.9}, {1.0, 1.6, 1.8, 2.5},
+                 {1.8, 0.5, 2.3, 2.5}};
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {1.4, 1.25, 0.0};
+  q.goal_world = {4.0, 4.0};
+  NavSettings s;
+  NavResult r;
+  planNavigation(obs, q, s, &g_ws, &r);
+  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  EXPECT_EQ(r.expansions, 0u);  // the free-space grid proves it up front
+  // Without the grid the lattice search itself exhausts the pocket.
+  s.gridHeuristic = false;
+  planNavigation(obs, q, s, &g_ws, &r);
+  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  EXPECT_LE(r.expansions, s.expansionBudget);
+  EXPECT_GT(r.expansions, 100u);
+}
+
+TEST(NavPlanner, EnclosedGoalInAnOpenRoomEndsWithinTheBudget) {
+  // The goal sits in a closed box. The grid proves it unreachable at once;
+  // the Euclidean-only search cannot (millions of lattice states) and must
+  // stop at its budget.
+  TestScene scene;
+  scene.bounds = {{0.0, 0.0}, {5.0, 5.0}};
+  scene.boxes = {{3.0, 3.0, 4.5, 3.1}, {3.0, 4.4, 4.5, 4.5}, {3.0, 3.1, 3.1, 4.4}, {4.4, 3.1, 4.5, 4.4}};
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {1.0, 1.0, 0.0};
+  q.goal_world = {3.75, 3.75};
+  NavSettings s;
+  s.expansionBudget = 5000;
+  NavResult r;
+  planNavigation(obs, q, s, &g_ws, &r);
+  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  s.gridHeuristic = false;
+  planNavigation(obs, q, s, &g_ws, &r);
+  EXPECT_EQ(r.status, Status::kBudgetExhausted) << common::toString(r.status);
+  EXPECT_EQ(r.expansions, s.expansionBudget);
+  EXPECT_TRUE(r.path.poses_world.empty());
+}
+
+TEST(NavPlanner, PlainAStarWithTheGridIsNoDearerThanWeighted) {
+  // A small room (plain A* over 240 yaw bins is expensive). Weight 1
+  // (admissible heuristic) must find a path at most as dear as weight 1.5.
+  TestScene scene;
+  scene.bounds = {{0.0, 0.0}, {1.8, 1.2}};
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {0.4, 0.6, 2.0};
+  q.goal_world = {1.4, 0.5};
+  q.goalTolerance = 0.05;
+  NavSettings s;
+  s.heuristicWeight = 1.0;
+  NavResult optimal;
+  planNavigation(obs, q, s, &g_ws, &optimal);
+  s.heuristicWeight = 1.5;
+  NavResult weighted;
+  planNavigation(obs, q, s, &g_ws, &weighted);
+  ASSERT_EQ(optimal.status, Status::kOk) << common::toString(optimal.status) << " after " << optimal.expansions;
+  ASSERT_EQ(weighted.status, Status::kOk);
+  std::printf("A* %zu expansions cost %lld; weighted %zu expansions cost %lld\n", optimal.expansions,
+              static_cast<long long>(optimal.cost), weighted.expansions, static_cast<long long>(weighted.cost));
+  EXPECT_LE(optimal.cost, weighted.cost);
+  expectLatticePath(optimal.path);
+}
+
+TEST(NavPlanner, GridHeuristicFindsDetoursBehindWalls) {
+  // The robot behind a wall that is open only at the far end: the
+  // Euclidean term alone floods the pocket; the grid term goes round.
+  TestScene scene;
+  scene.bounds = {{0.0, 0.0}, {5.0, 4.0}};
+  scene.boxes = {{2.0, 0.0, 2.1, 3.0}};
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {1.2, 1.0, 0.0};
+  q.goal_world = {3.0, 1.0};
+  NavSettings s;
+  NavResult withGrid;
+  planNavigation(obs, q, s, &g_ws, &withGrid);
+  s.gridHeuristic = false;
+  NavResult euclid;
+  planNavigation(obs, q, s, &g_ws, &euclid);
+  ASSERT_EQ(withGrid.status, Status::kOk);
+  std::printf("detour: grid %zu expansions, Euclidean %zu expansions (%s)\n", withGrid.expansions,
+              euclid.expansions, common::toString(euclid.status));
+  EXPECT_TRUE(euclid.status == Status::kBudgetExhausted || euclid.expansions > 2 * withGrid.expansions);
+  EXPECT_GT(test_scenes::minRule2Margin(scene, withGrid.path, q.robotRadius), 0.0);
+}
+
+TEST(NavPlanner, BudgetExhaustedIsItsOwnStatus) {
+  const TestScene scene = test_scenes::figure1Scene();
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {0.8, 1.2, 0.0};
+  q.goal_world = {4.2, 3.8};
+  NavSettings s;
+  s.expansionBudget = 50;
+  NavResult r;
+  planNavigation(obs, q, s, &g_ws, &r);
+  EXPECT_EQ(r.status, Status::kBudgetExhausted);
+  EXPECT_EQ(r.expansions, 50u);
+}
+
+TEST(NavPlanner, BadInputGivesClearStatus) {
+  const TestScene scene = test_scenes::figure1Scene();
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {NAN, 1.0, 0.0};
+  NavResult r;
+  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+  EXPECT_EQ(r.status, Status::kInvalidArgument);
+  q.start_world = {2.5, 1.0, 0.0};  // inside the wall
+  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+  EXPECT_EQ(r.status, Status::kCollision);
+  q.start_world = {0.8, 1.0, 0.0};
+  NavSettings s;
+  s.heuristicWeight = 0.5;
+  planNavigation(obs, q, s, &g_ws, &r);
+  EXPECT_EQ(r.status, Status::kInvalidArgument);
+  geometry::Polygon line;
+  (void)line.pushBack({0, 0});
+  (void)line.pushBack({1, 1});
+  (void)line.pushBack({2, 2});
+  EXPECT_EQ(addConvexObstacle(&obs, line), Status::kDegenerate);
+}
+
+TEST(NavPlanner, PlanningAllocatesNothing) {
+  NAMO_REQUIRE_ALLOCATION_COUNTING();
+  const TestScene scene = test_scenes::figure1Scene();
+  static NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  NavQuery q;
+  q.start_world = {0.8, 1.2, 0.0};
+  q.goal_world = {4.2, 3.8};
+  static NavResult r;
+  test::AllocationCounter counter;
+  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(r.status, Status::kOk);
+}
+
+TEST(Clearance, SegmentDistanceIsExact) {
+  geometry::Polygon sq;
+  (void)sq.pushBack({0, 0});
+  (void)sq.pushBack({1, 0});
+  (void)sq.pushBack({1, 1});
+  (void)sq.pushBack({0, 1});
+  EXPECT_NEAR(segmentPolygonDistance({-1, 2}, {2, 2}, sq), 1.0, 1e-12);
+  EXPECT_NEAR(segmentPolygonDistance({-1, 0.5}, {2, 0.5}, sq), 0.0, 1e-12);  // crosses
+  EXPECT_NEAR(segmentPolygonDistance({2, 2}, {3, 3}, sq), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(pointPolygonDistance({0.5, 0.5}, sq), 0.0, 1e-12);
+  EXPECT_NEAR(pointPolygonDistance({1.5, 0.5}, sq), 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace namo::locomotion

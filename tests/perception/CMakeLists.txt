@@ -1,0 +1,4 @@
+namo_add_test(perception_rigid_fit_test SOURCES rigid_fit_test.cpp LIBS namo_perception)
+namo_add_test(perception_labeler_test SOURCES marker_labeler_test.cpp LIBS namo_perception)
+namo_add_test(perception_world_model_test SOURCES world_model_test.cpp LIBS namo_perception)
+namo_add_test(perception_determinism_test SOURCES determinism_test.cpp LIBS namo_perception)

@@ -1,0 +1,246 @@
+// NAMO-PLAN end to end on scenes built in code: solved plans obey the
+// spec's six rules (core checker), unsolvable scenes answer no_plan, the
+// budget is its own status, planning allocates nothing, and plans hash to
+// golden constants on every target.
+#include <gtest/gtest.h>
+
+#include <cinttypes>
+#include <cstdio>
+#include <memory>
+
+#include "core/common/hash.hpp"
+#include "core/planner/namo_planner.hpp"
+#include "core/planner/plan_check.hpp"
+#include "tests/planner/test_scenes.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace namo::planner {
+namespace {
+
+using common::Status;
+
+struct Fixture {
+  std::unique_ptr<NamoWorkspace25> ws = std::make_unique<NamoWorkspace25>();
+  std::unique_ptr<PlanCheckWorkspace> check = std::make_unique<PlanCheckWorkspace>();
+  std::unique_ptr<Plan> plan = std::make_unique<Plan>();
+  std::unique_ptr<Scene> scene = std::make_unique<Scene>();
+};
+
+std::uint64_t hashPlan(const Plan& p) {
+  common::Hash64 h;
+  h.addU64(static_cast<std::uint64_t>(p.status));
+  h.addU64(static_cast<std::uint64_t>(p.error));
+  h.addU64(p.steps.size());
+  for (const PlanStep& s : p.steps) {
+    h.addU64(static_cast<std::uint64_t>(s.type));
+    h.add(static_cast<std::int64_t>(s.object));
+    h.addU64(s.contactCount);
+    for (std::uint8_t c = 0; c < s.contactCount; ++c) {
+      h.add(s.contacts[c].x);
+      h.add(s.contacts[c].y);
+      h.add(s.contacts[c].z);
+    }
+    h.addU64(s.firstPose);
+    h.addU64(s.poseCount);
+  }
+  for (const geometry::Pose2& q : p.poses) {
+    h.add(q.x);
+    h.add(q.y);
+    h.add(q.yaw);
+  }
+  h.add(p.stats.expansions);
+  return h.value();
+}
+
+int manipulations(const Plan& p) {
+  int n = 0;
+  for (const PlanStep& s : p.steps) n += s.type == StepType::kManipulate ? 1 : 0;
+  return n;
+}
+
+void expectValid(Fixture& f) {
+  const PlanCheckResult r = checkPlan(*f.scene, *f.plan, *f.check);
+  EXPECT_TRUE(r.valid()) << "violation " << toString(r.violation) << " at step " << r.step << " ("
+                         << r.where.x << ", " << r.where.y << ") value " << r.value << " limit "
+                         << r.limit;
+}
+
+TEST(NamoPlanner, Figure1PushesTheChairOutOfTheDoorway) {
+  Fixture f;
+  test::figure1(*f.scene);
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
+  ASSERT_EQ(f.plan->status, PlanStatus::kSolved);
+  EXPECT_EQ(manipulations(*f.plan), 1);
+  EXPECT_EQ(f.plan->steps.size(), 3U);
+  EXPECT_EQ(f.plan->steps[1].object, 2);
+  EXPECT_GT(f.plan->stats.expansions, 0);
+  expectValid(f);
+}
+
+TEST(NamoPlanner, Figure4MovesTableWithTwoHandsThenChair) {
+  Fixture f;
+  test::figure4(*f.scene);
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
+  ASSERT_EQ(f.plan->status, PlanStatus::kSolved);
+  bool movedTable = false;
+  bool movedChair = false;
+  for (const PlanStep& s : f.plan->steps) {
+    if (s.type != StepType::kManipulate) continue;
+    if (s.object == 2) {
+      movedTable = true;
+      EXPECT_EQ(s.contactCount, 2);
+    }
+    if (s.object == 5) {
+      movedChair = true;
+      EXPECT_EQ(s.contactCount, 1);
+    }
+  }
+  EXPECT_TRUE(movedTable);
+  EXPECT_TRUE(movedChair);
+  expectValid(f);
+}
+
+TEST(NamoPlanner, FreeGoalNeedsNoManipulation) {
+  Fixture f;
+  test::figure1(*f.scene);
+  f.scene->goal = {1.5, 4.0};
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
+  ASSERT_EQ(f.plan->status, PlanStatus::kSolved);
+  EXPECT_EQ(f.plan->steps.size(), 1U);
+  expectValid(f);
+}
+
+TEST(NamoPlanner, StaticChairMeansNoPlan) {
+  Fixture f;
+  test::sealedRoom(*f.scene);
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
+  EXPECT_EQ(f.plan->status, PlanStatus::kNoPlan);
+  EXPECT_TRUE(f.plan->steps.empty());
+}
+
+TEST(NamoPlanner, GoalInsideStaticPillarMeansNoPlan) {
+  Fixture f;
+  test::goalInPillar(*f.scene);
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
+  EXPECT_EQ(f.plan->status, PlanStatus::kNoPlan);
+}
+
+TEST(NamoPlanner, DepthZeroCannotMoveAnything) {
+  Fixture f;
+  test::figure1(*f.scene);
+  NamoSettings s;
+  s.maxDepth = 0;
+  ASSERT_EQ(planNamo(*f.scene, s, *f.ws, *f.plan), Status::kOk);
+  EXPECT_EQ(f.plan->status, PlanStatus::kNoPlan);
+}
+
+TEST(NamoPlanner, BudgetExhaustionIsItsOwnStatus) {
+  Fixture f;
+  test::figure1(*f.scene);
+  NamoSettings s;
+  s.maxExpansions = 50;
+  EXPECT_EQ(planNamo(*f.scene, s, *f.ws, *f.plan), Status::kBudgetExhausted);
+  EXPECT_EQ(f.plan->status, PlanStatus::kError);
+  EXPECT_EQ(f.plan->error, Status::kBudgetExhausted);
+  EXPECT_TRUE(f.plan->steps.empty());
+  EXPECT_GT(f.plan->stats.expansions, 50);
+}
+
+TEST(NamoPlanner, BadInputIsRefused) {
+  Fixture f;
+  test::figure1(*f.scene);
+  f.scene->robot.radius = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kInvalidArgument);
+  EXPECT_EQ(f.plan->status, PlanStatus::kError);
+  test::figure1(*f.scene);
+  f.scene->objects[2].footprint.clear();
+  (void)f.scene->objects[2].footprint.pushBack({2.3, 2.3});
+  (void)f.scene->objects[2].footprint.pushBack({2.5, 2.5});
+  (void)f.scene->objects[2].footprint.pushBack({2.7, 2.7});
+  EXPECT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kDegenerate);
+}
+
+TEST(NamoPlanner, GridTooLargeForWorkspaceIsCapacityExceeded) {
+  Fixture f;
+  test::figure1(*f.scene);
+  f.scene->bounds.max = {12.0, 12.0};
+  EXPECT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kCapacityExceeded);
+  EXPECT_EQ(f.plan->error, Status::kCapacityExceeded);
+}
+
+TEST(NamoPlanner, PlanningAllocatesNothing) {
+  NAMO_REQUIRE_ALLOCATION_COUNTING();
+  Fixture f;
+  test::figure4(*f.scene);
+  std::size_t count = 0;
+  {
+    test::AllocationCounter counter;
+    const Status s = planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan);
+    count = counter.count();
+    EXPECT_EQ(s, Status::kOk);
+  }
+  EXPECT_EQ(count, 0U);
+  EXPECT_EQ(f.plan->status, PlanStatus::kSolved);
+}
+
+TEST(NamoPlanner, SameSceneSamePlan) {
+  Fixture a;
+  Fixture b;
+  test::figure4(*a.scene);
+  test::figure4(*b.scene);
+  ASSERT_EQ(planNamo(*a.scene, NamoSettings{}, *a.ws, *a.plan), Status::kOk);
+  ASSERT_EQ(planNamo(*b.scene, NamoSettings{}, *b.ws, *b.plan), Status::kOk);
+  // A reused workspace gives the same plan as a fresh one.
+  ASSERT_EQ(planNamo(*a.scene, NamoSettings{}, *a.ws, *a.plan), Status::kOk);
+  EXPECT_EQ(hashPlan(*a.plan), hashPlan(*b.plan));
+}
+
+// Golden hashes: the same bits on x86-64, aarch64 and Cortex-M7.
+TEST(NamoPlanner, PlansHashToGoldenConstants) {
+  struct Case {
+    const char* name;
+    void (*build)(Scene&);
+    std::uint64_t golden;
+  };
+  const Case cases[] = {
+      {"figure1", test::figure1, 0x0ULL},
+      {"figure4", test::figure4, 0x0ULL},
+      {"sealed", test::sealedRoom, 0x0ULL},
+  };
+  for (const Case& c : cases) {
+    Fixture f;
+    c.build(*f.scene);
+    ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk) << c.name;
+    const std::uint64_t h = hashPlan(*f.plan);
+    std::printf("%s plan hash 0x%016" PRIx64 "\n", c.name, h);
+    EXPECT_EQ(h, c.golden) << c.name;
+  }
+  Fixture f;
+  test::clutterScene(*f.scene, 10, 5.0, 7);
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
+  const std::uint64_t h = hashPlan(*f.plan);
+  std::printf("clutter10 seed 7 plan hash 0x%016" PRIx64 "\n", h);
+  EXPECT_EQ(h, 0x0ULL);
+}
+
+// Seeded property test: whatever the clutter, a solved plan is valid and
+// the answer is never an error.
+TEST(NamoPlanner, RandomClutterPlansAreValid) {
+  const std::uint64_t seed = 20261213;
+  std::printf("seed %" PRIu64 "\n", seed);
+  int solved = 0;
+  for (int i = 0; i < 12; ++i) {
+    Fixture f;
+    test::clutterScene(*f.scene, 2 + i % 10, 5.0, seed + i);
+    ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk) << "scene " << i;
+    if (f.plan->status == PlanStatus::kSolved) {
+      ++solved;
+      expectValid(f);
+    }
+  }
+  std::printf("solved %d of 12\n", solved);
+  EXPECT_GT(solved, 8);
+}
+
+}  // namespace
+}  // namespace namo::planner

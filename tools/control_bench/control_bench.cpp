@@ -1,0 +1,158 @@
+// Control benchmarks (Google Benchmark; figures, not pass/fail):
+//   IK on the 7-DOF arm (WAIST_R_S -> r_wrist) and the 10-DOF waist + arm
+//   (PELVIS_S -> r_wrist), full-pose targets from FK of random in-limit
+//   configurations; cold start (mid-range seed) and warm start (the answer
+//   perturbed by up to 0.05 rad, as in per-tick tracking).
+//   One control tick of two-handed fixed-hand walking (both arms re-solved).
+// Counters: iters = mean IK iterations per solve, ok = success fraction.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "core/common/dmath.hpp"
+#include "core/control/fixed_hands.hpp"
+#include "core/control/generated/jvrc1_chains.hpp"
+#include "core/control/ik.hpp"
+
+namespace {
+
+using namespace namo::control;
+
+struct Case {
+  IkTarget target;
+  JointVector seed;
+};
+
+std::vector<Case> makeCases(const Chain& c, bool warm, std::size_t n) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> pert(-0.05, 0.05);
+  std::vector<Case> cases(n);
+  for (Case& k : cases) {
+    JointVector q = JointVector::Zero();
+    for (std::size_t i = 0; i < c.dof(); ++i) {
+      q(static_cast<Eigen::Index>(i)) = std::uniform_real_distribution<double>(c.lower(i), c.upper(i))(rng);
+    }
+    c.forwardUnchecked(q, &k.target.T_base_tip);
+    k.target.mode = IkMode::kPose;
+    k.seed = JointVector::Zero();
+    for (std::size_t i = 0; i < c.dof(); ++i) {
+      const auto e = static_cast<Eigen::Index>(i);
+      k.seed(e) = warm ? q(e) + pert(rng) : 0.5 * (c.lower(i) + c.upper(i));
+    }
+  }
+  return cases;
+}
+
+void runIk(benchmark::State& state, const ChainSpec& spec, bool warm) {
+  Chain c;
+  if (Chain::build(spec, &c) != namo::common::Status::kOk) {
+    state.SkipWithError("chain build failed");
+    return;
+  }
+  const std::vector<Case> cases = makeCases(c, warm, 2000);
+  IkSettings settings;
+  IkWorkspace ws;
+  IkResult r;
+  std::size_t k = 0;
+  long iterations = 0, solves = 0, ok = 0;
+  for (auto _ : state) {
+    const Case& cs = cases[k];
+    k = (k + 1) % cases.size();
+    const namo::common::Status st = solveIk(c, cs.target, cs.seed, settings, &ws, &r);
+    benchmark::DoNotOptimize(r.q);
+    iterations += r.iterations;
+    ok += st == namo::common::Status::kOk ? 1 : 0;
+    ++solves;
+  }
+  state.counters["iters"] = static_cast<double>(iterations) / static_cast<double>(solves);
+  state.counters["ok"] = static_cast<double>(ok) / static_cast<double>(solves);
+}
+
+void BM_Ik7DofPoseColdStart(benchmark::State& s) { runIk(s, generated::kWaistToRightWrist, false); }
+void BM_Ik7DofPoseWarmStart(benchmark::State& s) { runIk(s, generated::kWaistToRightWrist, true); }
+void BM_Ik10DofPoseColdStart(benchmark::State& s) { runIk(s, generated::kPelvisToRightWrist, false); }
+void BM_Ik10DofPoseWarmStart(benchmark::State& s) { runIk(s, generated::kPelvisToRightWrist, true); }
+BENCHMARK(BM_Ik7DofPoseColdStart)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ik7DofPoseWarmStart)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ik10DofPoseColdStart)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ik10DofPoseWarmStart)->Unit(benchmark::kMicrosecond);
+
+void BM_Fk7Dof(benchmark::State& state) {
+  Chain c;
+  (void)Chain::build(generated::kWaistToRightWrist, &c);
+  JointVector q = JointVector::Constant(-0.3);
+  Pose3 T;
+  for (auto _ : state) {
+    q(0) += 1e-9;
+    c.forwardUnchecked(q, &T);
+    benchmark::DoNotOptimize(T);
+  }
+}
+BENCHMARK(BM_Fk7Dof)->Unit(benchmark::kNanosecond);
+
+void BM_Jacobian7Dof(benchmark::State& state) {
+  Chain c;
+  (void)Chain::build(generated::kWaistToRightWrist, &c);
+  JointVector q = JointVector::Constant(-0.3);
+  Pose3 T;
+  Jacobian J;
+  for (auto _ : state) {
+    q(0) += 1e-9;
+    c.jacobianUnchecked(q, &T, &J);
+    benchmark::DoNotOptimize(J);
+  }
+}
+BENCHMARK(BM_Jacobian7Dof)->Unit(benchmark::kNanosecond);
+
+// Two hands on a box while the pelvis walks at 0.1 m/s with sway and
+// balancer pitch/roll: one tick = right arm + torso pitch, then left arm.
+void BM_FixedHandsWalkingTick(benchmark::State& state) {
+  Chain right, waist, left;
+  (void)Chain::build(generated::kPelvisToRightWrist, &right);
+  (void)Chain::build(generated::kPelvisToWaist, &waist);
+  (void)Chain::build(generated::kWaistToLeftWrist, &left);
+  JointVector qr = JointVector::Zero(), ql = JointVector::Zero();
+  qr(1) = 0.05;
+  qr(3) = -0.6;
+  qr(4) = -0.15;
+  qr(6) = -1.2;
+  ql(0) = -0.6;
+  ql(1) = 0.15;
+  ql(3) = -1.2;
+  Pose3 T_pr, T_pw, T_wl;
+  right.forwardUnchecked(qr, &T_pr);
+  waist.forwardUnchecked(qr, &T_pw);
+  left.forwardUnchecked(ql, &T_wl);
+  FixedHandsController c;
+  if (c.init(right, waist, left, qr, ql, FixedHandsSettings{}) != namo::common::Status::kOk) {
+    state.SkipWithError("init failed");
+    return;
+  }
+  FixedHandsWorkspace ws;
+  FixedHandsOutput out;
+  long tick = 0, iterations = 0, ok = 0;
+  for (auto _ : state) {
+    const double t = 0.005 * static_cast<double>(tick % 2000);  // 10 s of walking, repeated
+    Pose3 T_world_pelvis;
+    T_world_pelvis.p = Eigen::Vector3d(0.1 * t, 0.02 * namo::common::dsin(namo::common::kTwoPi * t), 0.8);
+    T_world_pelvis.R = rotationFromRpy(0.02 * namo::common::dsin(namo::common::kTwoPi * t),
+                                       0.03 * namo::common::dsin(namo::common::kPi * t), 0.0);
+    FixedHandsTargets g;
+    g.T_world_right = T_pr;
+    g.T_world_left = T_pw * T_wl;
+    g.T_world_right.p += Eigen::Vector3d(0.1 * t, 0.0, 0.8);
+    g.T_world_left.p += Eigen::Vector3d(0.1 * t, 0.0, 0.8);
+    ok += c.tick(T_world_pelvis, g, &ws, &out) == namo::common::Status::kOk ? 1 : 0;
+    iterations += out.iterations;
+    benchmark::DoNotOptimize(out);
+    ++tick;
+  }
+  state.counters["iters"] = static_cast<double>(iterations) / static_cast<double>(tick);
+  state.counters["ok"] = static_cast<double>(ok) / static_cast<double>(tick);
+}
+BENCHMARK(BM_FixedHandsWalkingTick)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,56 @@
+# libFuzzer targets. Clang only; two ways in:
+#
+#  1. Standalone (the usual one): configures the whole tree with clang,
+#     ASan + UBSan and fuzzer instrumentation, tests and benchmarks off:
+#       cmake -S tools/fuzz -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+#             -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+#       cmake --build build/fuzz --target trc_fuzz
+#       build/fuzz/bin/trc_fuzz -max_total_time=180 tests/fuzz_corpus/trc
+#  2. From the main build when CMAKE_CXX_COMPILER_ID is Clang (the targets
+#     then build without sanitizers unless NAMO_SANITIZE is on).
+#
+# Adding a fuzzer: one namo_add_fuzzer(...) call at the end of this file, a
+# source tools/fuzz/<name>.cpp defining LLVMFuzzerTestOneInput, and a seed
+# corpus in tests/fuzz_corpus/<name>/. List only the sources and libraries
+# the target needs, so a fuzz build compiles little of the tree.
+
+if(NOT DEFINED NAMO_TARGET)
+  # Standalone: this folder is the top-level project.
+  cmake_minimum_required(VERSION 3.25)
+  project(namo_fuzz LANGUAGES C CXX)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "tools/fuzz needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  set(NAMO_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(NAMO_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
+  set(NAMO_SANITIZE ON CACHE BOOL "" FORCE)
+  set(NAMO_FUZZ_STANDALONE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. namo)
+  return()
+endif()
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  return()
+endif()
+
+if(NAMO_FUZZ_STANDALONE)
+  # Other modules' code is built with clang here only to be linked; a clang-
+  # only warning in it must not stop the fuzzers.
+  target_compile_options(namo_warnings INTERFACE -Wno-error)
+endif()
+
+# namo_add_fuzzer(NAME SOURCES... LIBS...): a libFuzzer executable in bin/.
+function(namo_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} namo_determinism namo_warnings)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+# TRC reader (port/host/trc_reader.cpp): corpus tests/fuzz_corpus/trc/.
+namo_add_fuzzer(trc_fuzz
+  SOURCES trc_fuzz.cpp ${PROJECT_SOURCE_DIR}/port/host/trc_reader.cpp
+  LIBS namo_common namo_perception)

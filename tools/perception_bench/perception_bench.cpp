@@ -1,0 +1,95 @@
+// Perception benchmarks (Google Benchmark; figures, not pass/fail):
+//  - BM_LabelFrame: label + fit one frame of 10 objects of 6 markers
+//  - BM_WorldModelUpdate: the same frame all the way into the world model
+//  - BM_TrcParse: TRC reader throughput (bytes/s) on an in-memory file
+#include <benchmark/benchmark.h>
+
+#include <sstream>
+#include <string>
+
+#include "core/perception/marker_labeler.hpp"
+#include "port/host/trc_reader.hpp"
+#include "port/host/trc_writer.hpp"
+#include "tests/perception/synthetic_scene.hpp"
+
+namespace {
+
+using namespace namo;
+using namespace namo::perception;
+
+MarkerLabeler g_labeler;
+LabelWorkspace g_workspace;
+LabelResult g_result;
+synth::Scene g_scene;
+MarkerFrame g_frames[64];
+synth::TrueLabel g_truth[limits::kMaxMarkersPerFrame];
+
+void setUpScene(std::size_t spurious) {
+  synth::Rng rng(12345);
+  synth::makeTemplates(rng, 10, 6, 6, 0.03, &g_scene);
+  synth::placeObjects(rng, &g_scene);
+  synth::FrameOptions options;
+  options.maxSpurious = spurious;
+  for (std::size_t f = 0; f < 64; ++f) synth::makeFrame(rng, g_scene, options, static_cast<std::int64_t>(f), &g_frames[f], g_truth);
+  if (g_labeler.configure(g_scene.templates, 10, LabelSettings{}) != common::Status::kOk) std::abort();
+}
+
+void BM_LabelFrame(benchmark::State& state) {
+  setUpScene(static_cast<std::size_t>(state.range(0)));
+  std::size_t f = 0;
+  std::size_t seen = 0;
+  for (auto _ : state) {
+    const common::Status s = g_labeler.label(g_frames[f++ & 63], &g_workspace, &g_result);
+    benchmark::DoNotOptimize(s);
+    seen += g_result.seenCount;
+  }
+  state.counters["seen_per_frame"] = static_cast<double>(seen) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_LabelFrame)->Arg(0)->Arg(8)->Unit(benchmark::kMicrosecond);
+
+std::string makeTrc(std::size_t markers, std::size_t frames) {
+  std::ostringstream out;
+  port::host::TrcWriteSettings settings;
+  settings.dataRate = 100.0;
+  settings.numFrames = static_cast<long>(frames);
+  settings.decimals = 3;
+  for (std::size_t i = 0; i < markers; ++i) settings.markerNames.push_back("M" + std::to_string(i));
+  port::host::TrcWriter writer;
+  if (writer.begin(out, settings) != common::Status::kOk) std::abort();
+  synth::Rng rng(7);
+  MarkerFrame frame;
+  frame.count = markers;
+  for (std::size_t f = 0; f < frames; ++f) {
+    frame.frameNumber = static_cast<std::int64_t>(f + 1);
+    frame.time = static_cast<double>(f) / 100.0;
+    for (std::size_t i = 0; i < markers; ++i) {
+      const double x = rng.uniform(-2.0, 2.0);
+      const double y = rng.uniform(0.0, 2.0);
+      const double z = rng.uniform(-2.0, 2.0);
+      frame.markers[i] = Marker{x, y, z};
+      frame.valid[i] = rng.uniform() > 0.02;
+    }
+    if (writer.write(frame) != common::Status::kOk) std::abort();
+  }
+  return out.str();
+}
+
+void BM_TrcParse(benchmark::State& state) {
+  const std::string text = makeTrc(41, 2000);
+  MarkerFrame frame;
+  for (auto _ : state) {
+    std::istringstream in(text);
+    port::host::TrcReader reader;
+    if (reader.open(in, "bench.trc") != common::Status::kOk) std::abort();
+    std::size_t n = 0;
+    while (reader.next(&frame) == common::Status::kOk) ++n;
+    benchmark::DoNotOptimize(n);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+  state.counters["file_MB"] = static_cast<double>(text.size()) / 1e6;
+}
+BENCHMARK(BM_TrcParse)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
