@@ -56,7 +56,7 @@ inline constexpr std::size_t kMaxTrackedObjects = kMaxObjects + 1;
 // Marker pairs closer than the largest template diameter that the labeller
 // keeps per frame. 48 objects of 8 markers give 48 * 28 = 1344 pairs inside
 // objects; 8192 leaves room for clutter and spurious reflections (the
-// labeller workspace holds 3 entries per pair, 128 KiB).
+// labeller workspace holds 2 entries of 8 bytes per pair, 128 KiB).
 inline constexpr std::size_t kMaxLabelPairs = 8192;
 // Frame markers that may stand for one template marker given one anchor
 // marker; more than this many is treated as ambiguity, never truncated.
@@ -137,7 +137,7 @@ inline constexpr std::size_t kMaxChainSegments = 16;
 // fixed-size matrices small (6 x 12 Jacobian) yet allows a 12-DOF chain.
 inline constexpr std::size_t kMaxChainDof = 12;
 // Knots of one cubic spline: a grasp or hand path has a handful of via
-// points; 32 knots of 12 joints is about 13 KiB of spline state.
+// points; 32 knots of 12 joints are 6 KiB of values and second derivatives.
 inline constexpr std::size_t kMaxSplineKnots = 32;
 
 // --- exec ------------------------------------------------------------------

@@ -81,32 +81,41 @@ Status minkowskiDisc(const PolygonBase& convexCcw, const MinkowskiSettings& sett
     result.maxOverApproximation = 0.0;
     return cspace.assign(convexCcw.data(), n);
   }
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < n; ++i) total += segmentsFor(arcAt(convexCcw, i).theta, settings);
+  std::size_t total = n * settings.segmentsPerArc;
+  if (settings.maxSegmentAngle > 0.0) {
+    total = 0;
+    for (std::size_t i = 0; i < n; ++i) total += segmentsFor(arcAt(convexCcw, i).theta, settings);
+  }
   if (total > cspace.capacity()) return Status::kCapacityExceeded;
-  // Margin for rounding in normals, angles and sums: relative to the radius
-  // and to the coordinates' magnitude (a few ulps each).
+  // Margin for rounding in normals, angles, rotations and sums: relative to
+  // the radius and to the coordinates' magnitude (a few ulps each).
   double mag = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     mag = std::max(mag, std::max(std::fabs(convexCcw[i].x), std::fabs(convexCcw[i].y)));
   }
-  const double r = r0 * (1.0 + 64.0 * kEpsilon) + 64.0 * kEpsilon * mag;
+  const double r = r0 * (1.0 + 256.0 * kEpsilon) + 64.0 * kEpsilon * mag;
   double worst = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& v = convexCcw[i];
     const Arc arc = arcAt(convexCcw, i);
     const std::size_t m = segmentsFor(arc.theta, settings);
-    const double phi1 = common::datan2(arc.n1.y, arc.n1.x);
     const double delta = arc.theta / static_cast<double>(m);
-    // Vertices of the circumscribed polyline: tangent lines at phi1 + j delta
-    // meet at phi1 + (j + 1/2) delta, radius r / cos(delta / 2).
-    const double radius = r / common::dcos(0.5 * delta);
+    // Vertices of the circumscribed polyline: tangent lines at angles
+    // j delta from n1 meet at (j + 1/2) delta, radius r / cos(delta / 2).
+    // One sin/cos per arc: the directions are n1 rotated by delta / 2, then
+    // repeatedly by delta (double-angle formulas; m <= 64 rotations add a few
+    // ulps of direction error, covered by the margin in r).
+    double sh = 0.0;
+    double ch = 0.0;
+    common::dsincos(0.5 * delta, &sh, &ch);
+    const double sd = 2.0 * sh * ch;
+    const double cd = ch * ch - sh * sh;
+    const double radius = r / ch;
     worst = std::max(worst, radius - r0);
+    Vec2 u{ch * arc.n1.x - sh * arc.n1.y, sh * arc.n1.x + ch * arc.n1.y};
     for (std::size_t j = 0; j < m; ++j) {
-      double s = 0.0;
-      double c = 0.0;
-      common::dsincos(phi1 + (static_cast<double>(j) + 0.5) * delta, &s, &c);
-      NAMO_TRY(cspace.pushBack({v.x + radius * c, v.y + radius * s}));
+      NAMO_TRY(cspace.pushBack({v.x + radius * u.x, v.y + radius * u.y}));
+      u = {cd * u.x - sd * u.y, sd * u.x + cd * u.y};
     }
   }
   const std::size_t kept = makeStrictlyConvex(cspace.data(), cspace.size());

@@ -171,6 +171,8 @@ Status MarkerLabeler::configure(const MarkerTemplate* templates, std::size_t cou
       for (std::size_t b = 0; b < kN; ++b) {
         p.lowSquared[a][b] = 0.0;
         p.highSquared[a][b] = -1.0;  // empty band for unused entries
+        p.lowSquaredF[a][b] = 0.0F;
+        p.highSquaredF[a][b] = -1.0F;
       }
     }
     for (std::size_t a = 0; a < t.count; ++a) {
@@ -181,6 +183,8 @@ Status MarkerLabeler::configure(const MarkerTemplate* templates, std::size_t cou
         const double hi = d + tol;
         p.lowSquared[a][b] = lo * lo;
         p.highSquared[a][b] = hi * hi;
+        p.lowSquaredF[a][b] = static_cast<float>(p.lowSquared[a][b]);
+        p.highSquaredF[a][b] = static_cast<float>(p.highSquared[a][b]);
         if (d > maxDiameter) maxDiameter = d;
       }
     }
@@ -253,25 +257,30 @@ void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, co
       // right distance from it. Both lists are sorted by distance: merge.
       std::size_t withCandidates = 0;
       const std::uint8_t* order = p.byDistance[anchor];
-      const double* low = p.lowSquared[anchor];
-      const double* high = p.highSquared[anchor];
+      const float* lowF = p.lowSquaredF[anchor];
+      const float* highF = p.highSquaredF[anchor];
       const std::size_t later = n - 1 - anchor;
+      const Marker& anchorMarker = frame.markers[i];
       std::size_t first = 0;
-      for (std::size_t e = ws.neighbourOffset[i]; e < ws.neighbourOffset[i + 1]; ++e) {
-        const std::size_t pair = ws.neighbourPair[e];
-        const double d2 = ws.pairDistanceSquared[pair];
-        while (first < later && high[order[first]] < d2) ++first;
+      const LabelNeighbour* nb = ws.neighbours + ws.neighbourOffset[i];
+      const LabelNeighbour* end = ws.neighbours + ws.neighbourOffset[i + 1];
+      for (; nb != end; ++nb) {
+        const float d2f = nb->distanceSquared;
+        while (first < later && highF[order[first]] < d2f) ++first;
         if (first == later) break;  // farther than every template distance
-        const std::uint16_t other = ws.pairA[pair] == i ? ws.pairB[pair] : ws.pairA[pair];
-        for (std::size_t t = first; t < later && low[order[t]] <= d2; ++t) {
+        if (lowF[order[first]] > d2f) continue;
+        double d2 = -1.0;  // exact distance, computed on the first float match
+        for (std::size_t t = first; t < later && lowF[order[t]] <= d2f; ++t) {
           const std::size_t b = order[t];
-          if (d2 > high[b]) continue;
+          if (d2f > highF[b]) continue;
+          if (d2 < 0.0) d2 = distanceSquared(anchorMarker, frame.markers[nb->other]);
+          if (d2 < p.lowSquared[anchor][b] || d2 > p.highSquared[anchor][b]) continue;
           if (s.candidateCount[b] == limits::kMaxLabelCandidates) {
             s.overflow = true;
             continue;
           }
           if (s.candidateCount[b] == 0) ++withCandidates;
-          s.candidates[b][s.candidateCount[b]++] = static_cast<std::int16_t>(other);
+          s.candidates[b][s.candidateCount[b]++] = static_cast<std::int16_t>(nb->other);
         }
       }
       if (1 + withCandidates < m_settings.minMatchedMarkers || 1 + withCandidates < s.bestCount) continue;
@@ -397,46 +406,49 @@ Status MarkerLabeler::label(const MarkerFrame& frame, LabelWorkspace* workspace,
     if (!std::isfinite(mk.x) || !std::isfinite(mk.y) || !std::isfinite(mk.z)) return Status::kInvalidArgument;
   }
 
-  // Nearby pairs, in ascending (i, j) order, then as adjacency lists.
+  // Neighbour lists: count (pass 1), lay out, fill (pass 2, recomputing the
+  // distances: cheaper than a pair buffer), sort each list by distance.
   LabelWorkspace& ws = *workspace;
-  ws.pairCount = 0;
-  for (std::size_t i = 0; i <= frame.count; ++i) ws.neighbourOffset[i] = 0;
+  ws.neighbourCount = 0;
+  std::uint16_t cursor[limits::kMaxMarkersPerFrame];
+  for (std::size_t i = 0; i < frame.count; ++i) cursor[i] = 0;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < frame.count; ++i) {
+    if (!frame.valid[i]) continue;
+    for (std::size_t j = i + 1; j < frame.count; ++j) {
+      if (!frame.valid[j] || distanceSquared(frame.markers[i], frame.markers[j]) > m_neighbourRadiusSquared) continue;
+      total += 2;
+      if (total > 2 * limits::kMaxLabelPairs) return Status::kCapacityExceeded;
+      ++cursor[i];
+      ++cursor[j];
+    }
+  }
+  ws.neighbourOffset[0] = 0;
+  for (std::size_t i = 0; i < frame.count; ++i) {
+    ws.neighbourOffset[i + 1] = static_cast<std::uint16_t>(ws.neighbourOffset[i] + cursor[i]);
+    cursor[i] = ws.neighbourOffset[i];
+  }
   for (std::size_t i = 0; i < frame.count; ++i) {
     if (!frame.valid[i]) continue;
     for (std::size_t j = i + 1; j < frame.count; ++j) {
       if (!frame.valid[j]) continue;
       const double d2 = distanceSquared(frame.markers[i], frame.markers[j]);
       if (d2 > m_neighbourRadiusSquared) continue;
-      if (ws.pairCount == limits::kMaxLabelPairs) return Status::kCapacityExceeded;
-      ws.pairA[ws.pairCount] = static_cast<std::uint16_t>(i);
-      ws.pairB[ws.pairCount] = static_cast<std::uint16_t>(j);
-      ws.pairDistanceSquared[ws.pairCount] = d2;
-      ++ws.pairCount;
-      ++ws.neighbourOffset[i + 1];
-      ++ws.neighbourOffset[j + 1];
+      const float d2f = static_cast<float>(d2);
+      ws.neighbours[cursor[i]++] = LabelNeighbour{d2f, static_cast<std::uint16_t>(j), 0};
+      ws.neighbours[cursor[j]++] = LabelNeighbour{d2f, static_cast<std::uint16_t>(i), 0};
     }
   }
-  for (std::size_t i = 0; i < frame.count; ++i) {
-    ws.neighbourOffset[i + 1] = static_cast<std::uint16_t>(ws.neighbourOffset[i + 1] + ws.neighbourOffset[i]);
-  }
-  // Fill using a cursor per marker (reusing neighbourPair's final layout:
-  // the pair loop order makes every list ascending in the other marker).
-  std::uint16_t cursor[limits::kMaxMarkersPerFrame];
-  for (std::size_t i = 0; i < frame.count; ++i) cursor[i] = ws.neighbourOffset[i];
-  for (std::size_t e = 0; e < ws.pairCount; ++e) {
-    ws.neighbourPair[cursor[ws.pairA[e]]++] = static_cast<std::uint16_t>(e);
-    ws.neighbourPair[cursor[ws.pairB[e]]++] = static_cast<std::uint16_t>(e);
-  }
+  ws.neighbourCount = total;
   // Each list by ascending distance (insertion sort: lists are short and
-  // it is stable, so equal distances keep pair order).
+  // it is stable, so equal distances keep index order).
   for (std::size_t i = 0; i < frame.count; ++i) {
-    std::uint16_t* list = ws.neighbourPair + ws.neighbourOffset[i];
+    LabelNeighbour* list = ws.neighbours + ws.neighbourOffset[i];
     const std::size_t len = ws.neighbourOffset[i + 1] - ws.neighbourOffset[i];
     for (std::size_t x = 1; x < len; ++x) {
-      const std::uint16_t e = list[x];
-      const double d2 = ws.pairDistanceSquared[e];
+      const LabelNeighbour e = list[x];
       std::size_t at = x;
-      while (at > 0 && ws.pairDistanceSquared[list[at - 1]] > d2) {
+      while (at > 0 && list[at - 1].distanceSquared > e.distanceSquared) {
         list[at] = list[at - 1];
         --at;
       }

@@ -74,17 +74,23 @@ struct LabelResult {
   ObjectObservation objects[limits::kMaxTrackedObjects];
 };
 
-// Per-frame scratch: nearby marker pairs as an adjacency list. Big (about
-// 130 KiB): the caller owns it (static storage on the firmware).
+// One nearby marker of a frame marker. The squared distance is stored as a
+// float for a compact, sequential scan; rounding is monotonic, so a float
+// band test never rejects a pair the exact (double) test accepts, and every
+// float match is confirmed in double.
+struct LabelNeighbour {
+  float distanceSquared = 0.0F;  // [m^2]
+  std::uint16_t other = 0;       // frame marker index
+  std::uint16_t unused = 0;      // explicit padding (no uninitialised bytes)
+};
+
+// Per-frame scratch: for each frame marker its neighbours within the
+// largest template diameter, by ascending distance (ties by index). About
+// 130 KiB: the caller owns it (static storage on the firmware).
 struct LabelWorkspace {
-  std::size_t pairCount = 0;
-  std::uint16_t pairA[limits::kMaxLabelPairs];
-  std::uint16_t pairB[limits::kMaxLabelPairs];
-  double pairDistanceSquared[limits::kMaxLabelPairs];  // [m^2]
-  // Neighbours of marker m: entries neighbourOffset[m] .. [m + 1] of
-  // neighbourPair (pair indices, by ascending distance, ties by pair index).
+  std::size_t neighbourCount = 0;  // entries used (twice the nearby pairs)
   std::uint16_t neighbourOffset[limits::kMaxMarkersPerFrame + 1];
-  std::uint16_t neighbourPair[2 * limits::kMaxLabelPairs];
+  LabelNeighbour neighbours[2 * limits::kMaxLabelPairs];
 };
 
 class MarkerLabeler {
@@ -112,6 +118,9 @@ class MarkerLabeler {
     // Accepted squared frame distance band per template pair [m^2].
     double lowSquared[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
     double highSquared[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+    // The same bands rounded to float, for the neighbour prefilter.
+    float lowSquaredF[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+    float highSquaredF[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
     // Bit t set: triangle t (see triangleIndex) is congruent to one of
     // another template, so three markers alone cannot identify this object.
     std::uint64_t sharedTriangles = 0;

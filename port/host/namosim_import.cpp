@@ -640,7 +640,7 @@ bool importNamosim(const std::string& svgPath, planner::Scene& scene, std::strin
         Vec2 c;
         double r = 0;
         centreAndRadius(s, &c, &r);
-        scene.robot.start = {c.x, c.y, 0.0};
+        scene.robot.start = {std::round(c.x * 1e6) / 1e6, std::round(c.y * 1e6) / 1e6, 0.0};
         scene.robot.radius = std::round(r * 1e4) / 1e4;
         haveRobot = true;
         continue;
@@ -649,7 +649,7 @@ bool importNamosim(const std::string& svgPath, planner::Scene& scene, std::strin
         Vec2 c;
         double r = 0;
         centreAndRadius(s, &c, &r);
-        scene.goal = c;
+        scene.goal = {std::round(c.x * 1e6) / 1e6, std::round(c.y * 1e6) / 1e6};
         haveGoal = true;
         continue;
       }

@@ -367,7 +367,6 @@ void registerCommand_walk(CLI::App& app) {
       }
       loco::WalkSample smp;
       std::size_t phase = 1;
-      const Pose2 frame = seg.walkPath.front();
       while (!gen.done()) {
         if (gen.tick(&smp) != common::Status::kOk) break;
         seg.samples.push_back(smp);

@@ -9,6 +9,8 @@ if(NAMO_TARGET STREQUAL "host" AND NAMO_QHULL_R)
   namo_add_test(geometry_qhull_test HOST_ONLY
     SOURCES hull_qhull_test.cpp
     LIBS namo_geometry ${NAMO_QHULL_R})
+elseif(NAMO_TARGET STREQUAL "host")
+  message(WARNING "libqhull_r not found (Debian libqhull-dev): geometry_qhull_test skipped")
 endif()
 
 # tools/mesh_prep on a generated mesh (host tool, host test).

@@ -19,7 +19,7 @@ namespace {
 
 using common::Status;
 
-constexpr std::uint64_t kGolden = 0x86796b204ca23996ULL;
+constexpr std::uint64_t kGolden = 0x21ae24641c208ae3ULL;
 
 void addPolygon(common::Hash64& h, const PolygonBase& p) {
   h.addU64(p.size());

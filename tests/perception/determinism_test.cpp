@@ -17,7 +17,8 @@ namespace {
 
 using common::Status;
 
-constexpr std::uint64_t kGoldenLabelHash = 0x0ULL;
+// Measured on x86-64 (GCC 12, -O3); the lead checks it on aarch64.
+constexpr std::uint64_t kGoldenLabelHash = 0xdc28d03407f9e476ULL;
 
 MarkerLabeler g_labeler;
 LabelWorkspace g_workspace;

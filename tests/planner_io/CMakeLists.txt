@@ -6,5 +6,6 @@ namo_add_test(planner_check_test
   LIBS namo_planner)
 
 namo_add_test(planner_io_test HOST_ONLY
-  SOURCES scene_io_test.cpp suite_test.cpp checker_agreement_test.cpp
+  SOURCES scene_io_test.cpp plan_io_test.cpp suite_test.cpp checker_agreement_test.cpp
+          render_test.cpp namosim_import_test.cpp
   LIBS namo_port_host)

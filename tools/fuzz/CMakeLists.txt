@@ -1,7 +1,8 @@
 # libFuzzer targets. Clang only; two ways in:
 #
 #  1. Standalone (the usual one): configures the whole tree with clang,
-#     ASan + UBSan and fuzzer instrumentation, tests and benchmarks off:
+#     ASan + UBSan and fuzzer instrumentation, tests off (only the fuzz
+#     targets and what they link get built):
 #       cmake -S tools/fuzz -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 #             -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 #       cmake --build build/fuzz --target trc_fuzz
@@ -22,7 +23,6 @@ if(NOT DEFINED NAMO_TARGET)
     message(FATAL_ERROR "tools/fuzz needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
   endif()
   set(NAMO_BUILD_TESTS OFF CACHE BOOL "" FORCE)
-  set(NAMO_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
   set(NAMO_SANITIZE ON CACHE BOOL "" FORCE)
   set(NAMO_FUZZ_STANDALONE ON)
   add_compile_options(-fsanitize=fuzzer-no-link)
@@ -53,4 +53,10 @@ endfunction()
 # TRC reader (port/host/trc_reader.cpp): corpus tests/fuzz_corpus/trc/.
 namo_add_fuzzer(trc_fuzz
   SOURCES trc_fuzz.cpp ${PROJECT_SOURCE_DIR}/port/host/trc_reader.cpp
-  LIBS namo_common namo_perception)
+  LIBS namo_common)
+
+# Scene loader (port/host/scene_io.cpp) and the core checkers on what it
+# accepts: corpus tests/fuzz_corpus/scene/.
+namo_add_fuzzer(scene_fuzz
+  SOURCES scene_fuzz.cpp ${PROJECT_SOURCE_DIR}/port/host/scene_io.cpp ${PROJECT_SOURCE_DIR}/port/host/json_util.cpp
+  LIBS namo_planner nlohmann_json::nlohmann_json)

@@ -199,6 +199,7 @@ void BM_Intersect(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
     i = (i + 1) & 255;
   }
+  benchmark::DoNotOptimize(hits);
   state.counters["a_vertices"] = static_cast<double>(p.a[0].size());
   state.counters["intersecting_pct"] = 100.0 * p.intersecting / 256.0;
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/perception/marker_labeler.hpp"
+#include "core/perception/world_model.hpp"
 #include "port/host/trc_reader.hpp"
 #include "port/host/trc_writer.hpp"
 #include "tests/perception/synthetic_scene.hpp"
@@ -46,6 +47,58 @@ void BM_LabelFrame(benchmark::State& state) {
   state.counters["seen_per_frame"] = static_cast<double>(seen) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_LabelFrame)->Arg(0)->Arg(8)->Unit(benchmark::kMicrosecond);
+
+// 10 objects of 6 markers with 8-vertex box meshes (3 static), plus a
+// 4-marker robot: one frame all the way into the world model. Objects move
+// every frame (a new pose each time), so their hull, C-space polygon and
+// contacts are recomputed every frame: the worst case.
+WorldModelUpdater g_updater;
+WorldModelWorkspace g_worldWorkspace;
+WorldModel g_world;
+geometry::Vec3 g_box[8];
+
+void BM_WorldModelUpdate(benchmark::State& state) {
+  synth::Rng rng(777);
+  static synth::Scene scene;
+  synth::makeTemplates(rng, 11, 6, 6, 0.03, &scene);  // 10 objects + robot
+  scene.templates[10].count = 4;
+  int c = 0;
+  for (double z : {0.0, 0.8}) {
+    for (double y : {-0.3, 0.3}) {
+      for (double x : {-0.4, 0.4}) g_box[c++] = {x, y, z};
+    }
+  }
+  static ObjectModel objects[10];
+  for (int k = 0; k < 10; ++k) {
+    objects[k].movable = k >= 3;
+    objects[k].markers = scene.templates[k];
+    objects[k].mesh = g_box;
+    objects[k].meshCount = 8;
+  }
+  RobotModel robot;
+  robot.markers = scene.templates[10];
+  if (g_updater.configure(objects, 10, robot, WorldModelSettings{}) != common::Status::kOk) std::abort();
+  g_updater.reset(&g_world);
+  synth::FrameOptions options;
+  options.maxSpurious = static_cast<std::size_t>(state.range(0));
+  for (std::size_t f = 0; f < 64; ++f) {
+    synth::placeObjects(rng, &scene);
+    synth::makeFrame(rng, scene, options, static_cast<std::int64_t>(f), &g_frames[f], g_truth);
+  }
+  std::size_t f = 0;
+  double time = 0.0;
+  for (auto _ : state) {
+    MarkerFrame& frame = g_frames[f++ & 63];
+    frame.time = time;
+    time += 1.0 / 30.0;
+    const common::Status s = g_updater.update(frame, &g_worldWorkspace, &g_world);
+    benchmark::DoNotOptimize(s);
+  }
+  std::size_t seen = 0;
+  for (std::size_t k = 0; k < 10; ++k) seen += g_world.objects[k].seenThisFrame ? 1 : 0;
+  state.counters["seen_last_frame"] = static_cast<double>(seen);
+}
+BENCHMARK(BM_WorldModelUpdate)->Arg(0)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 std::string makeTrc(std::size_t markers, std::size_t frames) {
   std::ostringstream out;

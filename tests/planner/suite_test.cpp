@@ -1,0 +1,88 @@
+// The scene suites on disk (data/scenes/, tests/planner/scenes/): every
+// scene whose name starts with "unsolvable_" must answer no_plan, every
+// other one must be solved with a plan the core checker accepts; each plan
+// must equal its golden file in tests/planner/golden/ (stats.plan_time_us
+// written as 0). NAMO_UPDATE_GOLDEN=1 rewrites the golden files.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/planner/namo_planner.hpp"
+#include "core/planner/plan_check.hpp"
+#include "port/host/plan_io.hpp"
+#include "port/host/scene_io.hpp"
+
+namespace namo::planner {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> sceneFiles() {
+  std::vector<std::string> out;
+  for (const char* dir : {"data/scenes", "tests/planner/scenes"}) {
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string p = e.path().string();
+      if (p.size() > 11 && p.substr(p.size() - 11) == ".scene.json") out.push_back(p);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(PlannerSuite, EverySceneGetsItsExpectedAnswerAndGoldenPlan) {
+  const std::vector<std::string> files = sceneFiles();
+  ASSERT_GE(files.size(), 8U) << "scene suites missing (run from the repository root)";
+  const bool update = std::getenv("NAMO_UPDATE_GOLDEN") != nullptr;
+  auto ws = std::make_unique<NamoWorkspace100>();
+  auto check = std::make_unique<PlanCheckWorkspace>();
+  int solved = 0;
+  int noPlan = 0;
+  for (const std::string& file : files) {
+    SCOPED_TRACE(file);
+    auto scene = std::make_unique<Scene>();
+    std::string error;
+    ASSERT_TRUE(port::host::loadSceneFile(file, *scene, error)) << error;
+    auto plan = std::make_unique<Plan>();
+    ASSERT_EQ(planNamo(*scene, NamoSettings{}, *ws, *plan), common::Status::kOk);
+    const std::string name = fs::path(file).filename().string();
+    const bool unsolvable = name.rfind("unsolvable_", 0) == 0;
+    if (unsolvable) {
+      EXPECT_EQ(plan->status, PlanStatus::kNoPlan);
+      ++noPlan;
+    } else {
+      ASSERT_EQ(plan->status, PlanStatus::kSolved);
+      const PlanCheckResult r = checkPlan(*scene, *plan, *check);
+      EXPECT_TRUE(r.valid()) << port::host::describePlanCheck(*scene, *plan, r);
+      ++solved;
+    }
+    plan->stats.planTimeUs = 0;
+    const std::string json = port::host::planToJson(*scene, *plan);
+    const std::string golden =
+        "tests/planner/golden/" + name.substr(0, name.size() - 11) + ".plan.json";
+    if (update) {
+      std::ofstream(golden) << json;
+    } else {
+      ASSERT_TRUE(fs::exists(golden)) << golden << " missing (NAMO_UPDATE_GOLDEN=1 writes it)";
+      EXPECT_EQ(json, readFile(golden)) << golden;
+    }
+  }
+  std::printf("suite: %zu scenes, %d solved, %d no_plan\n", files.size(), solved, noPlan);
+}
+
+}  // namespace
+}  // namespace namo::planner
