@@ -98,8 +98,8 @@ bool selfAmbiguous(const perception::MarkerTemplate& a, double tol) {
 
 bool drawTemplate(SimRandom& rng, const Vec2& lo, const Vec2& hi, double z0, double z1,
                   const perception::MarkerTemplate* others, std::size_t otherCount, perception::MarkerTemplate* out) {
-  constexpr double kTol = 0.025;
-  for (int attempt = 0; attempt < 400; ++attempt) {
+  constexpr double kTol = 0.015;
+  for (int attempt = 0; attempt < 4000; ++attempt) {
     out->count = 5;
     for (std::size_t m = 0; m < out->count; ++m) {
       out->p_model[m] = Eigen::Vector3d(lo.x + rng.uniform() * (hi.x - lo.x), lo.y + rng.uniform() * (hi.y - lo.y),
@@ -603,6 +603,12 @@ Status SimPlant::poll(std::int64_t nowUs, perception::MarkerFrame* frame) {
   if (m_hook != nullptr) m_hook->onFrame(frame);
   ++m_frameIndex;
   return Status::kOk;
+}
+
+void SimPlant::displaceObject(std::size_t i, const Vec2& d) {
+  if (i >= m_scene.objects.size()) return;
+  m_motion[i].x += d.x;
+  m_motion[i].y += d.y;
 }
 
 std::uint64_t SimPlant::stateHash() const {

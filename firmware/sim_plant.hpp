@@ -105,7 +105,7 @@ class FrameHook {
 // Generates a marker template per movable object (5 markers in its model
 // frame, the world at the scene start, on top of the object) and for the
 // robot (5 markers on the upper torso), each unlike the others (no two
-// triangles congruent within 2.5 cm). Deterministic for the seed.
+// triangles congruent within 1.5 cm). Deterministic for the seed.
 [[nodiscard]] common::Status generateTemplates(const planner::Scene& scene, std::uint64_t seed,
                                                exec::TrackingTemplates* templates);
 
@@ -137,6 +137,8 @@ class SimPlant final : public port::RobotIo, public port::TrackerSource, public 
   [[nodiscard]] std::int32_t columnBody(std::size_t column) const { return m_columnBody[column]; }
   [[nodiscard]] std::int64_t faultUs() const { return m_faultUs; }
   [[nodiscard]] std::uint64_t stateHash() const;
+  // Moves an object in the true world (tests: the world drifts from the plan).
+  void displaceObject(std::size_t i, const geometry::Vec2& delta_world);
 
  private:
   void updateHands();

@@ -506,7 +506,19 @@ bool Executive::startGrasp(const planner::PlanStep& step) {
       q = m_qLeft;
     }
     m_handTarget[hand] = p_world;
-    const Eigen::Matrix3d& R = hand == 0 ? m_R_waist_handRight : m_R_waist_handLeft;
+    // Hand orientation: the one a position-only solve reaches at the
+    // preshape point from the current arm (the grasp keeps it throughout).
+    Eigen::Vector3d dirFlat(dirBase.x(), dirBase.y(), 0.0);
+    if (dirFlat.norm() > 1e-9) dirFlat.normalize();
+    control::IkTarget pre;
+    pre.mode = control::IkMode::kPosition;
+    pre.T_base_tip.p = p_base + Eigen::Vector3d(0.0, 0.0, m_settings.grasp.preshapeHeight_m) -
+                       m_settings.grasp.preshapeBack_m * dirFlat;
+    Eigen::Matrix3d R = hand == 0 ? m_R_waist_handRight : m_R_waist_handLeft;
+    if (control::solveIk(arm, pre, q, m_settings.grasp.ik, &m_ikWs, &m_ikResult) == Status::kOk) {
+      control::Pose3 T;
+      if (arm.forward(m_ikResult.q, &T) == Status::kOk) R = T.R;
+    }
     emit(EventType::kGraspBegin, Status::kOk, p_world.x(), p_world.y(), p_world.z(), hand);
     const Status s = m_grasp[hand].start(arm, q, p_base, dirBase, R, m_settings.grasp);
     if (s != Status::kOk) {

@@ -286,6 +286,8 @@ class Executive {
   control::Pose3 m_T_pelvis_waist;
   Eigen::Matrix3d m_R_waist_handRight = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d m_R_waist_handLeft = Eigen::Matrix3d::Identity();
+  control::IkWorkspace m_ikWs;
+  control::IkResult m_ikResult;
   control::GraspSequence m_grasp[2];  // [0] right, [1] left
   bool m_graspActive[2] = {};
   double m_handClose[2] = {};

@@ -50,7 +50,8 @@ struct FootstepSettings {
   double footOffset = 0.09;     // [m] sole centre from the torso path
   double singleSupport = 0.7;   // [s]
   double doubleSupport = 0.1;   // [s] linear ZMP transition
-  double initialHold = 1.0;     // [s] standing before the first transition
+  double initialHold = 1.6;     // [s] standing before the first transition (one preview
+                                // horizon: the first step enters the preview gently)
   double finalHold = 1.6;       // [s] standing at the end (the preview horizon)
 };
 

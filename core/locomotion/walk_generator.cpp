@@ -14,10 +14,11 @@ Status WalkGenerator::start(const WalkPlan* plan, const PreviewGains* gains) {
   }
   m_plan = plan;
   m_gains = gains;
-  const geometry::Vec2 z0 = zmpReferenceAt(*plan, 0.0);
-  NAMO_TRY(m_controller.reset(gains, z0, z0));
+  m_origin_world = zmpReferenceAt(*plan, 0.0);
+  NAMO_TRY(m_controller.reset(gains, {0.0, 0.0}, {0.0, 0.0}));
   for (std::size_t i = 1; i <= gains->count; ++i) {
-    NAMO_TRY(m_controller.setReference(i, zmpReferenceAt(*plan, static_cast<double>(i) * gains->dt)));
+    NAMO_TRY(m_controller.setReference(
+        i, zmpReferenceAt(*plan, static_cast<double>(i) * gains->dt) - m_origin_world));
   }
   m_tick = 0;
   m_lastTick = static_cast<std::int64_t>(std::ceil(plan->duration / gains->dt));
@@ -34,15 +35,15 @@ Status WalkGenerator::tick(WalkSample* sample) {
   if (sample != nullptr) {
     sample->tick = m_tick;
     sample->t = static_cast<double>(m_tick) * dt;
-    sample->zmpReference_world = m_controller.reference();
-    sample->zmpModel_world = m_controller.modelZmp();
-    sample->com_world = {s.x[0], s.y[0]};
+    sample->zmpReference_world = m_controller.reference() + m_origin_world;
+    sample->zmpModel_world = m_controller.modelZmp() + m_origin_world;
+    sample->com_world = geometry::Vec2{s.x[0], s.y[0]} + m_origin_world;
     sample->comVelocity_world = {s.x[1], s.y[1]};
     sample->comAcceleration_world = {s.x[2], s.y[2]};
-    sample->T_world_torso = {s.x[0], s.y[0], torsoYawAt(*m_plan, sample->t)};
+    sample->T_world_torso = {sample->com_world.x, sample->com_world.y, torsoYawAt(*m_plan, sample->t)};
   }
   const double tFuture = static_cast<double>(m_tick + 1 + static_cast<std::int64_t>(m_gains->count)) * dt;
-  m_controller.tick(zmpReferenceAt(*m_plan, tFuture));
+  m_controller.tick(zmpReferenceAt(*m_plan, tFuture) - m_origin_world);
   if (m_tick >= m_lastTick) m_done = true;
   ++m_tick;
   return Status::kOk;

@@ -3,6 +3,9 @@
 // gives the COM, the torso pose and the model ZMP; nothing is stored per
 // tick, so a walk of any length runs in constant memory.
 // The torso carries the COM: torso xy = COM xy, torso yaw from the plan.
+// The controller runs relative to the walk's first ZMP point: the truncated
+// preview sum does not balance the state gain exactly, so absolute world
+// coordinates would leak into the COM as a start-up transient.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +43,7 @@ class WalkGenerator {
   const WalkPlan* m_plan = nullptr;
   const PreviewGains* m_gains = nullptr;
   PreviewController m_controller;
+  geometry::Vec2 m_origin_world;  // first ZMP point [m]
   std::int64_t m_tick = 0;
   std::int64_t m_lastTick = 0;
   bool m_done = true;

@@ -137,7 +137,7 @@ Status placementConnects(PlannerContext& ctx, std::int32_t object, Vec2 delta, V
   extra.poly = ctx.ref(o);
   extra.inflate = ctx.cellInflate();
   extra.range = search::cellRange(ctx.grid->spec(), search::aabbOf(extra.poly), extra.inflate);
-  const search::CellMask ignore = search::CellMask{1} << object;
+  const search::CellMask ignore = (search::CellMask{1} << object) | target.alsoIgnore;
   Status status = Status::kOk;
   if (target.targetLabel != 0 || !extra.covers(ctx.grid->spec(), targetCell)) {
     const std::int32_t endCell = attachPoint(ctx, endTorso, 0, ignore, &extra);
@@ -174,7 +174,7 @@ Status manipSearch(PlannerContext& ctx, ManipWorkspace& ws, std::int32_t robotCe
     search::FreePathQuery q;
     q.start = robotCell;
     q.goal = target.targetCell;
-    q.ignore = bit;
+    q.ignore = bit | target.alsoIgnore;
     bool connected = false;
     NAMO_TRY(connectedFast(ctx, q, &connected));
     if (!connected) return Status::kOk;

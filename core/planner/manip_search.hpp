@@ -56,6 +56,12 @@ struct ManipTarget {
   std::uint16_t targetLabel = 0;      // C_j's label (0 when the target is the goal)
   const std::int32_t* crossing = nullptr;  // heuristic path cells inside the obstacle
   std::size_t crossingCount = 0;
+  // Other movable objects whose regions the heuristic path crosses together
+  // with O_i (no free cell between them): treated as absent in the
+  // connectivity tests, so that O_i is moved out of its share of the way and
+  // the next level moves them (NAMO-PLAN uses this when the strict test,
+  // alsoIgnore = 0, finds nothing).
+  search::CellMask alsoIgnore = 0;
   // Motion directions (unit vectors) already tried for this pair: skipped.
   const Vec2* excludedDirections = nullptr;
   std::size_t excludedCount = 0;

@@ -275,7 +275,18 @@ Status Planner::solveLevel(std::int32_t depth, Pose2 robot, bool* solved) {
       Manipulation m;
       bool found = false;
       NAMO_TRY(manipSearch(m_ctx, m_fx.manip, robotCell, target, &found, &m));
-      if (!found) break;
+      if (!found) {
+        // The crossing may run through several objects with no free cell
+        // between them: then O_i alone never connects C_j. Move it out of
+        // its share of the way, the others counted as absent.
+        search::CellMask others = 0;
+        for (std::int32_t c : h.crossing) others |= m_ctx.grid->mask(c);
+        others &= ~m_ctx.staticMask & ~(search::CellMask{1} << h.object);
+        if (others == 0) break;
+        target.alsoIgnore = others;
+        NAMO_TRY(manipSearch(m_ctx, m_fx.manip, robotCell, target, &found, &m));
+        if (!found) break;
+      }
       const std::size_t stepMark = m_plan.steps.size();
       const std::size_t poseMark = m_plan.poses.size();
       NAMO_TRY(appendNavigate(robot, robotCell, m.grasp.attachCell, m.grasp.torso, true, m.grasp.yaw));

@@ -16,7 +16,7 @@ namespace {
 using common::Status;
 
 // x86-64 value; the lead confirms it on aarch64 (qemu) and Cortex-M7.
-constexpr std::uint64_t kGoldenHash = 0xf699f77883656788ULL;
+constexpr std::uint64_t kGoldenHash = 0x33875904e07aa94dULL;
 
 NavWorkspace g_ws;
 

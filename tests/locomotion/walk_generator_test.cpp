@@ -72,6 +72,34 @@ TEST(WalkGenerator, TurningWalkTracksZmpWithinOneCentimetre) {
   EXPECT_LT(st.finalComError, 0.005);
 }
 
+TEST(WalkGenerator, WalkIsTheSameWhereverItStarts) {
+  // Translation invariance: the same walk 4 m away from the origin gives the
+  // same COM relative to its start (no start-up transient from absolute
+  // coordinates).
+  static PreviewGains gains;
+  ASSERT_EQ(computePreviewGains(PreviewSettings{}, &gains), Status::kOk);
+  static WalkPlan near;
+  static WalkPlan far;
+  ASSERT_EQ(planFootsteps(test_paths::forwardPath({0.0, 0.0, 0.0}, 4, 0), FootstepSettings{}, &near), Status::kOk);
+  ASSERT_EQ(planFootsteps(test_paths::forwardPath({4.0, 3.0, 0.0}, 4, 0), FootstepSettings{}, &far), Status::kOk);
+  WalkGenerator a;
+  WalkGenerator b;
+  ASSERT_EQ(a.start(&near, &gains), Status::kOk);
+  ASSERT_EQ(b.start(&far, &gains), Status::kOk);
+  WalkSample sa;
+  WalkSample sb;
+  double worst = 0.0;
+  double worstStartZmp = 0.0;
+  while (!a.done() && !b.done()) {
+    ASSERT_EQ(a.tick(&sa), Status::kOk);
+    ASSERT_EQ(b.tick(&sb), Status::kOk);
+    worst = std::fmax(worst, geometry::norm((sb.com_world - geometry::Vec2{4.0, 3.0}) - sa.com_world));
+    if (sa.t < FootstepSettings{}.initialHold) worstStartZmp = std::fmax(worstStartZmp, geometry::norm(sb.zmpModel_world - sb.zmpReference_world));
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worstStartZmp, 0.01);
+}
+
 TEST(WalkGenerator, TickingAllocatesNothing) {
   NAMO_REQUIRE_ALLOCATION_COUNTING();
   static PreviewGains gains;

@@ -51,7 +51,7 @@ void check(const synth::Scene& scene, const MarkerFrame& frame, const synth::Tru
       const synth::TrueLabel& t = truth[static_cast<std::size_t>(o.frameIndex[b])];
       if (t.object != static_cast<int>(k) || t.marker != static_cast<int>(b)) {
         ++tally->wrongLabels;
-        if (getenv("DIAG")) {
+        if (tally->wrongLabels <= 10) {  // details of the first few, for diagnosis
           std::printf("wrong: obj %zu matched %zu visible %zu -> truth obj %d marker %d\n", k, o.matchedCount, visible, t.object, t.marker);
           for (std::size_t x = 0; x < scene.templates[k].count; ++x)
             for (std::size_t y = x + 1; y < scene.templates[k].count; ++y)
@@ -70,7 +70,7 @@ void check(const synth::Scene& scene, const MarkerFrame& frame, const synth::Tru
     // Far outside what the noise explains (6 predicted sigma, 1 cm).
     if (angle > 6.0 * o.rotationSigma || offset > 0.01) {
       ++tally->badPoses;
-      if (getenv("DIAG")) std::printf("bad pose: obj %zu matched %zu angle %.4f offset %.4f rms %.5f\n", k, o.matchedCount, angle, offset, o.rmsResidual);
+      if (tally->badPoses <= 10) std::printf("bad pose: obj %zu matched %zu angle %.4f offset %.4f rms %.5f\n", k, o.matchedCount, angle, offset, o.rmsResidual);
     }
   }
 }

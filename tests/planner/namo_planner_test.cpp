@@ -203,9 +203,9 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
     std::uint64_t golden;
   };
   const Case cases[] = {
-      {"figure1", test::figure1, 0x0ULL},
-      {"figure4", test::figure4, 0x0ULL},
-      {"sealed", test::sealedRoom, 0x0ULL},
+      {"figure1", test::figure1, 0x465593b782ec59cfULL},
+      {"figure4", test::figure4, 0x0c982ad98bfa7eecULL},
+      {"sealed", test::sealedRoom, 0x485254a172b50ae2ULL},
   };
   for (const Case& c : cases) {
     Fixture f;
@@ -220,7 +220,7 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
   const std::uint64_t h = hashPlan(*f.plan);
   std::printf("clutter10 seed 7 plan hash 0x%016" PRIx64 "\n", h);
-  EXPECT_EQ(h, 0x0ULL);
+  EXPECT_EQ(h, 0x1ba465d755e8f375ULL);
 }
 
 // Seeded property test: whatever the clutter, a solved plan is valid and

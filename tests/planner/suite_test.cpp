@@ -1,8 +1,10 @@
 // The scene suites on disk (data/scenes/, tests/planner/scenes/): every
-// scene whose name starts with "unsolvable_" must answer no_plan, every
-// other one must be solved with a plan the core checker accepts; each plan
-// must equal its golden file in tests/planner/golden/ (stats.plan_time_us
-// written as 0). NAMO_UPDATE_GOLDEN=1 rewrites the golden files.
+// scene whose name starts with "unsolvable_" must answer no_plan; every
+// hand-made one (not "gen*", the seeded generator's, whose solvability is
+// not known) must be solved; every solved plan must pass the core checker;
+// every plan (whatever its status) must equal its golden file in
+// tests/planner/golden/ (stats.plan_time_us written as 0), so a change of
+// answer shows. NAMO_UPDATE_GOLDEN=1 rewrites the golden files.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,23 +54,35 @@ TEST(PlannerSuite, EverySceneGetsItsExpectedAnswerAndGoldenPlan) {
   auto check = std::make_unique<PlanCheckWorkspace>();
   int solved = 0;
   int noPlan = 0;
+  int errors = 0;
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
     auto scene = std::make_unique<Scene>();
     std::string error;
     ASSERT_TRUE(port::host::loadSceneFile(file, *scene, error)) << error;
     auto plan = std::make_unique<Plan>();
-    ASSERT_EQ(planNamo(*scene, NamoSettings{}, *ws, *plan), common::Status::kOk);
+    const common::Status status = planNamo(*scene, NamoSettings{}, *ws, *plan);
+    // Only running out of the work budget may end a plan in error here.
+    EXPECT_TRUE(status == common::Status::kOk || status == common::Status::kBudgetExhausted)
+        << common::toString(status);
     const std::string name = fs::path(file).filename().string();
     const bool unsolvable = name.rfind("unsolvable_", 0) == 0;
+    const bool generated = name.rfind("gen", 0) == 0;
     if (unsolvable) {
       EXPECT_EQ(plan->status, PlanStatus::kNoPlan);
-      ++noPlan;
-    } else {
-      ASSERT_EQ(plan->status, PlanStatus::kSolved);
+    } else if (!generated) {
+      EXPECT_EQ(plan->status, PlanStatus::kSolved);
+    }
+    if (plan->status == PlanStatus::kSolved) {
       const PlanCheckResult r = checkPlan(*scene, *plan, *check);
       EXPECT_TRUE(r.valid()) << port::host::describePlanCheck(*scene, *plan, r);
       ++solved;
+    } else if (plan->status == PlanStatus::kNoPlan) {
+      ++noPlan;
+    } else {
+      ++errors;
+      std::printf("%s: error %s after %lld expansions\n", name.c_str(), common::toString(plan->error),
+                  static_cast<long long>(plan->stats.expansions));
     }
     plan->stats.planTimeUs = 0;
     const std::string json = port::host::planToJson(*scene, *plan);
@@ -81,7 +95,8 @@ TEST(PlannerSuite, EverySceneGetsItsExpectedAnswerAndGoldenPlan) {
       EXPECT_EQ(json, readFile(golden)) << golden;
     }
   }
-  std::printf("suite: %zu scenes, %d solved, %d no_plan\n", files.size(), solved, noPlan);
+  std::printf("suite: %zu scenes, %d solved (all valid), %d no_plan, %d budget exhausted\n", files.size(),
+              solved, noPlan, errors);
 }
 
 }  // namespace

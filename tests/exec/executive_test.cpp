@@ -1,0 +1,196 @@
+#include "core/exec/executive.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cinttypes>
+#include <cstdio>
+
+#include "firmware/generated/figure1_scene.hpp"
+#include "firmware/main_loop.hpp"
+#include "firmware/sim_plant.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace namo::exec {
+namespace {
+
+using common::Status;
+
+// Hash of the executive's events and commands on the compiled-in Figure 1
+// scene with seed 7 (drift and noise on). The same on every target.
+constexpr std::uint64_t kGoldenFigure1Hash = 0x0ull;
+
+class NullLog final : public port::LogSink {
+ public:
+  void write(port::LogLevel, std::int64_t, const char*) override {}
+};
+
+class CountingSink final : public EventSink {
+ public:
+  void onEvent(const Event& e) override {
+    ++count;
+    if (e.type == EventType::kReplan) ++replans;
+    if (e.type == EventType::kGoalReached) goal = true;
+  }
+  int count = 0;
+  int replans = 0;
+  bool goal = false;
+};
+
+// Static: the workspaces are large (as on the firmware).
+planner::NamoWorkspace25 g_namo;
+locomotion::NavWorkspace g_nav;
+ExecWorkspace g_ws(g_namo, g_nav);
+Executive g_exec;
+firmware::SimPlant g_plant;
+TrackingTemplates g_templates;
+planner::Scene g_scene;
+
+struct RunOutcome {
+  Status status = Status::kInternal;
+  ExecResult result;
+  std::uint64_t hash = 0;
+  firmware::SimCollisions collisions;
+  double trueGoalDistance = 0.0;
+  double chairMoved = 0.0;
+  int events = 0;
+  int replans = 0;
+  std::size_t allocations = 0;
+};
+
+// displaceAfterPlan: moves the chair in the true world right after the
+// first plan, so the plan no longer matches the world.
+RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAfterPlan = {}, bool countAllocations = false) {
+  RunOutcome out;
+  EXPECT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
+  EXPECT_EQ(firmware::generateTemplates(g_scene, seed, &g_templates), Status::kOk);
+  firmware::SimSettings ss;
+  ss.seed = seed;
+  ss.noise = noise;
+  EXPECT_EQ(g_plant.configure(g_scene, g_templates, ss), Status::kOk);
+  CountingSink sink;
+  const ExecSettings es;
+  EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kOk);
+  port::VirtualClock clock;
+  NullLog log;
+  firmware::LoopSettings ls;
+  ls.maxTicks = 200 * 150;  // 150 s
+  firmware::MainLoop loop(ls, {clock, g_plant, g_plant, log, &g_exec, &g_plant});
+  int chair = -1;
+  for (std::size_t i = 0; i < g_scene.objects.size(); ++i)
+    if (g_scene.objects[i].movable) chair = static_cast<int>(i);
+  const geometry::Vec2 chair0 = g_plant.objectCentroid(static_cast<std::size_t>(chair));
+  bool displaced = displaceAfterPlan.x == 0.0 && displaceAfterPlan.y == 0.0;
+  {
+    test::AllocationCounter counter;
+    while (loop.stats().ticks < ls.maxTicks) {
+      out.status = loop.tick();
+      if (out.status != Status::kOk) break;
+      if (!displaced && g_exec.result().plans > 0) {
+        g_plant.displaceObject(static_cast<std::size_t>(chair), displaceAfterPlan);
+        displaced = true;
+      }
+      if (g_exec.finished()) break;
+    }
+    if (countAllocations) out.allocations = counter.count();
+  }
+  out.result = g_exec.result();
+  out.hash = g_exec.hash();
+  out.collisions = g_plant.collisions();
+  out.trueGoalDistance = geometry::norm(g_plant.trueTorso().position() - g_scene.goal);
+  out.chairMoved = geometry::norm(g_plant.objectCentroid(static_cast<std::size_t>(chair)) - chair0);
+  out.events = sink.count;
+  out.replans = sink.replans;
+  return out;
+}
+
+TEST(Executive, Figure1ReachesTheGoalWithDriftAndNoise) {
+  const std::uint64_t seed = 7;
+  std::printf("seed %" PRIu64 "\n", seed);
+  const RunOutcome r = runFigure1(seed, true);
+  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_EQ(r.result.phase, Phase::kDone) << toString(r.result.phase) << " " << common::toString(r.result.status);
+  EXPECT_LE(r.trueGoalDistance, g_scene.goalTolerance);
+  EXPECT_EQ(r.result.manipulations, 1);
+  EXPECT_GT(r.chairMoved, 0.5);
+  EXPECT_EQ(r.collisions.robotTicks, 0);
+  EXPECT_EQ(r.collisions.objectTicks, 0);
+  std::printf("exec time %.1f s, replans %d, events %d, min clearance %.3f m, hash 0x%016" PRIx64 "\n",
+              1e-6 * static_cast<double>(r.result.endUs - r.result.startUs), r.replans, r.events,
+              r.collisions.minRobotClearance, r.hash);
+}
+
+TEST(Executive, SameInputsGiveTheSameBitsAndTheGoldenHash) {
+  const RunOutcome a = runFigure1(7, true);
+  const RunOutcome b = runFigure1(7, true);
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(a.result.endUs, b.result.endUs);
+  EXPECT_EQ(a.hash, kGoldenFigure1Hash) << std::hex << "0x" << a.hash;
+  const RunOutcome c = runFigure1(8, true);
+  EXPECT_NE(a.hash, c.hash) << "the seed must change the run";
+}
+
+TEST(Executive, RunsWithoutHeapAllocation) {
+  NAMO_REQUIRE_ALLOCATION_COUNTING();
+  const RunOutcome r = runFigure1(7, true, {}, true);
+  EXPECT_EQ(r.result.phase, Phase::kDone);
+  EXPECT_EQ(r.allocations, 0u);
+}
+
+TEST(Executive, ReplansWhenTheObjectIsNotWherePlanned) {
+  // The chair is pushed 0.3 m towards the wall after planning.
+  const RunOutcome r = runFigure1(7, true, {0.0, 0.3});
+  EXPECT_GE(r.replans, 1);
+  EXPECT_EQ(r.result.phase, Phase::kDone) << common::toString(r.result.status);
+  EXPECT_LE(r.trueGoalDistance, g_scene.goalTolerance);
+  EXPECT_EQ(r.collisions.robotTicks, 0);
+  EXPECT_EQ(r.collisions.objectTicks, 0);
+}
+
+TEST(Executive, RefusesInconsistentSettings) {
+  ASSERT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
+  ASSERT_EQ(firmware::generateTemplates(g_scene, 1, &g_templates), Status::kOk);
+  CountingSink sink;
+  ExecSettings es;
+  es.controlPeriodUs = 4000;  // preview.dt stays 5 ms
+  EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
+  es = ExecSettings{};
+  es.localisationGain = 0.0;
+  EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
+  TrackingTemplates wrong = g_templates;
+  wrong.objectCount = 1;
+  EXPECT_EQ(g_exec.configure(g_scene, wrong, ExecSettings{}, &g_ws, &sink), Status::kInvalidArgument);
+  EXPECT_EQ(g_exec.configure(g_scene, g_templates, ExecSettings{}, &g_ws, nullptr), Status::kInvalidArgument);
+}
+
+TEST(Executive, TrackerSeesEveryBodyOfThePlant) {
+  ASSERT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
+  ASSERT_EQ(firmware::generateTemplates(g_scene, 3, &g_templates), Status::kOk);
+  firmware::SimSettings ss;
+  ss.seed = 3;
+  ss.markerDropout = 0.0;
+  ss.occlusionNearRobot = 0.0;
+  ss.frameDropout = 0.0;
+  ASSERT_EQ(g_plant.configure(g_scene, g_templates, ss), Status::kOk);
+  WorldEstimate world;
+  ASSERT_EQ(world.configure(g_templates, perception::LabelSettings{}), Status::kOk);
+  static perception::MarkerFrame frame;
+  static perception::LabelWorkspace ws;
+  ASSERT_EQ(g_plant.poll(0, &frame), Status::kOk);
+  ASSERT_EQ(world.update(frame, 0, &ws), Status::kOk);
+  EXPECT_TRUE(world.robotSeenThisFrame());
+  EXPECT_NEAR(world.robot().pose.x, g_scene.robot.start.x, 0.005);
+  EXPECT_NEAR(world.robot().pose.y, g_scene.robot.start.y, 0.005);
+  EXPECT_NEAR(world.robot().pose.yaw, g_scene.robot.start.yaw, 0.02);
+  for (std::size_t i = 0; i < g_scene.objects.size(); ++i) {
+    if (!g_scene.objects[i].movable) continue;
+    EXPECT_GE(world.object(i).lastSeenUs, 0) << i;
+    // Not moved since the start: the estimated motion keeps the footprint in place.
+    for (std::size_t k = 0; k < g_scene.objects[i].footprint.size(); ++k) {
+      const geometry::Vec2 p = g_scene.objects[i].footprint[k];
+      EXPECT_LT(geometry::norm(world.object(i).pose.apply(p) - p), 0.01) << i << " vertex " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace namo::exec
