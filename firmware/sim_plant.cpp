@@ -355,7 +355,10 @@ double SimPlant::railForce(int h, double* grip) const {
     if (out > 0.08) continue;
     const double rail = std::fmin(std::fmax(m_settings.handHeight, o.zMin), o.zMax);
     double f = 0.0;
-    if (out <= 0.07 && m_hand[h].z() < rail) f += 500.0 * (rail - m_hand[h].z());
+    // Pressing down on the rail (while the hand still moves down; resting
+    // on it loads the wrist no further).
+    if (out <= 0.07 && m_hand[h].z() < rail && m_hand[h].z() < m_handPrev[h].z() - 1e-6)
+      f += 500.0 * (rail - m_hand[h].z());
     if (out <= 0.0) f += 500.0 * insideDepth(hull, p);
     force += f;
     const double close = m_cmd.handClose[h];
@@ -392,7 +395,7 @@ void SimPlant::updateHeld() {
     int mask = 0;
     std::int32_t object = -1;
     for (int h = 0; h < 2; ++h) {
-      if (grip[h] < 4.0) continue;
+      if (grip[h] < 3.0) continue;
       // The object the hand is on.
       const Vec2 p{m_hand[h].x(), m_hand[h].y()};
       for (std::size_t i = 0; i < m_scene.objects.size(); ++i) {
@@ -419,7 +422,7 @@ void SimPlant::updateHeld() {
     return;
   }
   // Held: the grip is kept while the hands stay closed.
-  const double needClose = 0.5;
+  const double needClose = 0.35;
   const bool keep = ((m_heldHands & 1) == 0 || m_cmd.handClose[0] >= needClose) &&
                     ((m_heldHands & 2) == 0 || m_cmd.handClose[1] >= needClose);
   const std::size_t obj = static_cast<std::size_t>(m_held);
@@ -459,13 +462,18 @@ void SimPlant::updateHeld() {
   }
 }
 
+// The robot's body: the safety cylinder of the scene (radius) covers the
+// torso plus its lateral walking sway and tracking error; the body itself
+// is kBodyMargin narrower.
+constexpr double kBodyMargin = 0.05;
+
 void SimPlant::checkCollisions() {
   const double r = m_scene.robot.radius;
   const Vec2 t = m_true.position();
   bool robotHit = false;
   const geometry::Box2& b = m_scene.bounds;
   const double wall = std::fmin(std::fmin(t.x - b.min.x, b.max.x - t.x), std::fmin(t.y - b.min.y, b.max.y - t.y));
-  if (wall < r - 0.02) robotHit = true;
+  if (wall < r - kBodyMargin) robotHit = true;
   geometry::Polygon held;
   if (m_held >= 0) movedHull(m_hull[m_held], m_motion[m_held], &held);
   bool objectHit = false;
@@ -475,7 +483,7 @@ void SimPlant::checkCollisions() {
     movedHull(m_hull[i], m_motion[i], &hull);
     const double d = locomotion::pointPolygonDistance(t, hull);
     if (d - r < m_collisions.minRobotClearance) m_collisions.minRobotClearance = d - r;
-    if (d < r - 0.02) robotHit = true;
+    if (d < r - kBodyMargin) robotHit = true;
     if (m_held >= 0 && overlapping(held, hull, 0.001)) objectHit = true;
   }
   if (robotHit) ++m_collisions.robotTicks;

@@ -11,7 +11,7 @@
 // Objects: a grasped object moves with the hand(s) as a planar rigid body
 // on casters (one hand: translation; two hands: the pose of the hand pair).
 // Grasping: each movable object has a rail at hand height around its
-// outline; a hand pressing on it (down) or into the outline (forward) feels
+// outline; a hand pressing down on it or into the outline (forward) feels
 // 500 N/m; a closing hand on the rail grips (grip force grows with closure)
 // and the object is held while the grip lasts.
 // Sensors: the foot ZMP is the cart-table ZMP of the commanded torso
@@ -83,7 +83,7 @@ struct SimSettings {
 
 // Collision accounting of the true world.
 struct SimCollisions {
-  std::int64_t robotTicks = 0;      // ticks with the robot disc (radius - 2 cm) in an object or out of bounds
+  std::int64_t robotTicks = 0;      // ticks with the robot body (radius - 5 cm: the cylinder covers walking sway) in an object or out of bounds
   std::int64_t objectTicks = 0;     // ticks with two footprints overlapping
   double minRobotClearance = 1e9;   // [m] torso centre to the nearest footprint minus radius
   std::int64_t firstUs = -1;

@@ -31,6 +31,7 @@ enum class EventType : std::uint8_t {
   kFailed = 16,        // the executive stops (status says why)
   kIkWarning = 17,     // an arm solve did not converge (status; a = error [m])
   kObjectLost = 18,    // an object needed by the next step has not been seen recently (a = age [s])
+  kGripLost = 19,      // a holding hand lost its grip during a carry: stop, release, replan
 };
 
 [[nodiscard]] const char* toString(EventType type);

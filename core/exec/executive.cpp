@@ -62,6 +62,7 @@ const char* toString(EventType type) {
     case EventType::kFailed: return "failed";
     case EventType::kIkWarning: return "ik_warning";
     case EventType::kObjectLost: return "object_lost";
+    case EventType::kGripLost: return "grip_lost";
   }
   return "?";
 }
@@ -144,6 +145,10 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_odomCount = 0;
   m_odomHead = 0;
   m_waitStartUs = -1;
+  m_forceReplan = false;
+  m_gripLostTicks = 0;
+  m_finalRetries = 0;
+  m_ikWarned = false;
   for (Pose2& e : m_expected) e = Pose2{};
 
   NAMO_TRY(locomotion::computePreviewGains(settings.preview, &workspace->gains));
@@ -155,9 +160,10 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   NAMO_TRY(control::Chain::build(gen::kPelvisToRightWrist, &m_pelvisToRight));
   NAMO_TRY(control::Chain::build(gen::kPelvisToWaist, &m_pelvisToWaist));
   NAMO_TRY(control::Chain::build(gen::kWaistToRightWrist, &m_waistToRight));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToLeftWrist, &m_pelvisToLeft));
   NAMO_TRY(control::Chain::build(gen::kWaistToLeftWrist, &m_waistToLeft));
   if (m_pelvisToRight.dof() != 10 || m_waistToRight.dof() != 7 || m_waistToLeft.dof() != 7 ||
-      m_pelvisToWaist.dof() != 3) {
+      m_pelvisToWaist.dof() != 3 || m_pelvisToLeft.dof() != 10) {
     return Status::kInvalidArgument;
   }
   // Ready posture: arms forward, elbows bent (hands in front of the torso).
@@ -334,7 +340,8 @@ void Executive::buildObstacles(std::int32_t skip) {
 // --- actions ---------------------------------------------------------------
 
 void Executive::nextAction() {
-  if (!m_havePlan) {
+  if (!m_havePlan || m_forceReplan) {
+    m_forceReplan = false;
     if (!replan()) return;
   }
   const planner::Plan& plan = m_ws->plan;
@@ -478,8 +485,6 @@ bool Executive::startGrasp(const planner::PlanStep& step) {
   const Vec2 c = centroidOf(m_scene.objects[obj].footprint);
   const Vec2 delta = m_world.object(obj).pose.apply(c) - m_expected[obj].apply(c);
   const Pose2 torso = torsoEstimate();
-  const control::Pose3 T_world_waist = pelvisPose(torso) * m_T_pelvis_waist;
-  const control::Pose3 T_waist_world = T_world_waist.inverse();
   // Hand per contact: small objects the right hand; large ones by side.
   int handOfContact[2] = {0, 1};
   if (step.contactCount == 2) {
@@ -491,46 +496,71 @@ bool Executive::startGrasp(const planner::PlanStep& step) {
     }
   }
   m_graspActive[0] = m_graspActive[1] = false;
+  m_graspPending[0] = m_graspPending[1] = false;
   for (std::uint8_t k = 0; k < step.contactCount && k < 2; ++k) {
     const int hand = handOfContact[k];
-    const Eigen::Vector3d p_world(step.contacts[k].x + delta.x, step.contacts[k].y + delta.y, step.contacts[k].z);
-    const Eigen::Vector3d p_base = T_waist_world.apply(p_world);
-    Eigen::Vector3d dirWorld(p_world.x() - torso.x, p_world.y() - torso.y, 0.0);
-    if (dirWorld.norm() < 1e-6) dirWorld = Eigen::Vector3d(1.0, 0.0, 0.0);
-    const Eigen::Vector3d dirBase = T_waist_world.R * dirWorld;
-    control::JointVector q = control::JointVector::Zero();
-    const control::Chain& arm = hand == 0 ? m_waistToRight : m_waistToLeft;
-    if (hand == 0) {
-      for (int i = 0; i < 7; ++i) q(i) = m_qRight(3 + i);
-    } else {
-      q = m_qLeft;
-    }
-    m_handTarget[hand] = p_world;
-    // Hand orientation: the one a position-only solve reaches at the
-    // preshape point from the current arm (the grasp keeps it throughout).
-    Eigen::Vector3d dirFlat(dirBase.x(), dirBase.y(), 0.0);
-    if (dirFlat.norm() > 1e-9) dirFlat.normalize();
-    control::IkTarget pre;
-    pre.mode = control::IkMode::kPosition;
-    pre.T_base_tip.p = p_base + Eigen::Vector3d(0.0, 0.0, m_settings.grasp.preshapeHeight_m) -
-                       m_settings.grasp.preshapeBack_m * dirFlat;
-    Eigen::Matrix3d R = hand == 0 ? m_R_waist_handRight : m_R_waist_handLeft;
-    if (control::solveIk(arm, pre, q, m_settings.grasp.ik, &m_ikWs, &m_ikResult) == Status::kOk) {
-      control::Pose3 T;
-      if (arm.forward(m_ikResult.q, &T) == Status::kOk) R = T.R;
-    }
-    emit(EventType::kGraspBegin, Status::kOk, p_world.x(), p_world.y(), p_world.z(), hand);
-    const Status s = m_grasp[hand].start(arm, q, p_base, dirBase, R, m_settings.grasp);
-    if (s != Status::kOk) {
-      emit(EventType::kGraspEnd, s, 0.0, 0.0, 0.0, hand);
-      fail(s);
-      return false;
-    }
-    m_graspActive[hand] = true;
+    m_graspContact_world[hand] =
+        Eigen::Vector3d(step.contacts[k].x + delta.x, step.contacts[k].y + delta.y, step.contacts[k].z);
+    m_graspPending[hand] = true;
   }
   m_standPose = torso;
+  // The right hand first (with the waist), then the left with the waist held.
+  if (!startHand(m_graspPending[0] ? 0 : 1)) return false;
   m_phase = Phase::kGrasp;
   m_phaseStartUs = m_nowUs;
+  return true;
+}
+
+bool Executive::startHand(int hand) {
+  m_graspPending[hand] = false;
+  const Pose2 torso = m_standPose;
+  const control::Pose3 T_world_pelvis = pelvisPose(torso);
+  const control::Pose3 T_pelvis_world = T_world_pelvis.inverse();
+  const Eigen::Vector3d& p_world = m_graspContact_world[hand];
+  const Eigen::Vector3d p_base = T_pelvis_world.apply(p_world);
+  Eigen::Vector3d dirWorld(p_world.x() - torso.x, p_world.y() - torso.y, 0.0);
+  if (dirWorld.norm() < 1e-6) dirWorld = Eigen::Vector3d(1.0, 0.0, 0.0);
+  const Eigen::Vector3d dirBase = T_pelvis_world.R * dirWorld;
+  // Chains from the pelvis: the waist helps the reach (the right hand's
+  // solve moves it; the left hand's holds it where the right one left it).
+  const control::Chain& arm = hand == 0 ? m_pelvisToRight : m_pelvisToLeft;
+  control::JointVector q = control::JointVector::Zero();
+  for (int i = 0; i < 3; ++i) q(i) = m_qRight(i);
+  for (int i = 0; i < 7; ++i) q(3 + i) = hand == 0 ? m_qRight(3 + i) : m_qLeft(i);
+  control::GraspSettings gs = m_settings.grasp;
+  // The left hand's solve may move the waist too (its reach needs it); the
+  // right hand, already closed, follows within the grip's tolerance.
+  const bool holdWaist = false;
+  if (holdWaist) {
+    gs.ik.heldMask |= 0x7u;
+    gs.trackingIk.heldMask |= 0x7u;
+  }
+  m_handTarget[hand] = p_world;
+  // Hand orientation: the one a position-only solve reaches at the
+  // preshape point from the current arm (the grasp keeps it throughout).
+  Eigen::Vector3d dirFlat(dirBase.x(), dirBase.y(), 0.0);
+  if (dirFlat.norm() > 1e-9) dirFlat.normalize();
+  control::IkTarget pre;
+  pre.mode = control::IkMode::kPosition;
+  pre.T_base_tip.p =
+      p_base + Eigen::Vector3d(0.0, 0.0, gs.preshapeHeight_m) - gs.preshapeBack_m * dirFlat;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  {
+    control::Pose3 T;
+    if (arm.forward(q, &T) == Status::kOk) R = T.R;
+  }
+  if (control::solveIk(arm, pre, q, gs.ik, &m_ikWs, &m_ikResult) == Status::kOk) {
+    control::Pose3 T;
+    if (arm.forward(m_ikResult.q, &T) == Status::kOk) R = T.R;
+  }
+  emit(EventType::kGraspBegin, Status::kOk, p_world.x(), p_world.y(), p_world.z(), hand);
+  const Status s = m_grasp[hand].start(arm, q, p_base, dirBase, R, gs);
+  if (s != Status::kOk) {
+    emit(EventType::kGraspEnd, s, 0.0, 0.0, 0.0, hand);
+    fail(s);
+    return false;
+  }
+  m_graspActive[hand] = true;
   return true;
 }
 
@@ -543,10 +573,13 @@ void Executive::startCarry() {
   // Grasp offsets in the torso frame, from the arm angles that closed.
   control::Pose3 T_pr;
   control::Pose3 T_wl;
+  control::JointVector qL = control::JointVector::Zero();
+  for (int i = 0; i < 3; ++i) qL(i) = m_qRight(i);
+  for (int i = 0; i < 7; ++i) qL(3 + i) = m_qLeft(i);
   (void)m_pelvisToRight.forward(m_qRight, &T_pr);
-  (void)m_waistToLeft.forward(m_qLeft, &T_wl);
+  (void)m_pelvisToLeft.forward(qL, &T_wl);
   m_T_torso_hand[0] = T_pr;
-  m_T_torso_hand[1] = m_T_pelvis_waist * T_wl;
+  m_T_torso_hand[1] = T_wl;
   for (control::Compliance& c : m_compliance) c.reset();
   if (m_fixedHands.init(m_pelvisToRight, m_pelvisToWaist, m_waistToLeft, m_qRight, m_qLeft, m_settings.fixedHands) !=
       Status::kOk) {
@@ -671,6 +704,20 @@ void Executive::tickWalk(const ExecSensors& sensors, ExecCommand* command) {
     targets.T_world_right = P * m_T_torso_hand[0];
     targets.T_world_left = P * m_T_torso_hand[1];
     const bool held[2] = {m_graspActive[0], m_graspActive[1]};
+    // The grip must last: a hand that lost its object stops the carry.
+    bool gripOk = true;
+    for (int h = 0; h < 2; ++h) {
+      if (held[h] && sensors.fingerForce[h] < 0.5 * m_settings.grasp.fingerForceThreshold_N) gripOk = false;
+    }
+    m_gripLostTicks = gripOk ? 0 : m_gripLostTicks + 1;
+    if (m_gripLostTicks > 10) {
+      emit(EventType::kGripLost, Status::kNotSeen);
+      m_forceReplan = true;
+      m_standPose = torsoEstimate();
+      startRelease();
+      standing(command);
+      return;
+    }
     const double dt = m_settings.preview.dt;
     for (int h = 0; h < 2; ++h) {
       if (!held[h]) continue;
@@ -714,9 +761,9 @@ void Executive::tickGrasp(const ExecSensors& sensors, ExecCommand* command) {
     control::GraspCommand gc;
     const Status s = m_grasp[h].tick(in, &gc);
     if (h == 0) {
-      for (int i = 0; i < 7; ++i) m_qRight(3 + i) = gc.q(i);
+      for (int i = 0; i < 10; ++i) m_qRight(i) = gc.q(i);
     } else {
-      for (int i = 0; i < 7; ++i) m_qLeft(i) = gc.q(i);
+      for (int i = 0; i < 7; ++i) m_qLeft(i) = gc.q(3 + i);
     }
     m_handClose[h] = gc.handClosure;
     if (s != Status::kOk || gc.phase == control::GraspPhase::kFailed) {
@@ -728,6 +775,10 @@ void Executive::tickGrasp(const ExecSensors& sensors, ExecCommand* command) {
     if (gc.phase != control::GraspPhase::kDone) allDone = false;
   }
   standing(command);
+  if (allDone && m_graspPending[1]) {
+    (void)startHand(1);
+    return;
+  }
   if (allDone) {
     emit(EventType::kGraspEnd, Status::kOk);
     m_ikWarned = false;

@@ -218,6 +218,7 @@ class Executive {
   [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
   [[nodiscard]] bool startWalk(Phase phase);
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
+  [[nodiscard]] bool startHand(int hand);
   void startCarry();
   void startRelease();
   void finishStep();
@@ -260,6 +261,8 @@ class Executive {
   geometry::Pose2 m_feetWorld[2];  // current foot poses (world), [0] left
   double m_footLift[2] = {};
   int m_finalRetries = 0;
+  int m_gripLostTicks = 0;
+  bool m_forceReplan = false;
   bool m_ikWarned = false;
 
   // Walking.
@@ -275,6 +278,7 @@ class Executive {
   // Arms.
   control::Chain m_pelvisToRight;  // waist + right arm
   control::Chain m_pelvisToWaist;
+  control::Chain m_pelvisToLeft;   // waist + left arm (grasping)
   control::Chain m_waistToRight;
   control::Chain m_waistToLeft;
   control::JointVector m_readyRight = control::JointVector::Zero();
@@ -290,6 +294,8 @@ class Executive {
   control::IkResult m_ikResult;
   control::GraspSequence m_grasp[2];  // [0] right, [1] left
   bool m_graspActive[2] = {};
+  bool m_graspPending[2] = {};       // started after the other hand closed
+  Eigen::Vector3d m_graspContact_world[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   double m_handClose[2] = {};
   control::FixedHandsController m_fixedHands;
   control::FixedHandsWorkspace m_fixedWs;

@@ -312,6 +312,17 @@ Status Planner::solveLevel(std::int32_t depth, Pose2 robot, bool* solved) {
 
 }  // namespace
 
+double resolutionToFit(const geometry::Box2& bounds, double resolution, std::size_t cells) {
+  const double w = bounds.max.x - bounds.min.x;
+  const double h = bounds.max.y - bounds.min.y;
+  if (!std::isfinite(w) || !std::isfinite(h) || !(resolution > 0.0)) return resolution;
+  double res = resolution;
+  for (int i = 0; i < 200 && std::ceil(w / res) * std::ceil(h / res) > static_cast<double>(cells); ++i) {
+    res = resolution + 0.005 * (i + 1);
+  }
+  return res;
+}
+
 Status planNamo(const Scene& scene, const NamoSettings& settings, NamoWorkspaceBase& workspace, Plan& plan) {
   plan.status = PlanStatus::kError;
   plan.error = Status::kOk;

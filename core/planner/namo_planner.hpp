@@ -112,6 +112,11 @@ using NamoWorkspace100 = NamoWorkspace<limits::kGridCells100>;
 [[nodiscard]] common::Status prepareWorld(const Scene& scene, const NamoSettings& settings,
                                           NamoWorkspaceBase& workspace, PlannerContext* ctx);
 
+// The smallest resolution [m], from `resolution` up in 5 mm steps (at most
+// 1 m), whose grid over bounds fits `cells`: how hosts plan scenes larger
+// than their workspace preset instead of refusing them.
+[[nodiscard]] double resolutionToFit(const geometry::Box2& bounds, double resolution, std::size_t cells);
+
 // Plans for scene into plan (cleared first). The return value is kOk when
 // plan holds an answer (solved or no_plan); otherwise it is the error that
 // plan.error also holds (plan.status == kError). plan.stats.expansions is

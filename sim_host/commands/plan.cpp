@@ -21,6 +21,7 @@ struct PlanArgs {
   std::string scene;
   std::string output;
   double resolution = 0.05;
+  bool resolutionGiven = false;
   long long budget = 0;
   int maxDepth = -1;
   bool quiet = false;
@@ -56,7 +57,10 @@ void registerCommand_plan(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plan", "plan a NAMO scene (NAMO-PLAN) and write the plan");
   cmd->add_option("scene", args->scene, "scene file (*.scene.json)")->required();
   cmd->add_option("-o,--output", args->output, "plan file to write (default: stdout)");
-  cmd->add_option("--resolution", args->resolution, "grid resolution [m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--resolution", args->resolution,
+                  "grid resolution [m] (default 0.05, coarser when a large scene needs it)")
+      ->check(CLI::PositiveNumber)
+      ->each([args](const std::string&) { args->resolutionGiven = true; });
   cmd->add_option("--budget", args->budget, "work budget in expansions (default: planner's)");
   cmd->add_option("--max-depth", args->maxDepth, "most manipulations in a plan (default: planner's)");
   cmd->add_flag("-q,--quiet", args->quiet, "no summary on stderr");
@@ -70,6 +74,19 @@ void registerCommand_plan(CLI::App& app) {
     }
     planner::NamoSettings settings;
     settings.resolution = args->resolution;
+    if (!args->resolutionGiven) {
+      // A scene larger than the biggest preset (100 m^2 at 5 cm) is planned
+      // on a coarser grid rather than refused: the smallest resolution, in
+      // 5 mm steps, whose grid fits.
+      const double res = planner::resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells100);
+      if (res != settings.resolution) {
+        if (!args->quiet) {
+          std::fprintf(stderr, "%s: more than %zu cells at %.3f m: planning at %.3f m\n", args->scene.c_str(),
+                       limits::kGridCells100, settings.resolution, res);
+        }
+        settings.resolution = res;
+      }
+    }
     if (args->budget > 0) settings.maxExpansions = args->budget;
     if (args->maxDepth >= 0) settings.maxDepth = args->maxDepth;
     auto plan = std::make_unique<planner::Plan>();

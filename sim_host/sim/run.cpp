@@ -156,6 +156,8 @@ struct TrajRow {
   Pose2 trueTorso;            // live only
   Vec2 heldCentroid;          // live only (true)
   std::int32_t held = -1;
+  Eigen::Vector3d handR = Eigen::Vector3d::Zero();  // live only (true)
+  Eigen::Vector3d handL = Eigen::Vector3d::Zero();
 };
 
 class TrajectoryTap final : public firmware::SetpointSink {
@@ -168,6 +170,8 @@ class TrajectoryTap final : public firmware::SetpointSink {
     if (m_plant != nullptr) {
       r.trueTorso = m_plant->trueTorso();
       r.held = m_plant->heldObject();
+      r.handR = m_plant->hand(0);
+      r.handL = m_plant->hand(1);
       if (r.held >= 0) r.heldCentroid = m_plant->objectCentroid(static_cast<std::size_t>(r.held));
     }
     rows.push_back(r);
@@ -210,12 +214,15 @@ void writeTrajectoryCsv(const std::string& path, const std::vector<TrajRow>& row
 void writeTruthCsv(const std::string& path, const std::vector<TrajRow>& rows) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) return;
-  std::fprintf(f, "t,true_x,true_y,true_yaw,est_x,est_y,est_yaw,held,held_cx,held_cy\n");
+  std::fprintf(f, "t,true_x,true_y,true_yaw,est_x,est_y,est_yaw,held,held_cx,held_cy,hand_r_x,hand_r_y,hand_r_z,"
+                  "hand_l_x,hand_l_y,hand_l_z,close_r\n");
   for (std::size_t i = 0; i < rows.size(); i += 4) {
     const TrajRow& r = rows[i];
-    std::fprintf(f, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f,%.6f\n", 1e-6 * static_cast<double>(r.c.timeUs),
-                 r.trueTorso.x, r.trueTorso.y, r.trueTorso.yaw, r.c.T_world_torso.x, r.c.T_world_torso.y,
-                 r.c.T_world_torso.yaw, r.held, r.heldCentroid.x, r.heldCentroid.y);
+    std::fprintf(f, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f\n",
+                 1e-6 * static_cast<double>(r.c.timeUs), r.trueTorso.x, r.trueTorso.y, r.trueTorso.yaw,
+                 r.c.T_world_torso.x, r.c.T_world_torso.y, r.c.T_world_torso.yaw, r.held, r.heldCentroid.x,
+                 r.heldCentroid.y, r.handR.x(), r.handR.y(), r.handR.z(), r.handL.x(), r.handL.y(), r.handL.z(),
+                 r.c.handClose[0]);
   }
   std::fclose(f);
 }

@@ -61,7 +61,10 @@ TEST(PlannerSuite, EverySceneGetsItsExpectedAnswerAndGoldenPlan) {
     std::string error;
     ASSERT_TRUE(port::host::loadSceneFile(file, *scene, error)) << error;
     auto plan = std::make_unique<Plan>();
-    const common::Status status = planNamo(*scene, NamoSettings{}, *ws, *plan);
+    // As `namo plan` does: scenes beyond the 100 m^2 preset on a coarser grid.
+    NamoSettings settings;
+    settings.resolution = resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells100);
+    const common::Status status = planNamo(*scene, settings, *ws, *plan);
     // Only running out of the work budget may end a plan in error here.
     EXPECT_TRUE(status == common::Status::kOk || status == common::Status::kBudgetExhausted)
         << common::toString(status);
