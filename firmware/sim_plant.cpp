@@ -237,6 +237,14 @@ Status SimPlant::configure(const planner::Scene& scene, const exec::TrackingTemp
   m_cmd.T_odom_foot[1] = scene.robot.start.compose({0.0, -0.09, 0.0});
   m_held = -1;
   m_heldHands = 0;
+  m_nowUs = 0;
+  m_zmpOdom = scene.robot.start.position();
+  for (int h = 0; h < 2; ++h) {
+    m_grip[h] = 0.0;
+    for (int k = 0; k < 3; ++k) m_wrist[h][k] = 0.0;
+  }
+  for (Vec2& c : m_cmdHistory) c = Vec2{};
+  m_T_hands_object = Pose2{};
   m_collisions = SimCollisions{};
   m_frameIndex = 0;
   m_faultUs = -1;

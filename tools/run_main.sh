@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
-# The main job: set up, build, then plan the paper's Figure 4 scene (a table
-# pulled with both hands and a chair pushed), check the plan with the
-# project's own checker and draw it. Outputs in out/figure4/.
+# The main job: set up, build, then run the host simulation of the paper's
+# Figure 4 scene (a table pulled with both hands, a chair pushed): perceive,
+# plan, walk, grasp, move the objects, reach the goal. Also checks the plan
+# with the project's own checker. Outputs in out/figure4/ (run/ holds the
+# simulation: plan.json, run.trc, events, CSV trajectories, pictures).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 tools/setup.sh host
 cmake --preset host >/dev/null
 cmake --build --preset host -j "$(nproc)" --target namo
-scene=data/scenes/figure4.scene.json
+scene=data/scenes/figure4_table_chair.scene.json
 out=out/figure4
 mkdir -p "$out"
 build/host/bin/namo plan "$scene" -o "$out/plan.json"
 build/host/bin/namo check "$scene" "$out/plan.json"
 build/host/bin/namo render "$scene" "$out/plan.json" -o "$out/plan.png"
 build/host/bin/namo render "$scene" "$out/plan.json" -o "$out/plan.svg"
-echo "main: plan, check and pictures in $out/"
+build/host/bin/namo sim "$scene" -o "$out/run" --seed 12
+build/host/bin/namo replay "$out/run"
+echo "main: plan, check, pictures and the simulated run in $out/"

@@ -187,6 +187,14 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_R_waist_handLeft = T.R;
   m_handClose[0] = m_handClose[1] = 0.0;
   m_graspActive[0] = m_graspActive[1] = false;
+  m_graspPending[0] = m_graspPending[1] = false;
+  m_handTarget[0].setZero();
+  m_handTarget[1].setZero();
+  m_sample = locomotion::WalkSample{};
+  m_carrying = false;
+  m_footLift[0] = m_footLift[1] = 0.0;
+  m_nowUs = 0;
+  m_phaseStartUs = 0;
   // Initial feet beside the start pose.
   const Pose2 s = scene.robot.start;
   m_feetWorld[0] = s.compose({0.0, settings.footsteps.footOffset, 0.0});
@@ -513,6 +521,7 @@ bool Executive::startGrasp(const planner::PlanStep& step) {
 
 bool Executive::startHand(int hand) {
   m_graspPending[hand] = false;
+  if (hand == 1 && m_graspActive[0]) (void)m_pelvisToRight.forward(m_qRight, &m_T_pelvis_rightHold);
   const Pose2 torso = m_standPose;
   const control::Pose3 T_world_pelvis = pelvisPose(torso);
   const control::Pose3 T_pelvis_world = T_world_pelvis.inverse();
@@ -761,9 +770,26 @@ void Executive::tickGrasp(const ExecSensors& sensors, ExecCommand* command) {
     control::GraspCommand gc;
     const Status s = m_grasp[h].tick(in, &gc);
     if (h == 0) {
-      for (int i = 0; i < 10; ++i) m_qRight(i) = gc.q(i);
+      // Once closed, the right arm is held by the re-solve below while the left grasps.
+      if (!(gc.phase == control::GraspPhase::kDone && m_graspActive[1])) {
+        for (int i = 0; i < 10; ++i) m_qRight(i) = gc.q(i);
+      }
     } else {
+      // The left solve moves the waist too; the closed right hand keeps its
+      // grasp pose by an arm re-solve with the new waist held.
+      for (int i = 0; i < 3; ++i) m_qRight(i) = gc.q(i);
       for (int i = 0; i < 7; ++i) m_qLeft(i) = gc.q(3 + i);
+      if (m_graspActive[0]) {
+        control::IkTarget t;
+        t.mode = control::IkMode::kPose;
+        t.T_base_tip = m_T_pelvis_rightHold;
+        control::IkSettings ik = m_settings.grasp.trackingIk;
+        ik.heldMask |= 0x7u;
+        if (control::solveIk(m_pelvisToRight, t, m_qRight, ik, &m_ikWs, &m_ikResult) != Status::kOk) {
+          ++m_result.ikWarnings;
+        }
+        m_qRight = m_ikResult.q;
+      }
     }
     m_handClose[h] = gc.handClosure;
     if (s != Status::kOk || gc.phase == control::GraspPhase::kFailed) {

@@ -108,6 +108,8 @@ struct ExecSettings {
     locomotion::NavSettings s;
     s.expansionBudget = 60000;
     s.heuristicWeight = 2.0;
+    // 1.5 cm beyond the checker's radius - 1 cm: room for the walking sway.
+    s.clearanceMargin = 0.015;
     return s;
   }
 };
@@ -291,6 +293,7 @@ class Executive {
   Eigen::Matrix3d m_R_waist_handRight = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d m_R_waist_handLeft = Eigen::Matrix3d::Identity();
   control::IkWorkspace m_ikWs;
+  control::Pose3 m_T_pelvis_rightHold;  // the closed right hand while the left grasps
   control::IkResult m_ikResult;
   control::GraspSequence m_grasp[2];  // [0] right, [1] left
   bool m_graspActive[2] = {};

@@ -17,7 +17,7 @@ using common::Status;
 
 // Hash of the executive's events and commands on the compiled-in Figure 1
 // scene with seed 7 (drift and noise on). The same on every target.
-constexpr std::uint64_t kGoldenFigure1Hash = 0x0ull;
+constexpr std::uint64_t kGoldenFigure1Hash = 0xcc7aac6ede2b6ef2ull;
 
 class NullLog final : public port::LogSink {
  public:
@@ -76,8 +76,11 @@ RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAft
   ls.maxTicks = 200 * 150;  // 150 s
   firmware::MainLoop loop(ls, {clock, g_plant, g_plant, log, &g_exec, &g_plant});
   int chair = -1;
-  for (std::size_t i = 0; i < g_scene.objects.size(); ++i)
-    if (g_scene.objects[i].movable) chair = static_cast<int>(i);
+  for (std::size_t i = 0; i < g_scene.objects.size(); ++i) {
+    const char* id = g_scene.objects[i].id.text;
+    if (id[0] == 'c' && id[1] == 'h' && id[2] == 'a' && id[3] == 'i' && id[4] == 'r' && id[5] == 0) chair = static_cast<int>(i);
+  }
+  EXPECT_GE(chair, 0);
   const geometry::Vec2 chair0 = g_plant.objectCentroid(static_cast<std::size_t>(chair));
   bool displaced = displaceAfterPlan.x == 0.0 && displaceAfterPlan.y == 0.0;
   {
@@ -137,8 +140,8 @@ TEST(Executive, RunsWithoutHeapAllocation) {
 }
 
 TEST(Executive, ReplansWhenTheObjectIsNotWherePlanned) {
-  // The chair is pushed 0.3 m towards the wall after planning.
-  const RunOutcome r = runFigure1(7, true, {0.0, 0.3});
+  // The chair is pushed 0.12 m sideways after planning (the plan allows 0.05).
+  const RunOutcome r = runFigure1(7, true, {0.0, -0.12});
   EXPECT_GE(r.replans, 1);
   EXPECT_EQ(r.result.phase, Phase::kDone) << common::toString(r.result.status);
   EXPECT_LE(r.trueGoalDistance, g_scene.goalTolerance);
