@@ -27,7 +27,8 @@ target_compile_options(namo_embedded INTERFACE
 target_link_libraries(namo_embedded INTERFACE namo_determinism namo_warnings)
 
 if(NAMO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+  # vptr checks need RTTI, which core and firmware are built without.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(NAMO_SANITIZED=1)

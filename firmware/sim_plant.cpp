@@ -22,7 +22,13 @@ std::uint64_t SimRandom::next() {
 }
 double SimRandom::uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
 double SimRandom::normal() {
-  return (uniform() + uniform() + uniform() + uniform() - 2.0) * 1.7320508075688772;
+  // Draws sequenced one per statement: the operands of + (and function
+  // arguments) are evaluated in a different order on x86-64 and aarch64.
+  double sum = uniform();
+  sum += uniform();
+  sum += uniform();
+  sum += uniform();
+  return (sum - 2.0) * 1.7320508075688772;
 }
 
 const char* toString(SimFault fault) {
@@ -102,8 +108,10 @@ bool drawTemplate(SimRandom& rng, const Vec2& lo, const Vec2& hi, double z0, dou
   for (int attempt = 0; attempt < 4000; ++attempt) {
     out->count = 5;
     for (std::size_t m = 0; m < out->count; ++m) {
-      out->p_model[m] = Eigen::Vector3d(lo.x + rng.uniform() * (hi.x - lo.x), lo.y + rng.uniform() * (hi.y - lo.y),
-                                        z0 + rng.uniform() * (z1 - z0));
+      const double ux = rng.uniform();  // sequenced draws (argument order is unspecified)
+      const double uy = rng.uniform();
+      const double uz = rng.uniform();
+      out->p_model[m] = Eigen::Vector3d(lo.x + ux * (hi.x - lo.x), lo.y + uy * (hi.y - lo.y), z0 + uz * (z1 - z0));
     }
     if (perception::validateTemplate(*out, 0.06) != Status::kOk) continue;
     if (selfAmbiguous(*out, kTol)) continue;
@@ -585,9 +593,11 @@ Status SimPlant::poll(std::int64_t nowUs, perception::MarkerFrame* frame) {
       shift = Eigen::Vector3d(0.05, 0.03, 0.0);
     }
     if (body == -2) {
-      p = Eigen::Vector3d(m_scene.bounds.min.x + rng.uniform() * (m_scene.bounds.max.x - m_scene.bounds.min.x),
-                          m_scene.bounds.min.y + rng.uniform() * (m_scene.bounds.max.y - m_scene.bounds.min.y),
-                          rng.uniform() * 2.0);
+      const double ux = rng.uniform();  // sequenced draws (argument order is unspecified)
+      const double uy = rng.uniform();
+      const double uz = rng.uniform();
+      p = Eigen::Vector3d(m_scene.bounds.min.x + ux * (m_scene.bounds.max.x - m_scene.bounds.min.x),
+                          m_scene.bounds.min.y + uy * (m_scene.bounds.max.y - m_scene.bounds.min.y), uz * 2.0);
       valid = noise && rng.uniform() < 0.5;
     } else {
       const perception::MarkerTemplate& tm = body == -1 ? m_templates.robot : m_templates.objects[body];
@@ -601,7 +611,10 @@ Status SimPlant::poll(std::int64_t nowUs, perception::MarkerFrame* frame) {
       const Vec2 xy = T.apply({local.x(), local.y()});
       p = Eigen::Vector3d(xy.x, xy.y, local.z());
       if (noise) {
-        p += Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()) * m_settings.markerNoise;
+        const double nx = rng.normal();  // sequenced draws (argument order is unspecified)
+        const double ny = rng.normal();
+        const double nz = rng.normal();
+        p += Eigen::Vector3d(nx, ny, nz) * m_settings.markerNoise;
         if (rng.uniform() < m_settings.markerDropout) valid = false;
         if (body >= 0 && geometry::norm(xy - m_true.position()) < 0.5 && rng.uniform() < m_settings.occlusionNearRobot)
           valid = false;
