@@ -9,21 +9,13 @@
 
 #include "core/common/dmath.hpp"
 #include "core/perception/rigid_fit.hpp"
+#include "tests/support/split_mix.hpp"
 
 namespace namo::perception::synth {
 
-class Rng {
+class Rng : public namo::test::SplitMix64 {
  public:
-  explicit Rng(std::uint64_t seed) : m_state(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (m_state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  using SplitMix64::SplitMix64;
   // Index in [0, n).
   std::size_t index(std::size_t n) { return static_cast<std::size_t>(next() % n); }
   // Zero mean, standard deviation sigma: sum of 4 uniforms (Irwin-Hall),
@@ -79,8 +71,6 @@ class Rng {
     return rz * rx;
   }
 
- private:
-  std::uint64_t m_state;
 };
 
 // Angle of the rotation a^T b [rad].
