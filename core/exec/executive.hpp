@@ -166,12 +166,13 @@ struct ExecResult {
 };
 
 // Caller-owned big buffers (static storage on the firmware). The NAMO and
-// lattice workspaces come in as references: NamoWorkspace<kCells> is sized
-// by its template parameter, NavWorkspace has one fixed size (3.5 MiB).
+// lattice workspaces come in as references to their capacity-free bases:
+// NamoWorkspace<kCells> and NavWorkspaceN<...> are sized by their template
+// parameters (host defaults NamoWorkspace100 and NavWorkspace).
 struct ExecWorkspace {
-  ExecWorkspace(planner::NamoWorkspaceBase& namoWs, locomotion::NavWorkspace& navWs) : namo(namoWs), nav(navWs) {}
+  ExecWorkspace(planner::NamoWorkspaceBase& namoWs, locomotion::NavWorkspaceBase& navWs) : namo(namoWs), nav(navWs) {}
   planner::NamoWorkspaceBase& namo;
-  locomotion::NavWorkspace& nav;
+  locomotion::NavWorkspaceBase& nav;
   perception::LabelWorkspace label;
   planner::Scene planScene;       // the belief as a scene, for replanning
   planner::Plan plan;

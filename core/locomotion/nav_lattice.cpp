@@ -58,11 +58,15 @@ std::uint64_t makeKey(std::int64_t cx, std::int64_t cy, int yawBin) {
   return (ux << 29) | (uy << 8) | static_cast<std::uint64_t>(yawBin);
 }
 
-std::size_t slotOf(std::uint64_t key) {
-  // Fibonacci hashing: the top bits of key * 2^64 / phi.
-  static_assert((limits::kNavHashSlots & (limits::kNavHashSlots - 1)) == 0, "power of two");
-  std::size_t bits = 0;
-  while ((std::size_t{1} << bits) < limits::kNavHashSlots) ++bits;
+// log2 of a power of two.
+unsigned log2Of(std::size_t powerOfTwo) {
+  unsigned bits = 0;
+  while ((std::size_t{1} << bits) < powerOfTwo) ++bits;
+  return bits;
+}
+
+// Fibonacci hashing: the top `bits` bits of key * 2^64 / phi (bits >= 1).
+std::size_t slotOf(std::uint64_t key, unsigned bits) {
   return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> (64 - bits));
 }
 
@@ -74,7 +78,11 @@ struct Search {
   const NavObstacles& obstacles;
   const NavQuery& query;
   const NavSettings& settings;
-  NavWorkspace& ws;
+  NavWorkspaceBase& ws;
+  NavWorkspaceBase::Node* nodes = nullptr;
+  std::int32_t* slots = nullptr;
+  std::size_t slotCount = 0;   // a power of two
+  unsigned slotBits = 0;       // log2(slotCount)
   double clearance = 0.0;
   std::size_t nodeCount = 0;
   // Grid heuristic.
@@ -96,7 +104,7 @@ struct Search {
   [[nodiscard]] double gridBound(double x, double y) const {
     const std::int64_t c = gridIndex(x, y);
     if (c < 0) return 0.0;  // outside: no information (cannot happen with bounds)
-    const std::int32_t d = ws.gridDistance[c];
+    const std::int32_t d = ws.gridDistance()[c];
     if (d < 0) return -1.0;
     return d > 1 ? static_cast<double>(d - 1) * gridCell : 0.0;
   }
@@ -124,7 +132,7 @@ struct Search {
     }
     return static_cast<std::int32_t>(std::floor(settings.heuristicWeight * h));
   }
-  [[nodiscard]] bool isGoal(const NavWorkspace::Node& n) const {
+  [[nodiscard]] bool isGoal(const NavWorkspaceBase::Node& n) const {
     if (geometry::norm(Vec2{n.x, n.y} - query.goal_world) > query.goalTolerance) return false;
     if (!query.goalHasYaw) return true;
     const double yaw = common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad);
@@ -132,14 +140,14 @@ struct Search {
   }
   // Finds the node of `key` or the empty slot where it goes. False when full.
   [[nodiscard]] bool probe(std::uint64_t key, std::size_t* slot) const {
-    std::size_t s = slotOf(key);
-    for (std::size_t i = 0; i < limits::kNavHashSlots; ++i) {
-      const std::int32_t idx = ws.slots[s];
-      if (idx == kEmptySlot || ws.nodes[idx].key == key) {
+    std::size_t s = slotOf(key, slotBits);
+    for (std::size_t i = 0; i < slotCount; ++i) {
+      const std::int32_t idx = slots[s];
+      if (idx == kEmptySlot || nodes[idx].key == key) {
         *slot = s;
         return true;
       }
-      s = (s + 1) & (limits::kNavHashSlots - 1);
+      s = (s + 1) & (slotCount - 1);
     }
     return false;
   }
@@ -156,11 +164,13 @@ void Search::buildGrid() {
   for (;;) {
     gridNx = static_cast<std::int64_t>(std::ceil(w / cell));
     gridNy = static_cast<std::int64_t>(std::ceil(h / cell));
-    if (gridNx * gridNy <= static_cast<std::int64_t>(limits::kNavHeuristicCells)) break;
+    if (gridNx * gridNy <= static_cast<std::int64_t>(ws.gridCapacity())) break;
     cell *= 1.25;
   }
   gridCell = cell;
   gridOrigin = b.min;
+  std::int32_t* const dist = ws.gridDistance();
+  std::int32_t* const queue = ws.gridQueue();
   const std::int64_t n = gridNx * gridNy;
   // Free when the centre's clearance reaches clearance - half the diagonal:
   // then every cell that holds a clear point is free.
@@ -171,7 +181,7 @@ void Search::buildGrid() {
       const double cx = gridOrigin.x + (static_cast<double>(i) + 0.5) * cell;
       const bool inside = cx - b.min.x >= need && b.max.x - cx >= need && cy - b.min.y >= need &&
                           b.max.y - cy >= need;
-      ws.gridDistance[j * gridNx + i] = inside ? -2 : -1;  // -2: free, not reached yet
+      dist[j * gridNx + i] = inside ? -2 : -1;  // -2: free, not reached yet
     }
   }
   for (const ConvexObstacle& o : obstacles.obstacles) {
@@ -181,7 +191,7 @@ void Search::buildGrid() {
     const std::int64_t j1 = static_cast<std::int64_t>(std::floor((o.box_world.max.y + need - gridOrigin.y) / cell));
     for (std::int64_t j = j0 < 0 ? 0 : j0; j <= j1 && j < gridNy; ++j) {
       for (std::int64_t i = i0 < 0 ? 0 : i0; i <= i1 && i < gridNx; ++i) {
-        std::int32_t& d = ws.gridDistance[j * gridNx + i];
+        std::int32_t& d = dist[j * gridNx + i];
         if (d == -1) continue;
         const Vec2 c{gridOrigin.x + (static_cast<double>(i) + 0.5) * cell,
                      gridOrigin.y + (static_cast<double>(j) + 0.5) * cell};
@@ -195,35 +205,35 @@ void Search::buildGrid() {
   std::size_t tail = 0;
   const double reach = query.goalTolerance + cell * 0.70710678118654757;
   for (std::int64_t c = 0; c < n; ++c) {
-    if (ws.gridDistance[c] != -2) continue;
+    if (dist[c] != -2) continue;
     const Vec2 p{gridOrigin.x + (static_cast<double>(c % gridNx) + 0.5) * cell,
                  gridOrigin.y + (static_cast<double>(c / gridNx) + 0.5) * cell};
     if (geometry::norm(p - query.goal_world) <= reach) {
-      ws.gridDistance[c] = 0;
-      ws.gridQueue[tail++] = static_cast<std::int32_t>(c);
+      dist[c] = 0;
+      queue[tail++] = static_cast<std::int32_t>(c);
     }
   }
   // Breadth-first search, king moves, in a fixed neighbour order.
   while (head < tail) {
-    const std::int32_t c = ws.gridQueue[head++];
+    const std::int32_t c = queue[head++];
     const std::int64_t ci = c % gridNx;
     const std::int64_t cj = c / gridNx;
-    const std::int32_t next = ws.gridDistance[c] + 1;
+    const std::int32_t next = dist[c] + 1;
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {
         if (di == 0 && dj == 0) continue;
         const std::int64_t i = ci + di;
         const std::int64_t j = cj + dj;
         if (i < 0 || j < 0 || i >= gridNx || j >= gridNy) continue;
-        std::int32_t& d = ws.gridDistance[j * gridNx + i];
+        std::int32_t& d = dist[j * gridNx + i];
         if (d != -2) continue;
         d = next;
-        ws.gridQueue[tail++] = static_cast<std::int32_t>(j * gridNx + i);
+        queue[tail++] = static_cast<std::int32_t>(j * gridNx + i);
       }
     }
   }
   for (std::int64_t c = 0; c < n; ++c) {
-    if (ws.gridDistance[c] == -2) ws.gridDistance[c] = -1;  // cut off from the goal
+    if (dist[c] == -2) dist[c] = -1;  // cut off from the goal
   }
   grid = true;
 }
@@ -231,7 +241,7 @@ void Search::buildGrid() {
 }  // namespace
 
 void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const NavSettings& settings,
-                    NavWorkspace* workspace, NavResult* result) {
+                    NavWorkspaceBase* workspace, NavResult* result) {
   if (result == nullptr) return;
   result->status = Status::kInternal;
   result->expansions = 0;
@@ -258,8 +268,18 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
     result->status = Status::kInvalidArgument;
     return;
   }
-  NavWorkspace& ws = *workspace;
-  Search search{obstacles, query, settings, ws, 0.0, 0, false, Vec2{}, 0.0, 0, 0};
+  NavWorkspaceBase& ws = *workspace;
+  if (ws.nodeCapacity() == 0 || ws.slotCapacity() < 2 || (ws.slotCapacity() & (ws.slotCapacity() - 1)) != 0) {
+    result->status = Status::kInvalidArgument;  // NavWorkspaceN rules these out at compile time
+    return;
+  }
+  Search search{obstacles, query, settings, ws, ws.nodes(), ws.slots(), ws.slotCapacity(),
+                log2Of(ws.slotCapacity()), 0.0, 0, false, Vec2{}, 0.0, 0, 0};
+  NavWorkspaceBase::Node* const nodes = ws.nodes();
+  std::int32_t* const slots = ws.slots();
+  NavWorkspaceBase::OpenList& open = ws.open();
+  double* const sinTable = ws.sinTable();
+  double* const cosTable = ws.cosTable();
   search.clearance = query.robotRadius - 0.01 + settings.clearanceMargin;
   const Vec2 start = query.start_world.position();
   if (!segmentClear(obstacles, start, start, search.clearance)) {
@@ -267,11 +287,10 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
     return;
   }
   for (int b = 0; b < kYawBins; ++b) {
-    common::dsincos(common::wrapAngle(query.start_world.yaw + b * kYawBinRad), &ws.sinTable[b],
-                    &ws.cosTable[b]);
+    common::dsincos(common::wrapAngle(query.start_world.yaw + b * kYawBinRad), &sinTable[b], &cosTable[b]);
   }
-  for (std::size_t i = 0; i < limits::kNavHashSlots; ++i) ws.slots[i] = kEmptySlot;
-  ws.open.clear();
+  for (std::size_t i = 0; i < ws.slotCapacity(); ++i) slots[i] = kEmptySlot;
+  open.clear();
   search.buildGrid();
   const std::int32_t hStart = search.heuristic(start.x, start.y, 0);
   if (hStart < 0) {
@@ -281,27 +300,27 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
 
   // Root.
   {
-    NavWorkspace::Node& root = ws.nodes[0];
-    root = NavWorkspace::Node{};
+    NavWorkspaceBase::Node& root = nodes[0];
+    root = NavWorkspaceBase::Node{};
     root.x = start.x;
     root.y = start.y;
     root.key = search.keyOf(start.x, start.y, 0);
     std::size_t slot = 0;
     (void)search.probe(root.key, &slot);
-    ws.slots[slot] = 0;
+    slots[slot] = 0;
     search.nodeCount = 1;
-    if (ws.open.push({hStart, 0, 0}) != Status::kOk) {
+    if (open.push({hStart, 0, 0}) != Status::kOk) {
       result->status = Status::kCapacityExceeded;
       return;
     }
   }
 
   std::size_t expansions = 0;
-  NavWorkspace::OpenEntry top;
+  NavWorkspaceBase::OpenEntry top;
   std::int32_t goalNode = -1;
   Status failure = Status::kNoSolution;
-  while (ws.open.pop(&top) == Status::kOk) {
-    NavWorkspace::Node& n = ws.nodes[top.node];
+  while (open.pop(&top) == Status::kOk) {
+    NavWorkspaceBase::Node& n = nodes[top.node];
     if (n.closed != 0 || top.g != n.g) continue;  // stale entry
     if (search.isGoal(n)) {
       goalNode = top.node;
@@ -317,8 +336,8 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
     const double ny = n.y;
     const int nb = n.yawBin;
     const std::int32_t ng = n.g;
-    const double c = ws.cosTable[nb];
-    const double s = ws.sinTable[nb];
+    const double c = cosTable[nb];
+    const double s = sinTable[nb];
     bool capacity = false;
     for (std::size_t ai = 0; ai < kNavActionCount && !capacity; ++ai) {
       const NavAction a = navAction(ai);
@@ -351,9 +370,9 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
         capacity = true;
         break;
       }
-      std::int32_t idx = ws.slots[slot];
+      std::int32_t idx = slots[slot];
       if (idx != kEmptySlot) {
-        const NavWorkspace::Node& old = ws.nodes[idx];
+        const NavWorkspaceBase::Node& old = nodes[idx];
         if (old.closed != 0 || old.g <= g) continue;
       }
       if (a.kind != NavActionKind::kRotate &&
@@ -363,14 +382,14 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
       const std::int32_t h = search.heuristic(x, y, b);
       if (h < 0) continue;  // cut off from the goal
       if (idx == kEmptySlot) {
-        if (search.nodeCount >= limits::kMaxNavNodes) {
+        if (search.nodeCount >= ws.nodeCapacity()) {
           capacity = true;
           break;
         }
         idx = static_cast<std::int32_t>(search.nodeCount++);
-        ws.slots[slot] = idx;
+        slots[slot] = idx;
       }
-      NavWorkspace::Node& m = ws.nodes[idx];
+      NavWorkspaceBase::Node& m = nodes[idx];
       m.x = x;
       m.y = y;
       m.key = key;
@@ -379,7 +398,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
       m.yawBin = static_cast<std::int16_t>(b);
       m.action = static_cast<std::uint8_t>(ai);
       m.closed = 0;
-      if (ws.open.push({g + h, g, idx}) != Status::kOk) capacity = true;
+      if (open.push({g + h, g, idx}) != Status::kOk) capacity = true;
     }
     if (capacity) {
       failure = Status::kCapacityExceeded;
@@ -394,7 +413,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   }
   // Reconstruct: count, then fill back to front.
   std::size_t count = 0;
-  for (std::int32_t i = goalNode; i >= 0; i = ws.nodes[i].parent) ++count;
+  for (std::int32_t i = goalNode; i >= 0; i = nodes[i].parent) ++count;
   if (count > limits::kMaxNavPathPoses) {
     result->status = Status::kCapacityExceeded;
     return;
@@ -403,14 +422,14 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   (void)path.poses_world.resize(count);
   (void)path.actions.resize(count - 1);
   std::size_t k = count;
-  for (std::int32_t i = goalNode; i >= 0; i = ws.nodes[i].parent) {
+  for (std::int32_t i = goalNode; i >= 0; i = nodes[i].parent) {
     --k;
-    const NavWorkspace::Node& n = ws.nodes[i];
+    const NavWorkspaceBase::Node& n = nodes[i];
     path.poses_world[k] =
         Pose2{n.x, n.y, common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad)};
     if (k > 0) path.actions[k - 1] = n.action;
   }
-  result->cost = ws.nodes[goalNode].g;
+  result->cost = nodes[goalNode].g;
   result->status = Status::kOk;
 }
 

@@ -109,8 +109,15 @@ struct NavResult {
   NavPath path;
 };
 
-// Caller-owned search memory (about 4 MiB): static on firmware.
-class NavWorkspace {
+// Caller-owned search memory, static on firmware. Like VectorBase /
+// FixedVector: planNavigation takes the capacity-free NavWorkspaceBase, and
+// NavWorkspaceN<Nodes, Slots, Open, Cells> owns the arrays. NavWorkspace is
+// the host's default (about 5 MiB); images with less RAM pick their own
+// capacities. Results do not depend on the capacities as long as they
+// suffice (nodes, slots and open entries overflow as kCapacityExceeded),
+// except the heuristic grid: bounds needing more than gridCapacity() cells
+// at gridCellSize are planned on a coarser grid (admissible either way).
+class NavWorkspaceBase {
  public:
   struct Node {
     double x = 0.0;           // [m] world
@@ -133,23 +140,88 @@ class NavWorkspace {
       return a.g > b.g;
     }
   };
+  using OpenList = common::BinaryHeapBase<OpenEntry, OpenLess>;
 
-  Node nodes[limits::kMaxNavNodes];
-  std::int32_t slots[limits::kNavHashSlots];
-  common::BinaryHeap<OpenEntry, limits::kMaxNavOpen, OpenLess> open;
-  double sinTable[kYawBins];
-  double cosTable[kYawBins];
+  NavWorkspaceBase(const NavWorkspaceBase&) = delete;
+  NavWorkspaceBase& operator=(const NavWorkspaceBase&) = delete;
+
+  [[nodiscard]] std::size_t nodeCapacity() const { return m_nodeCapacity; }
+  [[nodiscard]] std::size_t slotCapacity() const { return m_slotCapacity; }  // a power of two
+  [[nodiscard]] std::size_t openCapacity() const { return m_open.capacity(); }
+  [[nodiscard]] std::size_t gridCapacity() const { return m_gridCapacity; }
+
+  [[nodiscard]] Node* nodes() { return m_nodes; }
+  [[nodiscard]] std::int32_t* slots() { return m_slots; }
+  [[nodiscard]] OpenList& open() { return m_open; }
+  [[nodiscard]] double* sinTable() { return m_sinTable; }
+  [[nodiscard]] double* cosTable() { return m_cosTable; }
   // Free-space king-move distance to the goal cells (-1: blocked or cut off).
-  std::int32_t gridDistance[limits::kNavHeuristicCells];
-  std::int32_t gridQueue[limits::kNavHeuristicCells];
+  [[nodiscard]] std::int32_t* gridDistance() { return m_gridDistance; }
+  [[nodiscard]] std::int32_t* gridQueue() { return m_gridQueue; }
+
+ protected:
+  NavWorkspaceBase(Node* nodes, std::size_t nodeCapacity, std::int32_t* slots, std::size_t slotCapacity,
+                   OpenList& open, std::int32_t* gridDistance, std::int32_t* gridQueue, std::size_t gridCapacity)
+      : m_nodes(nodes),
+        m_nodeCapacity(nodeCapacity),
+        m_slots(slots),
+        m_slotCapacity(slotCapacity),
+        m_open(open),
+        m_gridDistance(gridDistance),
+        m_gridQueue(gridQueue),
+        m_gridCapacity(gridCapacity) {}
+  ~NavWorkspaceBase() = default;
+
+ private:
+  Node* m_nodes;
+  std::size_t m_nodeCapacity;
+  std::int32_t* m_slots;
+  std::size_t m_slotCapacity;
+  OpenList& m_open;
+  std::int32_t* m_gridDistance;
+  std::int32_t* m_gridQueue;
+  std::size_t m_gridCapacity;
+  double m_sinTable[kYawBins] = {};
+  double m_cosTable[kYawBins] = {};
 };
+
+// kNodes search nodes (40 B each), kSlots hash slots (4 B, a power of two,
+// about twice kNodes keeps probing short), kOpen open-list entries (24 B),
+// kCells heuristic-grid cells (8 B).
+template <std::size_t kNodes, std::size_t kSlots, std::size_t kOpen, std::size_t kCells>
+class NavWorkspaceN : public NavWorkspaceBase {
+  static_assert(kNodes > 0 && kOpen > 0 && kCells > 0, "NavWorkspaceN needs positive capacities");
+  static_assert(kSlots >= 2 && (kSlots & (kSlots - 1)) == 0, "hash slots: a power of two");
+  static_assert(kNodes <= 0x7FFFFFFF && kSlots <= (std::size_t{1} << 30) && kCells <= 0x7FFFFFFF,
+                "node, slot and cell indices are 32-bit");
+
+ public:
+  static constexpr std::size_t kNodeCapacity = kNodes;
+  static constexpr std::size_t kSlotCapacity = kSlots;
+  static constexpr std::size_t kOpenCapacity = kOpen;
+  static constexpr std::size_t kGridCapacity = kCells;
+  NavWorkspaceN()
+      : NavWorkspaceBase(m_nodeStorage, kNodes, m_slotStorage, kSlots, m_openStorage, m_gridDistanceStorage,
+                         m_gridQueueStorage, kCells) {}
+
+ private:
+  Node m_nodeStorage[kNodes];
+  std::int32_t m_slotStorage[kSlots] = {};
+  common::BinaryHeap<OpenEntry, kOpen, OpenLess> m_openStorage;
+  std::int32_t m_gridDistanceStorage[kCells] = {};
+  std::int32_t m_gridQueueStorage[kCells] = {};
+};
+
+// The host's capacities (core/common/limits.hpp, section locomotion).
+using NavWorkspace = NavWorkspaceN<limits::kMaxNavNodes, limits::kNavHashSlots, limits::kMaxNavOpen,
+                                   limits::kNavHeuristicCells>;
 
 // Plans from query.start_world to the goal region. result->status:
 // kOk (path filled), kNoSolution (the lattice reachable within the
 // obstacles holds no goal state), kBudgetExhausted, kCapacityExceeded
-// (nodes, open list or path poses), kCollision (start not clear),
+// (the workspace's nodes, hash slots or open list, or path poses), kCollision (start not clear),
 // kInvalidArgument (non-finite input, bad settings).
 void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const NavSettings& settings,
-                    NavWorkspace* workspace, NavResult* result);
+                    NavWorkspaceBase* workspace, NavResult* result);
 
 }  // namespace namo::locomotion
