@@ -487,9 +487,13 @@ void SimPlant::checkCollisions() {
   const double r = m_scene.robot.radius;
   const Vec2 t = m_true.position();
   bool robotHit = false;
+  std::int32_t hitWhat = -2;
   const geometry::Box2& b = m_scene.bounds;
   const double wall = std::fmin(std::fmin(t.x - b.min.x, b.max.x - t.x), std::fmin(t.y - b.min.y, b.max.y - t.y));
-  if (wall < r - kBodyMargin) robotHit = true;
+  if (wall < r - kBodyMargin) {
+    robotHit = true;
+    hitWhat = -1;
+  }
   geometry::Polygon held;
   if (m_held >= 0) movedHull(m_hull[m_held], m_motion[m_held], &held);
   bool objectHit = false;
@@ -499,12 +503,20 @@ void SimPlant::checkCollisions() {
     movedHull(m_hull[i], m_motion[i], &hull);
     const double d = locomotion::pointPolygonDistance(t, hull);
     if (d - r < m_collisions.minRobotClearance) m_collisions.minRobotClearance = d - r;
-    if (d < r - kBodyMargin) robotHit = true;
+    if (d < r - kBodyMargin && !robotHit) {
+      robotHit = true;
+      hitWhat = static_cast<std::int32_t>(i);
+    }
     if (m_held >= 0 && overlapping(held, hull, 0.001)) objectHit = true;
   }
   if (robotHit) ++m_collisions.robotTicks;
   if (objectHit) ++m_collisions.objectTicks;
-  if ((robotHit || objectHit) && m_collisions.firstUs < 0) m_collisions.firstUs = m_nowUs;
+  if ((robotHit || objectHit) && m_collisions.firstUs < 0) {
+    m_collisions.firstUs = m_nowUs;
+    m_collisions.firstObject = hitWhat;
+    m_collisions.firstRobotX = t.x;
+    m_collisions.firstRobotY = t.y;
+  }
 }
 
 void SimPlant::onCommand(const exec::ExecCommand& command) {

@@ -86,7 +86,10 @@ struct SimCollisions {
   std::int64_t robotTicks = 0;      // ticks with the robot body (radius - 5 cm: the cylinder covers walking sway) in an object or out of bounds
   std::int64_t objectTicks = 0;     // ticks with two footprints overlapping
   double minRobotClearance = 1e9;   // [m] torso centre to the nearest footprint minus radius
-  std::int64_t firstUs = -1;
+  std::int64_t firstUs = -1;        // first tick with a collision [us], -1 none
+  std::int32_t firstObject = -1;    // what the robot hit first: object index, -1 bounds, -2 an object-object overlap
+  double firstRobotX = 0.0;         // [m] true torso at the first collision (world)
+  double firstRobotY = 0.0;
 };
 
 // Receives every rendered frame before it is delivered (the host quantizes

@@ -620,13 +620,22 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
                   m->plant.faultUs() < 0 ? -1.0 : 1e-6 * static_cast<double>(m->plant.faultUs()));
     s.faultInfo = buf;
   }
-  char line[768];
+  std::string firstHit;
+  if (col.firstUs >= 0) {
+    const char* what = col.firstObject >= 0 ? m->scene.objects[static_cast<std::size_t>(col.firstObject)].id.text
+                                            : (col.firstObject == -1 ? "bounds" : "object-object");
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " (first at %.2f s: %s, robot at %.2f, %.2f)",
+                  1e-6 * static_cast<double>(col.firstUs), what, col.firstRobotX, col.firstRobotY);
+    firstHit = buf;
+  }
+  char line[896];
   std::snprintf(line, sizeof line,
                 "%s: goal %s (%s, true distance %.3f m); moved: %s; replans %d; planning %.3f s, navigation %.3f s, "
-                "execution %.1f s; collisions robot %" PRId64 " object %" PRId64 " ticks%s",
+                "execution %.1f s; collisions robot %" PRId64 " object %" PRId64 " ticks%s%s",
                 m->scene.name.text, s.goalReached ? "reached" : "NOT reached", s.status.c_str(), trueGoal,
                 s.moved.c_str(), s.replans, s.planTimeS, s.navTimeS, s.execTimeS, col.robotTicks, col.objectTicks,
-                s.faultInfo.c_str());
+                firstHit.c_str(), s.faultInfo.c_str());
   if (FILE* f = std::fopen((dir + "result.txt").c_str(), "w")) {
     std::fprintf(f, "%s\n", line);
     std::fclose(f);
