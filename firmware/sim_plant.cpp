@@ -7,6 +7,7 @@
 #include "core/control/generated/jvrc1_chains.hpp"
 #include "core/geometry/hull.hpp"
 #include "core/locomotion/clearance.hpp"
+#include "core/perception/rigid_fit.hpp"
 
 namespace namo::firmware {
 
@@ -102,6 +103,24 @@ bool selfAmbiguous(const perception::MarkerTemplate& a, double tol) {
   return false;
 }
 
+// The labeler rejects fits whose predicted rotation error exceeds its gate
+// (RigidFitSettings::maxRotationSigma): a template must pass that gate with
+// all markers and with any one of them occluded, or the object is never (or
+// rarely) seen.
+bool headingObservable(const perception::MarkerTemplate& a) {
+  const perception::RigidFitSettings gate;
+  Eigen::Vector3d subset[limits::kMaxMarkersPerObject];
+  for (std::size_t skip = 0; skip <= a.count; ++skip) {  // skip == count: all markers
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.count; ++i) {
+      if (i != skip) subset[n++] = a.p_model[i];
+    }
+    perception::RigidFitResult fit;
+    if (perception::fitRigid(subset, subset, n, gate, &fit) != Status::kOk) return false;
+  }
+  return true;
+}
+
 bool drawTemplate(SimRandom& rng, const Vec2& lo, const Vec2& hi, double z0, double z1,
                   const perception::MarkerTemplate* others, std::size_t otherCount, perception::MarkerTemplate* out) {
   constexpr double kTol = 0.015;
@@ -114,6 +133,7 @@ bool drawTemplate(SimRandom& rng, const Vec2& lo, const Vec2& hi, double z0, dou
       out->p_model[m] = Eigen::Vector3d(lo.x + ux * (hi.x - lo.x), lo.y + uy * (hi.y - lo.y), z0 + uz * (z1 - z0));
     }
     if (perception::validateTemplate(*out, 0.06) != Status::kOk) continue;
+    if (!headingObservable(*out)) continue;
     if (selfAmbiguous(*out, kTol)) continue;
     bool clash = false;
     for (std::size_t o = 0; o < otherCount && !clash; ++o) {

@@ -126,7 +126,9 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
     return Status::kInvalidArgument;
   }
   if (!(settings.localisationGain > 0.0 && settings.localisationGain <= 1.0) || !(settings.pelvisHeight > 0.0) ||
-      !(settings.settleTime >= 0.0) || !(settings.localisationTime >= 0.0) || !(settings.releaseTime > 0.0) || settings.maxReplans < 0) {
+      !(settings.settleTime >= 0.0) || !(settings.localisationTime >= 0.0) || !(settings.releaseTime > 0.0) || settings.maxReplans < 0 ||
+      !(settings.releaseRetreat >= 0.0 && settings.releaseRetreat <= 1.0) ||
+      !(settings.preferredExtraClearance >= 0.0 && settings.preferredExtraClearance <= 0.5)) {
     return Status::kInvalidArgument;
   }
   if (templates.objectCount != scene.objects.size()) return Status::kInvalidArgument;
@@ -424,8 +426,31 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
     target.x += delta.x;
     target.y += delta.y;
   }
-  const Pose2 start = torsoEstimate();
+  const Pose2 stand = torsoEstimate();
   buildObstacles(-1);
+  // Just released (see ExecSettings::releaseRetreat): back steps first, each
+  // kept clear with the fallback disc below.
+  m_ws->walkPath.clear();
+  (void)m_ws->walkPath.pushBack(stand);
+  Pose2 start = stand;
+  if (m_carrying) {
+    const double backClear = m_scene.robot.radius - 0.03 - 0.01 + m_settings.nav.clearanceMargin;
+    const int steps = static_cast<int>(std::floor(m_settings.releaseRetreat / locomotion::kBackwardStep + 1e-9));
+    const locomotion::NavAction back = locomotion::navAction(0);
+    double clearance = locomotion::pointClearance(m_ws->obstacles, start.position());
+    for (int k = 0; k < steps; ++k) {
+      const Pose2 next = locomotion::applyNavAction(start, back);
+      // Only while it gains room: backing towards a wall would not help.
+      const double nextClearance = locomotion::pointClearance(m_ws->obstacles, next.position());
+      if (!(nextClearance > clearance) ||
+          !locomotion::segmentClear(m_ws->obstacles, start.position(), next.position(), backClear)) {
+        break;
+      }
+      clearance = nextClearance;
+      if (m_ws->walkPath.pushBack(next) != Status::kOk) break;
+      start = next;
+    }
+  }
   locomotion::NavQuery q;
   q.start_world = start;
   q.goal_world = target.position();
@@ -443,9 +468,31 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
   }
   locomotion::NavResult& r = m_ws->navResult;
   emit(EventType::kNavBegin, Status::kOk, target.x, target.y, target.yaw);
-  locomotion::planNavigation(m_ws->obstacles, q, m_settings.nav, &m_ws->nav, &r);
-  ++m_result.navQueries;
-  m_result.navExpansions += static_cast<std::int64_t>(r.expansions);
+  // Margin beyond radius - 1 cm that the start and the goal have (1 mm to
+  // spare): a goal beside the next object to grasp leaves none.
+  const double base = q.robotRadius - 0.01 + 0.001 + m_settings.nav.clearanceMargin;
+  const double startRoom = locomotion::pointClearance(m_ws->obstacles, start.position()) - base;
+  const double goalRoom = locomotion::pointClearance(m_ws->obstacles, q.goal_world) - base;
+  const double extra = std::fmin(m_settings.preferredExtraClearance, std::fmin(startRoom, goalRoom));
+  double margin = m_settings.nav.clearanceMargin;
+  bool found = false;
+  // The full extra, then half of it (a doorway a little narrower), then none.
+  for (double tryExtra = extra; tryExtra > 0.005 && !found; tryExtra *= 0.5) {
+    locomotion::NavSettings roomy = m_settings.nav;
+    roomy.clearanceMargin += tryExtra;
+    locomotion::planNavigation(m_ws->obstacles, q, roomy, &m_ws->nav, &r);
+    ++m_result.navQueries;
+    m_result.navExpansions += static_cast<std::int64_t>(r.expansions);
+    if (r.status == Status::kOk) {
+      margin = roomy.clearanceMargin;
+      found = true;
+    }
+  }
+  if (!found) {
+    locomotion::planNavigation(m_ws->obstacles, q, m_settings.nav, &m_ws->nav, &r);
+    ++m_result.navQueries;
+    m_result.navExpansions += static_cast<std::int64_t>(r.expansions);
+  }
   if (r.status == Status::kCollision) {
     // The estimate put the start a little inside a safety margin (after a
     // release, say): plan with a slightly smaller disc to get out.
@@ -453,11 +500,16 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
     locomotion::planNavigation(m_ws->obstacles, q, m_settings.nav, &m_ws->nav, &r);
     ++m_result.navQueries;
     m_result.navExpansions += static_cast<std::int64_t>(r.expansions);
+    margin -= 0.03;
   }
-  emit(EventType::kNavEnd, r.status, static_cast<double>(r.path.poses_world.size()), static_cast<double>(r.expansions));
+  // a: poses, b: expansions, c: clearance margin used beyond radius - 1 cm [m].
+  emit(EventType::kNavEnd, r.status, static_cast<double>(r.path.poses_world.size()), static_cast<double>(r.expansions),
+       margin);
   if (r.status != Status::kOk) return false;
-  m_ws->walkPath.clear();
-  for (std::size_t i = 0; i < r.path.poses_world.size(); ++i) (void)m_ws->walkPath.pushBack(r.path.poses_world[i]);
+  // poses_world[0] is `start`, already the last pose of walkPath.
+  for (std::size_t i = 1; i < r.path.poses_world.size(); ++i) {
+    if (m_ws->walkPath.pushBack(r.path.poses_world[i]) != Status::kOk) return false;
+  }
   if (!last) {
     const Pose2 end = r.path.poses_world[r.path.poses_world.size() - 1];
     if (geometry::norm(end.position() - target.position()) > 1e-6 ||

@@ -100,6 +100,17 @@ struct ExecSettings {
   double localisationTime = 0.5;
   double settleTime = 0.5;         // [s] standing before each action
   double releaseTime = 1.0;        // [s] opening the hands and returning the arms
+  // After a release the torso stands at the grasp standoff, a few cm outside
+  // its safety disc; the next walk first steps straight back this far [m]
+  // (in 0.1 m lattice back steps, as far as the space allows), so turning
+  // away does not let the walking sway brush the object just placed.
+  double releaseRetreat = 0.2;
+  // Each walk is planned first with up to this much more clearance [m] than
+  // nav.clearanceMargin (room for the walking sway, 5 to 7 cm at the torso,
+  // and estimate error), limited to what the start pose has, so a walk never
+  // comes closer to obstacles than where it starts, where the space allows;
+  // where that finds no path, with the margin alone.
+  double preferredExtraClearance = 0.05;
   double maxObjectAge = 1.0;       // [s] an object unseen longer is waited for ...
   double lostTimeout = 6.0;        // [s] ... this long, then the executive fails (kNotSeen)
   double stepLift = 0.05;          // [m] swing foot height (commanded to the plant)

@@ -100,6 +100,16 @@ double segmentPolygonDistance(const Vec2& a, const Vec2& b, const geometry::Poly
   return best;
 }
 
+double pointClearance(const NavObstacles& set, const Vec2& p) {
+  double best = 1e9;
+  if (set.hasBounds) {
+    const geometry::Box2& bb = set.bounds_world;
+    best = std::fmin(std::fmin(p.x - bb.min.x, bb.max.x - p.x), std::fmin(p.y - bb.min.y, bb.max.y - p.y));
+  }
+  for (const ConvexObstacle& o : set.obstacles) best = std::fmin(best, pointPolygonDistance(p, o.hull_world));
+  return best;
+}
+
 bool segmentClear(const NavObstacles& set, const Vec2& a, const Vec2& b, double clearance) {
   if (set.hasBounds) {
     // Distance to a side is linear along the segment: the endpoints decide.

@@ -36,6 +36,10 @@ struct NavObstacles {
 [[nodiscard]] double segmentPolygonDistance(const geometry::Vec2& a, const geometry::Vec2& b,
                                             const geometry::PolygonBase& hull);
 
+// Distance [m] from p to the nearest obstacle or bounds side (1e9 when the
+// set is empty and unbounded; 0 or less outside the bounds).
+[[nodiscard]] double pointClearance(const NavObstacles& set, const geometry::Vec2& p);
+
 // True when every point of segment ab is at least `clearance` [m] from every
 // obstacle and inside the bounds by `clearance`.
 [[nodiscard]] bool segmentClear(const NavObstacles& set, const geometry::Vec2& a,
