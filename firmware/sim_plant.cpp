@@ -60,21 +60,41 @@ void triangleSides(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eig
       }
 }
 
-bool congruentTriangle(const perception::MarkerTemplate& a, const perception::MarkerTemplate& b, double tol) {
-  for (std::size_t i = 0; i < a.count; ++i)
-    for (std::size_t j = i + 1; j < a.count; ++j)
-      for (std::size_t k = j + 1; k < a.count; ++k) {
-        double sa[3];
-        triangleSides(a.p_model[i], a.p_model[j], a.p_model[k], sa);
-        for (std::size_t p = 0; p < b.count; ++p)
-          for (std::size_t q = p + 1; q < b.count; ++q)
-            for (std::size_t r = q + 1; r < b.count; ++r) {
-              double sb[3];
-              triangleSides(b.p_model[p], b.p_model[q], b.p_model[r], sb);
-              if (std::fabs(sa[0] - sb[0]) < tol && std::fabs(sa[1] - sb[1]) < tol && std::fabs(sa[2] - sb[2]) < tol)
-                return true;
+// Some four markers of `a` match some four of `b` in all six distances
+// within tol. Shared triangles are allowed: the labeller refuses a match of
+// exactly three markers whose triangle another template also has, so two
+// templates are only confusable through four or more markers.
+bool congruentQuad(const perception::MarkerTemplate& a, const perception::MarkerTemplate& b, double tol) {
+  if (a.count < 4 || b.count < 4) return false;
+  const std::size_t na = a.count;
+  const std::size_t nb = b.count;
+  // Every ordered 4-tuple of b against every 4-subset of a (i < j < k < l).
+  for (std::size_t i = 0; i < na; ++i)
+    for (std::size_t j = i + 1; j < na; ++j)
+      for (std::size_t k = j + 1; k < na; ++k)
+        for (std::size_t l = k + 1; l < na; ++l) {
+          const Eigen::Vector3d* pa[4] = {&a.p_model[i], &a.p_model[j], &a.p_model[k], &a.p_model[l]};
+          for (std::size_t p = 0; p < nb; ++p) {
+            for (std::size_t q = 0; q < nb; ++q) {
+              if (q == p || std::fabs(dist3(*pa[0], *pa[1]) - dist3(b.p_model[p], b.p_model[q])) >= tol) continue;
+              for (std::size_t r = 0; r < nb; ++r) {
+                if (r == p || r == q) continue;
+                if (std::fabs(dist3(*pa[0], *pa[2]) - dist3(b.p_model[p], b.p_model[r])) >= tol ||
+                    std::fabs(dist3(*pa[1], *pa[2]) - dist3(b.p_model[q], b.p_model[r])) >= tol) {
+                  continue;
+                }
+                for (std::size_t t = 0; t < nb; ++t) {
+                  if (t == p || t == q || t == r) continue;
+                  if (std::fabs(dist3(*pa[0], *pa[3]) - dist3(b.p_model[p], b.p_model[t])) < tol &&
+                      std::fabs(dist3(*pa[1], *pa[3]) - dist3(b.p_model[q], b.p_model[t])) < tol &&
+                      std::fabs(dist3(*pa[2], *pa[3]) - dist3(b.p_model[r], b.p_model[t])) < tol) {
+                    return true;
+                  }
+                }
+              }
             }
-      }
+          }
+        }
   return false;
 }
 
@@ -137,7 +157,7 @@ bool drawTemplate(SimRandom& rng, const Vec2& lo, const Vec2& hi, double z0, dou
     if (selfAmbiguous(*out, kTol)) continue;
     bool clash = false;
     for (std::size_t o = 0; o < otherCount && !clash; ++o) {
-      if (others[o].count > 0 && congruentTriangle(*out, others[o], kTol)) clash = true;
+      if (others[o].count > 0 && congruentQuad(*out, others[o], kTol)) clash = true;
     }
     if (!clash) return true;
   }
@@ -226,9 +246,23 @@ Status generateTemplates(const planner::Scene& scene, std::uint64_t seed, exec::
       hi.x = std::fmax(hi.x, o.footprint[k].x);
       hi.y = std::fmax(hi.y, o.footprint[k].y);
     }
-    // Markers on top, inside the bounding box shrunk by 10 % on each side.
-    const Vec2 m = (hi - lo) * 0.1;
-    if (!drawTemplate(rng, lo + m, hi - m, o.zMax, o.zMax + 0.15, done, doneCount, &t->objects[i])) {
+    // Markers on top, inside the bounding box shrunk by 10 % on each side;
+    // on a small object a marker frame at least kMinMarkerSpan wide (as
+    // tracker rigid bodies are mounted), or five markers cannot be told
+    // apart or fix the heading.
+    constexpr double kMinMarkerSpan = 0.3;  // [m]
+    Vec2 mlo = lo + (hi - lo) * 0.1;
+    Vec2 mhi = hi - (hi - lo) * 0.1;
+    const Vec2 mid = (lo + hi) * 0.5;
+    if (mhi.x - mlo.x < kMinMarkerSpan) {
+      mlo.x = mid.x - 0.5 * kMinMarkerSpan;
+      mhi.x = mid.x + 0.5 * kMinMarkerSpan;
+    }
+    if (mhi.y - mlo.y < kMinMarkerSpan) {
+      mlo.y = mid.y - 0.5 * kMinMarkerSpan;
+      mhi.y = mid.y + 0.5 * kMinMarkerSpan;
+    }
+    if (!drawTemplate(rng, mlo, mhi, o.zMax, o.zMax + 0.15, done, doneCount, &t->objects[i])) {
       return Status::kNotFound;
     }
     done[doneCount++] = t->objects[i];
