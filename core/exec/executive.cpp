@@ -133,6 +133,10 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   }
   if (templates.objectCount != scene.objects.size()) return Status::kInvalidArgument;
   m_settings = settings;
+  // A scene whose grid at the set resolution exceeds the workspace is
+  // planned on a coarser one (as `namo plan` does) rather than refused.
+  m_settings.namo.resolution =
+      planner::resolutionToFit(scene.bounds, settings.namo.resolution, workspace->namo.cellCapacity());
   m_scene = scene;
   m_ws = workspace;
   m_sink = sink;

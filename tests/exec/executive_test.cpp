@@ -59,9 +59,13 @@ struct RunOutcome {
 
 // displaceAfterPlan: moves the chair in the true world right after the
 // first plan, so the plan no longer matches the world.
-RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAfterPlan = {}, bool countAllocations = false) {
+// growBounds [m]: pushes the scene's upper bounds out by that much.
+RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAfterPlan = {}, bool countAllocations = false,
+                      double growBounds = 0.0) {
   RunOutcome out;
   EXPECT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
+  g_scene.bounds.max.x += growBounds;
+  g_scene.bounds.max.y += growBounds;
   EXPECT_EQ(firmware::generateTemplates(g_scene, seed, &g_templates), Status::kOk);
   firmware::SimSettings ss;
   ss.seed = seed;
@@ -130,6 +134,16 @@ TEST(Executive, SameInputsGiveTheSameBitsAndTheGoldenHash) {
   EXPECT_EQ(a.hash, kGoldenFigure1Hash) << std::hex << "0x" << a.hash;
   const RunOutcome c = runFigure1(8, true);
   EXPECT_NE(a.hash, c.hash) << "the seed must change the run";
+}
+
+// 6 m x 6 m is more than NamoWorkspace25 holds at 5 cm: the executive
+// plans on a coarser grid, as `namo plan` does, instead of failing with
+// capacity_exceeded.
+TEST(Executive, SceneLargerThanTheWorkspaceIsPlannedCoarser) {
+  const RunOutcome r = runFigure1(7, true, {}, false, 1.0);
+  EXPECT_EQ(r.result.phase, Phase::kDone) << toString(r.result.phase) << " " << common::toString(r.result.status);
+  EXPECT_LE(r.trueGoalDistance, g_scene.goalTolerance);
+  EXPECT_EQ(r.collisions.robotTicks, 0);
 }
 
 TEST(Executive, RunsWithoutHeapAllocation) {
