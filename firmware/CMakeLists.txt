@@ -1,5 +1,5 @@
 # Firmware: the loop and self test (portable), and one image per target.
-add_library(namo_firmware_core STATIC main_loop.cpp selftest.cpp sim_plant.cpp)
+add_library(namo_firmware_core STATIC builtin_run.cpp main_loop.cpp selftest.cpp sim_plant.cpp)
 target_include_directories(namo_firmware_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(namo_firmware_core PUBLIC namo_port namo_exec namo_common Eigen3::Eigen ccd
                       PRIVATE namo_embedded)

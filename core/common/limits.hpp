@@ -142,4 +142,32 @@ inline constexpr std::size_t kMaxSplineKnots = 32;
 
 // --- exec ------------------------------------------------------------------
 
+// --- embedded image --------------------------------------------------------
+// Capacities of the workspaces the firmware images size for their built-in
+// run (firmware/builtin_run.hpp: the paper's Figure 1 scene, a 5 m x 5 m
+// room). Only the templated workspaces take them (NamoWorkspace<kCells>,
+// NavWorkspaceN<...>); results equal the host's as long as they suffice,
+// which tests/firmware/builtin_run_test.cpp checks against the host sizes.
+// NAMO occupancy grid: 5 m x 5 m at the planner's 5 cm is exactly 100 x 100
+// cells (makeGridSpec refuses a grid that does not fit: kCapacityExceeded).
+inline constexpr std::size_t kEmbeddedNamoGridCells = 100 * 100;
+// Lattice heuristic grid: the same room at the lattice's 5 cm; fewer cells
+// would coarsen the grid and change the paths the robot walks.
+inline constexpr std::size_t kEmbeddedNavHeuristicCells = 100 * 100;
+// Lattice search nodes (40 B each on Cortex-M7): the largest lattice query
+// of the built-in run has created between 5,000 and 16,233 nodes as the
+// lattice and executive changed (tests/firmware prints the current figure;
+// the executive's expansion budget would allow far more); 20480 covers the
+// largest seen with about 25 % to spare. A query needing more fails
+// with kCapacityExceeded, and the test that compares the run with the host's
+// capacities catches it.
+inline constexpr std::size_t kEmbeddedNavNodes = 20480;
+// Hash slots: a power of two at least twice the nodes (load factor <= 0.5,
+// as kNavHashSlots).
+inline constexpr std::size_t kEmbeddedNavHashSlots = 65536;
+// Open list entries (24 B with the heap's insertion sequence): as many as
+// nodes (lazy deletion re-pushes are rare, so the open list stays below the
+// node count in these queries).
+inline constexpr std::size_t kEmbeddedNavOpen = kEmbeddedNavNodes;
+
 }  // namespace namo::limits

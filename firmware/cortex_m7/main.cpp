@@ -1,40 +1,54 @@
-// Firmware image for Cortex-M7: the self test and the fixed-rate loop,
-// with semihosting output and exit status (0: success).
-#include <cinttypes>
+// Firmware image for Cortex-M7: the self test and the built-in run
+// (firmware/image_main.hpp), output over semihosting, exit status 0 on
+// success. Also reports the stack's high-water mark (the planner's deepest
+// calls need far more stack than the loop; the budget is mps2_an500.ld's
+// STACK_SIZE).
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 
-#include "firmware/main_loop.hpp"
-#include "firmware/selftest.hpp"
-#include "port/clock.hpp"
-#include "port/log_sink.hpp"
+#include "firmware/image_main.hpp"
+
+extern "C" std::uint32_t __stack_bottom;  // mps2_an500.ld
+extern "C" std::uint32_t __stack_top;
 
 namespace {
 
-class SemihostLog final : public namo::port::LogSink {
- public:
-  void write(namo::port::LogLevel level, std::int64_t timeUs, const char* line) override {
-    std::printf("[%" PRId64 " us] %s: %s\n", timeUs, namo::port::toString(level), line);
-  }
-};
+// Static instances: the firmware owns no heap. Sizes: the map file
+// (build/<dir>/bin/namo_firmware.map) and tools/size_report.sh.
+// Over budget: the built-in run's workspaces and simulated world need about
+// 3.1 MiB, far above the 512 KiB RAM budget, mostly in core's fixed
+// capacities (scene copies, labeller, lattice obstacles, world estimate,
+// NAMO fixed state) and the lattice and NAMO grids the Figure 1 room needs at
+// 5 cm. They live in section .namo_over_budget (the board's PSRAM,
+// mps2_an500.ld) so the image links and runs; drop the attribute to see the
+// link fail against the budget.
+__attribute__((section(".namo_over_budget"))) namo::firmware::EmbeddedBuiltinRunStorage g_storage;
 
-// Static instances: the firmware owns no heap. The virtual clock stands in
-// for the board timer until the executive drives a simulated plant.
-SemihostLog g_log;
-namo::port::VirtualClock g_clock;
-namo::port::NullTrackerSource g_tracker;
-namo::port::EchoRobotIo g_robot;
-namo::firmware::LoopSettings g_settings;
+constexpr std::uint32_t kStackPaint = 0x5AC4C0DEu;
+
+// Fills the unused stack below this frame (leaving 256 B for the call) with
+// a pattern; stackUsed() finds the lowest word that was overwritten.
+__attribute__((noinline)) void paintStack() {
+  volatile std::uint32_t* p = &__stack_bottom;
+  const auto* const sp = static_cast<const std::uint32_t*>(__builtin_frame_address(0)) - 64;
+  while (const_cast<const std::uint32_t*>(p) < sp) *p++ = kStackPaint;
+}
+
+std::size_t stackUsed() {
+  const volatile std::uint32_t* p = &__stack_bottom;
+  while (const_cast<const std::uint32_t*>(p) < &__stack_top && *p == kStackPaint) ++p;
+  return static_cast<std::size_t>(reinterpret_cast<const char*>(&__stack_top) -
+                                  reinterpret_cast<const char*>(const_cast<const std::uint32_t*>(p)));
+}
 
 }  // namespace
 
 extern "C" int main() {
-  const std::uint64_t hash = namo::firmware::selfTestHash();
-  std::printf("selftest hash=0x%016" PRIx64 " expected=0x%016" PRIx64 "\n", hash,
-              namo::firmware::kSelfTestHash);
-  g_settings.maxTicks = 200;
-  static namo::firmware::MainLoop loop(g_settings, {g_clock, g_tracker, g_robot, g_log});
-  const namo::common::Status status = loop.run();
-  std::printf("loop status=%s ticks=%" PRId64 " perception=%" PRId64 "\n",
-              namo::common::toString(status), loop.stats().ticks, loop.stats().perceptionUpdates);
-  return (hash == namo::firmware::kSelfTestHash && status == namo::common::Status::kOk) ? 0 : 1;
+  paintStack();
+  const int status = namo::firmware::runImage(g_storage, nullptr);
+  const std::size_t stackSize = static_cast<std::size_t>(reinterpret_cast<const char*>(&__stack_top) -
+                                                         reinterpret_cast<const char*>(&__stack_bottom));
+  std::printf("stack used=%zu of %zu bytes\n", stackUsed(), stackSize);
+  return status;
 }

@@ -13,7 +13,10 @@ namespace namo::firmware::generated {
 // Scene "figure1_chair": 6 objects.
 [[nodiscard]] inline common::Status figure1Scene(planner::Scene* scene) {
   using common::Status;
-  *scene = planner::Scene{};
+  // Field by field: a Scene temporary would take its whole size (52 KiB) of stack.
+  scene->name = planner::Name{};
+  scene->robot = planner::RobotSpec{};
+  scene->objects.clear();
   const char* sceneName = "figure1_chair";
   for (std::size_t i = 0; sceneName[i] != 0 && i + 1 < limits::kMaxIdLength; ++i) scene->name.text[i] = sceneName[i];
   scene->bounds = {{0.0, 0.0}, {5.0, 5.0}};

@@ -1,40 +1,21 @@
-// Firmware image for Linux targets (host, aarch64): the same loop as onboard,
-// linked with the host port's stdio log, a virtual clock and an echo plant.
-// Exit status 0 when the self test and the loop succeed.
-#include <cinttypes>
-#include <cstdio>
+// Firmware image for Linux targets (host, aarch64): the same boot as
+// onboard (firmware/image_main.hpp), with the same capacities, so every
+// target proves the same bits. Exit status 0 on success; --log prints the
+// executive's events.
+#include <cstring>
 
-#include "firmware/main_loop.hpp"
-#include "firmware/selftest.hpp"
-#include "port/clock.hpp"
-#include "port/log_sink.hpp"
+#include "firmware/image_main.hpp"
+#include "firmware/stdio_log.hpp"
 
 namespace {
 
-class StdoutLog final : public namo::port::LogSink {
- public:
-  void write(namo::port::LogLevel level, std::int64_t timeUs, const char* line) override {
-    std::printf("[%" PRId64 " us] %s: %s\n", timeUs, namo::port::toString(level), line);
-  }
-};
-
 // Static instances: the firmware owns no heap.
-StdoutLog g_log;
-namo::port::VirtualClock g_clock;
-namo::port::NullTrackerSource g_tracker;
-namo::port::EchoRobotIo g_robot;
+namo::firmware::EmbeddedBuiltinRunStorage g_storage;
+namo::firmware::StdoutLog g_log;
 
 }  // namespace
 
-int main() {
-  const std::uint64_t hash = namo::firmware::selfTestHash();
-  std::printf("selftest hash=0x%016" PRIx64 " expected=0x%016" PRIx64 "\n", hash,
-              namo::firmware::kSelfTestHash);
-  namo::firmware::LoopSettings settings;
-  settings.maxTicks = 200;  // one second at 200 Hz
-  static namo::firmware::MainLoop loop(settings, {g_clock, g_tracker, g_robot, g_log});
-  const namo::common::Status status = loop.run();
-  std::printf("loop status=%s ticks=%" PRId64 " perception=%" PRId64 "\n",
-              namo::common::toString(status), loop.stats().ticks, loop.stats().perceptionUpdates);
-  return (hash == namo::firmware::kSelfTestHash && status == namo::common::Status::kOk) ? 0 : 1;
+int main(int argc, char** argv) {
+  const bool log = argc > 1 && std::strcmp(argv[1], "--log") == 0;
+  return namo::firmware::runImage(g_storage, log ? &g_log : nullptr);
 }

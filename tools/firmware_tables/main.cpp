@@ -34,7 +34,10 @@ std::string generate(const namo::planner::Scene& s, const std::string& source, c
     << "#include \"core/planner/scene.hpp\"\n\nnamespace namo::firmware::generated {\n\n"
     << "// Scene \"" << s.name.text << "\": " << s.objects.size() << " objects.\n"
     << "[[nodiscard]] inline common::Status " << name << "Scene(planner::Scene* scene) {\n"
-    << "  using common::Status;\n  *scene = planner::Scene{};\n  const char* sceneName = \"" << s.name.text
+    << "  using common::Status;\n"
+    << "  // Field by field: a Scene temporary would take its whole size (52 KiB) of stack.\n"
+    << "  scene->name = planner::Name{};\n  scene->robot = planner::RobotSpec{};\n  scene->objects.clear();\n"
+    << "  const char* sceneName = \"" << s.name.text
     << "\";\n  for (std::size_t i = 0; sceneName[i] != 0 && i + 1 < limits::kMaxIdLength; ++i) scene->name.text[i] = sceneName[i];\n"
     << "  scene->bounds = {{" << num(s.bounds.min.x) << ", " << num(s.bounds.min.y) << "}, {" << num(s.bounds.max.x)
     << ", " << num(s.bounds.max.y) << "}};\n"

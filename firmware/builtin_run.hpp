@@ -1,0 +1,103 @@
+// The built-in run every firmware image performs after its self test: the
+// paper's Figure 1 scene (compiled in, firmware/generated/figure1_scene.hpp)
+// planned and executed end to end through the firmware loop (MainLoop) with
+// the simulated plant (SimPlant), seed kBuiltinRunSeed, drift and noise on
+// as `namo sim` runs by default. Portable: no heap, no I/O (the log goes to
+// the caller's LogSink), every big object in caller-owned (static) memory.
+//
+// The run's hash covers what the run decided and did: every plan the
+// executive made (steps, contacts, poses), the true torso every
+// kBuiltinTorsoSampleTicks ticks, the executive's own hash (its events and
+// every tick's command), the final object motions, collisions and the
+// result. x86-64, aarch64 and Cortex-M7 must all give kBuiltinRunHash.
+//
+// Regenerating kBuiltinRunHash after an intended change of behaviour (core
+// planner, locomotion, executive, simulated plant): run the host test
+// (ctest -R firmware_test, or build/<dir>/bin/namo_firmware), which prints
+// the actual hash on mismatch, paste it below, and check that aarch64
+// (ctest under qemu-aarch64) and the Cortex-M7 image agree.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/common/limits.hpp"
+#include "core/common/status.hpp"
+#include "core/exec/executive.hpp"
+#include "core/locomotion/nav_lattice.hpp"
+#include "core/planner/namo_planner.hpp"
+#include "core/planner/scene.hpp"
+#include "firmware/main_loop.hpp"
+#include "firmware/sim_plant.hpp"
+#include "port/log_sink.hpp"
+
+namespace namo::firmware {
+
+// The hash every target must produce for the built-in run.
+inline constexpr std::uint64_t kBuiltinRunHash = 0xabd48865933bef13ULL;
+
+inline constexpr std::uint64_t kBuiltinRunSeed = 1;            // `namo sim`'s default seed
+inline constexpr std::int64_t kBuiltinMaxTicks = 200 * 300;     // 300 s at 200 Hz, then "timeout"
+inline constexpr std::int64_t kBuiltinTorsoSampleTicks = 20;    // true torso hashed every 0.1 s
+
+// The workspaces sized for the built-in scene (core/common/limits.hpp,
+// section "embedded image", says why each capacity suffices).
+using EmbeddedNamoWorkspace = planner::NamoWorkspace<limits::kEmbeddedNamoGridCells>;
+using EmbeddedNavWorkspace = locomotion::NavWorkspaceN<limits::kEmbeddedNavNodes, limits::kEmbeddedNavHashSlots,
+                                                       limits::kEmbeddedNavOpen, limits::kEmbeddedNavHeuristicCells>;
+
+// Room for the run's MainLoop (8 KiB: a tracker frame and the commands), so
+// it is static rather than on the 32 KiB stack the planner's calls need.
+struct LoopStorage {
+  alignas(MainLoop) unsigned char bytes[sizeof(MainLoop)];
+};
+
+// Caller-owned memory of the run (static storage on the firmware). The
+// executive's workspace refers to the NAMO and lattice workspaces.
+struct BuiltinRunMemory {
+  LoopStorage& loop;
+  exec::ExecWorkspace& workspace;
+  exec::Executive& executive;
+  SimPlant& plant;
+  exec::TrackingTemplates& templates;
+  planner::Scene& scene;
+};
+
+// Everything in one object, for images that instantiate it statically.
+template <class NamoWs, class NavWs>
+struct BuiltinRunStorage {
+  NamoWs namo;
+  NavWs nav;
+  exec::ExecWorkspace workspace{namo, nav};
+  exec::Executive executive;
+  SimPlant plant;
+  exec::TrackingTemplates templates;
+  planner::Scene scene;
+  LoopStorage loop;
+  BuiltinRunMemory memory() { return {loop, workspace, executive, plant, templates, scene}; }
+};
+using EmbeddedBuiltinRunStorage = BuiltinRunStorage<EmbeddedNamoWorkspace, EmbeddedNavWorkspace>;
+
+struct BuiltinRunResult {
+  bool goalReached = false;             // executive done and the true torso within the goal tolerance
+  common::Status status = common::Status::kInternal;  // loop error, else the executive's status
+  exec::Phase phase = exec::Phase::kIdle;
+  std::int32_t replans = 0;
+  std::int32_t plans = 0;
+  std::int32_t manipulations = 0;
+  std::int64_t ticks = 0;               // control ticks run
+  std::int64_t execTimeUs = 0;          // simulated time from the first tick to done / failed [us]
+  double trueGoalDistance = 0.0;        // [m] true torso to the goal at the end
+  SimCollisions collisions;
+  std::size_t maxNavNodes = 0;          // largest lattice search (nodes created) of the run
+  std::uint64_t execHash = 0;           // the executive's hash (events and commands)
+  std::uint64_t hash = 0;               // the run's hash (see the file comment)
+};
+
+// Runs the built-in scene. kOk when the run could be set up and ran (the
+// goal may still be missed: see result); a setup error otherwise. log may
+// be nullptr (nothing logged).
+[[nodiscard]] common::Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log,
+                                             BuiltinRunResult* result);
+
+}  // namespace namo::firmware
