@@ -1,5 +1,6 @@
 #include "core/perception/marker_labeler.hpp"
 
+#include <bit>
 #include <cmath>
 
 namespace namo::perception {
@@ -8,6 +9,9 @@ namespace {
 
 using common::Status;
 constexpr std::size_t kN = limits::kMaxMarkersPerObject;
+// Tie keys (Search::leafKey): anchor in bits 61.., marker in 52..60, leaf
+// sequence number below.
+static_assert(kN <= 8 && limits::kMaxMarkersPerFrame <= 512, "tie key fields");
 
 Eigen::Vector3d position(const MarkerFrame& frame, std::size_t i) {
   const Marker& m = frame.markers[i];
@@ -19,6 +23,15 @@ double distanceSquared(const Marker& a, const Marker& b) {
   const double dy = a.y - b.y;
   const double dz = a.z - b.z;
   return dx * dx + dy * dy + dz * dz;
+}
+
+// Bin of a squared distance [m^2] for the anchor prefilter. Monotonic in
+// d2 (correctly rounded sqrt and product, truncation, clamp), so a distance
+// inside a float band [lowF, highF] always lands in
+// [distanceBin(lowF), distanceBin(highF)] on every target.
+std::size_t distanceBin(float d2, float scale) {
+  const float q = std::sqrt(d2) * scale;
+  return q < static_cast<float>(kLabelDistanceBins - 1) ? static_cast<std::size_t>(q) : kLabelDistanceBins - 1;
 }
 
 // Depth-first enumeration of distance-consistent assignments for one object
@@ -33,9 +46,13 @@ struct Search {
   std::int16_t candidates[kN][limits::kMaxLabelCandidates] = {};
   std::size_t candidateCount[kN] = {};
   std::size_t bestCount = 0;
-  // The assignments with bestCount markers found so far.
+  // The assignments with bestCount markers found so far, and for each the
+  // order a scan of every anchor marker in frame index order would have
+  // found it in: (anchor, anchor marker, leaf sequence number).
   std::int16_t ties[limits::kMaxLabelTies][kN] = {};
+  std::uint64_t tieKeys[limits::kMaxLabelTies] = {};
   std::size_t tieCount = 0;
+  std::uint64_t leafKey = 0;  // key of the next leaf of the current anchor marker
   bool overflowTies = false;
   bool overflow = false;
 
@@ -48,6 +65,7 @@ struct Search {
 
   void leaf(std::size_t count) {
     if (count < limits::kMinMarkersPerObject) return;
+    const std::uint64_t key = leafKey++;
     if (count > bestCount) {
       bestCount = count;
       tieCount = 0;
@@ -61,7 +79,24 @@ struct Search {
       return;
     }
     for (std::size_t b = 0; b < n; ++b) ties[tieCount][b] = assign[b];
+    tieKeys[tieCount] = key;
     ++tieCount;
+  }
+
+  // Ties in key order: the order the frame-order scan finds them in.
+  void sortTies() {
+    for (std::size_t t = 1; t < tieCount; ++t) {
+      for (std::size_t u = t; u > 0 && tieKeys[u - 1] > tieKeys[u]; --u) {
+        const std::uint64_t key = tieKeys[u];
+        tieKeys[u] = tieKeys[u - 1];
+        tieKeys[u - 1] = key;
+        for (std::size_t b = 0; b < kN; ++b) {
+          const std::int16_t f = ties[u][b];
+          ties[u][b] = ties[u - 1][b];
+          ties[u - 1][b] = f;
+        }
+      }
+    }
   }
 
   void recurse(std::size_t b, std::size_t count) {
@@ -231,6 +266,17 @@ Status MarkerLabeler::configure(const MarkerTemplate* templates, std::size_t cou
   m_count = count;
   const double r = maxDiameter + tol;
   m_neighbourRadiusSquared = r * r;
+  m_binScale = static_cast<float>(static_cast<double>(kLabelDistanceBins) / r);
+  for (std::size_t k = 0; k < count; ++k) {
+    Prepared& p = m_templates[k];
+    for (std::size_t a = 0; a < kN; ++a) {
+      for (std::size_t b = 0; b < kN; ++b) {
+        const bool used = a != b && a < p.tmpl.count && b < p.tmpl.count;
+        p.binLow[a][b] = static_cast<std::uint8_t>(used ? distanceBin(p.lowSquaredF[a][b], m_binScale) : 1);
+        p.binHigh[a][b] = static_cast<std::uint8_t>(used ? distanceBin(p.highSquaredF[a][b], m_binScale) : 0);
+      }
+    }
+  }
   return Status::kOk;
 }
 
@@ -243,50 +289,95 @@ void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, co
   s.frame = &frame;
   s.n = p.tmpl.count;
   const std::size_t n = s.n;
+  // One anchor marker i for template marker `anchor`: candidates for each
+  // later template marker are the neighbours of i at the right distance
+  // from it. Both lists are sorted by distance: merge.
+  const auto tryAnchor = [&](std::size_t anchor, std::size_t i) {
+    for (std::size_t b = 0; b < n; ++b) {
+      s.assign[b] = -1;
+      s.candidateCount[b] = 0;
+    }
+    s.assign[anchor] = static_cast<std::int16_t>(i);
+    // Leaves of one anchor marker come in depth-first order; the marker and
+    // the anchor rank them against other anchor markers' leaves.
+    s.leafKey = (std::uint64_t{anchor} << 61) | (std::uint64_t{i} << 52);
+    std::size_t withCandidates = 0;
+    const std::uint8_t* order = p.byDistance[anchor];
+    const float* lowF = p.lowSquaredF[anchor];
+    const float* highF = p.highSquaredF[anchor];
+    const std::size_t later = n - 1 - anchor;
+    const Marker& anchorMarker = frame.markers[i];
+    std::size_t first = 0;
+    const LabelNeighbour* nb = ws.neighbours + ws.neighbourOffset[i];
+    const LabelNeighbour* end = ws.neighbours + ws.neighbourOffset[i + 1];
+    for (; nb != end; ++nb) {
+      const float d2f = nb->distanceSquared;
+      while (first < later && highF[order[first]] < d2f) ++first;
+      if (first == later) break;  // farther than every template distance
+      if (lowF[order[first]] > d2f) continue;
+      double d2 = -1.0;  // exact distance, computed on the first float match
+      for (std::size_t t = first; t < later && lowF[order[t]] <= d2f; ++t) {
+        const std::size_t b = order[t];
+        if (d2f > highF[b]) continue;
+        if (d2 < 0.0) d2 = distanceSquared(anchorMarker, frame.markers[nb->other]);
+        if (d2 < p.lowSquared[anchor][b] || d2 > p.highSquared[anchor][b]) continue;
+        if (s.candidateCount[b] == limits::kMaxLabelCandidates) {
+          s.overflow = true;
+          continue;
+        }
+        if (s.candidateCount[b] == 0) ++withCandidates;
+        s.candidates[b][s.candidateCount[b]++] = static_cast<std::int16_t>(nb->other);
+      }
+    }
+    if (1 + withCandidates < m_settings.minMatchedMarkers || 1 + withCandidates < s.bestCount) return;
+    s.recurse(anchor + 1, 1);
+  };
+  const std::size_t words = (frame.count + 63) / 64;
   for (std::size_t anchor = 0; anchor + limits::kMinMarkersPerObject <= n; ++anchor) {
     if (n - anchor < s.bestCount) break;  // cannot reach the best any more
     s.anchor = anchor;
-    for (std::size_t i = 0; i < frame.count; ++i) {
-      if (!frame.valid[i]) continue;
-      for (std::size_t b = 0; b < n; ++b) {
-        s.assign[b] = -1;
-        s.candidateCount[b] = 0;
+    // Prefilter: atLeast[m] holds the markers whose neighbours fall in the
+    // distance bins of m or more later template markers. tryAnchor needs
+    // max(minMatchedMarkers, bestCount) - 1 later markers with candidates,
+    // so markers below that level cannot add an assignment that counts,
+    // and without a crowded neighbour list they cannot overflow either:
+    // they are skipped. The best-placed markers go first, so bestCount
+    // rises early and the level rises with it. The outcome does not depend
+    // on this order: every assignment with the final count is still found
+    // (each branch pruned could not reach it), and sortTies restores the
+    // order of a scan in frame index order.
+    const std::size_t later = n - 1 - anchor;
+    std::uint64_t atLeast[kN][kLabelMarkerWords];
+    std::uint64_t done[kLabelMarkerWords];
+    for (std::size_t w = 0; w < words; ++w) {
+      done[w] = 0;
+      atLeast[0][w] = ~std::uint64_t{0};
+      for (std::size_t m = 1; m <= later; ++m) atLeast[m][w] = 0;
+      for (std::size_t b = anchor + 1; b < n; ++b) {
+        std::uint64_t members = 0;
+        for (std::size_t q = p.binLow[anchor][b]; q <= p.binHigh[anchor][b]; ++q) members |= ws.binMembers[q][w];
+        for (std::size_t m = later; m >= 1; --m) atLeast[m][w] |= atLeast[m - 1][w] & members;
       }
-      s.assign[anchor] = static_cast<std::int16_t>(i);
-      // Candidates for each later template marker: neighbours of i at the
-      // right distance from it. Both lists are sorted by distance: merge.
-      std::size_t withCandidates = 0;
-      const std::uint8_t* order = p.byDistance[anchor];
-      const float* lowF = p.lowSquaredF[anchor];
-      const float* highF = p.highSquaredF[anchor];
-      const std::size_t later = n - 1 - anchor;
-      const Marker& anchorMarker = frame.markers[i];
-      std::size_t first = 0;
-      const LabelNeighbour* nb = ws.neighbours + ws.neighbourOffset[i];
-      const LabelNeighbour* end = ws.neighbours + ws.neighbourOffset[i + 1];
-      for (; nb != end; ++nb) {
-        const float d2f = nb->distanceSquared;
-        while (first < later && highF[order[first]] < d2f) ++first;
-        if (first == later) break;  // farther than every template distance
-        if (lowF[order[first]] > d2f) continue;
-        double d2 = -1.0;  // exact distance, computed on the first float match
-        for (std::size_t t = first; t < later && lowF[order[t]] <= d2f; ++t) {
-          const std::size_t b = order[t];
-          if (d2f > highF[b]) continue;
-          if (d2 < 0.0) d2 = distanceSquared(anchorMarker, frame.markers[nb->other]);
-          if (d2 < p.lowSquared[anchor][b] || d2 > p.highSquared[anchor][b]) continue;
-          if (s.candidateCount[b] == limits::kMaxLabelCandidates) {
-            s.overflow = true;
-            continue;
-          }
-          if (s.candidateCount[b] == 0) ++withCandidates;
-          s.candidates[b][s.candidateCount[b]++] = static_cast<std::int16_t>(nb->other);
+    }
+    for (std::size_t m = later; m >= 1; --m) {
+      const std::size_t need =
+          (s.bestCount > m_settings.minMatchedMarkers ? s.bestCount : m_settings.minMatchedMarkers) - 1;
+      if (m < need) break;
+      for (std::size_t w = 0; w < words; ++w) {
+        std::uint64_t pending = atLeast[m][w] & ~done[w];
+        done[w] |= pending;
+        for (; pending != 0; pending &= pending - 1) {
+          tryAnchor(anchor, 64 * w + static_cast<std::size_t>(std::countr_zero(pending)));
         }
       }
-      if (1 + withCandidates < m_settings.minMatchedMarkers || 1 + withCandidates < s.bestCount) continue;
-      s.recurse(anchor + 1, 1);
+    }
+    for (std::size_t w = 0; w < words; ++w) {
+      for (std::uint64_t pending = ws.crowded[w] & ~done[w]; pending != 0; pending &= pending - 1) {
+        tryAnchor(anchor, 64 * w + static_cast<std::size_t>(std::countr_zero(pending)));
+      }
     }
   }
+  s.sortTies();
 
   *out = ObjectObservation{};
   if (s.overflow || s.overflowTies) {
@@ -394,6 +485,142 @@ void MarkerLabeler::fitAssignment(const Prepared& p, const MarkerFrame& frame, c
   }
 }
 
+Status MarkerLabeler::buildNeighbours(const MarkerFrame& frame, LabelWorkspace* workspace) const {
+  // Valid markers by ascending x: a pair farther apart in x than the radius
+  // is farther apart in space, so each marker only sweeps forward until the
+  // x gap alone exceeds it. Sorted by a bucket pass (the bucket is monotonic
+  // in x) and an insertion pass that only reorders within buckets.
+  constexpr std::size_t kBuckets = 64;
+  std::uint16_t byX[limits::kMaxMarkersPerFrame];
+  std::uint8_t bucketOf[limits::kMaxMarkersPerFrame];
+  std::uint16_t bucketStart[kBuckets + 1];
+  double xMin = INFINITY;
+  double xMax = -INFINITY;
+  for (std::size_t i = 0; i < frame.count; ++i) {
+    if (!frame.valid[i]) continue;
+    const double x = frame.markers[i].x;
+    xMin = x < xMin ? x : xMin;
+    xMax = x > xMax ? x : xMax;
+  }
+  double scale = xMax > xMin ? static_cast<double>(kBuckets) / (xMax - xMin) : 0.0;
+  if (!std::isfinite(scale)) scale = 0.0;
+  for (std::size_t c = 0; c <= kBuckets; ++c) bucketStart[c] = 0;
+  for (std::size_t i = 0; i < frame.count; ++i) {
+    if (!frame.valid[i]) continue;
+    const double q = (frame.markers[i].x - xMin) * scale;
+    const std::size_t c = q < static_cast<double>(kBuckets - 1) ? static_cast<std::size_t>(q) : kBuckets - 1;
+    bucketOf[i] = static_cast<std::uint8_t>(c);
+    ++bucketStart[c + 1];
+  }
+  for (std::size_t c = 0; c < kBuckets; ++c) bucketStart[c + 1] = static_cast<std::uint16_t>(bucketStart[c + 1] + bucketStart[c]);
+  const std::size_t sorted = bucketStart[kBuckets];
+  for (std::size_t i = 0; i < frame.count; ++i) {
+    if (frame.valid[i]) byX[bucketStart[bucketOf[i]]++] = static_cast<std::uint16_t>(i);
+  }
+  for (std::size_t a = 1; a < sorted; ++a) {
+    const std::uint16_t i = byX[a];
+    const double x = frame.markers[i].x;
+    std::size_t at = a;
+    while (at > 0 && frame.markers[byX[at - 1]].x > x) {
+      byX[at] = byX[at - 1];
+      --at;
+    }
+    byX[at] = i;
+  }
+  const double r2 = m_neighbourRadiusSquared;
+  // Calls visit(i, j, d2) for every pair within the radius. d2 is bit for
+  // bit distanceSquared(marker i, marker j) (differences only change sign),
+  // and fl(dx^2) > r2 implies d2 > r2, also for every later marker.
+  const auto sweep = [&](auto&& visit) -> bool {
+    for (std::size_t a = 0; a < sorted; ++a) {
+      const std::size_t i = byX[a];
+      const Marker& mi = frame.markers[i];
+      for (std::size_t b = a + 1; b < sorted; ++b) {
+        const std::size_t j = byX[b];
+        const Marker& mj = frame.markers[j];
+        const double dx = mj.x - mi.x;
+        if (dx * dx > r2) break;
+        const double d2 = distanceSquared(mi, mj);
+        if (d2 > r2) continue;
+        if (!visit(i, j, d2)) return false;
+      }
+    }
+    return true;
+  };
+
+  // Neighbour lists: count the pairs (keeping them at the far end of the
+  // neighbour array while they stay clear of the lists), lay out, fill
+  // (from the kept pairs, else by a second sweep), sort each list.
+  LabelWorkspace& ws = *workspace;
+  ws.neighbourCount = 0;
+  constexpr std::size_t kEntries = 2 * limits::kMaxLabelPairs;
+  std::uint16_t cursor[limits::kMaxMarkersPerFrame];
+  for (std::size_t i = 0; i < frame.count; ++i) cursor[i] = 0;
+  std::size_t pairs = 0;
+  const bool fits = sweep([&](std::size_t i, std::size_t j, double d2) {
+    ++pairs;
+    if (2 * pairs > kEntries) return false;
+    // Pair p at kEntries - 1 - p; the lists take the first 2 * pairs
+    // entries, clear of it while 3 * pairs <= kEntries.
+    if (3 * pairs <= kEntries) {
+      ws.neighbours[kEntries - pairs] =
+          LabelNeighbour{static_cast<float>(d2), static_cast<std::uint16_t>(j), static_cast<std::uint16_t>(i)};
+    }
+    ++cursor[i];
+    ++cursor[j];
+    return true;
+  });
+  if (!fits) return Status::kCapacityExceeded;
+  const std::size_t total = 2 * pairs;
+  const std::size_t words = (frame.count + 63) / 64;
+  for (std::size_t q = 0; q < kLabelDistanceBins; ++q) {
+    for (std::size_t w = 0; w < words; ++w) ws.binMembers[q][w] = 0;
+  }
+  for (std::size_t w = 0; w < words; ++w) ws.crowded[w] = 0;
+  ws.neighbourOffset[0] = 0;
+  for (std::size_t i = 0; i < frame.count; ++i) {
+    ws.neighbourOffset[i + 1] = static_cast<std::uint16_t>(ws.neighbourOffset[i] + cursor[i]);
+    if (cursor[i] > limits::kMaxLabelCandidates) ws.crowded[i / 64] |= std::uint64_t{1} << (i % 64);
+    cursor[i] = ws.neighbourOffset[i];
+  }
+  const auto add = [&](std::size_t i, std::size_t j, float d2f) {
+    ws.neighbours[cursor[i]++] = LabelNeighbour{d2f, static_cast<std::uint16_t>(j), 0};
+    ws.neighbours[cursor[j]++] = LabelNeighbour{d2f, static_cast<std::uint16_t>(i), 0};
+    std::uint64_t* bin = ws.binMembers[distanceBin(d2f, m_binScale)];
+    bin[i / 64] |= std::uint64_t{1} << (i % 64);
+    bin[j / 64] |= std::uint64_t{1} << (j % 64);
+  };
+  if (3 * pairs <= kEntries) {
+    for (std::size_t p = 1; p <= pairs; ++p) {
+      const LabelNeighbour kept = ws.neighbours[kEntries - p];
+      add(kept.unused, kept.other, kept.distanceSquared);
+    }
+  } else {
+    (void)sweep([&](std::size_t i, std::size_t j, double d2) {
+      add(i, j, static_cast<float>(d2));
+      return true;
+    });
+  }
+  ws.neighbourCount = total;
+  // Each list by ascending distance, equal distances by index (insertion
+  // sort: lists are short).
+  for (std::size_t i = 0; i < frame.count; ++i) {
+    LabelNeighbour* list = ws.neighbours + ws.neighbourOffset[i];
+    const std::size_t len = ws.neighbourOffset[i + 1] - ws.neighbourOffset[i];
+    for (std::size_t x = 1; x < len; ++x) {
+      const LabelNeighbour e = list[x];
+      std::size_t at = x;
+      while (at > 0 && (list[at - 1].distanceSquared > e.distanceSquared ||
+                        (list[at - 1].distanceSquared == e.distanceSquared && list[at - 1].other > e.other))) {
+        list[at] = list[at - 1];
+        --at;
+      }
+      list[at] = e;
+    }
+  }
+  return Status::kOk;
+}
+
 Status MarkerLabeler::label(const MarkerFrame& frame, LabelWorkspace* workspace, LabelResult* result) const {
   if (workspace == nullptr || result == nullptr) return Status::kInvalidArgument;
   result->objectCount = m_count;
@@ -406,56 +633,8 @@ Status MarkerLabeler::label(const MarkerFrame& frame, LabelWorkspace* workspace,
     if (!std::isfinite(mk.x) || !std::isfinite(mk.y) || !std::isfinite(mk.z)) return Status::kInvalidArgument;
   }
 
-  // Neighbour lists: count (pass 1), lay out, fill (pass 2, recomputing the
-  // distances: cheaper than a pair buffer), sort each list by distance.
   LabelWorkspace& ws = *workspace;
-  ws.neighbourCount = 0;
-  std::uint16_t cursor[limits::kMaxMarkersPerFrame];
-  for (std::size_t i = 0; i < frame.count; ++i) cursor[i] = 0;
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < frame.count; ++i) {
-    if (!frame.valid[i]) continue;
-    for (std::size_t j = i + 1; j < frame.count; ++j) {
-      if (!frame.valid[j] || distanceSquared(frame.markers[i], frame.markers[j]) > m_neighbourRadiusSquared) continue;
-      total += 2;
-      if (total > 2 * limits::kMaxLabelPairs) return Status::kCapacityExceeded;
-      ++cursor[i];
-      ++cursor[j];
-    }
-  }
-  ws.neighbourOffset[0] = 0;
-  for (std::size_t i = 0; i < frame.count; ++i) {
-    ws.neighbourOffset[i + 1] = static_cast<std::uint16_t>(ws.neighbourOffset[i] + cursor[i]);
-    cursor[i] = ws.neighbourOffset[i];
-  }
-  for (std::size_t i = 0; i < frame.count; ++i) {
-    if (!frame.valid[i]) continue;
-    for (std::size_t j = i + 1; j < frame.count; ++j) {
-      if (!frame.valid[j]) continue;
-      const double d2 = distanceSquared(frame.markers[i], frame.markers[j]);
-      if (d2 > m_neighbourRadiusSquared) continue;
-      const float d2f = static_cast<float>(d2);
-      ws.neighbours[cursor[i]++] = LabelNeighbour{d2f, static_cast<std::uint16_t>(j), 0};
-      ws.neighbours[cursor[j]++] = LabelNeighbour{d2f, static_cast<std::uint16_t>(i), 0};
-    }
-  }
-  ws.neighbourCount = total;
-  // Each list by ascending distance (insertion sort: lists are short and
-  // it is stable, so equal distances keep index order).
-  for (std::size_t i = 0; i < frame.count; ++i) {
-    LabelNeighbour* list = ws.neighbours + ws.neighbourOffset[i];
-    const std::size_t len = ws.neighbourOffset[i + 1] - ws.neighbourOffset[i];
-    for (std::size_t x = 1; x < len; ++x) {
-      const LabelNeighbour e = list[x];
-      std::size_t at = x;
-      while (at > 0 && list[at - 1].distanceSquared > e.distanceSquared) {
-        list[at] = list[at - 1];
-        --at;
-      }
-      list[at] = e;
-    }
-  }
-
+  NAMO_TRY(buildNeighbours(frame, &ws));
   for (std::size_t k = 0; k < m_count; ++k) labelObject(k, frame, ws, &result->objects[k]);
 
   // A marker claimed by two seen objects: neither pose can be trusted.

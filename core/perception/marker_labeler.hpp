@@ -84,13 +84,29 @@ struct LabelNeighbour {
   std::uint16_t unused = 0;      // explicit padding (no uninitialised bytes)
 };
 
+// Distance bins of the anchor prefilter: the neighbour radius split into
+// this many bins (about 3.5 mm each for a 0.9 m radius, finer than the
+// 12 mm band of a template distance, so few wrong markers pass).
+inline constexpr std::size_t kLabelDistanceBins = 256;
+static_assert(kLabelDistanceBins <= 256, "bin indices are stored as std::uint8_t");
+// 64-bit words of one frame-marker bit set.
+inline constexpr std::size_t kLabelMarkerWords = (limits::kMaxMarkersPerFrame + 63) / 64;
+
 // Per-frame scratch: for each frame marker its neighbours within the
-// largest template diameter, by ascending distance (ties by index). About
-// 130 KiB: the caller owns it (static storage on the firmware).
+// largest template diameter, by ascending distance (ties by index), and
+// bit sets of the markers with a neighbour in each distance bin (8 KiB).
+// About 137 KiB: the caller owns it (static storage on the firmware).
 struct LabelWorkspace {
   std::size_t neighbourCount = 0;  // entries used (twice the nearby pairs)
   std::uint16_t neighbourOffset[limits::kMaxMarkersPerFrame + 1];
   LabelNeighbour neighbours[2 * limits::kMaxLabelPairs];
+  // Bit i % 64 of binMembers[q][i / 64]: frame marker i has a neighbour
+  // whose distance falls in bin q. An anchor needs neighbours in the bins of
+  // enough template distances; the others are skipped without a merge.
+  std::uint64_t binMembers[kLabelDistanceBins][kLabelMarkerWords];
+  // Markers with more neighbours than kMaxLabelCandidates: their candidate
+  // lists could overflow (ambiguity), so they are never skipped.
+  std::uint64_t crowded[kLabelMarkerWords];
 };
 
 class MarkerLabeler {
@@ -127,8 +143,12 @@ class MarkerLabeler {
     // For anchor marker a: the markers b > a sorted by template distance
     // (count - 1 - a entries), to merge against distance-sorted neighbours.
     std::uint8_t byDistance[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+    // Distance bins (distanceBin) of the float bands, for the prefilter.
+    std::uint8_t binLow[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+    std::uint8_t binHigh[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
   };
 
+  [[nodiscard]] common::Status buildNeighbours(const MarkerFrame& frame, LabelWorkspace* ws) const;
   void labelObject(std::size_t object, const MarkerFrame& frame, const LabelWorkspace& ws,
                    ObjectObservation* out) const;
   void fitAssignment(const Prepared& p, const MarkerFrame& frame, const std::int16_t* assign,
@@ -138,6 +158,7 @@ class MarkerLabeler {
   std::size_t m_count = 0;
   LabelSettings m_settings;
   double m_neighbourRadiusSquared = 0.0;  // [m^2] largest diameter plus tolerance, squared
+  float m_binScale = 0.0F;                // [1/m] distance to bin index
 };
 
 }  // namespace namo::perception

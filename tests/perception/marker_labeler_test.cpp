@@ -354,6 +354,42 @@ TEST(MarkerLabeler, DenseCloudReportsCapacityNotOverflow) {
   EXPECT_EQ(g_result.seenCount, 0u);
 }
 
+TEST(MarkerLabeler, DenseClutterWithinCapacityKeepsTheLabel) {
+  // 106 markers inside 5 cm, 2 m from the object: 5565 nearby pairs, within
+  // kMaxLabelPairs but too many to keep the pairs beside the neighbour
+  // lists (the labeller sweeps twice), every clutter marker crowded (more
+  // neighbours than kMaxLabelCandidates), two bit-set words of markers.
+  const MarkerTemplate t = scaleneTemplate();
+  ASSERT_EQ(g_labeler.configure(&t, 1, LabelSettings{}), Status::kOk);
+  RigidTransform3 pose;
+  pose.translation = Eigen::Vector3d(1.0, 2.0, 0.5);
+  frameOf(&t, &pose, 1, &g_frame);
+  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_TRUE(g_result.objects[0].seen());
+  static LabelResult alone;
+  alone = g_result;
+  Rng rng(41);
+  const std::size_t objectMarkers = g_frame.count;
+  for (std::size_t i = 0; i < 106; ++i) {
+    const Eigen::Vector3d p = Eigen::Vector3d(3.0, 2.0, 0.5) + rng.vector(0.025);
+    g_frame.markers[g_frame.count] = Marker{p.x(), p.y(), p.z()};
+    g_frame.valid[g_frame.count] = true;
+    ++g_frame.count;
+  }
+  ASSERT_GT(g_frame.count, 64u);
+  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  EXPECT_GT(g_workspace.neighbourCount, 2u * 5461u);
+  const ObjectObservation& o = g_result.objects[0];
+  ASSERT_TRUE(o.seen()) << toString(o.outcome);
+  for (std::size_t b = 0; b < t.count; ++b) {
+    EXPECT_EQ(o.frameIndex[b], alone.objects[0].frameIndex[b]);
+    EXPECT_LT(o.frameIndex[b], static_cast<std::int16_t>(objectMarkers));
+  }
+  EXPECT_TRUE(o.T_tracker_model.rotation == alone.objects[0].T_tracker_model.rotation);
+  EXPECT_TRUE(o.T_tracker_model.translation == alone.objects[0].T_tracker_model.translation);
+  EXPECT_EQ(o.rmsResidual, alone.objects[0].rmsResidual);
+}
+
 TEST(MarkerLabeler, LabelNeverAllocates) {
   NAMO_REQUIRE_ALLOCATION_COUNTING();
   Rng rng(29);
