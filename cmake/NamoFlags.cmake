@@ -28,8 +28,12 @@ target_link_libraries(namo_embedded INTERFACE namo_determinism namo_warnings)
 
 if(NAMO_SANITIZE)
   # vptr checks need RTTI, which core and firmware are built without.
+  # -O1 -g1 (after the build type's -O2 -g, so they win): ASan's usual
+  # level, with line tables for the reports; full debug info of the Eigen
+  # templates under both sanitizers tripled the build time, which CI's
+  # 30 minutes on 2 cores cannot afford.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+                      -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(NAMO_SANITIZED=1)
 endif()
