@@ -13,11 +13,6 @@ namespace {
 
 using common::Status;
 
-class NullLog final : public port::LogSink {
- public:
-  void write(port::LogLevel, std::int64_t, const char*) override {}
-};
-
 void hashPose(const geometry::Pose2& p, common::Hash64* h) {
   h->add(p.x);
   h->add(p.y);
@@ -68,7 +63,7 @@ class RunSink final : public exec::EventSink {
 
 Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, BuiltinRunResult* result) {
   *result = BuiltinRunResult{};
-  NullLog nullLog;
+  port::NullLogSink nullLog;
   port::LogSink& sinkLog = log != nullptr ? *log : nullLog;
 
   planner::Scene& scene = memory.scene;

@@ -68,33 +68,30 @@ bool congruentQuad(const perception::MarkerTemplate& a, const perception::Marker
   if (a.count < 4 || b.count < 4) return false;
   const std::size_t na = a.count;
   const std::size_t nb = b.count;
-  // Every ordered 4-tuple of b against every 4-subset of a (i < j < k < l).
+  double da[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+  double db[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
+  for (std::size_t i = 0; i < na; ++i)
+    for (std::size_t j = 0; j < na; ++j) da[i][j] = dist3(a.p_model[i], a.p_model[j]);
+  for (std::size_t i = 0; i < nb; ++i)
+    for (std::size_t j = 0; j < nb; ++j) db[i][j] = dist3(b.p_model[i], b.p_model[j]);
+  const auto near = [tol](double x, double y) { return std::fabs(x - y) < tol; };
+  // Every ordered 4-tuple (p, q, r, t) of b against every 4-subset
+  // i < j < k < l of a, pruned pair by pair.
   for (std::size_t i = 0; i < na; ++i)
     for (std::size_t j = i + 1; j < na; ++j)
       for (std::size_t k = j + 1; k < na; ++k)
-        for (std::size_t l = k + 1; l < na; ++l) {
-          const Eigen::Vector3d* pa[4] = {&a.p_model[i], &a.p_model[j], &a.p_model[k], &a.p_model[l]};
-          for (std::size_t p = 0; p < nb; ++p) {
+        for (std::size_t l = k + 1; l < na; ++l)
+          for (std::size_t p = 0; p < nb; ++p)
             for (std::size_t q = 0; q < nb; ++q) {
-              if (q == p || std::fabs(dist3(*pa[0], *pa[1]) - dist3(b.p_model[p], b.p_model[q])) >= tol) continue;
+              if (q == p || !near(da[i][j], db[p][q])) continue;
               for (std::size_t r = 0; r < nb; ++r) {
-                if (r == p || r == q) continue;
-                if (std::fabs(dist3(*pa[0], *pa[2]) - dist3(b.p_model[p], b.p_model[r])) >= tol ||
-                    std::fabs(dist3(*pa[1], *pa[2]) - dist3(b.p_model[q], b.p_model[r])) >= tol) {
-                  continue;
-                }
+                if (r == p || r == q || !near(da[i][k], db[p][r]) || !near(da[j][k], db[q][r])) continue;
                 for (std::size_t t = 0; t < nb; ++t) {
                   if (t == p || t == q || t == r) continue;
-                  if (std::fabs(dist3(*pa[0], *pa[3]) - dist3(b.p_model[p], b.p_model[t])) < tol &&
-                      std::fabs(dist3(*pa[1], *pa[3]) - dist3(b.p_model[q], b.p_model[t])) < tol &&
-                      std::fabs(dist3(*pa[2], *pa[3]) - dist3(b.p_model[r], b.p_model[t])) < tol) {
-                    return true;
-                  }
+                  if (near(da[i][l], db[p][t]) && near(da[j][l], db[q][t]) && near(da[k][l], db[r][t])) return true;
                 }
               }
             }
-          }
-        }
   return false;
 }
 

@@ -19,6 +19,12 @@ class LogSink {
   ~LogSink() = default;
 };
 
+// Discards every line (runs whose log nobody reads).
+class NullLogSink final : public LogSink {
+ public:
+  void write(LogLevel, std::int64_t, const char*) override {}
+};
+
 // printf-style helper that formats into a fixed stack buffer (truncating) and
 // writes one line; no heap.
 void logf(LogSink& sink, LogLevel level, std::int64_t timeUs, const char* format, ...)

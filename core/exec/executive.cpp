@@ -420,6 +420,16 @@ void Executive::nextAction() {
   if (!startGrasp(step)) return;
 }
 
+// [m] the disc is shrunk by this when the start estimate lies inside the
+// safety margin (after a release, say), to walk out.
+constexpr double kEscapeShrink = 0.03;
+
+void Executive::planNav(const locomotion::NavQuery& query, const locomotion::NavSettings& settings) {
+  locomotion::planNavigation(m_ws->obstacles, query, settings, &m_ws->nav, &m_ws->navResult);
+  ++m_result.navQueries;
+  m_result.navExpansions += static_cast<std::int64_t>(m_ws->navResult.expansions);
+}
+
 bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t nextObject) {
   Pose2 target = target_in;
   if (nextObject >= 0) {
@@ -437,11 +447,11 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
   m_ws->walkPath.clear();
   (void)m_ws->walkPath.pushBack(stand);
   Pose2 start = stand;
+  double clearance = locomotion::pointClearance(m_ws->obstacles, start.position());  // [m] of `start`
   if (m_carrying) {
-    const double backClear = m_scene.robot.radius - 0.03 - 0.01 + m_settings.nav.clearanceMargin;
+    const double backClear = m_scene.robot.radius - kEscapeShrink - 0.01 + m_settings.nav.clearanceMargin;
     const int steps = static_cast<int>(std::floor(m_settings.releaseRetreat / locomotion::kBackwardStep + 1e-9));
     const locomotion::NavAction back = locomotion::navAction(0);
-    double clearance = locomotion::pointClearance(m_ws->obstacles, start.position());
     for (int k = 0; k < steps; ++k) {
       const Pose2 next = locomotion::applyNavAction(start, back);
       // Only while it gains room: backing towards a wall would not help.
@@ -475,7 +485,7 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
   // Margin beyond radius - 1 cm that the start and the goal have (1 mm to
   // spare): a goal beside the next object to grasp leaves none.
   const double base = q.robotRadius - 0.01 + 0.001 + m_settings.nav.clearanceMargin;
-  const double startRoom = locomotion::pointClearance(m_ws->obstacles, start.position()) - base;
+  const double startRoom = clearance - base;
   const double goalRoom = locomotion::pointClearance(m_ws->obstacles, q.goal_world) - base;
   const double extra = std::fmin(m_settings.preferredExtraClearance, std::fmin(startRoom, goalRoom));
   double margin = m_settings.nav.clearanceMargin;
@@ -484,27 +494,19 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
   for (double tryExtra = extra; tryExtra > 0.005 && !found; tryExtra *= 0.5) {
     locomotion::NavSettings roomy = m_settings.nav;
     roomy.clearanceMargin += tryExtra;
-    locomotion::planNavigation(m_ws->obstacles, q, roomy, &m_ws->nav, &r);
-    ++m_result.navQueries;
-    m_result.navExpansions += static_cast<std::int64_t>(r.expansions);
+    planNav(q, roomy);
     if (r.status == Status::kOk) {
       margin = roomy.clearanceMargin;
       found = true;
     }
   }
-  if (!found) {
-    locomotion::planNavigation(m_ws->obstacles, q, m_settings.nav, &m_ws->nav, &r);
-    ++m_result.navQueries;
-    m_result.navExpansions += static_cast<std::int64_t>(r.expansions);
-  }
+  if (!found) planNav(q, m_settings.nav);
   if (r.status == Status::kCollision) {
     // The estimate put the start a little inside a safety margin (after a
     // release, say): plan with a slightly smaller disc to get out.
-    q.robotRadius = m_scene.robot.radius - 0.03;
-    locomotion::planNavigation(m_ws->obstacles, q, m_settings.nav, &m_ws->nav, &r);
-    ++m_result.navQueries;
-    m_result.navExpansions += static_cast<std::int64_t>(r.expansions);
-    margin -= 0.03;
+    q.robotRadius = m_scene.robot.radius - kEscapeShrink;
+    planNav(q, m_settings.nav);
+    margin -= kEscapeShrink;
   }
   // a: poses, b: expansions, c: clearance margin used beyond radius - 1 cm [m].
   emit(EventType::kNavEnd, r.status, static_cast<double>(r.path.poses_world.size()), static_cast<double>(r.expansions),

@@ -230,6 +230,8 @@ class Executive {
   [[nodiscard]] bool objectStale(std::int32_t object) const;
   void nextAction();
   [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
+  // One lattice query into m_ws->navResult, counted in m_result.
+  void planNav(const locomotion::NavQuery& query, const locomotion::NavSettings& settings);
   [[nodiscard]] bool startWalk(Phase phase);
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
   [[nodiscard]] bool startHand(int hand);

@@ -19,11 +19,6 @@ using common::Status;
 // scene with seed 7 (drift and noise on). The same on every target.
 constexpr std::uint64_t kGoldenFigure1Hash = 0xbb22b5c7565f3d58ull;  // same on x86-64 and aarch64
 
-class NullLog final : public port::LogSink {
- public:
-  void write(port::LogLevel, std::int64_t, const char*) override {}
-};
-
 class CountingSink final : public EventSink {
  public:
   void onEvent(const Event& e) override {
@@ -75,7 +70,7 @@ RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAft
   const ExecSettings es;
   EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kOk);
   port::VirtualClock clock;
-  NullLog log;
+  port::NullLogSink log;
   firmware::LoopSettings ls;
   ls.maxTicks = 200 * 150;  // 150 s
   firmware::MainLoop loop(ls, {clock, g_plant, g_plant, log, &g_exec, &g_plant});
