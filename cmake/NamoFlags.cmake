@@ -10,6 +10,19 @@ target_compile_definitions(namo_determinism INTERFACE
   EIGEN_MPL2_ONLY
   EIGEN_NO_MALLOC)         # Eigen asserts on any dynamic allocation
 
+# The limits profile (core/common/limits.hpp): capacities for a board with
+# about 512 KiB of RAM. On by default for the Cortex-M7 image; public like
+# the flags above, since every translation unit must see the same sizes.
+if(NAMO_TARGET STREQUAL "cortex-m7")
+  set(_embedded_default ON)
+else()
+  set(_embedded_default OFF)
+endif()
+option(NAMO_LIMITS_EMBEDDED "Size core/ capacities for a 512 KiB board" ${_embedded_default})
+if(NAMO_LIMITS_EMBEDDED)
+  target_compile_definitions(namo_determinism INTERFACE NAMO_LIMITS_EMBEDDED)
+endif()
+
 # Project code (core, port, firmware, sim_host, tests): warnings are errors.
 add_library(namo_warnings INTERFACE)
 target_compile_options(namo_warnings INTERFACE -Wall -Wextra -Werror -Wshadow

@@ -47,11 +47,15 @@ class RunSink final : public exec::EventSink {
       : m_memory(memory), m_hash(hash), m_next(next) {}
   void onEvent(const exec::Event& e) override {
     if (e.type == exec::EventType::kPlanEnd) hashPlan(m_memory.workspace.plan, &m_hash);
-    if (e.type == exec::EventType::kNavEnd && m_memory.workspace.navResult.nodes > maxNavNodes)
-      maxNavNodes = m_memory.workspace.navResult.nodes;
+    if (e.type == exec::EventType::kNavEnd) {
+      const locomotion::NavResult& r = m_memory.workspace.navResult;
+      if (r.nodes > maxNavNodes) maxNavNodes = r.nodes;
+      if (r.openPeak > maxNavOpen) maxNavOpen = r.openPeak;
+    }
     if (m_next != nullptr) m_next->onEvent(e);
   }
   std::size_t maxNavNodes = 0;
+  std::size_t maxNavOpen = 0;
 
  private:
   const BuiltinRunMemory& m_memory;
@@ -76,7 +80,9 @@ Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, Built
   common::Hash64 hash;
   LogEventSink logEvents(sinkLog);
   RunSink events(memory, hash, log != nullptr ? &logEvents : nullptr);
-  const exec::ExecSettings settings;
+  exec::ExecSettings settings;
+  settings.namo.resolution = kBuiltinPlannerResolution;
+  settings.nav.gridCellSize = kBuiltinNavGridCell;
   NAMO_TRY(memory.executive.configure(scene, memory.templates, settings, &memory.workspace, &events));
 
   port::VirtualClock clock;
@@ -114,6 +120,7 @@ Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, Built
                     out.trueGoalDistance <= scene.goalTolerance;
   out.collisions = memory.plant.collisions();
   out.maxNavNodes = events.maxNavNodes;
+  out.maxNavOpen = events.maxNavOpen;
   out.execHash = memory.executive.hash();
 
   hash.addU64(out.execHash);

@@ -24,6 +24,7 @@
 #include "core/common/limits.hpp"
 #include "core/common/status.hpp"
 #include "core/exec/executive.hpp"
+#include "core/exec/planning_memory.hpp"
 #include "core/locomotion/nav_lattice.hpp"
 #include "core/planner/namo_planner.hpp"
 #include "core/planner/scene.hpp"
@@ -34,11 +35,18 @@
 namespace namo::firmware {
 
 // The hash every target must produce for the built-in run.
-inline constexpr std::uint64_t kBuiltinRunHash = 0xabd48865933bef13ULL;
+inline constexpr std::uint64_t kBuiltinRunHash = 0x70878785db5ff9faULL;
 
 inline constexpr std::uint64_t kBuiltinRunSeed = 1;            // `namo sim`'s default seed
 inline constexpr std::int64_t kBuiltinMaxTicks = 200 * 300;     // 300 s at 200 Hz, then "timeout"
 inline constexpr std::int64_t kBuiltinTorsoSampleTicks = 20;    // true torso hashed every 0.1 s
+// Where the run's settings differ from `namo sim`'s (5 cm for both): the
+// NAMO planner's grid and the lattice's heuristic grid at 10 cm, a quarter
+// of the cells. At 5 cm the NAMO workspace alone (600 KiB) would exceed the
+// board's 512 KiB; the lattice itself keeps its 5 cm duplicate squares,
+// which reaching a 5 cm goal tolerance needs.
+inline constexpr double kBuiltinPlannerResolution = 0.1;  // [m]
+inline constexpr double kBuiltinNavGridCell = 0.1;        // [m]
 
 // The workspaces sized for the built-in scene (core/common/limits.hpp,
 // section "embedded image", says why each capacity suffices).
@@ -64,11 +72,11 @@ struct BuiltinRunMemory {
 };
 
 // Everything in one object, for images that instantiate it statically.
-template <class NamoWs, class NavWs>
+// Planning: an exec::PlanningMemory holding the NAMO and lattice workspaces.
+template <class Planning>
 struct BuiltinRunStorage {
-  NamoWs namo;
-  NavWs nav;
-  exec::ExecWorkspace workspace{namo, nav};
+  Planning planning;
+  exec::ExecWorkspace workspace{planning};
   exec::Executive executive;
   SimPlant plant;
   exec::TrackingTemplates templates;
@@ -76,7 +84,10 @@ struct BuiltinRunStorage {
   LoopStorage loop;
   BuiltinRunMemory memory() { return {loop, workspace, executive, plant, templates, scene}; }
 };
-using EmbeddedBuiltinRunStorage = BuiltinRunStorage<EmbeddedNamoWorkspace, EmbeddedNavWorkspace>;
+// The images share one storage between the two planners (the larger of the
+// two, not their sum).
+using EmbeddedBuiltinRunStorage =
+    BuiltinRunStorage<exec::SharedPlanningMemory<EmbeddedNamoWorkspace, EmbeddedNavWorkspace>>;
 
 struct BuiltinRunResult {
   bool goalReached = false;             // executive done and the true torso within the goal tolerance
@@ -90,6 +101,7 @@ struct BuiltinRunResult {
   double trueGoalDistance = 0.0;        // [m] true torso to the goal at the end
   SimCollisions collisions;
   std::size_t maxNavNodes = 0;          // largest lattice search (nodes created) of the run
+  std::size_t maxNavOpen = 0;           // most lattice open-list entries at once
   std::uint64_t execHash = 0;           // the executive's hash (events and commands)
   std::uint64_t hash = 0;               // the run's hash (see the file comment)
 };

@@ -14,12 +14,14 @@ report aarch64 aarch64-linux-gnu-size "$root/build/aarch64/bin/namo_firmware"
 report cortex-m7 arm-none-eabi-size "$root/build/cortex-m7/bin/namo_firmware.elf"
 elf="$root/build/cortex-m7/bin/namo_firmware.elf"
 if [ -f "$elf" ]; then
+  # .bss includes the 32 KiB stack section (arm-none-eabi-size counts NOLOAD
+  # sections as bss); the linker script's RAM region is the 512 KiB budget.
   ram=$(arm-none-eabi-size "$elf" | awk 'NR==2 {print $2 + $3}')
-  # Section .namo_over_budget lives in the board's PSRAM, outside the budget.
-  over=$(arm-none-eabi-size -A "$elf" | awk '$1 == ".namo_over_budget" {print $2} END {}')
-  over=${over:-0}
-  echo "cortex-m7 RAM (data + bss, 32 KiB stack included): $ram bytes against a budget of 524288"
-  echo "cortex-m7 of which in .namo_over_budget (PSRAM, the built-in run's workspaces): $over bytes;" \
-    "on-chip RAM used: $((ram - over)) bytes"
-  if [ "$ram" -gt 524288 ]; then echo "cortex-m7 over the 512 KiB budget by $((ram - 524288)) bytes"; fi
+  budget=524288
+  echo "cortex-m7 RAM (data + bss, 32 KiB stack included): $ram bytes of a $budget-byte budget" \
+    "($((budget - ram)) bytes free)"
+  if [ "$ram" -gt "$budget" ]; then
+    echo "cortex-m7 over the 512 KiB budget by $((ram - budget)) bytes"
+    exit 1
+  fi
 fi

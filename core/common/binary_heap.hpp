@@ -15,7 +15,9 @@ namespace namo::common {
 template <class T>
 struct HeapEntry {
   T value{};
-  std::uint64_t sequence = 0;  // insertion order, the final tie-break
+  // Insertion order, the final tie-break. 32 bits keep a lattice open-list
+  // entry at 16 bytes; push refuses the 2^32-th insertion since a clear().
+  std::uint32_t sequence = 0;
 };
 
 // Capacity-free base: algorithms take BinaryHeapBase<T, Less>&.
@@ -34,7 +36,7 @@ class BinaryHeapBase {
   }
 
   [[nodiscard]] Status push(const T& value) {
-    if (m_size == m_capacity) return Status::kCapacityExceeded;
+    if (m_size == m_capacity || m_nextSequence == kLastSequence) return Status::kCapacityExceeded;
     std::size_t i = m_size++;
     m_entries[i] = HeapEntry<T>{value, m_nextSequence++};
     while (i > 0) {
@@ -88,10 +90,12 @@ class BinaryHeapBase {
     m_entries[b] = t;
   }
 
+  static constexpr std::uint32_t kLastSequence = 0xFFFFFFFFu;
+
   HeapEntry<T>* m_entries;
   std::size_t m_capacity;
   std::size_t m_size = 0;
-  std::uint64_t m_nextSequence = 0;
+  std::uint32_t m_nextSequence = 0;
 };
 
 template <class T, std::size_t N, class Less>

@@ -7,17 +7,32 @@
 
 namespace namo::limits {
 
+// --- profile ---------------------------------------------------------------
+// Builds for a board with about 512 KiB of RAM (the Cortex-M7 image: cmake/
+// NamoFlags.cmake defines NAMO_LIMITS_EMBEDDED there) size the capacities
+// marked "embedded" below for one room with a handful of objects rather than
+// the suite's largest scenes. Input beyond them is refused as anywhere else
+// (kCapacityExceeded); results are the same wherever both profiles suffice.
+#if defined(NAMO_LIMITS_EMBEDDED)
+inline constexpr bool kEmbedded = true;
+#else
+inline constexpr bool kEmbedded = false;
+#endif
+
 // --- world -----------------------------------------------------------------
 // Scenes in the suite have up to 30 movable objects in 100 m^2 plus walls;
-// 48 leaves room for static walls and clutter.
-inline constexpr std::size_t kMaxObjects = 48;
+// 48 leaves room for static walls and clutter. Embedded: one room, 16
+// objects walls included (the paper's scenes have 6 and 9).
+inline constexpr std::size_t kMaxObjects = kEmbedded ? 16 : 48;
 // Object footprints are given as polygons; real furniture outlines and
-// namosim scenes need a few dozen points at most.
-inline constexpr std::size_t kMaxFootprintVertices = 64;
+// namosim scenes need a few dozen points at most. Embedded: 16 (tables,
+// chairs and walls are boxes or hulls of a few corners).
+inline constexpr std::size_t kMaxFootprintVertices = kEmbedded ? 16 : 64;
 // Exact hulls of projected meshes before BFP simplification: after the
 // 0.5 m voxel reduction a piece of furniture keeps at most a few hundred
-// vertices, of which the hull keeps far fewer.
-inline constexpr std::size_t kMaxHullVertices = 128;
+// vertices, of which the hull keeps far fewer. Embedded: 32, twice the
+// largest footprint.
+inline constexpr std::size_t kMaxHullVertices = kEmbedded ? 32 : 128;
 // Length of an object id, including the terminating NUL.
 inline constexpr std::size_t kMaxIdLength = 32;
 
@@ -36,8 +51,9 @@ inline constexpr std::size_t kMaxMeshVertices = 4096;
 // has at most 2k + 4 vertices, so finer strips rarely fit a Polygon anyway).
 inline constexpr std::size_t kMaxBfpStrips = 256;
 // C-space obstacle (hull (+) robot disc): up to a few dozen hull vertices
-// times a few segments per arc; 256 vertices are 4 KiB.
-inline constexpr std::size_t kMaxCSpaceVertices = 256;
+// times a few segments per arc; 256 vertices are 4 KiB. Embedded: 128 for
+// hulls of at most 32 vertices.
+inline constexpr std::size_t kMaxCSpaceVertices = kEmbedded ? 128 : 256;
 // Contact reference points along one hull: 0.2 m spacing on a perimeter of
 // up to 12.8 m (a 4 m x 2.4 m table); walls get no contacts.
 inline constexpr std::size_t kMaxContactPoints = 64;
@@ -49,7 +65,8 @@ inline constexpr std::size_t kMinMarkersPerObject = 3;
 inline constexpr std::size_t kMaxMarkersPerObject = 8;
 // One tracker frame: every object's markers plus spurious reflections. The
 // TRC recordings in the repo have 41 markers; 256 covers 48 objects of 5.
-inline constexpr std::size_t kMaxMarkersPerFrame = 256;
+// Embedded: 17 tracked bodies of up to 8 markers plus 24 spurious.
+inline constexpr std::size_t kMaxMarkersPerFrame = kEmbedded ? 160 : 256;
 // Objects with a marker template that one labelling pass handles: every
 // object of the largest scene plus the robot.
 inline constexpr std::size_t kMaxTrackedObjects = kMaxObjects + 1;
@@ -57,7 +74,9 @@ inline constexpr std::size_t kMaxTrackedObjects = kMaxObjects + 1;
 // keeps per frame. 48 objects of 8 markers give 48 * 28 = 1344 pairs inside
 // objects; 8192 leaves room for clutter and spurious reflections (the
 // labeller workspace holds 2 entries of 8 bytes per pair, 128 KiB).
-inline constexpr std::size_t kMaxLabelPairs = 8192;
+// Embedded: 16 objects of 8 markers have 448 pairs inside objects; 2048
+// (32 KiB) leaves the same room for clutter in proportion.
+inline constexpr std::size_t kMaxLabelPairs = kEmbedded ? 2048 : 8192;
 // Frame markers that may stand for one template marker given one anchor
 // marker; more than this many is treated as ambiguity, never truncated.
 inline constexpr std::size_t kMaxLabelCandidates = 16;
@@ -68,11 +87,13 @@ inline constexpr std::size_t kMaxLabelTies = 4;
 
 // --- search / planner ------------------------------------------------------
 // A plan moves at most 16 objects (the paper's scenes move 1 or 2; the
-// suite's largest a handful): 16 manipulations, 17 navigations.
-inline constexpr std::size_t kMaxPlanSteps = 33;
+// suite's largest a handful): 16 manipulations, 17 navigations. Embedded:
+// 8 manipulations, four times what the paper's scenes need.
+inline constexpr std::size_t kMaxPlanSteps = kEmbedded ? 17 : 33;
 // All poses of a plan, shared by its steps. Paths are simplified polylines
-// (a few dozen vertices each); 1024 poses are 24 KiB.
-inline constexpr std::size_t kMaxPlanPoses = 1024;
+// (a few dozen vertices each); 1024 poses are 24 KiB. Embedded: 256 for
+// at most 17 steps.
+inline constexpr std::size_t kMaxPlanPoses = kEmbedded ? 256 : 1024;
 // Occupancy-grid presets (cells). 25 m^2 at 5 cm is 10,000 cells; 102 x 102
 // leaves a row and column of rounding on each side of a 5 m x 5 m room.
 inline constexpr std::size_t kGridCells25 = 102 * 102;
@@ -85,17 +106,19 @@ inline constexpr std::size_t kMaxComponents = 65535;
 inline constexpr std::size_t kMaxPlanDepth = (kMaxPlanSteps - 1) / 2;
 // (object, component) pairs the heuristic avoids at one level: every object
 // against a few components each; 128 is above what the suite ever needs.
-inline constexpr std::size_t kMaxAvoidEntries = 128;
+// Embedded: 16 objects against 4 components each.
+inline constexpr std::size_t kMaxAvoidEntries = kEmbedded ? 64 : 128;
 // Grasps of one object: contacts every 0.2 m along the hull times up to three
 // headings; a 6 m perimeter object gives 90. 512 covers long movable walls.
-inline constexpr std::size_t kMaxGrasps = 512;
+// Embedded: 128, a table of up to 8 m perimeter.
+inline constexpr std::size_t kMaxGrasps = kEmbedded ? 128 : 512;
 // Cells of the heuristic path between leaving Acc(r) and entering C_j: the
 // crossing of one obstacle region (a few metres at 5 cm). Only a hint for
 // ordering placements, so a longer crossing is truncated, never refused.
 inline constexpr std::size_t kMaxCrossingCells = 256;
 
 // --- locomotion ------------------------------------------------------------
-// Lattice navigation search nodes (32 B each, 2 MiB): a 5 m x 5 m room at
+// Lattice navigation search nodes (24 B each, 1.5 MiB): a 5 m x 5 m room at
 // 5 cm x 1.5 deg resolution has 2.4 M states, but weighted A* with the
 // Euclidean heuristic creates about 3 nodes per expansion and the paper's
 // scenes need a few thousand expansions; 65536 covers the default budget of
@@ -104,14 +127,15 @@ inline constexpr std::size_t kMaxNavNodes = 65536;
 // Closed/duplicate table of the lattice search: a power of two, twice the
 // node count so linear probing stays short (load factor <= 0.5).
 inline constexpr std::size_t kNavHashSlots = 131072;
-// Open list entries (24 B): lazy deletion pushes a node again when its cost
+// Open list entries (16 B): lazy deletion pushes a node again when its cost
 // improves; improvements are rare (under 10 % of pushes in the benchmarks).
 inline constexpr std::size_t kMaxNavOpen = 65536;
 // Obstacles the lattice checks: every scene object plus the four bounds.
 inline constexpr std::size_t kMaxNavObstacles = kMaxObjects;
 // Poses of one lattice path: 0.2 m steps, a 100 m^2 room diagonal is about
-// 70 steps; turns in place add some. 512 covers a long detour.
-inline constexpr std::size_t kMaxNavPathPoses = 512;
+// 70 steps; turns in place add some. 512 covers a long detour. Embedded:
+// 128, a 5 m x 5 m room's diagonal (36 steps) with room for detours.
+inline constexpr std::size_t kMaxNavPathPoses = kEmbedded ? 128 : 512;
 // Footsteps of one walk: one per lattice pose, plus the two initial feet and
 // the closing step.
 inline constexpr std::size_t kMaxFootsteps = kMaxNavPathPoses + 3;
@@ -119,8 +143,8 @@ inline constexpr std::size_t kMaxFootsteps = kMaxNavPathPoses + 3;
 // 1.6 s at 3.2 ms.
 inline constexpr std::size_t kMaxPreviewSamples = 512;
 // Knots of a fixed-hand cubic spline (one per 0.1 s of walk by default): 100
-// s of walking.
-inline constexpr std::size_t kMaxHandKnots = 1024;
+// s of walking. Embedded: 25 s, a carry across a 5 m room and back.
+inline constexpr std::size_t kMaxHandKnots = kEmbedded ? 256 : 1024;
 // Hands a fixed-hand trajectory carries (one for small objects, two for large).
 inline constexpr std::size_t kMaxHands = 2;
 // Cells of the lattice planner's free-space distance grid (its 2D
@@ -148,26 +172,23 @@ inline constexpr std::size_t kMaxSplineKnots = 32;
 // room). Only the templated workspaces take them (NamoWorkspace<kCells>,
 // NavWorkspaceN<...>); results equal the host's as long as they suffice,
 // which tests/firmware/builtin_run_test.cpp checks against the host sizes.
-// NAMO occupancy grid: 5 m x 5 m at the planner's 5 cm is exactly 100 x 100
-// cells (makeGridSpec refuses a grid that does not fit: kCapacityExceeded).
-inline constexpr std::size_t kEmbeddedNamoGridCells = 100 * 100;
-// Lattice heuristic grid: the same room at the lattice's 5 cm; fewer cells
-// would coarsen the grid and change the paths the robot walks.
-inline constexpr std::size_t kEmbeddedNavHeuristicCells = 100 * 100;
-// Lattice search nodes (40 B each on Cortex-M7): the largest lattice query
-// of the built-in run has created between 5,000 and 16,233 nodes as the
-// lattice and executive changed (tests/firmware prints the current figure;
-// the executive's expansion budget would allow far more); 20480 covers the
-// largest seen with about 25 % to spare. A query needing more fails
-// with kCapacityExceeded, and the test that compares the run with the host's
-// capacities catches it.
-inline constexpr std::size_t kEmbeddedNavNodes = 20480;
-// Hash slots: a power of two at least twice the nodes (load factor <= 0.5,
-// as kNavHashSlots).
-inline constexpr std::size_t kEmbeddedNavHashSlots = 65536;
-// Open list entries (24 B with the heap's insertion sequence): as many as
-// nodes (lazy deletion re-pushes are rare, so the open list stays below the
-// node count in these queries).
-inline constexpr std::size_t kEmbeddedNavOpen = kEmbeddedNavNodes;
+// NAMO occupancy grid: 5 m x 5 m at the built-in run's 10 cm is exactly
+// 50 x 50 cells (makeGridSpec refuses a grid that does not fit:
+// kCapacityExceeded; the executive would coarsen the cell instead).
+inline constexpr std::size_t kEmbeddedNamoGridCells = 50 * 50;
+// Lattice heuristic grid: the same room at the run's 10 cm; fewer cells
+// would coarsen the grid further and change the paths the robot walks.
+inline constexpr std::size_t kEmbeddedNavHeuristicCells = 50 * 50;
+// Lattice search nodes (24 B each): the largest lattice query of the
+// built-in run creates 4,831 nodes and holds at most 3,954 open entries
+// (tests/firmware prints both); 5632 nodes and 4608 entries leave about
+// 15 % to spare. A query needing more fails with kCapacityExceeded, and the
+// test that compares the run with the host's capacities catches it.
+inline constexpr std::size_t kEmbeddedNavNodes = 5632;
+// Hash slots: a power of two above the nodes (load factor <= 0.69; linear
+// probing stays short at that load, and the host's 0.5 would cost 32 KiB).
+inline constexpr std::size_t kEmbeddedNavHashSlots = 8192;
+// Open list entries (16 B): the open list peaks below the node count.
+inline constexpr std::size_t kEmbeddedNavOpen = 4608;
 
 }  // namespace namo::limits

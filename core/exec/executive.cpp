@@ -136,7 +136,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   // A scene whose grid at the set resolution exceeds the workspace is
   // planned on a coarser one (as `namo plan` does) rather than refused.
   m_settings.namo.resolution =
-      planner::resolutionToFit(scene.bounds, settings.namo.resolution, workspace->namo.cellCapacity());
+      planner::resolutionToFit(scene.bounds, settings.namo.resolution, workspace->planning.namoCellCapacity());
   m_scene = scene;
   m_ws = workspace;
   m_sink = sink;
@@ -298,7 +298,7 @@ bool Executive::replan() {
   }
   buildPlanScene();
   emit(EventType::kPlanBegin, Status::kOk, 0.0, 0.0, 0.0, m_result.plans);
-  const Status s = planner::planNamo(m_ws->planScene, m_settings.namo, m_ws->namo, m_ws->plan);
+  const Status s = planner::planNamo(m_ws->planScene, m_settings.namo, m_ws->planning.namo(), m_ws->plan);
   ++m_result.plans;
   m_result.planExpansions += m_ws->plan.stats.expansions;
   m_havePlan = false;
@@ -425,7 +425,7 @@ void Executive::nextAction() {
 constexpr double kEscapeShrink = 0.03;
 
 void Executive::planNav(const locomotion::NavQuery& query, const locomotion::NavSettings& settings) {
-  locomotion::planNavigation(m_ws->obstacles, query, settings, &m_ws->nav, &m_ws->navResult);
+  locomotion::planNavigation(m_ws->obstacles, query, settings, &m_ws->planning.nav(), &m_ws->navResult);
   ++m_result.navQueries;
   m_result.navExpansions += static_cast<std::int64_t>(m_ws->navResult.expansions);
 }

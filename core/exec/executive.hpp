@@ -43,6 +43,7 @@
 #include "core/control/grasp.hpp"
 #include "core/control/kinematics.hpp"
 #include "core/exec/event.hpp"
+#include "core/exec/planning_memory.hpp"
 #include "core/exec/world_estimate.hpp"
 #include "core/geometry/vec2.hpp"
 #include "core/locomotion/balancer.hpp"
@@ -177,13 +178,20 @@ struct ExecResult {
 };
 
 // Caller-owned big buffers (static storage on the firmware). The NAMO and
-// lattice workspaces come in as references to their capacity-free bases:
-// NamoWorkspace<kCells> and NavWorkspaceN<...> are sized by their template
-// parameters (host defaults NamoWorkspace100 and NavWorkspace).
+// lattice workspaces come in through a PlanningMemory (core/exec/
+// planning_memory.hpp), either two workspaces kept apart or one shared
+// storage; NamoWorkspace<kCells> and NavWorkspaceN<...> are sized by their
+// template parameters (host defaults NamoWorkspace100 and NavWorkspace).
 struct ExecWorkspace {
-  ExecWorkspace(planner::NamoWorkspaceBase& namoWs, locomotion::NavWorkspaceBase& navWs) : namo(namoWs), nav(navWs) {}
-  planner::NamoWorkspaceBase& namo;
-  locomotion::NavWorkspaceBase& nav;
+  ExecWorkspace(planner::NamoWorkspaceBase& namoWs, locomotion::NavWorkspaceBase& navWs)
+      : m_apart(namoWs, navWs), planning(m_apart) {}
+  explicit ExecWorkspace(PlanningMemory& memory) : planning(memory) {}
+
+ private:
+  PlanningMemoryRef m_apart;  // the two-reference form's memory (empty, unused, otherwise)
+
+ public:
+  PlanningMemory& planning;
   perception::LabelWorkspace label;
   planner::Scene planScene;       // the belief as a scene, for replanning
   planner::Plan plan;

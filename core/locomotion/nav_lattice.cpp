@@ -132,11 +132,50 @@ struct Search {
     }
     return static_cast<std::int32_t>(std::floor(settings.heuristicWeight * h));
   }
-  [[nodiscard]] bool isGoal(const NavWorkspaceBase::Node& n) const {
-    if (geometry::norm(Vec2{n.x, n.y} - query.goal_world) > query.goalTolerance) return false;
+  [[nodiscard]] bool isGoal(const NavWorkspaceBase::Node& n, double x, double y) const {
+    if (geometry::norm(Vec2{x, y} - query.goal_world) > query.goalTolerance) return false;
     if (!query.goalHasYaw) return true;
     const double yaw = common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad);
     return std::fabs(common::wrapAngle(yaw - query.goalYaw)) <= query.yawTolerance;
+  }
+  // Position of node i [m], replayed from the start along its parent chain
+  // with the search's own arithmetic (same bits as when it was made). False
+  // when the chain has more actions than a path may hold poses
+  // (kMaxNavPathPoses - 1): such a node could never be returned.
+  [[nodiscard]] bool positionOf(std::int32_t i, double* x, double* y) const {
+    std::int32_t chain[limits::kMaxNavPathPoses];  // node indices, last first
+    std::size_t depth = 0;
+    for (std::int32_t k = i; nodes[k].parent >= 0; k = nodes[k].parent) {
+      if (depth + 1 >= limits::kMaxNavPathPoses) return false;
+      chain[depth++] = k;
+    }
+    double px = query.start_world.x;
+    double py = query.start_world.y;
+    while (depth > 0) {
+      const NavWorkspaceBase::Node& n = nodes[chain[--depth]];
+      advance(navAction(n.action).kind, nodes[n.parent].yawBin, &px, &py);
+    }
+    *x = px;
+    *y = py;
+    return true;
+  }
+  // Moves *x, *y [m] by an action of `kind` taken at yaw bin `fromBin`: the
+  // one place the search's positions are computed.
+  void advance(NavActionKind kind, int fromBin, double* x, double* y) const {
+    const double c = ws.cosTable()[fromBin];
+    const double s = ws.sinTable()[fromBin];
+    switch (kind) {
+      case NavActionKind::kBackward:
+        *x = *x - kBackwardStep * c;
+        *y = *y - kBackwardStep * s;
+        break;
+      case NavActionKind::kRotate:
+        break;
+      case NavActionKind::kForward:
+        *x = *x + kForwardStep * c;
+        *y = *y + kForwardStep * s;
+        break;
+    }
   }
   // Finds the node of `key` or the empty slot where it goes. False when full.
   [[nodiscard]] bool probe(std::uint64_t key, std::size_t* slot) const {
@@ -302,8 +341,6 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   {
     NavWorkspaceBase::Node& root = nodes[0];
     root = NavWorkspaceBase::Node{};
-    root.x = start.x;
-    root.y = start.y;
     root.key = search.keyOf(start.x, start.y, 0);
     std::size_t slot = 0;
     (void)search.probe(root.key, &slot);
@@ -316,13 +353,20 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   }
 
   std::size_t expansions = 0;
+  std::size_t openPeak = open.size();
   NavWorkspaceBase::OpenEntry top;
   std::int32_t goalNode = -1;
   Status failure = Status::kNoSolution;
   while (open.pop(&top) == Status::kOk) {
     NavWorkspaceBase::Node& n = nodes[top.node];
     if (n.closed != 0 || top.g != n.g) continue;  // stale entry
-    if (search.isGoal(n)) {
+    double nx = 0.0;
+    double ny = 0.0;
+    if (!search.positionOf(top.node, &nx, &ny)) {
+      n.closed = 1;  // deeper than any path may be: a dead end
+      continue;
+    }
+    if (search.isGoal(n, nx, ny)) {
       goalNode = top.node;
       break;
     }
@@ -332,31 +376,24 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
     }
     n.closed = 1;
     ++expansions;
-    const double nx = n.x;
-    const double ny = n.y;
     const int nb = n.yawBin;
     const std::int32_t ng = n.g;
-    const double c = cosTable[nb];
-    const double s = sinTable[nb];
     bool capacity = false;
     for (std::size_t ai = 0; ai < kNavActionCount && !capacity; ++ai) {
       const NavAction a = navAction(ai);
       double x = nx;
       double y = ny;
+      search.advance(a.kind, nb, &x, &y);
       std::int32_t cost = 0;
       const int turn = a.turnBins < 0 ? -a.turnBins : a.turnBins;
       switch (a.kind) {
         case NavActionKind::kBackward:
-          x = nx - kBackwardStep * c;
-          y = ny - kBackwardStep * s;
           cost = settings.backwardCost;
           break;
         case NavActionKind::kRotate:
           cost = settings.rotateCost + settings.turnCost * turn;
           break;
         case NavActionKind::kForward:
-          x = nx + kForwardStep * c;
-          y = ny + kForwardStep * s;
           cost = settings.forwardCost + settings.turnCost * turn;
           break;
       }
@@ -390,8 +427,6 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
         slots[slot] = idx;
       }
       NavWorkspaceBase::Node& m = nodes[idx];
-      m.x = x;
-      m.y = y;
       m.key = key;
       m.g = g;
       m.parent = top.node;
@@ -400,6 +435,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
       m.closed = 0;
       if (open.push({g + h, g, idx}) != Status::kOk) capacity = true;
     }
+    if (open.size() > openPeak) openPeak = open.size();
     if (capacity) {
       failure = Status::kCapacityExceeded;
       break;
@@ -407,6 +443,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   }
   result->expansions = expansions;
   result->nodes = search.nodeCount;
+  result->openPeak = openPeak;
   if (goalNode < 0) {
     result->status = failure;
     return;
@@ -425,9 +462,23 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   for (std::int32_t i = goalNode; i >= 0; i = nodes[i].parent) {
     --k;
     const NavWorkspaceBase::Node& n = nodes[i];
-    path.poses_world[k] =
-        Pose2{n.x, n.y, common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad)};
+    path.poses_world[k].yaw = common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad);
     if (k > 0) path.actions[k - 1] = n.action;
+  }
+  // Positions: the actions replayed from the start, as positionOf does.
+  double x = start.x;
+  double y = start.y;
+  int bin = 0;
+  for (k = 0; k < count; ++k) {
+    if (k > 0) {
+      const NavAction a = navAction(path.actions[k - 1]);
+      search.advance(a.kind, bin, &x, &y);
+      bin += a.turnBins;
+      if (bin < 0) bin += kYawBins;
+      if (bin >= kYawBins) bin -= kYawBins;
+    }
+    path.poses_world[k].x = x;
+    path.poses_world[k].y = y;
   }
   result->cost = nodes[goalNode].g;
   result->status = Status::kOk;

@@ -105,6 +105,7 @@ struct NavResult {
   common::Status status = common::Status::kInternal;
   std::size_t expansions = 0;
   std::size_t nodes = 0;    // search nodes created
+  std::size_t openPeak = 0; // most open-list entries at once (sizes kOpen)
   std::int64_t cost = 0;    // path cost [units above]
   NavPath path;
 };
@@ -119,9 +120,10 @@ struct NavResult {
 // at gridCellSize are planned on a coarser grid (admissible either way).
 class NavWorkspaceBase {
  public:
+  // No position: a node's pose follows from replaying the actions of its
+  // parent chain from the start (parents are closed, so chains never change
+  // once made), which keeps a node at 24 bytes.
   struct Node {
-    double x = 0.0;           // [m] world
-    double y = 0.0;
     std::uint64_t key = 0;    // cell and yaw bin
     std::int32_t g = 0;
     std::int32_t parent = -1;
@@ -185,8 +187,8 @@ class NavWorkspaceBase {
   double m_cosTable[kYawBins] = {};
 };
 
-// kNodes search nodes (40 B each), kSlots hash slots (4 B, a power of two,
-// about twice kNodes keeps probing short), kOpen open-list entries (24 B),
+// kNodes search nodes (24 B each), kSlots hash slots (4 B, a power of two,
+// about twice kNodes keeps probing short), kOpen open-list entries (16 B),
 // kCells heuristic-grid cells (8 B).
 template <std::size_t kNodes, std::size_t kSlots, std::size_t kOpen, std::size_t kCells>
 class NavWorkspaceN : public NavWorkspaceBase {

@@ -15,15 +15,9 @@ extern "C" std::uint32_t __stack_top;
 namespace {
 
 // Static instances: the firmware owns no heap. Sizes: the map file
-// (build/<dir>/bin/namo_firmware.map) and tools/size_report.sh.
-// Over budget: the built-in run's workspaces and simulated world need about
-// 3.1 MiB, far above the 512 KiB RAM budget, mostly in core's fixed
-// capacities (scene copies, labeller, lattice obstacles, world estimate,
-// NAMO fixed state) and the lattice and NAMO grids the Figure 1 room needs at
-// 5 cm. They live in section .namo_over_budget (the board's PSRAM,
-// mps2_an500.ld) so the image links and runs; drop the attribute to see the
-// link fail against the budget.
-__attribute__((section(".namo_over_budget"))) namo::firmware::EmbeddedBuiltinRunStorage g_storage;
+// (build/<dir>/bin/namo_firmware.map) and tools/size_report.sh; the linker
+// script's 512 KiB RAM region refuses an image that needs more.
+namo::firmware::EmbeddedBuiltinRunStorage g_storage;
 
 constexpr std::uint32_t kStackPaint = 0x5AC4C0DEu;
 

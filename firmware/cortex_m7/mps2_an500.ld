@@ -1,16 +1,11 @@
 /* MPS2 AN500 (Cortex-M7) memory map as qemu models it: code in SSRAM1 at 0,
  * data in SSRAM2/3 at 0x20000000. RAM is limited here to the firmware's
- * budget of 512 KiB, so an image that needs more fails to link.
- * OVERBUDGET (the board's 16 MiB PSRAM) holds only what is placed in
- * section .namo_over_budget: the built-in run's workspaces, which need
- * about 3 MiB until core's fixed capacities get embedded sizes (see
- * firmware/cortex_m7/main.cpp). It is not part of the budget; arm-none-eabi-size
- * counts it as bss, so tools/size_report.sh shows the overrun. */
+ * budget of 512 KiB (data, bss and the stack), so an image that needs more
+ * fails to link. */
 MEMORY
 {
   FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
   RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 512K
-  OVERBUDGET (rw) : ORIGIN = 0x60000000, LENGTH = 16M
 }
 
 STACK_SIZE = 32K;
@@ -62,12 +57,4 @@ SECTIONS
     . = . + STACK_SIZE;
     __stack_top = .;
   } > RAM
-
-  .namo_over_budget (NOLOAD) : {
-    . = ALIGN(8);
-    __over_budget_start = .;
-    *(.namo_over_budget .namo_over_budget.*)
-    . = ALIGN(4);
-    __over_budget_end = .;
-  } > OVERBUDGET
 }

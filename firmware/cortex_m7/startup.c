@@ -1,12 +1,11 @@
 /* Cortex-M7 startup for the MPS2 AN500 board (qemu-system-arm -M mps2-an500):
- * vector table, .data copy, .bss and .namo_over_budget zero, FPU enable,
+ * vector table, .data copy, .bss zero, FPU enable,
  * static constructors, main, exit through semihosting (picolibc). No heap:
  * there is no _sbrk, so any malloc fails the link. */
 #include <stdint.h>
 #include <stdlib.h>
 
 extern uint32_t __data_load, __data_start, __data_end, __bss_start, __bss_end, __stack_top;
-extern uint32_t __over_budget_start, __over_budget_end;
 extern void (*__init_array_start[])(void);
 extern void (*__init_array_end[])(void);
 int main(void);
@@ -44,7 +43,6 @@ __attribute__((noreturn)) void Reset_Handler(void) {
   uint32_t* src = &__data_load;
   for (uint32_t* dst = &__data_start; dst < &__data_end;) *dst++ = *src++;
   for (uint32_t* dst = &__bss_start; dst < &__bss_end;) *dst++ = 0u;
-  for (uint32_t* dst = &__over_budget_start; dst < &__over_budget_end;) *dst++ = 0u;  /* zeroed like .bss */
   for (void (**f)(void) = __init_array_start; f < __init_array_end; ++f) (*f)();
 
   exit(main());

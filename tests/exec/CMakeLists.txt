@@ -1,6 +1,6 @@
 # Portable: the executive with the firmware's simulated plant on the
 # compiled-in Figure 1 scene (also under qemu on aarch64).
-namo_add_test(exec_test SOURCES executive_test.cpp LIBS namo_exec namo_firmware_core)
+namo_add_test(exec_test SOURCES executive_test.cpp planning_memory_test.cpp LIBS namo_exec namo_firmware_core)
 
 if(NAMO_TARGET STREQUAL "host")
   # End to end through the host simulator: scenes from data/, the replay

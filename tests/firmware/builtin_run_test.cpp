@@ -12,13 +12,13 @@ namespace {
 
 // Static: the workspaces are large (as on the firmware).
 EmbeddedBuiltinRunStorage g_embedded;
-BuiltinRunStorage<planner::NamoWorkspace25, locomotion::NavWorkspace> g_hostSized;
+BuiltinRunStorage<exec::SeparatePlanningMemory<planner::NamoWorkspace25, locomotion::NavWorkspace>> g_hostSized;
 
 void print(const char* what, const BuiltinRunResult& r) {
-  std::printf("%s: goal %s, %s, phase %s, replans %d, exec %.3f s, ticks %" PRId64 ", max lattice nodes %zu, "
+  std::printf("%s: goal %s, %s, phase %s, replans %d, exec %.3f s, ticks %" PRId64 ", max lattice nodes %zu, open %zu, "
               "exec hash 0x%016" PRIx64 ", run hash 0x%016" PRIx64 "\n",
               what, r.goalReached ? "reached" : "missed", common::toString(r.status), exec::toString(r.phase),
-              static_cast<int>(r.replans), 1e-6 * static_cast<double>(r.execTimeUs), r.ticks, r.maxNavNodes,
+              static_cast<int>(r.replans), 1e-6 * static_cast<double>(r.execTimeUs), r.ticks, r.maxNavNodes, r.maxNavOpen,
               r.execHash, r.hash);
 }
 
@@ -39,6 +39,7 @@ TEST(BuiltinRun, ReachesTheGoalWithoutCollisionsAndGivesTheSharedHash) {
   EXPECT_EQ(r.collisions.robotTicks, 0);
   EXPECT_EQ(r.collisions.objectTicks, 0);
   EXPECT_LT(r.maxNavNodes, limits::kEmbeddedNavNodes);
+  EXPECT_LT(r.maxNavOpen, limits::kEmbeddedNavOpen);
   EXPECT_EQ(r.hash, kBuiltinRunHash) << "actual built-in run hash: 0x" << std::hex << r.hash;
   if (test::allocationCountingAvailable()) {
     EXPECT_EQ(allocations, 0u);
