@@ -51,8 +51,10 @@ inline constexpr double kBuiltinNavGridCell = 0.1;        // [m]
 // The workspaces sized for the built-in scene (core/common/limits.hpp,
 // section "embedded image", says why each capacity suffices).
 using EmbeddedNamoWorkspace = planner::NamoWorkspace<limits::kEmbeddedNamoGridCells>;
-using EmbeddedNavWorkspace = locomotion::NavWorkspaceN<limits::kEmbeddedNavNodes, limits::kEmbeddedNavHashSlots,
-                                                       limits::kEmbeddedNavOpen, limits::kEmbeddedNavHeuristicCells>;
+// The lattice replays node positions instead of keeping them (16 B a node).
+using EmbeddedNavWorkspace =
+    locomotion::NavWorkspaceN<limits::kEmbeddedNavNodes, limits::kEmbeddedNavHashSlots, limits::kEmbeddedNavOpen,
+                              limits::kEmbeddedNavHeuristicCells, false>;
 
 // Room for the run's MainLoop (8 KiB: a tracker frame and the commands), so
 // it is static rather than on the 32 KiB stack the planner's calls need.

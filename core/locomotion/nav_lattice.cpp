@@ -138,16 +138,19 @@ struct Search {
     const double yaw = common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad);
     return std::fabs(common::wrapAngle(yaw - query.goalYaw)) <= query.yawTolerance;
   }
-  // Position of node i [m], replayed from the start along its parent chain
-  // with the search's own arithmetic (same bits as when it was made). False
-  // when the chain has more actions than a path may hold poses
-  // (kMaxNavPathPoses - 1): such a node could never be returned.
-  [[nodiscard]] bool positionOf(std::int32_t i, double* x, double* y) const {
+  // Position of node i [m]: kept, or replayed from the start along its
+  // parent chain with the search's own arithmetic (the bits it was made with).
+  void positionOf(std::int32_t i, double* x, double* y) const {
+    const Vec2* const kept = ws.positions();
+    if (kept != nullptr) {
+      *x = kept[i].x;
+      *y = kept[i].y;
+      return;
+    }
     std::int32_t chain[limits::kMaxNavPathPoses];  // node indices, last first
     std::size_t depth = 0;
-    for (std::int32_t k = i; nodes[k].parent >= 0; k = nodes[k].parent) {
-      if (depth + 1 >= limits::kMaxNavPathPoses) return false;
-      chain[depth++] = k;
+    for (std::int32_t k = i; nodes[k].parent >= 0 && depth < limits::kMaxNavPathPoses; k = nodes[k].parent) {
+      chain[depth++] = k;  // depth < kMaxNavPathPoses by construction
     }
     double px = query.start_world.x;
     double py = query.start_world.y;
@@ -157,7 +160,6 @@ struct Search {
     }
     *x = px;
     *y = py;
-    return true;
   }
   // Moves *x, *y [m] by an action of `kind` taken at yaw bin `fromBin`: the
   // one place the search's positions are computed.
@@ -315,6 +317,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   Search search{obstacles, query, settings, ws, ws.nodes(), ws.slots(), ws.slotCapacity(),
                 log2Of(ws.slotCapacity()), 0.0, 0, false, Vec2{}, 0.0, 0, 0};
   NavWorkspaceBase::Node* const nodes = ws.nodes();
+  Vec2* const positions = ws.positions();
   std::int32_t* const slots = ws.slots();
   NavWorkspaceBase::OpenList& open = ws.open();
   double* const sinTable = ws.sinTable();
@@ -341,6 +344,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   {
     NavWorkspaceBase::Node& root = nodes[0];
     root = NavWorkspaceBase::Node{};
+    if (positions != nullptr) positions[0] = start;
     root.key = search.keyOf(start.x, start.y, 0);
     std::size_t slot = 0;
     (void)search.probe(root.key, &slot);
@@ -362,10 +366,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
     if (n.closed != 0 || top.g != n.g) continue;  // stale entry
     double nx = 0.0;
     double ny = 0.0;
-    if (!search.positionOf(top.node, &nx, &ny)) {
-      n.closed = 1;  // deeper than any path may be: a dead end
-      continue;
-    }
+    search.positionOf(top.node, &nx, &ny);
     if (search.isGoal(n, nx, ny)) {
       goalNode = top.node;
       break;
@@ -378,6 +379,10 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
     ++expansions;
     const int nb = n.yawBin;
     const std::int32_t ng = n.g;
+    // A path holds at most kMaxNavPathPoses poses: deeper nodes could never
+    // be returned, so none is made.
+    if (static_cast<std::size_t>(n.depth) + 2 > limits::kMaxNavPathPoses) continue;
+    const std::uint16_t depth = static_cast<std::uint16_t>(n.depth + 1);
     bool capacity = false;
     for (std::size_t ai = 0; ai < kNavActionCount && !capacity; ++ai) {
       const NavAction a = navAction(ai);
@@ -427,6 +432,8 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
         slots[slot] = idx;
       }
       NavWorkspaceBase::Node& m = nodes[idx];
+      if (positions != nullptr) positions[idx] = Vec2{x, y};
+      m.depth = depth;
       m.key = key;
       m.g = g;
       m.parent = top.node;

@@ -120,17 +120,19 @@ struct NavResult {
 // at gridCellSize are planned on a coarser grid (admissible either way).
 class NavWorkspaceBase {
  public:
-  // No position: a node's pose follows from replaying the actions of its
-  // parent chain from the start (parents are closed, so chains never change
-  // once made), which keeps a node at 24 bytes.
+  // 24 bytes. The node's position is in positions() when the workspace
+  // keeps them, else replayed from the start along the parent chain (a
+  // parent is closed before its children are made, so chains never change).
   struct Node {
     std::uint64_t key = 0;    // cell and yaw bin
     std::int32_t g = 0;
     std::int32_t parent = -1;
     std::int16_t yawBin = 0;  // relative to the start yaw, 0..239
+    std::uint16_t depth = 0;  // actions from the start, < kMaxNavPathPoses
     std::uint8_t action = 0;
     std::uint8_t closed = 0;
   };
+  static_assert(limits::kMaxNavPathPoses <= 0xFFFF, "Node::depth is 16-bit");
   struct OpenEntry {
     std::int32_t f = 0;
     std::int32_t g = 0;
@@ -153,6 +155,9 @@ class NavWorkspaceBase {
   [[nodiscard]] std::size_t gridCapacity() const { return m_gridCapacity; }
 
   [[nodiscard]] Node* nodes() { return m_nodes; }
+  // Node positions [m] (world), or nullptr: positions are replayed, which
+  // saves 16 B a node and costs a walk up the chain per expansion.
+  [[nodiscard]] geometry::Vec2* positions() { return m_positions; }
   [[nodiscard]] std::int32_t* slots() { return m_slots; }
   [[nodiscard]] OpenList& open() { return m_open; }
   [[nodiscard]] double* sinTable() { return m_sinTable; }
@@ -162,9 +167,11 @@ class NavWorkspaceBase {
   [[nodiscard]] std::int32_t* gridQueue() { return m_gridQueue; }
 
  protected:
-  NavWorkspaceBase(Node* nodes, std::size_t nodeCapacity, std::int32_t* slots, std::size_t slotCapacity,
-                   OpenList& open, std::int32_t* gridDistance, std::int32_t* gridQueue, std::size_t gridCapacity)
+  NavWorkspaceBase(Node* nodes, geometry::Vec2* positions, std::size_t nodeCapacity, std::int32_t* slots,
+                   std::size_t slotCapacity, OpenList& open, std::int32_t* gridDistance, std::int32_t* gridQueue,
+                   std::size_t gridCapacity)
       : m_nodes(nodes),
+        m_positions(positions),
         m_nodeCapacity(nodeCapacity),
         m_slots(slots),
         m_slotCapacity(slotCapacity),
@@ -176,6 +183,7 @@ class NavWorkspaceBase {
 
  private:
   Node* m_nodes;
+  geometry::Vec2* m_positions;
   std::size_t m_nodeCapacity;
   std::int32_t* m_slots;
   std::size_t m_slotCapacity;
@@ -187,10 +195,13 @@ class NavWorkspaceBase {
   double m_cosTable[kYawBins] = {};
 };
 
-// kNodes search nodes (24 B each), kSlots hash slots (4 B, a power of two,
-// about twice kNodes keeps probing short), kOpen open-list entries (16 B),
-// kCells heuristic-grid cells (8 B).
-template <std::size_t kNodes, std::size_t kSlots, std::size_t kOpen, std::size_t kCells>
+// kNodes search nodes (24 B each, 40 B with kKeepPositions), kSlots hash
+// slots (4 B, a power of two, about twice kNodes keeps probing short), kOpen
+// open-list entries (16 B), kCells heuristic-grid cells (8 B). Results are
+// the same bits with or without kKeepPositions; without, a query takes 10 to
+// 60 % longer (a walk up the parent chain per expansion; locomotion_bench
+// BM_NavFigure1Replayed).
+template <std::size_t kNodes, std::size_t kSlots, std::size_t kOpen, std::size_t kCells, bool kKeepPositions = true>
 class NavWorkspaceN : public NavWorkspaceBase {
   static_assert(kNodes > 0 && kOpen > 0 && kCells > 0, "NavWorkspaceN needs positive capacities");
   static_assert(kSlots >= 2 && (kSlots & (kSlots - 1)) == 0, "hash slots: a power of two");
@@ -203,11 +214,12 @@ class NavWorkspaceN : public NavWorkspaceBase {
   static constexpr std::size_t kOpenCapacity = kOpen;
   static constexpr std::size_t kGridCapacity = kCells;
   NavWorkspaceN()
-      : NavWorkspaceBase(m_nodeStorage, kNodes, m_slotStorage, kSlots, m_openStorage, m_gridDistanceStorage,
-                         m_gridQueueStorage, kCells) {}
+      : NavWorkspaceBase(m_nodeStorage, kKeepPositions ? m_positionStorage : nullptr, kNodes, m_slotStorage, kSlots,
+                         m_openStorage, m_gridDistanceStorage, m_gridQueueStorage, kCells) {}
 
  private:
   Node m_nodeStorage[kNodes];
+  geometry::Vec2 m_positionStorage[kKeepPositions ? kNodes : 1];
   std::int32_t m_slotStorage[kSlots] = {};
   common::BinaryHeap<OpenEntry, kOpen, OpenLess> m_openStorage;
   std::int32_t m_gridDistanceStorage[kCells] = {};

@@ -131,6 +131,63 @@ TEST(NavPlanner, ManyRandomQueriesAreClearAndOnTheLattice) {
   EXPECT_GE(solved, 5);
 }
 
+// A workspace that replays node positions (as the Cortex-M7 image's does)
+// instead of keeping them gives the same bits: statuses, counts, costs and
+// every pose, on random Figure 4 queries solved, failed and cut off by the
+// budget.
+NavWorkspaceN<limits::kMaxNavNodes, limits::kNavHashSlots, limits::kMaxNavOpen, limits::kNavHeuristicCells, false>
+    g_replayWs;
+
+TEST(NavPlanner, ReplayedPositionsGiveTheSameBitsAsKeptOnes) {
+  EXPECT_EQ(g_replayWs.positions(), nullptr);
+  EXPECT_NE(g_ws.positions(), nullptr);
+  const unsigned seed = 777u;
+  std::printf("seed=%u\n", seed);
+  const TestScene scene = test_scenes::figure4Scene();
+  NavObstacles obs;
+  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
+  std::uint64_t state = seed;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int solved = 0;
+  int budget = 0;
+  for (int i = 0; i < 16; ++i) {
+    NavQuery q;
+    q.start_world = {uniform(0.4, 4.6), uniform(0.4, 4.6), uniform(-3.0, 3.0)};
+    q.goal_world = {uniform(0.4, 4.6), uniform(0.4, 4.6)};
+    q.goalHasYaw = i % 2 == 0;
+    q.goalYaw = uniform(-3.0, 3.0);
+    NavSettings s;
+    s.expansionBudget = i % 4 == 3 ? 300 : 20000;  // some cut off mid-search
+    NavResult kept;
+    NavResult replayed;
+    planNavigation(obs, q, s, &g_ws, &kept);
+    planNavigation(obs, q, s, &g_replayWs, &replayed);
+    SCOPED_TRACE(i);
+    EXPECT_EQ(replayed.status, kept.status);
+    EXPECT_EQ(replayed.expansions, kept.expansions);
+    EXPECT_EQ(replayed.nodes, kept.nodes);
+    EXPECT_EQ(replayed.openPeak, kept.openPeak);
+    EXPECT_EQ(replayed.cost, kept.cost);
+    ASSERT_EQ(replayed.path.poses_world.size(), kept.path.poses_world.size());
+    for (std::size_t k = 0; k < kept.path.poses_world.size(); ++k) {
+      // Exact: the same arithmetic in the same order.
+      EXPECT_EQ(replayed.path.poses_world[k].x, kept.path.poses_world[k].x);
+      EXPECT_EQ(replayed.path.poses_world[k].y, kept.path.poses_world[k].y);
+      EXPECT_EQ(replayed.path.poses_world[k].yaw, kept.path.poses_world[k].yaw);
+      if (k + 1 < kept.path.poses_world.size()) {
+        EXPECT_EQ(replayed.path.actions[k], kept.path.actions[k]);
+      }
+    }
+    solved += kept.status == Status::kOk ? 1 : 0;
+    budget += kept.status == Status::kBudgetExhausted ? 1 : 0;
+  }
+  EXPECT_GE(solved, 5);
+  EXPECT_GE(budget, 1);
+}
+
 TEST(NavPlanner, GoalYawIsReached) {
   TestScene scene;
   scene.bounds = {{0.0, 0.0}, {4.0, 4.0}};

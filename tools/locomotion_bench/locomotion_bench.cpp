@@ -14,6 +14,9 @@ namespace namo::locomotion {
 namespace {
 
 NavWorkspace g_ws;
+// As the Cortex-M7 image's: node positions replayed, not kept (24 B a node).
+NavWorkspaceN<limits::kMaxNavNodes, limits::kNavHashSlots, limits::kMaxNavOpen, limits::kNavHeuristicCells, false>
+    g_replayWs;
 NavResult g_result;
 
 struct Query {
@@ -30,7 +33,7 @@ const Query kFigure4Queries[] = {
 };
 
 void runQuery(benchmark::State& state, const test_scenes::TestScene& scene, const Query& q,
-              double weight) {
+              double weight, NavWorkspaceBase* ws = &g_ws) {
   static NavObstacles obs;
   if (test_scenes::toObstacles(scene, &obs) != common::Status::kOk) {
     state.SkipWithError("scene");
@@ -43,7 +46,7 @@ void runQuery(benchmark::State& state, const test_scenes::TestScene& scene, cons
   settings.heuristicWeight = weight;
   std::size_t expansions = 0;
   for (auto _ : state) {
-    planNavigation(obs, query, settings, &g_ws, &g_result);
+    planNavigation(obs, query, settings, ws, &g_result);
     expansions += g_result.expansions;
     benchmark::DoNotOptimize(g_result.cost);
   }
@@ -61,6 +64,14 @@ void BM_NavFigure1(benchmark::State& state) {
   runQuery(state, test_scenes::figure1Scene(), q, static_cast<double>(state.range(0)) / 10.0);
 }
 BENCHMARK(BM_NavFigure1)->Arg(10)->Arg(15)->Arg(20)->Unit(benchmark::kMillisecond);
+
+// The same queries with replayed positions: the time a walk up the parent
+// chain per expansion adds.
+void BM_NavFigure1Replayed(benchmark::State& state) {
+  const Query q{"fig1", {0.8, 1.2, 0.0}, {4.2, 3.8}};
+  runQuery(state, test_scenes::figure1Scene(), q, static_cast<double>(state.range(0)) / 10.0, &g_replayWs);
+}
+BENCHMARK(BM_NavFigure1Replayed)->Arg(10)->Arg(15)->Arg(20)->Unit(benchmark::kMillisecond);
 
 void BM_NavFigure4(benchmark::State& state) {
   const Query& q = kFigure4Queries[state.range(0)];
