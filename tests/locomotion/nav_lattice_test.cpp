@@ -102,22 +102,37 @@ TEST(NavPlanner, Figure1SceneGoesThroughTheGapClearByRule2) {
   EXPECT_TRUE(crossed);
 }
 
+// Seeded uniform draws (a 64-bit LCG; the seed is printed by each test).
+class Uniform {
+ public:
+  explicit Uniform(std::uint64_t seed) : m_state(seed) {}
+  double operator()(double lo, double hi) {
+    m_state = m_state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(m_state >> 11) / 9007199254740992.0;
+  }
+
+ private:
+  std::uint64_t m_state;
+};
+
+// A start pose and a goal anywhere in the 5 m x 5 m room, drawn in order.
+NavQuery randomRoomQuery(Uniform& uniform) {
+  NavQuery q;
+  q.start_world = {uniform(0.4, 4.6), uniform(0.4, 4.6), uniform(-3.0, 3.0)};
+  q.goal_world = {uniform(0.4, 4.6), uniform(0.4, 4.6)};
+  return q;
+}
+
 TEST(NavPlanner, ManyRandomQueriesAreClearAndOnTheLattice) {
   const unsigned seed = 12345u;
   std::printf("seed=%u\n", seed);
   const TestScene scene = test_scenes::figure4Scene();
   NavObstacles obs;
   ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
-  std::uint64_t state = seed;
-  const auto uniform = [&state](double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  Uniform uniform(seed);
   int solved = 0;
   for (int i = 0; i < 12; ++i) {
-    NavQuery q;
-    q.start_world = {uniform(0.4, 4.6), uniform(0.4, 4.6), uniform(-3.0, 3.0)};
-    q.goal_world = {uniform(0.4, 4.6), uniform(0.4, 4.6)};
+    NavQuery q = randomRoomQuery(uniform);
     NavResult r;
     planNavigation(obs, q, NavSettings{}, &g_ws, &r);
     if (r.status == Status::kCollision) continue;  // sampled start inside clutter
@@ -146,17 +161,11 @@ TEST(NavPlanner, ReplayedPositionsGiveTheSameBitsAsKeptOnes) {
   const TestScene scene = test_scenes::figure4Scene();
   NavObstacles obs;
   ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
-  std::uint64_t state = seed;
-  const auto uniform = [&state](double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  Uniform uniform(seed);
   int solved = 0;
   int budget = 0;
   for (int i = 0; i < 16; ++i) {
-    NavQuery q;
-    q.start_world = {uniform(0.4, 4.6), uniform(0.4, 4.6), uniform(-3.0, 3.0)};
-    q.goal_world = {uniform(0.4, 4.6), uniform(0.4, 4.6)};
+    NavQuery q = randomRoomQuery(uniform);
     q.goalHasYaw = i % 2 == 0;
     q.goalYaw = uniform(-3.0, 3.0);
     NavSettings s;
