@@ -16,9 +16,18 @@ option(NAMO_SANITIZE "Build with ASan + UBSan (host only)" OFF)
 option(NAMO_BUILD_BENCHMARKS "Build the Google Benchmark programs (host only)" ON)
 
 if(NAMO_TARGET STREQUAL "host")
-  set(NAMO_HOST_TOOLS ON)   # CLI, simulation, parsers, drawing: host only
+  set(NAMO_HOST_TOOLS ON)   # tools/, benchmarks, drawing, XML readers: host only
 else()
   set(NAMO_HOST_TOOLS OFF)
+endif()
+# The host program `namo` (sim_host/) and the host port (port/host/) also
+# build for aarch64 Linux, so that the simulation and `namo replay` run under
+# qemu too; there with only the sim and replay subcommands, without drawing
+# (cairo) or XML readers (tinyxml2).
+if(NAMO_TARGET STREQUAL "host" OR NAMO_TARGET STREQUAL "aarch64")
+  set(NAMO_SIM_HOST ON)
+else()
+  set(NAMO_SIM_HOST OFF)
 endif()
 if(NAMO_TARGET STREQUAL "cortex-m7")
   set(NAMO_BUILD_TESTS OFF)  # bare metal: the firmware images are the tests
@@ -32,8 +41,10 @@ include(NamoTesting)
 add_subdirectory(core)
 add_subdirectory(port)
 add_subdirectory(firmware)
-if(NAMO_HOST_TOOLS)
+if(NAMO_SIM_HOST)
   add_subdirectory(sim_host)
+endif()
+if(NAMO_HOST_TOOLS)
   add_subdirectory(tools)
 endif()
 if(NAMO_BUILD_TESTS)

@@ -36,12 +36,39 @@ if(NAMO_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-if(NAMO_HOST_TOOLS)
+if(NAMO_SIM_HOST)
+  # Header-only and architecture-independent (Debian "all" packages): cross
+  # builds use the host's copies (the toolchain file names their configs).
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3.11 REQUIRED)
+  if(CMAKE_CROSSCOMPILING)
+    # Their configs put /usr/include on the include path, which would place
+    # the build machine's C library headers ahead of the target's: expose
+    # only their own folders, through links in the build tree.
+    set(_host_headers ${CMAKE_BINARY_DIR}/host-headers)
+    file(MAKE_DIRECTORY ${_host_headers})
+    foreach(_dir CLI nlohmann)
+      if(NOT IS_DIRECTORY /usr/include/${_dir})
+        message(FATAL_ERROR "/usr/include/${_dir} missing (tools/setup.sh host)")
+      endif()
+      file(CREATE_LINK /usr/include/${_dir} ${_host_headers}/${_dir} SYMBOLIC)
+    endforeach()
+    set_target_properties(CLI11::CLI11 nlohmann_json::nlohmann_json PROPERTIES
+                          INTERFACE_INCLUDE_DIRECTORIES ${_host_headers})
+  endif()
+endif()
+# Drawing (cairo) and XML reading (tinyxml2: URDF, namosim SVG) are host
+# only: the aarch64 builds of port/host and `namo` leave them out (`namo sim`
+# there says it writes no pictures).
+if(NAMO_HOST_TOOLS)
   find_package(benchmark REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
   # URDF reading (port/host/urdf_chain.cpp) for the chain generator and CLI.
   find_package(tinyxml2 REQUIRED CONFIG)
+  set(NAMO_HAVE_CAIRO ON)
+  set(NAMO_HAVE_TINYXML2 ON)
+else()
+  set(NAMO_HAVE_CAIRO OFF)
+  set(NAMO_HAVE_TINYXML2 OFF)
 endif()

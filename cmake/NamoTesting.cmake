@@ -1,9 +1,10 @@
-# namo_add_test(NAME SOURCES... LIBS... [HOST_ONLY] [LABELS ...])
+# namo_add_test(NAME SOURCES... LIBS... [HOST_ONLY] [FILTER gtest-filter] [LABELS ...])
 # A GoogleTest executable. Portable tests run on every Linux target (host and
 # aarch64 under qemu-user); HOST_ONLY ones need host libraries (parsers,
 # reference implementations such as Qhull or KDL) and build only on the host.
+# FILTER keeps only the matching tests (e.g. the few worth qemu's time).
 function(namo_add_test name)
-  cmake_parse_arguments(ARG "HOST_ONLY" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "HOST_ONLY" "FILTER" "SOURCES;LIBS;LABELS" ${ARGN})
   if(ARG_HOST_ONLY AND NOT NAMO_TARGET STREQUAL "host")
     return()
   endif()
@@ -15,7 +16,11 @@ function(namo_add_test name)
   else()
     set(_mode PRE_TEST)   # discover under the emulator at test time
   endif()
-  gtest_discover_tests(${name} DISCOVERY_MODE ${_mode} DISCOVERY_TIMEOUT 120
+  set(_filter "")
+  if(ARG_FILTER)
+    set(_filter TEST_FILTER ${ARG_FILTER})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE ${_mode} DISCOVERY_TIMEOUT 120 ${_filter}
                        PROPERTIES LABELS "${ARG_LABELS};${NAMO_TARGET}"
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()

@@ -15,6 +15,9 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
-# Eigen is header-only and architecture-independent: use the host's package.
+# Eigen, CLI11 and nlohmann_json are header-only and architecture-independent:
+# use the host's packages (NamoDeps.cmake narrows the latter two's include path).
 set(Eigen3_DIR /usr/share/eigen3/cmake CACHE PATH "")
+set(CLI11_DIR /usr/share/cmake/CLI11 CACHE PATH "")
+set(nlohmann_json_DIR /usr/share/cmake/nlohmann_json CACHE PATH "")
 set(ccd_DIR ${NAMO_DEPS_PREFIX}/lib/ccd CACHE PATH "")

@@ -1,7 +1,14 @@
-# The host program `namo` (build/host/bin/namo): CLI subcommands and the host
-# simulation. Subcommands are the files in commands/; the registration list
-# is generated from their names so that adding one touches no shared file.
+# The host program `namo` (build/host/bin/namo, also built for aarch64): CLI
+# subcommands and the host simulation. Subcommands are the files in
+# commands/; the registration list is generated from their names so that
+# adding one touches no shared file.
+# Cross builds (aarch64, tests under qemu) carry only the subcommands checked
+# there, a run and its replay: each CLI11 subcommand costs 10-30 s of cross
+# compiling, and some need cairo or tinyxml2, which cross builds lack.
 file(GLOB NAMO_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+if(NOT NAMO_HOST_TOOLS)
+  list(FILTER NAMO_COMMAND_SOURCES INCLUDE REGEX "/commands/(sim|replay)\\.cpp$")
+endif()
 list(SORT NAMO_COMMAND_SOURCES)
 set(_decls "")
 set(_calls "")
@@ -20,8 +27,20 @@ ${_calls}}
 }  // namespace namo::sim_host
 ")
 
+# The simulation and its replay (sim/), shared by `namo` and
+# tests/exec/exec_sim_test. Pictures need cairo: NAMO_HAVE_CAIRO=0 leaves
+# them out (cross builds).
 file(GLOB NAMO_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
-add_executable(namo main.cpp ${NAMO_COMMAND_SOURCES} ${NAMO_SIM_SOURCES})
+add_library(namo_sim STATIC ${NAMO_SIM_SOURCES})
+target_include_directories(namo_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(namo_sim PUBLIC namo_port_host namo_firmware_core
+                      PRIVATE CLI11::CLI11 namo_warnings namo_determinism)
+target_compile_definitions(namo_sim PRIVATE NAMO_HAVE_CAIRO=$<BOOL:${NAMO_HAVE_CAIRO}>)
+if(NAMO_HAVE_CAIRO)
+  target_link_libraries(namo_sim PRIVATE PkgConfig::CAIRO)
+endif()
+
+add_executable(namo main.cpp ${NAMO_COMMAND_SOURCES})
 target_include_directories(namo PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(namo PRIVATE namo_port_host namo_firmware_core CLI11::CLI11
+target_link_libraries(namo PRIVATE namo_sim namo_port_host namo_firmware_core CLI11::CLI11
                       namo_warnings namo_determinism)

@@ -10,6 +10,7 @@
 //   trajectory.csv        the commands per 5 ms tick; truth.csv the true torso
 //   scene.png             scene, plan and executed traces (paper Figure 4b)
 //   plots.png             lateral ZMP / COM, balancer, arm angles (Figure 6)
+//                         (no pictures in builds without cairo: it says so)
 //   hash.txt, result.txt  the determinism hash and the result line
 // Exit 0 when the goal was reached, 1 when the run stopped short, 2 bad input.
 #include <memory>

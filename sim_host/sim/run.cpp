@@ -1,6 +1,8 @@
 #include "sim_host/sim/run.hpp"
 
+#if NAMO_HAVE_CAIRO
 #include <cairo.h>
+#endif
 
 #include <chrono>
 #include <cinttypes>
@@ -243,6 +245,10 @@ void writeEventsCsv(const std::string& path, const std::vector<exec::Event>& eve
 }
 
 // --- pictures ----------------------------------------------------------------
+// Only in builds with cairo (NAMO_HAVE_CAIRO, set by sim_host/CMakeLists.txt):
+// cross builds (aarch64) write every other file and say they skip these.
+constexpr bool kPicturesAvailable = NAMO_HAVE_CAIRO != 0;
+#if NAMO_HAVE_CAIRO
 
 void drawPolygon(cairo_t* cr, const std::vector<Vec2>& pts, const auto& X, const auto& Y) {
   if (pts.empty()) return;
@@ -446,6 +452,7 @@ void writePlots(const std::string& path, const std::vector<TrajRow>& rows) {
   cairo_destroy(cr);
   cairo_surface_destroy(surf);
 }
+#endif  // NAMO_HAVE_CAIRO
 
 bool readFile(const std::string& path, std::string* out) {
   std::ifstream in(path, std::ios::binary);
@@ -592,9 +599,14 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   std::vector<Pose2> finalMotion;
   for (std::size_t i = 0; i < m->scene.objects.size(); ++i) finalMotion.push_back(m->plant.objectMotion(i));
   if (o.pictures) {
+#if NAMO_HAVE_CAIRO
     writeScenePicture(dir + "scene.png", m->scene, m->executive.plan(), tap.rows, finalMotion, true);
     writePlots(dir + "plots.png", tap.rows);
+#else
+    std::printf("scene.png, plots.png not written: pictures are not available in this build (no cairo)\n");
+#endif
   }
+  const bool wrotePictures = o.pictures && kPicturesAvailable;
   SimSummary s;
   s.goalReached = r.phase == exec::Phase::kDone;
   // The goal in the true world, too.
@@ -640,9 +652,9 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
     std::fprintf(f, "%s\n", line);
     std::fclose(f);
   }
-  std::printf("wrote %s{plan.json,run.trc,events.log,events.csv,sensors.log,trajectory.csv,truth.csv,scene.png,"
-              "plots.png,hash.txt}\n",
-              dir.c_str());
+  std::printf("wrote %s{plan.json,run.trc,events.log,events.csv,sensors.log,trajectory.csv,truth.csv,%shash.txt,"
+              "result.txt}\n",
+              dir.c_str(), wrotePictures ? "scene.png,plots.png," : "");
   std::printf("%s\n", line);
   if (summary != nullptr) *summary = s;
   return s.goalReached ? kExitOk : kExitFailure;

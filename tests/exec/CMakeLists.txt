@@ -2,12 +2,32 @@
 # compiled-in Figure 1 scene (also under qemu on aarch64).
 namo_add_test(exec_test SOURCES executive_test.cpp planning_memory_test.cpp LIBS namo_exec namo_firmware_core)
 
-if(NAMO_TARGET STREQUAL "host")
+if(NAMO_SIM_HOST)
   # End to end through the host simulator: scenes from data/, the replay
-  # determinism check on files, faults.
-  namo_add_test(exec_sim_test HOST_ONLY
-    SOURCES sim_test.cpp ${PROJECT_SOURCE_DIR}/sim_host/sim/run.cpp
-    LIBS namo_port_host namo_firmware_core)
+  # determinism check on files, faults. Under qemu (aarch64, about 8x
+  # slower) only the Figure 1 run and its replay, whose hash both targets
+  # check against one constant.
+  if(NAMO_TARGET STREQUAL "host")
+    set(_sim_filter "*")
+  else()
+    set(_sim_filter "Sim.Figure1ReachesTheGoalAndReplaysBitIdentically")
+  endif()
+  namo_add_test(exec_sim_test FILTER ${_sim_filter} SOURCES sim_test.cpp LIBS namo_sim)
+
+  # The acceptance line of `namo replay` through the program itself: `namo
+  # sim` writes a run directory, `namo replay` exits 0 only when its hash
+  # equals the live run's. Pictures are asked for: builds without cairo
+  # must say they skip them and still write the rest.
+  set(_run_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1)
+  add_test(NAME namo_cli_sim
+    COMMAND namo sim data/scenes/figure1_chair.scene.json -o ${_run_dir} --seed 11 --quiet
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME namo_cli_replay COMMAND namo replay ${_run_dir} --quiet)
+  set_tests_properties(namo_cli_sim PROPERTIES FIXTURES_SETUP namo_cli_figure1 LABELS ${NAMO_TARGET})
+  set_tests_properties(namo_cli_replay PROPERTIES FIXTURES_REQUIRED namo_cli_figure1 LABELS ${NAMO_TARGET})
+endif()
+
+if(NAMO_TARGET STREQUAL "host")
   # The committed firmware tables must equal what the generator writes now.
   add_test(NAME firmware_tables_current
     COMMAND firmware_tables --check --scene data/scenes/figure1_chair.scene.json --name figure1

@@ -1,7 +1,9 @@
 // End-to-end runs through the host simulator (sim_host/sim/run.cpp): the
 // paper's scenes reach the goal with drift and noise on, without collisions,
-// and `namo replay` reproduces the live run's bits from its files.
+// and `namo replay` reproduces the live run's bits from its files. On
+// aarch64 (under qemu) only the Figure 1 test runs (tests/exec/CMakeLists.txt).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cinttypes>
 #include <cstdio>
@@ -13,17 +15,29 @@
 namespace namo::sim_host {
 namespace {
 
-std::string tempRunDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("namo_exec_sim_test_" + name);
-  std::filesystem::remove_all(dir);
-  return dir.string();
+// Hash of the live Figure 1 run with seed 11 (executive events and
+// commands): x86-64 and aarch64 must both give it, so that the replay
+// identity below also holds across targets. After an intended change of
+// behaviour (core, firmware, sim plant), paste the value the failure prints.
+constexpr std::uint64_t kFigure1Seed11Hash = 0xcbde1f70da12e283ull;
+
+// One directory per process: builds for several targets (or two build
+// trees) may run this test at the same time.
+std::string runDirFor(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("namo_exec_sim_test_" + std::to_string(static_cast<long>(::getpid())) + "_" + name))
+      .string();
 }
 
+// Runs a scene into runDirFor(name); the directory is removed afterwards
+// unless `keep`.
 SimSummary simulate(const std::string& scene, const std::string& name, std::uint64_t seed,
-                    firmware::SimFault fault = firmware::SimFault::kNone, int* exitCode = nullptr) {
+                    firmware::SimFault fault = firmware::SimFault::kNone, int* exitCode = nullptr,
+                    bool keep = false) {
   SimOptions o;
   o.scenePath = scene;
-  o.runDir = tempRunDir(name);
+  o.runDir = runDirFor(name);
+  std::filesystem::remove_all(o.runDir);
   o.seed = seed;
   o.fault = fault;
   o.pictures = false;
@@ -32,12 +46,14 @@ SimSummary simulate(const std::string& scene, const std::string& name, std::uint
   SimSummary s;
   const int code = runSimulation(o, &s);
   if (exitCode != nullptr) *exitCode = code;
+  if (!keep) std::filesystem::remove_all(o.runDir);
   return s;
 }
 
 TEST(Sim, Figure1ReachesTheGoalAndReplaysBitIdentically) {
   int code = -1;
-  const SimSummary s = simulate("data/scenes/figure1_chair.scene.json", "fig1", 11, firmware::SimFault::kNone, &code);
+  const SimSummary s =
+      simulate("data/scenes/figure1_chair.scene.json", "fig1", 11, firmware::SimFault::kNone, &code, true);
   EXPECT_EQ(code, 0);
   EXPECT_TRUE(s.goalReached) << s.status;
   EXPECT_EQ(s.moved, "chair");
@@ -45,10 +61,12 @@ TEST(Sim, Figure1ReachesTheGoalAndReplaysBitIdentically) {
   EXPECT_EQ(s.objectCollisionTicks, 0);
   std::uint64_t replay = 0;
   std::uint64_t live = 0;
-  const std::string dir = (std::filesystem::temp_directory_path() / "namo_exec_sim_test_fig1").string();
+  const std::string dir = runDirFor("fig1");
   EXPECT_EQ(runReplay(dir, false, &replay, &live), 0);
   EXPECT_EQ(replay, live);
   EXPECT_EQ(live, s.hash);
+  EXPECT_EQ(s.hash, kFigure1Seed11Hash) << "actual live hash: 0x" << std::hex << s.hash;
+  if (!HasFailure()) std::filesystem::remove_all(dir);  // kept for a look when it failed
 }
 
 // Figure 4 with drift and noise (seed 1, the main job's).
