@@ -102,10 +102,12 @@ TEST(NavPlanner, Figure1SceneGoesThroughTheGapClearByRule2) {
   EXPECT_TRUE(crossed);
 }
 
-// Seeded uniform draws (a 64-bit LCG; the seed is printed by each test).
+// Seeded uniform draws (a 64-bit LCG); the seed is printed, for reruns.
 class Uniform {
  public:
-  explicit Uniform(std::uint64_t seed) : m_state(seed) {}
+  explicit Uniform(std::uint64_t seed) : m_state(seed) {
+    std::printf("seed=%llu\n", static_cast<unsigned long long>(seed));
+  }
   double operator()(double lo, double hi) {
     m_state = m_state * 6364136223846793005ULL + 1442695040888963407ULL;
     return lo + (hi - lo) * static_cast<double>(m_state >> 11) / 9007199254740992.0;
@@ -124,12 +126,10 @@ NavQuery randomRoomQuery(Uniform& uniform) {
 }
 
 TEST(NavPlanner, ManyRandomQueriesAreClearAndOnTheLattice) {
-  const unsigned seed = 12345u;
-  std::printf("seed=%u\n", seed);
   const TestScene scene = test_scenes::figure4Scene();
   NavObstacles obs;
   ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
-  Uniform uniform(seed);
+  Uniform uniform(12345u);
   int solved = 0;
   for (int i = 0; i < 12; ++i) {
     NavQuery q = randomRoomQuery(uniform);
@@ -156,12 +156,9 @@ NavWorkspaceN<limits::kMaxNavNodes, limits::kNavHashSlots, limits::kMaxNavOpen, 
 TEST(NavPlanner, ReplayedPositionsGiveTheSameBitsAsKeptOnes) {
   EXPECT_EQ(g_replayWs.positions(), nullptr);
   EXPECT_NE(g_ws.positions(), nullptr);
-  const unsigned seed = 777u;
-  std::printf("seed=%u\n", seed);
-  const TestScene scene = test_scenes::figure4Scene();
   NavObstacles obs;
-  ASSERT_EQ(test_scenes::toObstacles(scene, &obs), Status::kOk);
-  Uniform uniform(seed);
+  ASSERT_EQ(test_scenes::toObstacles(test_scenes::figure4Scene(), &obs), Status::kOk);
+  Uniform uniform(777u);
   int solved = 0;
   int budget = 0;
   for (int i = 0; i < 16; ++i) {
