@@ -183,14 +183,7 @@ struct ExecResult {
 // storage; NamoWorkspace<kCells> and NavWorkspaceN<...> are sized by their
 // template parameters (host defaults NamoWorkspace100 and NavWorkspace).
 struct ExecWorkspace {
-  ExecWorkspace(planner::NamoWorkspaceBase& namoWs, locomotion::NavWorkspaceBase& navWs)
-      : m_apart(namoWs, navWs), planning(m_apart) {}
   explicit ExecWorkspace(PlanningMemory& memory) : planning(memory) {}
-
- private:
-  PlanningMemoryRef m_apart;  // the two-reference form's memory (empty, unused, otherwise)
-
- public:
   PlanningMemory& planning;
   perception::LabelWorkspace label;
   planner::Scene planScene;       // the belief as a scene, for replanning

@@ -5,7 +5,7 @@
 // its workspace between calls, and each lattice query starts from scratch.
 // So a board short of RAM can give both the same bytes (SharedPlanningMemory,
 // the larger of the two instead of their sum), while the host keeps them
-// apart (SeparatePlanningMemory, PlanningMemoryRef). Results are the same
+// apart (SeparatePlanningMemory). Results are the same
 // either way: tests/exec/planning_memory_test.cpp checks it.
 //
 // A reference returned by namo() or nav() is valid until the next call of
@@ -36,21 +36,6 @@ class PlanningMemory {
 
  protected:
   ~PlanningMemory() = default;
-};
-
-// Two workspaces the caller owns, kept apart.
-class PlanningMemoryRef final : public PlanningMemory {
- public:
-  PlanningMemoryRef() = default;  // refers to nothing: for members that may stay unused
-  PlanningMemoryRef(planner::NamoWorkspaceBase& namoWs, locomotion::NavWorkspaceBase& navWs)
-      : m_namo(&namoWs), m_nav(&navWs) {}
-  [[nodiscard]] planner::NamoWorkspaceBase& namo() override { return *m_namo; }
-  [[nodiscard]] locomotion::NavWorkspaceBase& nav() override { return *m_nav; }
-  [[nodiscard]] std::size_t namoCellCapacity() const override { return m_namo->cellCapacity(); }
-
- private:
-  planner::NamoWorkspaceBase* m_namo = nullptr;
-  locomotion::NavWorkspaceBase* m_nav = nullptr;
 };
 
 // Both workspaces, owned and kept apart (sizeof NamoWs + sizeof NavWs).

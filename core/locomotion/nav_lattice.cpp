@@ -70,6 +70,14 @@ std::size_t slotOf(std::uint64_t key, unsigned bits) {
   return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> (64 - bits));
 }
 
+// The yaw bin reached from `bin` by turning `turnBins` (|turnBins| < kYawBins).
+int turnedBin(int bin, int turnBins) {
+  int b = bin + turnBins;
+  if (b < 0) b += kYawBins;
+  if (b >= kYawBins) b -= kYawBins;
+  return b;
+}
+
 bool finitePose(const Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }
@@ -402,9 +410,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
           cost = settings.forwardCost + settings.turnCost * turn;
           break;
       }
-      int b = nb + a.turnBins;
-      if (b < 0) b += kYawBins;
-      if (b >= kYawBins) b -= kYawBins;
+      const int b = turnedBin(nb, a.turnBins);
       const std::int32_t g = ng + cost;
       const std::uint64_t key = search.keyOf(x, y, b);
       std::size_t slot = 0;
@@ -480,9 +486,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
     if (k > 0) {
       const NavAction a = navAction(path.actions[k - 1]);
       search.advance(a.kind, bin, &x, &y);
-      bin += a.turnBins;
-      if (bin < 0) bin += kYawBins;
-      if (bin >= kYawBins) bin -= kYawBins;
+      bin = turnedBin(bin, a.turnBins);
     }
     path.poses_world[k].x = x;
     path.poses_world[k].y = y;

@@ -39,9 +39,8 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 
 // Everything big, on the heap once (the firmware keeps the same statically).
 struct Machine {
-  planner::NamoWorkspace100 namoWs;
-  locomotion::NavWorkspace navWs;
-  exec::ExecWorkspace ws{namoWs, navWs};
+  exec::SeparatePlanningMemory<planner::NamoWorkspace100, locomotion::NavWorkspace> planning;
+  exec::ExecWorkspace ws{planning};
   exec::Executive executive;
   firmware::SimPlant plant;
   exec::TrackingTemplates templates;

@@ -32,9 +32,8 @@ class CountingSink final : public EventSink {
 };
 
 // Static: the workspaces are large (as on the firmware).
-planner::NamoWorkspace25 g_namo;
-locomotion::NavWorkspace g_nav;
-ExecWorkspace g_ws(g_namo, g_nav);
+SeparatePlanningMemory<planner::NamoWorkspace25, locomotion::NavWorkspace> g_planning;
+ExecWorkspace g_ws(g_planning);
 Executive g_exec;
 firmware::SimPlant g_plant;
 TrackingTemplates g_templates;
