@@ -165,6 +165,11 @@ inline constexpr std::size_t kMaxChainDof = 12;
 inline constexpr std::size_t kMaxSplineKnots = 32;
 
 // --- exec ------------------------------------------------------------------
+// Odometry samples the localiser keeps to look up the robot's odometry at a
+// tracker frame's time: frames arrive up to a frame period (33 ms, 7 ticks
+// at 200 Hz) after they were taken; 32 ticks (160 ms, 1 KiB) cover a late
+// frame with room to spare. An older frame uses the oldest sample.
+inline constexpr std::size_t kOdometryHistory = 32;
 
 // --- embedded image --------------------------------------------------------
 // Capacities of the workspaces the firmware images size for their built-in

@@ -2,27 +2,30 @@
 // grasp, manipulate, release, ..., walk to the goal, on a fixed-rate control
 // tick (200 Hz default) with tracker updates in between (30 Hz).
 //
-// Per action (a plan step), from the current belief of the world
-// (WorldEstimate, refreshed from every tracker frame):
-//   navigate:   the 41-action lattice (core/locomotion) plans a path from
-//               the estimated torso pose in the current world; footsteps,
-//               preview-control walking and the ZMP balancer execute it.
-//               A path that cannot be planned is "blocked": NAMO replans.
+// It is a phase state machine (one handler per Phase) over small parts:
+//   WorldEstimate  the belief of the world, refreshed from every tracker frame;
+//   Localiser      odometry history and the world-from-odometry estimate;
+//   walk policy    the path of each walk (walk_policy.hpp, shared with `namo walk`);
+//   Body           footsteps, ZMP preview control, the balancer, the feet;
+//   Arms           grasp, carry (fixed hands, compliance), release.
+// Per action (a plan step), from the current belief:
+//   navigate:   the 41-action lattice plans a path from the estimated torso
+//               pose in the current world; a path that cannot be planned is
+//               "blocked": NAMO replans.
 //   manipulate: the object must be within replanDistance of where the plan
 //               expects it (else NAMO replans from the current state); the
-//               grasp sequence (core/control) runs per hand on the contact
-//               moved by the object's small measured offset; the robot then
-//               walks the step's straight path with the hands fixed to the
-//               object (fixed-hand IK, wrist compliance), and releases.
+//               grasp runs per hand on the contact moved by the object's
+//               small measured offset; the robot then walks the step's
+//               straight path with the hands fixed to the object, and
+//               releases.
 // NAMO replanning (core/planner planNamo) builds a scene from the belief:
 // movable footprints moved by their estimated motion, the robot at its
 // estimated pose.
 //
 // Frames. The robot executes torso and foot commands in its odometry frame
 // (T_odom_torso); the tracker measures the true T_world_torso. The executive
-// keeps T_world_odom, low-pass filtered from every frame in which the robot
-// is seen, and commands T_odom_torso = T_world_odom^-1 T_world_torso(plan),
-// which closes the loop on odometry drift.
+// commands T_odom_torso = T_world_odom^-1 T_world_torso(plan), which closes
+// the loop on odometry drift.
 //
 // Determinism: every Event and every tick's command are added to a Hash64
 // (hash()); the same sensor and tracker inputs give the same hash on every
@@ -42,8 +45,12 @@
 #include "core/control/fixed_hands.hpp"
 #include "core/control/grasp.hpp"
 #include "core/control/kinematics.hpp"
+#include "core/exec/arms.hpp"
+#include "core/exec/body.hpp"
 #include "core/exec/event.hpp"
+#include "core/exec/localiser.hpp"
 #include "core/exec/planning_memory.hpp"
+#include "core/exec/walk_policy.hpp"
 #include "core/exec/world_estimate.hpp"
 #include "core/geometry/vec2.hpp"
 #include "core/locomotion/balancer.hpp"
@@ -88,6 +95,13 @@ struct ExecSettings {
 
   double navTolerance = 0.05;      // [m] lattice goal tolerance before a manipulation
   double navYawTolerance = 0.05;   // [rad]
+  // The walk to the goal aims within this fraction of the scene's goal
+  // tolerance (room for the drift of the walk), with this yaw tolerance.
+  double finalToleranceFraction = 0.5;
+  double finalYawTolerance = 0.035;  // [rad]
+  // Walks to the goal after the plan's last step when drift left the robot
+  // short of it; then kFailed with kOutOfRange.
+  int maxFinalWalks = 2;
   // An object farther than this from where the plan expects it [m] (or
   // turned by more than replanYaw [rad]) invalidates the rest of the plan.
   double replanDistance = 0.05;
@@ -112,9 +126,16 @@ struct ExecSettings {
   // comes closer to obstacles than where it starts, where the space allows;
   // where that finds no path, with the margin alone.
   double preferredExtraClearance = 0.05;
+  // [m] the disc is shrunk by this when the start estimate lies inside the
+  // safety margin (after a release, say), to walk out.
+  double escapeShrink = 0.03;
   double maxObjectAge = 1.0;       // [s] an object unseen longer is waited for ...
   double lostTimeout = 6.0;        // [s] ... this long, then the executive fails (kNotSeen)
-  double stepLift = 0.05;          // [m] swing foot height (commanded to the plant)
+  // A holding hand whose grip force stays below this fraction of the
+  // grasp's finger-force threshold for more than gripLossTicks ticks has
+  // lost its object: the carry stops, the hands open and NAMO replans.
+  double gripLossFraction = 0.5;
+  int gripLossTicks = 10;
 
   static locomotion::NavSettings navDefaults() {
     locomotion::NavSettings s;
@@ -189,13 +210,13 @@ struct ExecWorkspace {
   planner::Scene planScene;       // the belief as a scene, for replanning
   planner::Plan plan;
   locomotion::NavObstacles obstacles;
-  locomotion::NavResult navResult;
+  locomotion::NavResult navResult;  // the last lattice query
+  WalkResult walkResult;            // the current walk's path
   locomotion::WalkPlan walk;
-  common::FixedVector<geometry::Pose2, limits::kMaxNavPathPoses> walkPath;
   locomotion::PreviewGains gains;
 };
 
-class Executive {
+class Executive final : private ArmsListener {
  public:
   // Validates and prepares (gains, chains, labeller). scene and templates
   // are copied; the workspace and sink must outlive the executive.
@@ -217,110 +238,78 @@ class Executive {
   [[nodiscard]] const planner::Plan& plan() const { return m_ws->plan; }
   [[nodiscard]] const planner::Scene& scene() const { return m_scene; }
   [[nodiscard]] const WorldEstimate& world() const { return m_world; }
-  [[nodiscard]] geometry::Pose2 worldFromOdom() const { return m_T_world_odom; }
+  [[nodiscard]] geometry::Pose2 worldFromOdom() const { return m_localiser.worldFromOdom(); }
   [[nodiscard]] Phase phase() const { return m_phase; }
 
  private:
+  // Progress through the current plan; reset together when a plan is made.
+  struct PlanProgress {
+    bool havePlan = false;
+    std::size_t stepIndex = 0;
+    std::int32_t heldObject = -1;    // scene object in the hands, -1 none
+    bool forceReplan = false;        // a carry lost its object
+    std::int64_t waitStartUs = -1;   // waiting for an object to be seen again
+  };
+  // The straight path of the current carry (world); reset per carry.
+  struct Carry {
+    bool active = false;             // the last walk was a carry (retreat first)
+    geometry::Vec2 start;
+    geometry::Vec2 direction;        // unit
+    double length = 0.0;             // [m]
+    double yaw = 0.0;                // [rad]
+  };
+
+  void onArmsEvent(EventType type, common::Status status, double a, double b, double c,
+                   std::int32_t value) override;
   void emit(EventType type, common::Status status = common::Status::kOk, double a = 0.0, double b = 0.0,
             double c = 0.0, std::int32_t value = 0);
   void fail(common::Status status);
-  [[nodiscard]] geometry::Pose2 torsoEstimate() const;  // T_world_torso now
+  void enter(Phase phase);
+  [[nodiscard]] geometry::Pose2 torsoEstimate() const { return m_localiser.torso(); }
+  [[nodiscard]] geometry::Vec2 objectOffset(std::size_t object) const;
   void buildPlanScene();
   [[nodiscard]] bool replan();
   [[nodiscard]] bool objectDrifted(std::int32_t object, double* distance) const;
   [[nodiscard]] bool objectStale(std::int32_t object) const;
+  [[nodiscard]] std::int32_t nextManipulated() const;
+  [[nodiscard]] bool waitForObject(std::int32_t object);
+  void finishPlan();
   void nextAction();
   [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
-  // One lattice query into m_ws->navResult, counted in m_result.
-  void planNav(const locomotion::NavQuery& query, const locomotion::NavSettings& settings);
   [[nodiscard]] bool startWalk(Phase phase);
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
-  [[nodiscard]] bool startHand(int hand);
   void startCarry();
   void startRelease();
   void finishStep();
-  void buildObstacles(std::int32_t skip);
-  void tickWalk(const ExecSensors& sensors, ExecCommand* command);
-  void tickGrasp(const ExecSensors& sensors, ExecCommand* command);
-  void tickRelease(ExecCommand* command);
-  void feetAt(double t);
-  void standing(ExecCommand* command);
-  [[nodiscard]] control::Pose3 pelvisPose(const geometry::Pose2& T_world_torso) const;
+  void endWalk();
+
+  // One handler per phase.
+  void tickSettle(BodySample* body);
+  void tickWalk(const ExecSensors& sensors, BodySample* body);
+  void tickCarry(const ExecSensors& sensors, BodySample* body);
+  void tickGrasp(const ExecSensors& sensors, BodySample* body);
+  void tickRelease(BodySample* body);
+  void fillCommand(const ExecSensors& sensors, const BodySample& body, ExecCommand* command);
 
   ExecSettings m_settings;
   planner::Scene m_scene;          // as given (object footprints at the start)
   ExecWorkspace* m_ws = nullptr;
   EventSink* m_sink = nullptr;
   WorldEstimate m_world;
+  Localiser m_localiser;
+  Body m_body;
+  Arms m_arms;
+  WalkSettings m_walkSettings;
   common::Hash64 m_hash;
   ExecResult m_result;
   Phase m_phase = Phase::kIdle;
   std::int64_t m_nowUs = 0;
   std::int64_t m_phaseStartUs = 0;
-  std::int64_t m_waitStartUs = -1;
-
-  // Localisation.
-  geometry::Pose2 m_T_world_odom;   // applied (smoothed)
-  geometry::Pose2 m_T_world_odom_target;  // from the tracker
-  geometry::Pose2 m_odomNow;
-  static constexpr std::size_t kOdomHistory = 32;
-  std::int64_t m_odomTimeUs[kOdomHistory] = {};
-  geometry::Pose2 m_odomHistory[kOdomHistory];
-  std::size_t m_odomCount = 0;
-  std::size_t m_odomHead = 0;
-
-  // Plan progress.
-  bool m_havePlan = false;
-  std::size_t m_stepIndex = 0;
+  PlanProgress m_progress;
+  Carry m_carry;
   geometry::Pose2 m_expected[limits::kMaxObjects];  // object motion the plan expects now
-  std::int32_t m_heldObject = -1;
   geometry::Pose2 m_standPose;     // torso command while standing (world)
-  geometry::Pose2 m_feetWorld[2];  // current foot poses (world), [0] left
-  double m_footLift[2] = {};
-  int m_finalRetries = 0;
-  int m_gripLostTicks = 0;
-  bool m_forceReplan = false;
-  bool m_ikWarned = false;
-
-  // Walking.
-  locomotion::WalkGenerator m_walker;
-  locomotion::ZmpBalancer m_balancer;
-  locomotion::WalkSample m_sample;
-  bool m_carrying = false;
-  geometry::Vec2 m_carryStart;     // straight carry path, world
-  geometry::Vec2 m_carryDir;       // unit
-  double m_carryLength = 0.0;
-  double m_carryYaw = 0.0;
-
-  // Arms.
-  control::Chain m_pelvisToRight;  // waist + right arm
-  control::Chain m_pelvisToWaist;
-  control::Chain m_pelvisToLeft;   // waist + left arm (grasping)
-  control::Chain m_waistToRight;
-  control::Chain m_waistToLeft;
-  control::JointVector m_readyRight = control::JointVector::Zero();
-  control::JointVector m_readyLeft = control::JointVector::Zero();
-  control::JointVector m_qRight = control::JointVector::Zero();
-  control::JointVector m_qLeft = control::JointVector::Zero();
-  control::JointVector m_releaseFromRight = control::JointVector::Zero();
-  control::JointVector m_releaseFromLeft = control::JointVector::Zero();
-  control::Pose3 m_T_pelvis_waist;
-  Eigen::Matrix3d m_R_waist_handRight = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d m_R_waist_handLeft = Eigen::Matrix3d::Identity();
-  control::IkWorkspace m_ikWs;
-  control::Pose3 m_T_pelvis_rightHold;  // the closed right hand while the left grasps
-  control::IkResult m_ikResult;
-  control::GraspSequence m_grasp[2];  // [0] right, [1] left
-  bool m_graspActive[2] = {};
-  bool m_graspPending[2] = {};       // started after the other hand closed
-  Eigen::Vector3d m_graspContact_world[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  double m_handClose[2] = {};
-  control::FixedHandsController m_fixedHands;
-  control::FixedHandsWorkspace m_fixedWs;
-  control::FixedHandsOutput m_fixedOut;
-  control::Pose3 m_T_torso_hand[2];   // grasp offsets in the torso (pelvis) frame
-  control::Compliance m_compliance[2];
-  Eigen::Vector3d m_handTarget[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  int m_finalWalks = 0;
 };
 
 }  // namespace namo::exec

@@ -61,4 +61,9 @@ struct Pose2 {
   }
 };
 
+// The pose a fraction s of the way from a to b (yaw along the shorter arc).
+[[nodiscard]] inline Pose2 lerp(const Pose2& a, const Pose2& b, double s) {
+  return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), common::wrapAngle(a.yaw + s * common::wrapAngle(b.yaw - a.yaw))};
+}
+
 }  // namespace namo::geometry

@@ -13,6 +13,10 @@
 
 namespace namo::locomotion {
 
+// Rule 2's slack: the torso centre keeps at least radius - this from every
+// footprint and from the bounds [m].
+inline constexpr double kClearanceSlack_m = 0.01;
+
 // A convex footprint (counter-clockwise, no repeated vertex) with its box.
 struct ConvexObstacle {
   geometry::Polygon hull_world;

@@ -136,4 +136,32 @@ double torsoYawAt(const WalkPlan& plan, double t) {
   return common::wrapAngle(ph.torsoYawStart + (ph.torsoYawEnd - ph.torsoYawStart) * a);
 }
 
+
+void feetAt(const WalkPlan& plan, double t, const FootstepSettings& settings, FootState feet[2]) {
+  for (int side = 0; side < 2; ++side) {
+    const Foot foot = side == 0 ? Foot::kLeft : Foot::kRight;
+    const Footstep* prev = nullptr;
+    const Footstep* next = nullptr;
+    for (const Footstep& f : plan.footsteps) {
+      if (f.foot != foot) continue;
+      if (f.tLand <= t) {
+        prev = &f;
+      } else {
+        next = &f;
+        break;
+      }
+    }
+    if (prev == nullptr) continue;
+    FootState& out = feet[side];
+    out.T_world_foot = prev->T_world_foot;
+    out.lift_m = 0.0;
+    const double ss = settings.singleSupport;
+    if (next == nullptr || !(ss > 0.0) || !(t > next->tLand - ss)) continue;
+    double s = (t - (next->tLand - ss)) / ss;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+    out.T_world_foot = geometry::lerp(prev->T_world_foot, next->T_world_foot, s);
+    out.lift_m = settings.swingHeight * common::dsin(common::kPi * s);
+  }
+}
+
 }  // namespace namo::locomotion

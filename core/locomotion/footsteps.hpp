@@ -53,6 +53,7 @@ struct FootstepSettings {
   double initialHold = 1.6;     // [s] standing before the first transition (one preview
                                 // horizon: the first step enters the preview gently)
   double finalHold = 1.6;       // [s] standing at the end (the preview horizon)
+  double swingHeight = 0.05;    // [m] highest lift of a swinging sole
 };
 
 struct WalkPlan {
@@ -65,6 +66,19 @@ struct WalkPlan {
 // kCapacityExceeded (more poses than kMaxNavPathPoses allows).
 [[nodiscard]] common::Status planFootsteps(const common::VectorBase<geometry::Pose2>& torsoPath_world,
                                            const FootstepSettings& settings, WalkPlan* plan);
+
+// Where one foot is at a moment of a walk.
+struct FootState {
+  geometry::Pose2 T_world_foot;  // sole centre, heading
+  double lift_m = 0.0;           // sole height above the floor, 0 in contact
+};
+
+// Both feet at t [s] ([0] left, [1] right): a foot stands on the last of its
+// footsteps that has landed; during the single support before its next
+// landing it moves linearly from there to the next footstep, lifted by
+// swingHeight sin(pi s) (s: the fraction of the single support). A foot
+// with no footstep landed by t keeps its value in `feet`.
+void feetAt(const WalkPlan& plan, double t, const FootstepSettings& settings, FootState feet[2]);
 
 // r(t) [m]; before 0 and after duration it holds the first / last point.
 [[nodiscard]] geometry::Vec2 zmpReferenceAt(const WalkPlan& plan, double t);

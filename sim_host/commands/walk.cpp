@@ -25,7 +25,7 @@
 
 #include "core/common/dmath.hpp"
 #include "core/common/status.hpp"
-#include "core/geometry/hull.hpp"
+#include "core/exec/walk_policy.hpp"
 #include "core/locomotion/clearance.hpp"
 #include "core/locomotion/footsteps.hpp"
 #include "core/locomotion/hand_trajectory.hpp"
@@ -59,48 +59,8 @@ struct Segment {
   std::unique_ptr<loco::FixedHandTrajectory> hands;
 };
 
-std::vector<Vec2> transformed(const std::vector<Vec2>& pts, const Pose2& T_new_old) {
-  std::vector<Vec2> out;
-  out.reserve(pts.size());
-  for (const Vec2& p : pts) out.push_back(T_new_old.apply(p));
-  return out;
-}
-
 Pose2 relative(const Pose2& to, const Pose2& from) {  // T_to * T_from^-1
   return to.compose(from.inverse());
-}
-
-bool buildObstacles(const planner::Scene& scene, const std::vector<std::vector<Vec2>>& footprints, int skip,
-                    loco::NavObstacles* obs) {
-  obs->obstacles.clear();
-  obs->hasBounds = true;
-  obs->bounds_world = scene.bounds;
-  for (std::size_t i = 0; i < footprints.size(); ++i) {
-    if (static_cast<int>(i) == skip) continue;
-    geometry::Polygon hull;
-    if (geometry::convexHull(footprints[i].data(), footprints[i].size(), hull) != common::Status::kOk) return false;
-    if (loco::addConvexObstacle(obs, hull) != common::Status::kOk) return false;
-  }
-  return true;
-}
-
-// Straight constant-yaw walking poses from a to b: steps of at most 0.2 m
-// forward, 0.1 m otherwise.
-std::vector<Pose2> straightPoses(const Pose2& a, const Pose2& b) {
-  const Vec2 d = b.position() - a.position();
-  const double len = geometry::norm(d);
-  double c = 0.0;
-  double s = 0.0;
-  common::dsincos(a.yaw, &s, &c);
-  const bool forward = len > 0.0 && (d.x * c + d.y * s) / len > 0.99;
-  const double maxStep = forward ? loco::kForwardStep : loco::kBackwardStep;
-  const int n = std::max(1, static_cast<int>(std::ceil(len / maxStep - 1e-9)));
-  std::vector<Pose2> out;
-  for (int i = 0; i <= n; ++i) {
-    const double t = static_cast<double>(i) / n;
-    out.push_back({a.x + t * d.x, a.y + t * d.y, a.yaw});
-  }
-  return out;
 }
 
 double lateralIn(const Pose2& frame, const Vec2& p) { return frame.inverse().apply(p).y; }
@@ -260,12 +220,12 @@ void registerCommand_walk(CLI::App& app) {
       return;
     }
     const loco::FootstepSettings footSettings;
-    auto ws = std::make_unique<loco::NavWorkspace>();
+    auto navWs = std::make_unique<loco::NavWorkspace>();
     auto result = std::make_unique<loco::NavResult>();
+    auto walk = std::make_unique<exec::WalkResult>();
     auto obs = std::make_unique<loco::NavObstacles>();
-
-    std::vector<std::vector<Vec2>> footprints;
-    for (const planner::SceneObject& o : scene->objects) footprints.emplace_back(o.footprint.begin(), o.footprint.end());
+    // Motion of every object since the scene start, as the plan moves them.
+    std::vector<Pose2> motion(scene->objects.size());
 
     // The plan rewritten with lattice navigation paths.
     auto latticePlan = std::make_unique<planner::Plan>();
@@ -286,60 +246,65 @@ void registerCommand_walk(CLI::App& app) {
       outStep.firstPose = static_cast<std::uint32_t>(latticePlan->poses.size());
       if (!seg.manipulate) {
         const bool last = si + 1 == plan->steps.size();
-        loco::NavQuery q;
-        q.start_world = robot;
-        q.goal_world = poses[step.poseCount - 1].position();
-        q.robotRadius = scene->robot.radius;
-        q.goalTolerance = last ? scene->goalTolerance : args->navTolerance;
-        q.goalHasYaw = last ? scene->goalHasYaw : true;
-        q.goalYaw = last ? scene->goalYaw : poses[step.poseCount - 1].yaw;
-        if (last) q.goal_world = scene->goal;
-        loco::NavSettings ns;
-        ns.clearanceMargin = 0.0;  // the check is exact: rule 2's limit itself is allowed
-        ns.expansionBudget = args->budget;
-        ns.heuristicWeight = args->weight;
-        if (!buildObstacles(*scene, footprints, -1, obs.get())) {
+        if (exec::buildNavObstacles(*scene, motion.data(), -1, *obs) != common::Status::kOk) {
           std::printf("step %zu: footprint hull failed\n", si);
           setExitCode(kExitBadInput);
           return;
         }
-        loco::planNavigation(*obs, q, ns, ws.get(), result.get());
+        exec::WalkInput in;
+        in.obstacles = obs.get();
+        in.start_world = robot;
+        in.target_world = poses[step.poseCount - 1];
+        if (last) in.target_world = {scene->goal.x, scene->goal.y, scene->goalHasYaw ? scene->goalYaw : 0.0};
+        in.robotRadius_m = scene->robot.radius;
+        in.goalTolerance_m = last ? scene->goalTolerance : args->navTolerance;
+        in.goalHasYaw = last ? scene->goalHasYaw : true;
+        in.yawTolerance_rad = loco::NavQuery{}.yawTolerance;
+        in.exactTarget = !last;
+        exec::WalkSettings ws;
+        ws.nav.clearanceMargin = 0.0;  // the check is exact: rule 2's limit itself is allowed
+        ws.nav.expansionBudget = args->budget;
+        ws.nav.heuristicWeight = args->weight;
+        ws.retreat_m = 0.0;
+        ws.preferredExtraClearance_m = 0.0;
+        ws.escapeShrink_m = 0.0;
+        exec::WalkWorkspace walkWs{*navWs, *result};
+        const common::Status walkStatus = exec::solveWalk(in, ws, walkWs, *walk);
         seg.latticeStatus = result->status;
         seg.expansions = result->expansions;
-        if (result->status != common::Status::kOk) {
-          std::printf("step %zu navigate: lattice %s after %zu expansions\n", si,
-                      common::toString(result->status), result->expansions);
-          exit = result->status == common::Status::kNoSolution ? kExitNoPlan : kExitBudget;
+        if (walkStatus != common::Status::kOk) {
+          std::printf("step %zu navigate: lattice %s after %zu expansions\n", si, common::toString(walkStatus),
+                      result->expansions);
+          exit = walkStatus == common::Status::kNoSolution ? kExitNoPlan : kExitBudget;
           break;
         }
-        for (std::size_t i = 0; i < result->path.poses_world.size(); ++i) {
-          seg.lattice.push_back(result->path.poses_world[i]);
-          seg.actions.push_back(i == 0 ? -1 : result->path.actions[i - 1]);
+        const loco::NavPath& lattice = result->path;
+        for (std::size_t i = 0; i < walk->path_world.size(); ++i) {
+          seg.walkPath.push_back(walk->path_world[i]);
+          // The last pose beyond the lattice path is the final adjustment onto the plan's next pose.
+          seg.actions.push_back(i == 0 ? -1 : (i < lattice.poses_world.size() ? lattice.actions[i - 1] : -2));
         }
-        seg.walkPath = seg.lattice;
-        // Onto the next step's exact start (a small shuffle, not a lattice action).
-        if (!last) {
-          const Pose2 target = poses[step.poseCount - 1];
-          const Pose2 end = seg.lattice.back();
-          if (geometry::norm(target.position() - end.position()) > 1e-6 ||
-              std::fabs(common::wrapAngle(target.yaw - end.yaw)) > 1e-9) {
-            if (!loco::segmentClear(*obs, end.position(), target.position(), scene->robot.radius - 0.01)) {
-              std::printf("step %zu navigate: adjustment onto the plan pose is not clear\n", si);
-            }
-            seg.walkPath.push_back(target);
-            seg.actions.push_back(-2);
-            seg.lattice.push_back(target);
-          }
+        seg.lattice = seg.walkPath;
+        if (walk->path_world.size() > lattice.poses_world.size() &&
+            !loco::segmentClear(*obs, lattice.poses_world[lattice.poses_world.size() - 1].position(),
+                                in.target_world.position(), scene->robot.radius - loco::kClearanceSlack_m)) {
+          std::printf("step %zu navigate: adjustment onto the plan pose is not clear\n", si);
         }
       } else {
         const Pose2 a = poses[0];
         const Pose2 b = poses[step.poseCount - 1];
-        seg.walkPath = straightPoses(a, b);
+        exec::WalkPath straight;
+        if (exec::straightWalk(a, b.position() - a.position(), straight) != common::Status::kOk) {
+          std::printf("step %zu manipulate: the path is too long to walk\n", si);
+          exit = kExitBudget;
+          break;
+        }
+        seg.walkPath.assign(straight.begin(), straight.end());
         seg.lattice = seg.walkPath;
         for (int c = 0; c < step.contactCount; ++c) {
           seg.handStart.push_back({step.contacts[c].x, step.contacts[c].y, step.contacts[c].z});
         }
-        if (step.object >= 0) footprints[step.object] = transformed(footprints[step.object], relative(b, a));
+        if (step.object >= 0) motion[step.object] = relative(b, a).compose(motion[step.object]);
       }
       for (const Pose2& p : seg.lattice) {
         if (latticePlan->poses.pushBack(p) != common::Status::kOk) {

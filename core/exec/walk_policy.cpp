@@ -1,0 +1,154 @@
+#include "core/exec/walk_policy.hpp"
+
+#include <cmath>
+
+#include "core/common/dmath.hpp"
+#include "core/geometry/hull.hpp"
+
+namespace namo::exec {
+
+using common::Status;
+using geometry::Pose2;
+using geometry::Vec2;
+
+namespace {
+
+// What the lattice counts as clear: radius - slack + margin.
+double clearDisc(double radius_m, double margin_m) { return radius_m - locomotion::kClearanceSlack_m + margin_m; }
+
+Status query(const WalkInput& in, const Pose2& start, double radius_m, double margin_m, const WalkSettings& s,
+             WalkWorkspace& ws, WalkResult& result) {
+  locomotion::NavQuery q;
+  q.start_world = start;
+  q.goal_world = in.target_world.position();
+  q.robotRadius = radius_m;
+  q.goalTolerance = in.goalTolerance_m;
+  q.goalHasYaw = in.goalHasYaw;
+  q.goalYaw = in.target_world.yaw;
+  q.yawTolerance = in.yawTolerance_rad;
+  locomotion::NavSettings nav = s.nav;
+  nav.clearanceMargin = margin_m;
+  locomotion::planNavigation(*in.obstacles, q, nav, &ws.nav, &ws.navResult);
+  ++result.queries;
+  result.expansions += static_cast<std::int64_t>(ws.navResult.expansions);
+  return ws.navResult.status;
+}
+
+// Step 1: back steps while they gain room. Returns the clearance [m] of the
+// path's last pose.
+double retreat(const WalkInput& in, const WalkSettings& s, WalkResult& result) {
+  const locomotion::NavObstacles& obs = *in.obstacles;
+  Pose2 at = in.start_world;
+  double clearance = locomotion::pointClearance(obs, at.position());
+  if (!in.retreatFirst) return clearance;
+  const double backClear = clearDisc(in.robotRadius_m - s.escapeShrink_m, s.nav.clearanceMargin);
+  const int steps = static_cast<int>(std::floor(s.retreat_m / locomotion::kBackwardStep + 1e-9));
+  const locomotion::NavAction back = locomotion::navAction(0);
+  for (int k = 0; k < steps; ++k) {
+    const Pose2 next = locomotion::applyNavAction(at, back);
+    // Only while it gains room: backing towards a wall would not help.
+    const double nextClearance = locomotion::pointClearance(obs, next.position());
+    if (!(nextClearance > clearance) || !locomotion::segmentClear(obs, at.position(), next.position(), backClear)) {
+      break;
+    }
+    if (result.path_world.pushBack(next) != Status::kOk) break;
+    clearance = nextClearance;
+    at = next;
+  }
+  return clearance;
+}
+
+// Steps 2 and 3: the lattice from the path's last pose.
+Status latticeWalk(const WalkInput& in, double startClearance, const WalkSettings& s, WalkWorkspace& ws,
+                   WalkResult& result) {
+  const Pose2 start = result.path_world[result.path_world.size() - 1];
+  // Room beyond the plain disc that the start and the goal have (1 mm to
+  // spare): a goal beside the next object to grasp leaves none.
+  const double base = in.robotRadius_m - locomotion::kClearanceSlack_m + 0.001 + s.nav.clearanceMargin;
+  const double goalRoom = locomotion::pointClearance(*in.obstacles, in.target_world.position()) - base;
+  const double extra = std::fmin(s.preferredExtraClearance_m, std::fmin(startClearance - base, goalRoom));
+  result.margin_m = s.nav.clearanceMargin;
+  Status status = Status::kNoSolution;
+  bool found = false;
+  // The full extra, then half of it (a doorway a little narrower), then none.
+  for (double tryExtra = extra; tryExtra > 0.005 && !found; tryExtra *= 0.5) {
+    if (query(in, start, in.robotRadius_m, s.nav.clearanceMargin + tryExtra, s, ws, result) == Status::kOk) {
+      result.margin_m = s.nav.clearanceMargin + tryExtra;
+      found = true;
+      status = Status::kOk;
+    }
+  }
+  if (!found) status = query(in, start, in.robotRadius_m, s.nav.clearanceMargin, s, ws, result);
+  if (status == Status::kCollision && s.escapeShrink_m > 0.0) {
+    status = query(in, start, in.robotRadius_m - s.escapeShrink_m, s.nav.clearanceMargin, s, ws, result);
+    result.margin_m -= s.escapeShrink_m;
+  }
+  return status;
+}
+
+bool validSettings(const WalkSettings& s, const WalkInput& in) {
+  return in.obstacles != nullptr && s.retreat_m >= 0.0 && s.retreat_m <= 1.0 &&
+         s.preferredExtraClearance_m >= 0.0 && s.preferredExtraClearance_m <= 0.5 && s.escapeShrink_m >= 0.0 &&
+         s.escapeShrink_m < in.robotRadius_m;
+}
+
+}  // namespace
+
+Status buildNavObstacles(const planner::Scene& scene, const Pose2* motion, std::int32_t skip,
+                         locomotion::NavObstacles& out) {
+  out.obstacles.clear();
+  out.hasBounds = true;
+  out.bounds_world = scene.bounds;
+  Status first = Status::kOk;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (static_cast<std::int32_t>(i) == skip) continue;
+    const planner::SceneObject& o = scene.objects[i];
+    Vec2 pts[limits::kMaxFootprintVertices];
+    const Pose2 T = o.movable && motion != nullptr ? motion[i] : Pose2{};
+    for (std::size_t k = 0; k < o.footprint.size(); ++k) pts[k] = T.apply(o.footprint[k]);
+    geometry::Polygon hull;
+    Status s = geometry::convexHull(pts, o.footprint.size(), hull);
+    if (s == Status::kOk) s = locomotion::addConvexObstacle(&out, hull);
+    if (s != Status::kOk && first == Status::kOk) first = s;
+  }
+  return first;
+}
+
+Status straightWalk(const Pose2& from, const Vec2& d, common::VectorBase<Pose2>& out) {
+  out.clear();
+  const double len = geometry::norm(d);
+  double s = 0.0;
+  double c = 0.0;
+  common::dsincos(from.yaw, &s, &c);
+  const bool forward = len > 0.0 && (d.x * c + d.y * s) / len > 0.99;
+  const double maxStep = forward ? locomotion::kForwardStep : locomotion::kBackwardStep;
+  const double steps = std::ceil(len / maxStep - 1e-9);
+  if (!(steps < static_cast<double>(out.capacity()))) return Status::kCapacityExceeded;
+  const int n = steps < 1.0 ? 1 : static_cast<int>(steps);
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    NAMO_TRY(out.pushBack({from.x + t * d.x, from.y + t * d.y, from.yaw}));
+  }
+  return Status::kOk;
+}
+
+Status solveWalk(const WalkInput& in, const WalkSettings& s, WalkWorkspace& ws, WalkResult& result) {
+  result = WalkResult{};
+  if (!validSettings(s, in)) return Status::kInvalidArgument;
+  NAMO_TRY(result.path_world.pushBack(in.start_world));
+  const double clearance = retreat(in, s, result);
+  NAMO_TRY(latticeWalk(in, clearance, s, ws, result));
+  const locomotion::NavPath& lattice = ws.navResult.path;
+  // poses_world[0] is the lattice's start, already the path's last pose.
+  for (std::size_t i = 1; i < lattice.poses_world.size(); ++i) NAMO_TRY(result.path_world.pushBack(lattice.poses_world[i]));
+  if (in.exactTarget) {
+    const Pose2 end = result.path_world[result.path_world.size() - 1];
+    if (geometry::norm(end.position() - in.target_world.position()) > 1e-6 ||
+        std::fabs(common::wrapAngle(end.yaw - in.target_world.yaw)) > 1e-9) {
+      NAMO_TRY(result.path_world.pushBack(in.target_world));
+    }
+  }
+  return Status::kOk;
+}
+
+}  // namespace namo::exec

@@ -1,0 +1,87 @@
+// How the robot walks (shared by the executive and `namo walk`): the
+// obstacles of a world state, the path of a navigate step, and the straight
+// constant-yaw path of a manipulate step. Pure functions over caller-owned
+// memory; no heap.
+//
+// A navigate step's path (solveWalk):
+//   1. optionally (just after a release) straight back steps of 0.1 m, up to
+//      retreat_m, each only while it gains clearance and stays clear of the
+//      obstacles by the escape disc (the torso stands at the grasp standoff,
+//      and turning away there would let the walking sway brush the object);
+//   2. the 41-action lattice from there, first with up to
+//      preferredExtraClearance_m more clearance than nav.clearanceMargin
+//      (limited by what the start and the goal have, so a walk never comes
+//      closer to obstacles than where it starts, where the space allows),
+//      then half of that, then the plain margin;
+//   3. if the start lies a little inside the margin (kCollision: an estimate
+//      after a release, say), the lattice with a disc escapeShrink_m smaller;
+//   4. with exactTarget, a last small shuffle onto the target pose when the
+//      lattice stopped within its tolerance.
+#pragma once
+
+#include <cstdint>
+
+#include "core/common/fixed_vector.hpp"
+#include "core/common/limits.hpp"
+#include "core/common/status.hpp"
+#include "core/geometry/vec2.hpp"
+#include "core/locomotion/clearance.hpp"
+#include "core/locomotion/nav_lattice.hpp"
+#include "core/planner/scene.hpp"
+
+namespace namo::exec {
+
+using WalkPath = common::FixedVector<geometry::Pose2, limits::kMaxNavPathPoses>;
+
+// The obstacles of a world state: every scene object except `skip` (-1:
+// none), movable ones moved by motion[i] (nullptr: as in the scene), and the
+// bounds. Objects whose hull cannot be made are left out; the first such
+// failure is returned (kOk when every object went in).
+[[nodiscard]] common::Status buildNavObstacles(const planner::Scene& scene, const geometry::Pose2* motion,
+                                               std::int32_t skip, locomotion::NavObstacles& out);
+
+// Straight walking poses from `from` by `displacement` at from.yaw: steps of
+// at most 0.2 m when walking forward (within 8 deg of the heading), 0.1 m
+// otherwise, at least one. kCapacityExceeded when out cannot hold them.
+[[nodiscard]] common::Status straightWalk(const geometry::Pose2& from, const geometry::Vec2& displacement,
+                                          common::VectorBase<geometry::Pose2>& out);
+
+struct WalkSettings {
+  locomotion::NavSettings nav;              // the lattice (clearanceMargin: the plain margin)
+  double retreat_m = 0.2;                   // back steps after a release, [0, 1]
+  double preferredExtraClearance_m = 0.05;  // [0, 0.5]; 0 plans with the plain margin only
+  double escapeShrink_m = 0.03;             // [0, radius); 0: no escape query
+};
+
+struct WalkInput {
+  const locomotion::NavObstacles* obstacles = nullptr;
+  geometry::Pose2 start_world;
+  geometry::Pose2 target_world;
+  double robotRadius_m = 0.3;
+  double goalTolerance_m = 0.05;
+  bool goalHasYaw = true;
+  double yawTolerance_rad = 0.05;
+  bool retreatFirst = false;   // just released: back steps first
+  bool exactTarget = true;     // end exactly on target_world (shuffle)
+};
+
+// The lattice's memory and where its last query's answer goes.
+struct WalkWorkspace {
+  locomotion::NavWorkspaceBase& nav;
+  locomotion::NavResult& navResult;
+};
+
+struct WalkResult {
+  WalkPath path_world;        // start, back steps, lattice path, shuffle
+  double margin_m = 0.0;      // clearance used beyond radius - slack (the last query's)
+  std::int32_t queries = 0;   // lattice queries made
+  std::int64_t expansions = 0;  // over all queries
+};
+
+// kOk with the path; else the last lattice query's status (kNoSolution,
+// kBudgetExhausted, kCapacityExceeded, kCollision) or kInvalidArgument for
+// bad input or settings. The last query stays in workspace.navResult.
+[[nodiscard]] common::Status solveWalk(const WalkInput& input, const WalkSettings& settings,
+                                       WalkWorkspace& workspace, WalkResult& result);
+
+}  // namespace namo::exec
