@@ -312,9 +312,9 @@ Status SimPlant::configure(const planner::Scene& scene, const exec::TrackingTemp
   m_manipCount = 0;
   m_carryTravel = 0.0;
   namespace gen = control::generated;
-  NAMO_TRY(control::Chain::build(gen::kPelvisToRightWrist, &m_pelvisToRight));
-  NAMO_TRY(control::Chain::build(gen::kPelvisToWaist, &m_pelvisToWaist));
-  NAMO_TRY(control::Chain::build(gen::kWaistToLeftWrist, &m_waistToLeft));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToRightWrist, m_pelvisToRight));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToWaist, m_pelvisToWaist));
+  NAMO_TRY(control::Chain::build(gen::kWaistToLeftWrist, m_waistToLeft));
   // Columns: robot, objects, spurious; then a fixed shuffle.
   m_columns = 0;
   for (std::size_t m = 0; m < templates.robot.count; ++m) {
@@ -402,9 +402,9 @@ void SimPlant::updateHands() {
   control::Pose3 T_pr;
   control::Pose3 T_pw;
   control::Pose3 T_wl;
-  m_pelvisToRight.forwardUnchecked(m_cmd.qRight, &T_pr);
-  m_pelvisToWaist.forwardUnchecked(m_cmd.qRight, &T_pw);
-  m_waistToLeft.forwardUnchecked(m_cmd.qLeft, &T_wl);
+  m_pelvisToRight.forwardUnchecked(m_cmd.qRight, T_pr);
+  m_pelvisToWaist.forwardUnchecked(m_cmd.qRight, T_pw);
+  m_waistToLeft.forwardUnchecked(m_cmd.qLeft, T_wl);
   m_hand[0] = (P * T_pr).p;
   m_hand[1] = (P * T_pw * T_wl).p;
 }

@@ -45,8 +45,6 @@ struct FixedHandsTargets {
 struct FixedHandsOutput {
   JointVector qRight = JointVector::Zero();  // PELVIS_S -> r_wrist order: waist (3) + right arm (7) [rad]
   JointVector qLeft = JointVector::Zero();   // WAIST_R_S -> l_wrist: left arm (7) [rad]
-  common::Status rightStatus = common::Status::kOk;
-  common::Status leftStatus = common::Status::kOk;
   int iterations = 0;                 // both solves
   double rightPositionError_m = 0.0;
   double leftPositionError_m = 0.0;
@@ -68,12 +66,13 @@ class FixedHandsController {
                                     const JointVector& qLeft, const FixedHandsSettings& settings);
 
   // One control tick. Returns kOk when both hands converged, else the first
-  // failing status (the output still holds the best in-limit solutions).
+  // failing status, right hand first (the output still holds the best
+  // in-limit solutions and both hands' errors).
   [[nodiscard]] common::Status tick(const Pose3& T_world_pelvis, const FixedHandsTargets& targets,
-                                    FixedHandsWorkspace* workspace, FixedHandsOutput* output);
+                                    FixedHandsWorkspace& workspace, FixedHandsOutput& output);
   // Re-solve for a torso moved by the balancer, with the last targets.
-  [[nodiscard]] common::Status rebalance(const Pose3& T_world_pelvis, FixedHandsWorkspace* workspace,
-                                         FixedHandsOutput* output);
+  [[nodiscard]] common::Status rebalance(const Pose3& T_world_pelvis, FixedHandsWorkspace& workspace,
+                                         FixedHandsOutput& output);
 
   [[nodiscard]] const JointVector& qRight() const { return m_qRight; }
   [[nodiscard]] const JointVector& qLeft() const { return m_qLeft; }

@@ -45,7 +45,7 @@ Status GraspSequence::start(const Chain& arm, const JointVector& q_current,
     return m_status;
   }
   m_q = q_current;
-  arm.clampToLimits(&m_q);
+  arm.clampToLimits(m_q);
   m_contact = p_base_contact;
   m_forward = dir / dir.norm();
   m_R = R_base_hand;
@@ -56,7 +56,7 @@ Status GraspSequence::start(const Chain& arm, const JointVector& q_current,
   target.T_base_tip.p = m_preshape;
   target.mode = IkMode::kPose;
   IkResult r;
-  const Status st = solveIk(arm, target, m_q, s.ik, &m_ikWorkspace, &r);
+  const Status st = solveIk(IkInput{arm, target, m_q}, s.ik, m_ikWorkspace, r);
   if (st != Status::kOk) {
     fail(st);
     return m_status;
@@ -67,7 +67,7 @@ Status GraspSequence::start(const Chain& arm, const JointVector& q_current,
     return m_status;
   }
   Pose3 T;
-  arm.forwardUnchecked(m_q, &T);
+  arm.forwardUnchecked(m_q, T);
   m_hand = T.p;
   enter(GraspPhase::kMoveToPreshape);
   return Status::kOk;
@@ -91,23 +91,21 @@ Status GraspSequence::track(const Eigen::Vector3d& p_target) {
   target.T_base_tip.p = p_target;
   target.mode = IkMode::kPose;
   IkResult r;
-  const Status st = solveIk(*m_arm, target, m_q, m_settings.trackingIk, &m_ikWorkspace, &r);
+  const Status st = solveIk(IkInput{*m_arm, target, m_q}, m_settings.trackingIk, m_ikWorkspace, r);
   if (st != Status::kOk) return st;
   m_q = r.q;
   m_hand = p_target;
   return Status::kOk;
 }
 
-void GraspSequence::fillCommand(GraspCommand* command) const {
-  command->q = m_q;
-  command->handClosure = m_closure;
-  command->p_base_hand = m_hand;
-  command->phase = m_phase;
-  command->status = m_status;
+void GraspSequence::fillCommand(GraspCommand& command) const {
+  command.q = m_q;
+  command.handClosure = m_closure;
+  command.p_base_hand = m_hand;
+  command.phase = m_phase;
 }
 
-Status GraspSequence::tick(const GraspInput& input, GraspCommand* command) {
-  if (command == nullptr) return Status::kInvalidArgument;
+Status GraspSequence::tick(const GraspInput& input, GraspCommand& command) {
   if (m_phase == GraspPhase::kFailed || m_phase == GraspPhase::kDone || m_phase == GraspPhase::kIdle) {
     fillCommand(command);
     return m_status;
@@ -122,7 +120,7 @@ Status GraspSequence::tick(const GraspInput& input, GraspCommand* command) {
     case GraspPhase::kMoveToPreshape: {
       m_spline.evaluate(m_phaseTime_s, &m_q);
       Pose3 T;
-      m_arm->forwardUnchecked(m_q, &T);
+      m_arm->forwardUnchecked(m_q, T);
       m_hand = T.p;
       if (m_phaseTime_s >= m_spline.endTime()) {
         m_hand = m_preshape;

@@ -71,7 +71,6 @@ struct GraspCommand {
   double handClosure = 0.0;             // 0 open .. 1 closed
   Eigen::Vector3d p_base_hand = Eigen::Vector3d::Zero();  // commanded hand position [m]
   GraspPhase phase = GraspPhase::kIdle;
-  common::Status status = common::Status::kOk;  // failure status once kFailed
 };
 
 class GraspSequence {
@@ -87,8 +86,9 @@ class GraspSequence {
                                      const Eigen::Matrix3d& R_base_hand, const GraspSettings& settings);
 
   // Advances by input.dt_s and writes the command. Returns the sequence
-  // status (kOk while running or done).
-  [[nodiscard]] common::Status tick(const GraspInput& input, GraspCommand* command);
+  // status: kOk while running or done, the failure once kFailed;
+  // kInvalidArgument for a bad sample (the sequence goes on).
+  [[nodiscard]] common::Status tick(const GraspInput& input, GraspCommand& command);
 
   [[nodiscard]] GraspPhase phase() const { return m_phase; }
   [[nodiscard]] GraspPhase failedPhase() const { return m_failedPhase; }
@@ -99,7 +99,7 @@ class GraspSequence {
   void fail(common::Status status);
   void enter(GraspPhase phase);
   [[nodiscard]] common::Status track(const Eigen::Vector3d& p_target);
-  void fillCommand(GraspCommand* command) const;
+  void fillCommand(GraspCommand& command) const;
 
   const Chain* m_arm = nullptr;
   GraspSettings m_settings;

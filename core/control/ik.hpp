@@ -63,8 +63,15 @@ struct IkWorkspace {
   JointVector dq = JointVector::Zero();
 };
 
+// What to solve: the chain (outlives the call), the target and the seed
+// (clamped to the limits first; held joints keep its value).
+struct IkInput {
+  const Chain& chain;
+  IkTarget target;
+  JointVector seed = JointVector::Zero();
+};
+
 struct IkResult {
-  common::Status status = common::Status::kNotConverged;  // kOk when converged
   JointVector q = JointVector::Zero();  // best configuration found (always within limits)
   int iterations = 0;                   // all attempts
   int restarts = 0;
@@ -72,13 +79,12 @@ struct IkResult {
   double orientationError_rad = 0.0;    // angle of R_target R(q)^T (0 in kPosition mode)
 };
 
-// Solves from `seed` (clamped to the limits first). Status: kOk converged;
-// kNotConverged when the cap was hit (result holds the best configuration,
-// e.g. for unreachable targets); kInvalidArgument for non-finite input, bad
-// settings or a held mask naming joints beyond dof().
-[[nodiscard]] common::Status solveIk(const Chain& chain, const IkTarget& target,
-                                     const JointVector& seed, const IkSettings& settings,
-                                     IkWorkspace* workspace, IkResult* result);
+// Solves from input.seed. Status: kOk converged; kNotConverged when the cap
+// was hit (result holds the best configuration, e.g. for unreachable
+// targets); kInvalidArgument for non-finite input, bad settings or a held
+// mask naming joints beyond dof() (result reset).
+[[nodiscard]] common::Status solveIk(const IkInput& input, const IkSettings& settings, IkWorkspace& workspace,
+                                     IkResult& result);
 
 // The pose error used by the solver: e = [p_target - p; log(R_target R^T)]
 // in the base frame [m, rad].

@@ -68,12 +68,12 @@ Eigen::Vector4d quaternionWxyz(const Eigen::Matrix3d& R) {
   return q / q.norm();
 }
 
-Status rotationFromQuaternion(const Eigen::Vector4d& wxyz, Eigen::Matrix3d* R) {
+Status rotationFromQuaternion(const Eigen::Vector4d& wxyz, Eigen::Matrix3d& R) {
   if (!wxyz.allFinite()) return Status::kInvalidArgument;
   const double n = wxyz.norm();
   if (!(n > 1e-12)) return Status::kInvalidArgument;
   const double w = wxyz(0) / n, x = wxyz(1) / n, y = wxyz(2) / n, z = wxyz(3) / n;
-  *R << 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),  //
+  R << 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),  //
       2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),      //
       2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y);
   return Status::kOk;
@@ -99,8 +99,57 @@ Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
   return a * (angle / a.norm());
 }
 
-Status Chain::build(const ChainSpec& spec, Chain* out) {
-  if (out == nullptr) return Status::kInvalidArgument;
+JointAxis JointAxis::make(const Eigen::Vector3d& a, JointType type, bool reversed) {
+  JointAxis m;
+  m.type = type;
+  m.sign = reversed ? -1.0 : 1.0;
+  m.axis = a / a.norm();
+  m.kind = Kind::kGeneral;
+  for (int k = 0; k < 3; ++k) {
+    if (m.axis(k) == 1.0 || m.axis(k) == -1.0) {
+      m.kind = static_cast<Kind>(k);
+      if (m.axis(k) < 0.0) m.sign = -m.sign;
+      m.axis = Eigen::Vector3d::Unit(k);
+    }
+  }
+  return m;
+}
+
+void JointAxis::apply(double q, Pose3& T) const {
+  const double angle = sign * q;
+  if (type == JointType::kPrismatic) {
+    T.p += T.R * (axis * angle);
+    return;
+  }
+  double s = 0.0, c = 1.0;
+  common::dsincos(angle, &s, &c);
+  Eigen::Matrix3d& R = T.R;
+  switch (kind) {
+    case Kind::kX: {
+      const Eigen::Vector3d c1 = R.col(1), c2 = R.col(2);
+      R.col(1) = c * c1 + s * c2;
+      R.col(2) = c * c2 - s * c1;
+      break;
+    }
+    case Kind::kY: {
+      const Eigen::Vector3d c0 = R.col(0), c2 = R.col(2);
+      R.col(0) = c * c0 - s * c2;
+      R.col(2) = s * c0 + c * c2;
+      break;
+    }
+    case Kind::kZ: {
+      const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
+      R.col(0) = c * c0 + s * c1;
+      R.col(1) = c * c1 - s * c0;
+      break;
+    }
+    case Kind::kGeneral:
+      R = R * rotationAboutAxis(axis, angle);
+      break;
+  }
+}
+
+Status Chain::build(const ChainSpec& spec, Chain& out) {
   if (spec.segmentCount > limits::kMaxChainSegments) return Status::kCapacityExceeded;
   Chain c;
   c.m_name = spec.name;
@@ -124,35 +173,21 @@ Status Chain::build(const ChainSpec& spec, Chain* out) {
     }
     if (c.m_dof >= limits::kMaxChainDof) return Status::kCapacityExceeded;
     if (!validLimits(seg.lower, seg.upper)) return Status::kInvalidArgument;
-    Eigen::Vector3d axis(seg.axis[0], seg.axis[1], seg.axis[2]);
-    const double n = axis.norm();
-    if (!(n > 1e-12)) return Status::kDegenerate;
-    axis /= n;
+    const Eigen::Vector3d axis(seg.axis[0], seg.axis[1], seg.axis[2]);
+    if (!(axis.norm() > 1e-12)) return Status::kDegenerate;
     Joint& j = c.m_joints[c.m_dof++];
     if (!seg.reversed) pending = pending * origin;
     j.preR = pending.R;
     j.preP = pending.p;
     j.preRIdentity = (pending.R == Eigen::Matrix3d::Identity());
-    j.sign = seg.reversed ? -1.0 : 1.0;
+    j.motion = JointAxis::make(axis, seg.type, seg.reversed);
     j.lower = seg.lower;
     j.upper = seg.upper;
     j.name = seg.jointName;
-    j.type = seg.type;
-    // Axis-aligned axes (the usual case) take a cheaper rotation; a negative
-    // unit axis folds into the sign.
-    j.kind = AxisKind::kGeneral;
-    j.axis = axis;
-    for (int k = 0; k < 3; ++k) {
-      if (axis(k) == 1.0 || axis(k) == -1.0) {
-        j.kind = static_cast<AxisKind>(k);
-        if (axis(k) < 0.0) j.sign = -j.sign;
-        j.axis = Eigen::Vector3d::Unit(k);
-      }
-    }
     pending = seg.reversed ? origin.inverse() : Pose3{};
   }
   c.m_post = pending;
-  *out = c;
+  out = c;
   return Status::kOk;
 }
 
@@ -175,58 +210,28 @@ bool Chain::withinLimits(const JointVector& q) const {
   return true;
 }
 
-void Chain::clampToLimits(JointVector* q) const {
+void Chain::clampToLimits(JointVector& q) const {
   for (std::size_t i = 0; i < m_dof; ++i) {
-    double& v = (*q)(static_cast<Eigen::Index>(i));
+    double& v = q(static_cast<Eigen::Index>(i));
     // Plain comparisons (std::fmin/fmax are library calls); NaN -> lower.
     v = !(v >= m_joints[i].lower) ? m_joints[i].lower : (v > m_joints[i].upper ? m_joints[i].upper : v);
   }
 }
 
-void Chain::applyJoint(std::size_t i, double q, Pose3* T) const {
+void Chain::applyJoint(std::size_t i, double q, Pose3& T) const {
   const Joint& j = m_joints[i];
-  T->p += T->R * j.preP;
-  if (!j.preRIdentity) T->R = T->R * j.preR;
-  const double angle = j.sign * q;
-  if (j.type == JointType::kPrismatic) {
-    T->p += T->R * (j.axis * angle);
-    return;
-  }
-  double s = 0.0, c = 1.0;
-  common::dsincos(angle, &s, &c);
-  Eigen::Matrix3d& R = T->R;
-  switch (j.kind) {
-    case AxisKind::kX: {
-      const Eigen::Vector3d c1 = R.col(1), c2 = R.col(2);
-      R.col(1) = c * c1 + s * c2;
-      R.col(2) = c * c2 - s * c1;
-      break;
-    }
-    case AxisKind::kY: {
-      const Eigen::Vector3d c0 = R.col(0), c2 = R.col(2);
-      R.col(0) = c * c0 - s * c2;
-      R.col(2) = s * c0 + c * c2;
-      break;
-    }
-    case AxisKind::kZ: {
-      const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
-      R.col(0) = c * c0 + s * c1;
-      R.col(1) = c * c1 - s * c0;
-      break;
-    }
-    case AxisKind::kGeneral:
-      R = R * rotationAboutAxis(j.axis, angle);
-      break;
-  }
+  T.p += T.R * j.preP;
+  if (!j.preRIdentity) T.R = T.R * j.preR;
+  j.motion.apply(q, T);
 }
 
-void Chain::forwardUnchecked(const JointVector& q, Pose3* T_base_tip) const {
+void Chain::forwardUnchecked(const JointVector& q, Pose3& T_base_tip) const {
   Pose3 T;
-  for (std::size_t i = 0; i < m_dof; ++i) applyJoint(i, q(static_cast<Eigen::Index>(i)), &T);
-  *T_base_tip = T * m_post;
+  for (std::size_t i = 0; i < m_dof; ++i) applyJoint(i, q(static_cast<Eigen::Index>(i)), T);
+  T_base_tip = T * m_post;
 }
 
-void Chain::jacobianUnchecked(const JointVector& q, Pose3* T_base_tip, Jacobian* J) const {
+void Chain::jacobianUnchecked(const JointVector& q, Pose3& T_base_tip, Jacobian& J) const {
   // Joint axes z_i and origins o_i in the base frame, then the tip.
   Eigen::Matrix<double, 3, static_cast<int>(limits::kMaxChainDof)> z;
   Eigen::Matrix<double, 3, static_cast<int>(limits::kMaxChainDof)> o;
@@ -235,34 +240,32 @@ void Chain::jacobianUnchecked(const JointVector& q, Pose3* T_base_tip, Jacobian*
     const auto c = static_cast<Eigen::Index>(i);
     // The joint's own motion leaves its axis and origin unchanged, so read
     // them after applying it.
-    applyJoint(i, q(c), &T);
-    z.col(c) = T.R * (m_joints[i].axis * m_joints[i].sign);
+    applyJoint(i, q(c), T);
+    z.col(c) = m_joints[i].motion.worldAxis(T);
     o.col(c) = T.p;
   }
-  *T_base_tip = T * m_post;
-  J->setZero();
+  T_base_tip = T * m_post;
+  J.setZero();
   for (std::size_t i = 0; i < m_dof; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const Eigen::Vector3d zi = z.col(c);
-    if (m_joints[i].type == JointType::kPrismatic) {
-      J->block<3, 1>(0, c) = zi;
+    if (m_joints[i].motion.type == JointType::kPrismatic) {
+      J.block<3, 1>(0, c) = zi;
     } else {
-      const Eigen::Vector3d r = T_base_tip->p - o.col(c);
-      J->block<3, 1>(0, c) = zi.cross(r);
-      J->block<3, 1>(3, c) = zi;
+      const Eigen::Vector3d r = T_base_tip.p - o.col(c);
+      J.block<3, 1>(0, c) = zi.cross(r);
+      J.block<3, 1>(3, c) = zi;
     }
   }
 }
 
-Status Chain::forward(const JointVector& q, Pose3* T_base_tip) const {
-  if (T_base_tip == nullptr) return Status::kInvalidArgument;
+Status Chain::forward(const JointVector& q, Pose3& T_base_tip) const {
   if (!q.head(static_cast<Eigen::Index>(m_dof)).allFinite()) return Status::kInvalidArgument;
   forwardUnchecked(q, T_base_tip);
   return Status::kOk;
 }
 
-Status Chain::jacobian(const JointVector& q, Pose3* T_base_tip, Jacobian* J) const {
-  if (T_base_tip == nullptr || J == nullptr) return Status::kInvalidArgument;
+Status Chain::jacobian(const JointVector& q, Pose3& T_base_tip, Jacobian& J) const {
   if (!q.head(static_cast<Eigen::Index>(m_dof)).allFinite()) return Status::kInvalidArgument;
   jacobianUnchecked(q, T_base_tip, J);
   return Status::kOk;

@@ -26,38 +26,37 @@ Pose2 poseForContact(const Vec2& contact, double yaw, const Vec2& centre) {
 
 }  // namespace
 
-Status planTorsoPlacement(const Vec2& contact, const Vec2& approachDir,
-                          const TorsoPositioningSettings& settings, TorsoPlacement* placement) {
-  if (placement == nullptr || !geometry::isFinite(contact) || !geometry::isFinite(approachDir) ||
+Status planTorsoPlacement(const TorsoPlacementInput& in, const TorsoPositioningSettings& settings,
+                          TorsoPlacement& placement) {
+  if (!geometry::isFinite(in.p_world_contact) || !geometry::isFinite(in.approachDir_world) ||
       !validRegion(settings.region) || !std::isfinite(settings.standoff_m) || settings.standoff_m < 0.0) {
     return Status::kInvalidArgument;
   }
-  const double n = geometry::norm(approachDir);
+  const double n = geometry::norm(in.approachDir_world);
   if (!(n > 1e-9)) return Status::kDegenerate;
-  const Vec2 dir = approachDir * (1.0 / n);
+  const Vec2 dir = in.approachDir_world * (1.0 / n);
   const double yaw = common::datan2(dir.y, dir.x);
-  placement->T_world_final = poseForContact(contact, yaw, settings.region.centre());
-  placement->T_world_approach = placement->T_world_final;
-  placement->T_world_approach.x -= settings.standoff_m * dir.x;
-  placement->T_world_approach.y -= settings.standoff_m * dir.y;
+  placement.T_world_final = poseForContact(in.p_world_contact, yaw, settings.region.centre());
+  placement.T_world_approach = placement.T_world_final;
+  placement.T_world_approach.x -= settings.standoff_m * dir.x;
+  placement.T_world_approach.y -= settings.standoff_m * dir.y;
   return Status::kOk;
 }
 
-Status secondStep(const Pose2& T_world_torso, const Vec2& contact, const Vec2& approachDir,
-                  const TorsoPositioningSettings& settings, Pose2* T_world_final, Pose2* T_torso_step) {
-  if (T_world_final == nullptr || T_torso_step == nullptr || !std::isfinite(T_world_torso.x) ||
-      !std::isfinite(T_world_torso.y) || !std::isfinite(T_world_torso.yaw) || !geometry::isFinite(contact) ||
-      !geometry::isFinite(approachDir) || !validRegion(settings.region) ||
-      !std::isfinite(settings.yawTolerance_rad)) {
+Status planSecondStep(const SecondStepInput& in, const TorsoPositioningSettings& settings, SecondStep& step) {
+  const Pose2& T_world_torso = in.T_world_torso;
+  if (!std::isfinite(T_world_torso.x) || !std::isfinite(T_world_torso.y) || !std::isfinite(T_world_torso.yaw) ||
+      !geometry::isFinite(in.p_world_contact) || !geometry::isFinite(in.approachDir_world) ||
+      !validRegion(settings.region) || !std::isfinite(settings.yawTolerance_rad)) {
     return Status::kInvalidArgument;
   }
-  const double n = geometry::norm(approachDir);
+  const double n = geometry::norm(in.approachDir_world);
   if (!(n > 1e-9)) return Status::kDegenerate;
-  const double desiredYaw = common::datan2(approachDir.y, approachDir.x);
+  const double desiredYaw = common::datan2(in.approachDir_world.y, in.approachDir_world.x);
   const double yawError = common::wrapAngle(desiredYaw - T_world_torso.yaw);
   const double yaw = std::fabs(yawError) > settings.yawTolerance_rad ? desiredYaw : T_world_torso.yaw;
-  *T_world_final = poseForContact(contact, yaw, settings.region.centre());
-  *T_torso_step = T_world_torso.inverse().compose(*T_world_final);
+  step.T_world_final = poseForContact(in.p_world_contact, yaw, settings.region.centre());
+  step.T_torso_step = T_world_torso.inverse().compose(step.T_world_final);
   return Status::kOk;
 }
 

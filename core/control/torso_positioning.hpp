@@ -31,27 +31,42 @@ struct TorsoPositioningSettings {
   double yawTolerance_rad = 0.05;  // step 2 re-aligns when the heading error exceeds this
 };
 
+// A contact point and the approach direction (from the robot towards the
+// object; normalised here) in the world.
+struct TorsoPlacementInput {
+  geometry::Vec2 p_world_contact;
+  geometry::Vec2 approachDir_world;
+};
+
 struct TorsoPlacement {
   geometry::Pose2 T_world_approach;  // step 1 target
   geometry::Pose2 T_world_final;     // step 2 target (for the given contact)
 };
 
-// Step 1 and the nominal step 2 for a contact point and approach direction
-// (from the robot towards the object; normalised here) in the world.
-[[nodiscard]] common::Status planTorsoPlacement(const geometry::Vec2& p_world_contact,
-                                                const geometry::Vec2& approachDir_world,
+// Step 1 and the nominal step 2. Closed form (no workspace). kDegenerate for
+// a zero approach direction.
+[[nodiscard]] common::Status planTorsoPlacement(const TorsoPlacementInput& input,
                                                 const TorsoPositioningSettings& settings,
-                                                TorsoPlacement* placement);
+                                                TorsoPlacement& placement);
 
-// Step 2 from the reached torso pose: the pose that puts the (re-measured)
-// contact at the region centre, facing along the approach direction when the
-// heading error exceeds yawTolerance_rad, else keeping the reached heading.
-// T_torso_step is that pose in the reached torso frame (the step to take).
-[[nodiscard]] common::Status secondStep(const geometry::Pose2& T_world_torso,
-                                        const geometry::Vec2& p_world_contact,
-                                        const geometry::Vec2& approachDir_world,
-                                        const TorsoPositioningSettings& settings,
-                                        geometry::Pose2* T_world_final, geometry::Pose2* T_torso_step);
+// Step 2 from the reached torso pose and the re-measured contact.
+struct SecondStepInput {
+  geometry::Pose2 T_world_torso;  // reached after step 1
+  geometry::Vec2 p_world_contact;
+  geometry::Vec2 approachDir_world;
+};
+
+// The pose that puts the contact at the region centre, facing along the
+// approach direction when the heading error exceeds yawTolerance_rad, else
+// keeping the reached heading; T_torso_step is that pose in the reached
+// torso frame (the step to take).
+struct SecondStep {
+  geometry::Pose2 T_world_final;
+  geometry::Pose2 T_torso_step;
+};
+
+[[nodiscard]] common::Status planSecondStep(const SecondStepInput& input, const TorsoPositioningSettings& settings,
+                                            SecondStep& step);
 
 // True when the contact lies inside the region for this torso pose.
 [[nodiscard]] bool contactInRegion(const geometry::Pose2& T_world_torso, const geometry::Vec2& p_world_contact,

@@ -163,11 +163,11 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   NAMO_TRY(m_world.configure(templates, settings.label));
 
   namespace gen = control::generated;
-  NAMO_TRY(control::Chain::build(gen::kPelvisToRightWrist, &m_pelvisToRight));
-  NAMO_TRY(control::Chain::build(gen::kPelvisToWaist, &m_pelvisToWaist));
-  NAMO_TRY(control::Chain::build(gen::kWaistToRightWrist, &m_waistToRight));
-  NAMO_TRY(control::Chain::build(gen::kPelvisToLeftWrist, &m_pelvisToLeft));
-  NAMO_TRY(control::Chain::build(gen::kWaistToLeftWrist, &m_waistToLeft));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToRightWrist, m_pelvisToRight));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToWaist, m_pelvisToWaist));
+  NAMO_TRY(control::Chain::build(gen::kWaistToRightWrist, m_waistToRight));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToLeftWrist, m_pelvisToLeft));
+  NAMO_TRY(control::Chain::build(gen::kWaistToLeftWrist, m_waistToLeft));
   if (m_pelvisToRight.dof() != 10 || m_waistToRight.dof() != 7 || m_waistToLeft.dof() != 7 ||
       m_pelvisToWaist.dof() != 3 || m_pelvisToLeft.dof() != 10) {
     return Status::kInvalidArgument;
@@ -183,13 +183,13 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_readyLeft(3) = -1.2;    // L_ELBOW_P
   m_qRight = m_readyRight;
   m_qLeft = m_readyLeft;
-  NAMO_TRY(m_pelvisToWaist.forward(control::JointVector::Zero(), &m_T_pelvis_waist));
+  NAMO_TRY(m_pelvisToWaist.forward(control::JointVector::Zero(), m_T_pelvis_waist));
   control::JointVector armR = control::JointVector::Zero();
   for (int i = 0; i < 7; ++i) armR(i) = m_readyRight(3 + i);
   control::Pose3 T;
-  NAMO_TRY(m_waistToRight.forward(armR, &T));
+  NAMO_TRY(m_waistToRight.forward(armR, T));
   m_R_waist_handRight = T.R;
-  NAMO_TRY(m_waistToLeft.forward(m_readyLeft, &T));
+  NAMO_TRY(m_waistToLeft.forward(m_readyLeft, T));
   m_R_waist_handLeft = T.R;
   m_handClose[0] = m_handClose[1] = 0.0;
   m_graspActive[0] = m_graspActive[1] = false;
@@ -579,7 +579,7 @@ bool Executive::startGrasp(const planner::PlanStep& step) {
 
 bool Executive::startHand(int hand) {
   m_graspPending[hand] = false;
-  if (hand == 1 && m_graspActive[0]) (void)m_pelvisToRight.forward(m_qRight, &m_T_pelvis_rightHold);
+  if (hand == 1 && m_graspActive[0]) (void)m_pelvisToRight.forward(m_qRight, m_T_pelvis_rightHold);
   const Pose2 torso = m_standPose;
   const control::Pose3 T_world_pelvis = pelvisPose(torso);
   const control::Pose3 T_pelvis_world = T_world_pelvis.inverse();
@@ -614,11 +614,11 @@ bool Executive::startHand(int hand) {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   {
     control::Pose3 T;
-    if (arm.forward(q, &T) == Status::kOk) R = T.R;
+    if (arm.forward(q, T) == Status::kOk) R = T.R;
   }
-  if (control::solveIk(arm, pre, q, gs.ik, &m_ikWs, &m_ikResult) == Status::kOk) {
+  if (control::solveIk({arm, pre, q}, gs.ik, m_ikWs, m_ikResult) == Status::kOk) {
     control::Pose3 T;
-    if (arm.forward(m_ikResult.q, &T) == Status::kOk) R = T.R;
+    if (arm.forward(m_ikResult.q, T) == Status::kOk) R = T.R;
   }
   emit(EventType::kGraspBegin, Status::kOk, p_world.x(), p_world.y(), p_world.z(), hand);
   const Status s = m_grasp[hand].start(arm, q, p_base, dirBase, R, gs);
@@ -643,8 +643,8 @@ void Executive::startCarry() {
   control::JointVector qL = control::JointVector::Zero();
   for (int i = 0; i < 3; ++i) qL(i) = m_qRight(i);
   for (int i = 0; i < 7; ++i) qL(3 + i) = m_qLeft(i);
-  (void)m_pelvisToRight.forward(m_qRight, &T_pr);
-  (void)m_pelvisToLeft.forward(qL, &T_wl);
+  (void)m_pelvisToRight.forward(m_qRight, T_pr);
+  (void)m_pelvisToLeft.forward(qL, T_wl);
   m_T_torso_hand[0] = T_pr;
   m_T_torso_hand[1] = T_wl;
   for (control::Compliance& c : m_compliance) c.reset();
@@ -798,7 +798,7 @@ void Executive::tickWalk(const ExecSensors& sensors, ExecCommand* command) {
     if (!held[1]) targets.T_world_left = Pa * m_T_torso_hand[1];
     targets.rightOffset_world_m = held[0] ? m_compliance[0].offset() : Eigen::Vector3d::Zero();
     targets.leftOffset_world_m = held[1] ? m_compliance[1].offset() : Eigen::Vector3d::Zero();
-    const Status s2 = m_fixedHands.tick(Pa, targets, &m_fixedWs, &m_fixedOut);
+    const Status s2 = m_fixedHands.tick(Pa, targets, m_fixedWs, m_fixedOut);
     m_qRight = m_fixedOut.qRight;
     m_qLeft = m_fixedOut.qLeft;
     if (s2 != Status::kOk) {
@@ -826,7 +826,7 @@ void Executive::tickGrasp(const ExecSensors& sensors, ExecCommand* command) {
     in.wristForce_N = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
     in.fingerForce_N = sensors.fingerForce[h];
     control::GraspCommand gc;
-    const Status s = m_grasp[h].tick(in, &gc);
+    const Status s = m_grasp[h].tick(in, gc);
     if (h == 0) {
       // Once closed, the right arm is held by the re-solve below while the left grasps.
       if (!(gc.phase == control::GraspPhase::kDone && m_graspActive[1])) {
@@ -843,7 +843,7 @@ void Executive::tickGrasp(const ExecSensors& sensors, ExecCommand* command) {
         t.T_base_tip = m_T_pelvis_rightHold;
         control::IkSettings ik = m_settings.grasp.trackingIk;
         ik.heldMask |= 0x7u;
-        if (control::solveIk(m_pelvisToRight, t, m_qRight, ik, &m_ikWs, &m_ikResult) != Status::kOk) {
+        if (control::solveIk({m_pelvisToRight, t, m_qRight}, ik, m_ikWs, m_ikResult) != Status::kOk) {
           ++m_result.ikWarnings;
         }
         m_qRight = m_ikResult.q;
@@ -851,8 +851,8 @@ void Executive::tickGrasp(const ExecSensors& sensors, ExecCommand* command) {
     }
     m_handClose[h] = gc.handClosure;
     if (s != Status::kOk || gc.phase == control::GraspPhase::kFailed) {
-      emit(EventType::kGraspEnd, s != Status::kOk ? s : gc.status, 0.0, 0.0, 0.0, h);
-      fail(s != Status::kOk ? s : gc.status);
+      emit(EventType::kGraspEnd, s, 0.0, 0.0, 0.0, h);
+      fail(s);
       standing(command);
       return;
     }

@@ -203,7 +203,7 @@ std::unique_ptr<LoadedChain> loadChain(const std::string& urdfPath, const std::s
   auto loaded = std::make_unique<LoadedChain>();
   loaded->urdf = extractChain(loadUrdfFile(urdfPath), baseLink, tipLink, baseLink + "->" + tipLink);
   loaded->spec = toChainSpec(loaded->urdf);
-  const common::Status st = control::Chain::build(loaded->spec, &loaded->chain);
+  const common::Status st = control::Chain::build(loaded->spec, loaded->chain);
   if (st != common::Status::kOk) {
     throw std::runtime_error(urdfPath + ": chain " + baseLink + " -> " + tipLink + ": " + common::toString(st));
   }

@@ -38,7 +38,7 @@ void registerCommand_fk(CLI::App& app) {
       control::JointVector q = control::JointVector::Zero();
       for (std::size_t i = 0; i < chain.dof(); ++i) q(static_cast<Eigen::Index>(i)) = opt->q[i];
       control::Pose3 T;
-      const common::Status st = chain.forward(q, &T);
+      const common::Status st = chain.forward(q, T);
       if (st != common::Status::kOk) {
         std::fprintf(stderr, "fk: %s\n", common::toString(st));
         setExitCode(kExitBadInput);

@@ -47,7 +47,7 @@ void registerCommand_ik(CLI::App& app) {
       if (opt->target.size() == 7) {
         target.mode = control::IkMode::kPose;
         const Eigen::Vector4d wxyz(opt->target[3], opt->target[4], opt->target[5], opt->target[6]);
-        if (control::rotationFromQuaternion(wxyz, &target.T_base_tip.R) != common::Status::kOk) {
+        if (control::rotationFromQuaternion(wxyz, target.T_base_tip.R) != common::Status::kOk) {
           std::fprintf(stderr, "ik: the quaternion must be finite and non-zero\n");
           setExitCode(kExitBadInput);
           return;
@@ -70,7 +70,7 @@ void registerCommand_ik(CLI::App& app) {
       settings.maxIterations = opt->maxIterations;
       control::IkWorkspace ws;
       control::IkResult r;
-      const common::Status st = control::solveIk(chain, target, seed, settings, &ws, &r);
+      const common::Status st = control::solveIk({chain, target, seed}, settings, ws, r);
       if (st == common::Status::kInvalidArgument) {
         std::fprintf(stderr, "ik: invalid input (non-finite target or seed, or bad settings)\n");
         setExitCode(kExitBadInput);

@@ -46,10 +46,10 @@ TEST(ControlDeterminism, HashOfFixedScenarioMatchesGolden) {
   common::Hash64 h;
   Lcg lcg;
   Chain arm, full, waist, left;
-  ASSERT_EQ(Chain::build(generated::kWaistToRightWrist, &arm), Status::kOk);
-  ASSERT_EQ(Chain::build(generated::kPelvisToRightWrist, &full), Status::kOk);
-  ASSERT_EQ(Chain::build(generated::kPelvisToWaist, &waist), Status::kOk);
-  ASSERT_EQ(Chain::build(generated::kWaistToLeftWrist, &left), Status::kOk);
+  ASSERT_EQ(Chain::build(generated::kWaistToRightWrist, arm), Status::kOk);
+  ASSERT_EQ(Chain::build(generated::kPelvisToRightWrist, full), Status::kOk);
+  ASSERT_EQ(Chain::build(generated::kPelvisToWaist, waist), Status::kOk);
+  ASSERT_EQ(Chain::build(generated::kWaistToLeftWrist, left), Status::kOk);
 
   // FK, Jacobian and IK on 20 configurations of each chain.
   IkSettings settings;
@@ -63,13 +63,13 @@ TEST(ControlDeterminism, HashOfFixedScenarioMatchesGolden) {
       }
       Pose3 T;
       Jacobian J;
-      ASSERT_EQ(c->jacobian(q, &T, &J), Status::kOk);
+      ASSERT_EQ(c->jacobian(q, T, J), Status::kOk);
       addPose(&h, T);
       for (int i = 0; i < J.size(); ++i) h.add(J(i));
       IkTarget target{T, k % 2 == 0 ? IkMode::kPose : IkMode::kPosition};
       JointVector seed = JointVector::Zero();
       for (std::size_t i = 0; i < c->dof(); ++i) seed(static_cast<Eigen::Index>(i)) = 0.5 * (c->lower(i) + c->upper(i));
-      const Status st = solveIk(*c, target, seed, settings, &ws, &r);
+      const Status st = solveIk({*c, target, seed}, settings, ws, r);
       h.add(static_cast<std::int64_t>(st));
       h.add(static_cast<std::int64_t>(r.iterations));
       addJoints(&h, r.q);
@@ -116,7 +116,7 @@ TEST(ControlDeterminism, HashOfFixedScenarioMatchesGolden) {
     GraspInput in;
     in.wristForce_N = (i == 500 || i == 800) ? 10.0 : 0.0;
     in.fingerForce_N = i > 1000 ? 5.0 : 0.0;
-    (void)g.tick(in, &cmd);
+    (void)g.tick(in, cmd);
     if (i % 50 == 0) {
       addJoints(&h, cmd.q);
       h.add(cmd.handClosure);
@@ -133,9 +133,9 @@ TEST(ControlDeterminism, HashOfFixedScenarioMatchesGolden) {
   ql(3) = -1.2;
   ASSERT_EQ(fh.init(full, waist, left, qr, ql, FixedHandsSettings{}), Status::kOk);
   Pose3 T_pr, T_pw, T_wl;
-  full.forwardUnchecked(qr, &T_pr);
-  waist.forwardUnchecked(qr, &T_pw);
-  left.forwardUnchecked(ql, &T_wl);
+  full.forwardUnchecked(qr, T_pr);
+  waist.forwardUnchecked(qr, T_pw);
+  left.forwardUnchecked(ql, T_wl);
   FixedHandsWorkspace fws;
   FixedHandsOutput out;
   for (int i = 0; i < 50; ++i) {
@@ -147,7 +147,7 @@ TEST(ControlDeterminism, HashOfFixedScenarioMatchesGolden) {
     targets.T_world_left = T_pw * T_wl;
     targets.T_world_right.p += Eigen::Vector3d(0.002 * i, 0.0, 0.8);
     targets.T_world_left.p += Eigen::Vector3d(0.002 * i, 0.0, 0.8);
-    (void)fh.tick(T_world_pelvis, targets, &fws, &out);
+    (void)fh.tick(T_world_pelvis, targets, fws, out);
     addJoints(&h, out.qRight);
     addJoints(&h, out.qLeft);
   }

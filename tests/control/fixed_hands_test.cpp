@@ -34,9 +34,9 @@ struct Walk {
     qLeft(3) = -1.2;
     const Pose3 T_world_pelvis0 = pelvisAt(0.0);
     Pose3 T_pr, T_pw, T_wl;
-    right.forwardUnchecked(qRight, &T_pr);
-    waist.forwardUnchecked(qRight, &T_pw);
-    left.forwardUnchecked(qLeft, &T_wl);
+    right.forwardUnchecked(qRight, T_pr);
+    waist.forwardUnchecked(qRight, T_pw);
+    left.forwardUnchecked(qLeft, T_wl);
     const Pose3 T_world_right = T_world_pelvis0 * T_pr;
     const Pose3 T_world_left = T_world_pelvis0 * T_pw * T_wl;
     T_world_object0.p = 0.5 * (T_world_right.p + T_world_left.p);
@@ -67,9 +67,9 @@ struct Walk {
   // Hand frames in the world from joint angles (independent of the solver).
   void hands(const Pose3& T_world_pelvis, const JointVector& qr, const JointVector& ql, Pose3* r, Pose3* l) const {
     Pose3 T_pr, T_pw, T_wl;
-    right.forwardUnchecked(qr, &T_pr);
-    waist.forwardUnchecked(qr, &T_pw);
-    left.forwardUnchecked(ql, &T_wl);
+    right.forwardUnchecked(qr, T_pr);
+    waist.forwardUnchecked(qr, T_pw);
+    left.forwardUnchecked(ql, T_wl);
     *r = T_world_pelvis * T_pr;
     *l = T_world_pelvis * T_pw * T_wl;
   }
@@ -89,7 +89,7 @@ TEST(FixedHands, HandsStayOnTheWorkspacePathWhileWalking) {
     const double t = i * kDt;
     const Pose3 T_world_pelvis = Walk::pelvisAt(t);
     const FixedHandsTargets g = w.targetsAt(t);
-    ASSERT_EQ(c.tick(T_world_pelvis, g, &ws, &out), Status::kOk) << "t=" << t;
+    ASSERT_EQ(c.tick(T_world_pelvis, g, ws, out), Status::kOk) << "t=" << t;
     iterations += out.iterations;
     Pose3 r, l;
     w.hands(T_world_pelvis, out.qRight, out.qLeft, &r, &l);
@@ -118,14 +118,14 @@ TEST(FixedHands, RebalanceResolvesForAMovedTorso) {
   ASSERT_EQ(c.init(w.right, w.waist, w.left, w.qRight, w.qLeft, FixedHandsSettings{}), Status::kOk);
   FixedHandsWorkspace ws;
   FixedHandsOutput out;
-  EXPECT_EQ(c.rebalance(Walk::pelvisAt(0.0), &ws, &out), Status::kInvalidArgument);  // no targets yet
+  EXPECT_EQ(c.rebalance(Walk::pelvisAt(0.0), ws, out), Status::kInvalidArgument);  // no targets yet
   const FixedHandsTargets g = w.targetsAt(0.5);
-  ASSERT_EQ(c.tick(Walk::pelvisAt(0.5), g, &ws, &out), Status::kOk);
+  ASSERT_EQ(c.tick(Walk::pelvisAt(0.5), g, ws, out), Status::kOk);
   // The balancer shifts the pelvis 1.5 cm back and tilts it.
   Pose3 moved = Walk::pelvisAt(0.5);
   moved.p.x() -= 0.015;
   moved.R = moved.R * rotationFromRpy(0.03, -0.04, 0.0);
-  ASSERT_EQ(c.rebalance(moved, &ws, &out), Status::kOk);
+  ASSERT_EQ(c.rebalance(moved, ws, out), Status::kOk);
   Pose3 r, l;
   w.hands(moved, out.qRight, out.qLeft, &r, &l);
   EXPECT_LT((r.p - g.T_world_right.p).norm(), 1e-5);
@@ -143,7 +143,7 @@ TEST(FixedHands, ComplianceOffsetsShiftTheHands) {
   FixedHandsTargets g = w.targetsAt(0.0);
   g.rightOffset_world_m = Eigen::Vector3d(0.01, 0.0, -0.005);
   g.leftOffset_world_m = Eigen::Vector3d(-0.01, 0.005, 0.0);
-  ASSERT_EQ(c.tick(Walk::pelvisAt(0.0), g, &ws, &out), Status::kOk);
+  ASSERT_EQ(c.tick(Walk::pelvisAt(0.0), g, ws, out), Status::kOk);
   Pose3 r, l;
   w.hands(Walk::pelvisAt(0.0), out.qRight, out.qLeft, &r, &l);
   EXPECT_LT((r.p - (g.T_world_right.p + g.rightOffset_world_m)).norm(), 1e-5);
@@ -158,12 +158,13 @@ TEST(FixedHands, UnreachableTargetReportsStatus) {
   FixedHandsOutput out;
   FixedHandsTargets g = w.targetsAt(0.0);
   g.T_world_left.p.x() += 1.0;  // 1 m ahead of where the arm can reach
-  EXPECT_EQ(c.tick(Walk::pelvisAt(0.0), g, &ws, &out), Status::kNotConverged);
-  EXPECT_EQ(out.rightStatus, Status::kOk);
-  EXPECT_EQ(out.leftStatus, Status::kNotConverged);
+  EXPECT_EQ(c.tick(Walk::pelvisAt(0.0), g, ws, out), Status::kNotConverged);
+  // The right hand converged; the left one is the failure, about 1 m short.
+  EXPECT_LE(out.rightPositionError_m, FixedHandsSettings{}.ik.positionTolerance_m);
+  EXPECT_GT(out.leftPositionError_m, 0.3);
   EXPECT_TRUE(w.left.withinLimits(out.qLeft));
   g.T_world_right.p.y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(c.tick(Walk::pelvisAt(0.0), g, &ws, &out), Status::kInvalidArgument);
+  EXPECT_EQ(c.tick(Walk::pelvisAt(0.0), g, ws, out), Status::kInvalidArgument);
 }
 
 TEST(FixedHands, InitChecksTheChains) {
@@ -183,7 +184,7 @@ TEST(FixedHands, NoHeapAllocation) {
   FixedHandsOutput out;
   ::namo::test::AllocationCounter counter;
   EXPECT_EQ(c.init(w.right, w.waist, w.left, w.qRight, w.qLeft, FixedHandsSettings{}), Status::kOk);
-  for (int i = 1; i <= 20; ++i) EXPECT_EQ(c.tick(Walk::pelvisAt(i * kDt), w.targetsAt(i * kDt), &ws, &out), Status::kOk);
+  for (int i = 1; i <= 20; ++i) EXPECT_EQ(c.tick(Walk::pelvisAt(i * kDt), w.targetsAt(i * kDt), ws, out), Status::kOk);
   EXPECT_EQ(counter.count(), 0u);
 }
 

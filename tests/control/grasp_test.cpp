@@ -54,7 +54,7 @@ TEST(Grasp, ScriptedForceProfileReachesContactAndCloses) {
     if (g.phase() == GraspPhase::kApproachDown && cmd.p_base_hand.z() <= s.contact.z()) in.wristForce_N = 12.0;
     if (g.phase() == GraspPhase::kApproachForward && cmd.p_base_hand.x() >= s.contact.x()) in.wristForce_N = 12.0;
     in.fingerForce_N = cmd.handClosure >= 0.6 ? 6.0 : 0.0;
-    ASSERT_EQ(g.tick(in, &cmd), Status::kOk) << toString(g.phase());
+    ASSERT_EQ(g.tick(in, cmd), Status::kOk) << toString(g.phase());
     if (cmd.phase != last) {
       if (cmd.phase == GraspPhase::kApproachDown) atPreshape = cmd.p_base_hand;
       last = cmd.phase;
@@ -66,7 +66,7 @@ TEST(Grasp, ScriptedForceProfileReachesContactAndCloses) {
     // The commanded joints realise the commanded hand position.
     if (cmd.phase == GraspPhase::kApproachDown || cmd.phase == GraspPhase::kApproachForward) {
       Pose3 T;
-      ASSERT_EQ(s.arm.forward(cmd.q, &T), Status::kOk);
+      ASSERT_EQ(s.arm.forward(cmd.q, T), Status::kOk);
       EXPECT_LT((T.p - cmd.p_base_hand).norm(), 1e-5);
       EXPECT_LT(rotationVector(s.R * T.R.transpose()).norm(), 1e-4);
     }
@@ -92,17 +92,17 @@ TEST(Grasp, NoContactTimesOutToFailure) {
   in.dt_s = kDt;
   Status st = Status::kOk;
   int ticks = 0;
-  for (; ticks < 4000 && st == Status::kOk; ++ticks) st = g.tick(in, &cmd);
+  for (; ticks < 4000 && st == Status::kOk; ++ticks) st = g.tick(in, cmd);
   EXPECT_EQ(st, Status::kTimeout);
   EXPECT_EQ(g.phase(), GraspPhase::kFailed);
   EXPECT_EQ(g.failedPhase(), GraspPhase::kApproachDown);
-  EXPECT_EQ(cmd.status, Status::kTimeout);
+  EXPECT_EQ(g.status(), Status::kTimeout);
   EXPECT_NEAR(ticks * kDt, 1.5 + 3.0, 0.02);
   // The hand stopped at the end of its travel, not beyond.
   EXPECT_NEAR(g.preshapePoint().z() - cmd.p_base_hand.z(), s.settings.approachMaxTravel_m, 1e-9);
   // Further ticks keep reporting the failure without moving.
   const JointVector q = cmd.q;
-  EXPECT_EQ(g.tick(in, &cmd), Status::kTimeout);
+  EXPECT_EQ(g.tick(in, cmd), Status::kTimeout);
   EXPECT_EQ(cmd.q, q);
 }
 
@@ -115,7 +115,7 @@ TEST(Grasp, ContactButNoFingerForceTimesOutInClosing) {
   in.dt_s = kDt;
   in.wristForce_N = 20.0;  // contact at once in both approaches
   Status st = Status::kOk;
-  for (int i = 0; i < 4000 && st == Status::kOk; ++i) st = g.tick(in, &cmd);
+  for (int i = 0; i < 4000 && st == Status::kOk; ++i) st = g.tick(in, cmd);
   EXPECT_EQ(st, Status::kTimeout);
   EXPECT_EQ(g.failedPhase(), GraspPhase::kClosing);
   EXPECT_EQ(cmd.handClosure, 1.0);
@@ -139,7 +139,7 @@ TEST(Grasp, NoHeapAllocation) {
   GraspInput in;
   ::namo::test::AllocationCounter counter;
   EXPECT_EQ(g.start(s.arm, s.q0, s.contact, s.forward, s.R, s.settings), Status::kOk);
-  for (int i = 0; i < 400; ++i) (void)g.tick(in, &cmd);
+  for (int i = 0; i < 400; ++i) (void)g.tick(in, cmd);
   EXPECT_EQ(counter.count(), 0u);
 }
 

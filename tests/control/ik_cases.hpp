@@ -39,19 +39,19 @@ inline IkRunStats runIkCases(const ChainSpec& spec, IkMode mode, int cases, std:
     const JointVector qTrue = randomConfig(c, rng);
     IkTarget target;
     target.mode = mode;
-    EXPECT_EQ(c.forward(qTrue, &target.T_base_tip), common::Status::kOk);
+    EXPECT_EQ(c.forward(qTrue, target.T_base_tip), common::Status::kOk);
     JointVector seedQ = midConfig(c);
     if (seedKind == SeedKind::kPerturbed) {
       for (std::size_t i = 0; i < c.dof(); ++i) seedQ(static_cast<Eigen::Index>(i)) = qTrue(static_cast<Eigen::Index>(i)) + u(rng);
     }
-    const common::Status st = solveIk(c, target, seedQ, settings, &ws, &r);
+    const common::Status st = solveIk({c, target, seedQ}, settings, ws, r);
     ++stats.cases;
     stats.iterations += r.iterations;
     stats.restarts += r.restarts;
     if (!c.withinLimits(r.q)) ++stats.limitViolations;
     // Errors re-measured independently of the solver's own report.
     Pose3 T;
-    EXPECT_EQ(c.forward(r.q, &T), common::Status::kOk);
+    EXPECT_EQ(c.forward(r.q, T), common::Status::kOk);
     const double pe = (T.p - target.T_base_tip.p).norm();
     const double oe = mode == IkMode::kPose ? rotationVector(target.T_base_tip.R * T.R.transpose()).norm() : 0.0;
     const bool good = pe <= 1e-4 && oe <= 1e-3;

@@ -38,13 +38,12 @@ TEST(Ik, UnreachableTargetEndsWithStatusAndBestEffort) {
   IkSettings s;
   IkWorkspace ws;
   IkResult r;
-  EXPECT_EQ(solveIk(c, far, test::midConfig(c), s, &ws, &r), Status::kNotConverged);
-  EXPECT_EQ(r.status, Status::kNotConverged);
+  EXPECT_EQ(solveIk({c, far, test::midConfig(c)}, s, ws, r), Status::kNotConverged);
   EXPECT_LE(r.iterations, s.maxIterations);
   EXPECT_TRUE(c.withinLimits(r.q));
   // Best effort: the arm points at the target, the residual is the excess.
   Pose3 T;
-  ASSERT_EQ(c.forward(r.q, &T), Status::kOk);
+  ASSERT_EQ(c.forward(r.q, T), Status::kOk);
   EXPECT_NEAR(r.positionError_m, (T.p - far.T_base_tip.p).norm(), 1e-12);
   EXPECT_LT(r.positionError_m, 2.0 - 0.5);
   // A reachable position with an orientation the wrist limits forbid.
@@ -54,7 +53,7 @@ TEST(Ik, UnreachableTargetEndsWithStatusAndBestEffort) {
   twisted.T_base_tip.R = rotationAboutAxis(Eigen::Vector3d::UnitX(), common::kPi) *
                          rotationAboutAxis(Eigen::Vector3d::UnitZ(), 3.0);
   s.maxIterations = 100;
-  const Status st = solveIk(c, twisted, test::midConfig(c), s, &ws, &r);
+  const Status st = solveIk({c, twisted, test::midConfig(c)}, s, ws, r);
   if (st != Status::kOk) {
     EXPECT_EQ(st, Status::kNotConverged);
     EXPECT_GT(r.positionError_m + r.orientationError_rad, s.positionTolerance_m);
@@ -66,15 +65,15 @@ TEST(Ik, IterationCapIsRespected) {
   const Chain c = test::buildChain(generated::kWaistToRightWrist);
   std::mt19937_64 rng = test::seededRng(11, "Ik.IterationCapIsRespected");
   IkTarget t;
-  ASSERT_EQ(c.forward(test::randomConfig(c, rng), &t.T_base_tip), Status::kOk);
+  ASSERT_EQ(c.forward(test::randomConfig(c, rng), t.T_base_tip), Status::kOk);
   IkSettings s;
   s.maxIterations = 2;
   IkWorkspace ws;
   IkResult r;
-  EXPECT_EQ(solveIk(c, t, test::midConfig(c), s, &ws, &r), Status::kNotConverged);
+  EXPECT_EQ(solveIk({c, t, test::midConfig(c)}, s, ws, r), Status::kNotConverged);
   EXPECT_EQ(r.iterations, 2);
   s.maxIterations = 0;
-  EXPECT_EQ(solveIk(c, t, test::midConfig(c), s, &ws, &r), Status::kNotConverged);
+  EXPECT_EQ(solveIk({c, t, test::midConfig(c)}, s, ws, r), Status::kNotConverged);
   EXPECT_EQ(r.iterations, 0);
 }
 
@@ -93,11 +92,11 @@ TEST(Ik, HeldJointsKeepTheirSeedValue) {
     qTrue(0) = 0.1;
     qTrue(2) = -0.05;
     IkTarget t;
-    ASSERT_EQ(c.forward(qTrue, &t.T_base_tip), Status::kOk);
+    ASSERT_EQ(c.forward(qTrue, t.T_base_tip), Status::kOk);
     JointVector seed = test::midConfig(c);
     seed(0) = 0.1;
     seed(2) = -0.05;
-    if (solveIk(c, t, seed, s, &ws, &r) == Status::kOk) ++ok;
+    if (solveIk({c, t, seed}, s, ws, r) == Status::kOk) ++ok;
     EXPECT_EQ(r.q(0), 0.1);
     EXPECT_EQ(r.q(2), -0.05);
   }
@@ -117,7 +116,7 @@ TEST(Ik, JointLimitsHoldWhenTheTargetPullsOutside) {
   IkResult r;
   JointVector seed = JointVector::Zero();
   seed(3) = -0.5;
-  EXPECT_EQ(solveIk(c, t, seed, s, &ws, &r), Status::kNotConverged);
+  EXPECT_EQ(solveIk({c, t, seed}, s, ws, r), Status::kNotConverged);
   EXPECT_TRUE(c.withinLimits(r.q));
   EXPECT_LE(r.q(3), 0.0);
   // Near the straight arm the error gradient vanishes (a singularity), so
@@ -134,17 +133,16 @@ TEST(Ik, BadInputGivesInvalidArgument) {
   IkWorkspace ws;
   IkResult r;
   t.T_base_tip.p.x() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(solveIk(c, t, JointVector::Zero(), s, &ws, &r), Status::kInvalidArgument);
+  EXPECT_EQ(solveIk({c, t, JointVector::Zero()}, s, ws, r), Status::kInvalidArgument);
   t.T_base_tip.p.x() = 0.2;
   JointVector seed = JointVector::Zero();
   seed(1) = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(solveIk(c, t, seed, s, &ws, &r), Status::kInvalidArgument);
+  EXPECT_EQ(solveIk({c, t, seed}, s, ws, r), Status::kInvalidArgument);
   s.heldMask = 1u << 9;  // the arm has 7 joints
-  EXPECT_EQ(solveIk(c, t, JointVector::Zero(), s, &ws, &r), Status::kInvalidArgument);
+  EXPECT_EQ(solveIk({c, t, JointVector::Zero()}, s, ws, r), Status::kInvalidArgument);
   s = IkSettings{};
   s.positionTolerance_m = -1.0;
-  EXPECT_EQ(solveIk(c, t, JointVector::Zero(), s, &ws, &r), Status::kInvalidArgument);
-  EXPECT_EQ(solveIk(c, t, JointVector::Zero(), IkSettings{}, nullptr, &r), Status::kInvalidArgument);
+  EXPECT_EQ(solveIk({c, t, JointVector::Zero()}, s, ws, r), Status::kInvalidArgument);
 }
 
 TEST(Ik, NoHeapAllocation) {
@@ -152,12 +150,12 @@ TEST(Ik, NoHeapAllocation) {
   const Chain c = test::buildChain(generated::kPelvisToRightWrist);
   std::mt19937_64 rng = test::seededRng(13, "Ik.NoHeapAllocation");
   IkTarget t;
-  ASSERT_EQ(c.forward(test::randomConfig(c, rng), &t.T_base_tip), Status::kOk);
+  ASSERT_EQ(c.forward(test::randomConfig(c, rng), t.T_base_tip), Status::kOk);
   IkSettings s;
   IkWorkspace ws;
   IkResult r;
   ::namo::test::AllocationCounter counter;
-  EXPECT_EQ(solveIk(c, t, test::midConfig(c), s, &ws, &r), Status::kOk);
+  EXPECT_EQ(solveIk({c, t, test::midConfig(c)}, s, ws, r), Status::kOk);
   EXPECT_EQ(counter.count(), 0u);
 }
 

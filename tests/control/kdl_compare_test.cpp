@@ -76,7 +76,7 @@ Worst compare(const Chain& ours, const KDL::Chain& kdl, std::mt19937_64& rng, in
     EXPECT_GE(jac.JntToJac(q, Jk), 0);
     Pose3 T;
     Jacobian J;
-    EXPECT_EQ(ours.jacobian(qo, &T, &J), common::Status::kOk);
+    EXPECT_EQ(ours.jacobian(qo, T, J), common::Status::kOk);
     for (int r = 0; r < 3; ++r) {
       w.position = std::max(w.position, std::fabs(T.p(r) - F.p(r)));
       for (int c = 0; c < 3; ++c) w.rotation = std::max(w.rotation, std::fabs(T.R(r, c) - F.M(r, c)));
@@ -130,7 +130,7 @@ TEST(KdlCompare, ReversedChainMatchesComposedKdlChains) {
     ASSERT_GE(fkL.JntToCart(ql, Fl), 0);
     const KDL::Frame F = Fr.Inverse() * Fl;
     Pose3 T;
-    ASSERT_EQ(ours.forward(qe, &T), common::Status::kOk);
+    ASSERT_EQ(ours.forward(qe, T), common::Status::kOk);
     for (int r = 0; r < 3; ++r) {
       worst = std::max(worst, std::fabs(T.p(r) - F.p(r)));
       for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(T.R(r, c) - F.M(r, c)));

@@ -39,7 +39,7 @@ TEST(Kinematics, ZeroConfigurationMatchesTheUrdfOffsets) {
   // forearm (-.004,0,-.239) (sub-1e-15 terms aside).
   const Chain r = buildChain(generated::kPelvisToRightWrist);
   Pose3 T;
-  ASSERT_EQ(r.forward(JointVector::Zero(), &T), Status::kOk);
+  ASSERT_EQ(r.forward(JointVector::Zero(), T), Status::kOk);
   EXPECT_NEAR(T.p.x(), 0.0, 1e-12);
   EXPECT_NEAR(T.p.y(), -0.24, 1e-12);
   EXPECT_NEAR(T.p.z(), 0.192 + 0.33 - 0.305 - 0.239, 1e-12);
@@ -53,7 +53,7 @@ TEST(Kinematics, ElbowPitchRotatesTheForearmAboutY) {
   JointVector q = JointVector::Zero();
   q(3) = -common::kHalfPi;
   Pose3 T;
-  ASSERT_EQ(a.forward(q, &T), Status::kOk);
+  ASSERT_EQ(a.forward(q, T), Status::kOk);
   // Elbow at (0.004, -0.24, 0.33 - 0.305); forearm 0.239 along +x after the
   // rotation (R_y(-pi/2) maps -z to +x, -x to -z): the -0.004 x offset
   // now points down.
@@ -71,15 +71,15 @@ TEST(Kinematics, JacobianMatchesFiniteDifferences) {
       const JointVector q = test::randomConfig(c, rng);
       Pose3 T;
       Jacobian J;
-      ASSERT_EQ(c.jacobian(q, &T, &J), Status::kOk);
+      ASSERT_EQ(c.jacobian(q, T, J), Status::kOk);
       const double h = 1e-6;
       for (std::size_t i = 0; i < c.dof(); ++i) {
         JointVector qp = q, qm = q;
         qp(static_cast<Eigen::Index>(i)) += h;
         qm(static_cast<Eigen::Index>(i)) -= h;
         Pose3 Tp, Tm;
-        ASSERT_EQ(c.forward(qp, &Tp), Status::kOk);
-        ASSERT_EQ(c.forward(qm, &Tm), Status::kOk);
+        ASSERT_EQ(c.forward(qp, Tp), Status::kOk);
+        ASSERT_EQ(c.forward(qm, Tm), Status::kOk);
         const Eigen::Vector3d v = (Tp.p - Tm.p) / (2 * h);
         const Eigen::Vector3d w = rotationVector(Tp.R * Tm.R.transpose()) / (2 * h);
         for (int k = 0; k < 3; ++k) {
@@ -121,9 +121,9 @@ TEST(Kinematics, ReversedChainEqualsComposedForwardChains) {
     for (int i = 0; i < 4; ++i) qe(i) = qr(6 - i);      // R_ELBOW_P .. R_SHOULDER_P
     for (int i = 0; i < 4; ++i) qe(4 + i) = ql(3 + i);  // L_SHOULDER_P .. L_ELBOW_P
     Pose3 Tr, Tl, Te;
-    ASSERT_EQ(r.forward(qr, &Tr), Status::kOk);
-    ASSERT_EQ(l.forward(ql, &Tl), Status::kOk);
-    ASSERT_EQ(elbows.forward(qe, &Te), Status::kOk);
+    ASSERT_EQ(r.forward(qr, Tr), Status::kOk);
+    ASSERT_EQ(l.forward(ql, Tl), Status::kOk);
+    ASSERT_EQ(elbows.forward(qe, Te), Status::kOk);
     const Pose3 expected = Tr.inverse() * Tl;
     EXPECT_LT((expected.p - Te.p).norm(), 1e-12);
     EXPECT_LT((expected.R - Te.R).norm(), 1e-12);
@@ -142,7 +142,7 @@ TEST(Kinematics, RotationHelpersRoundTrip) {
     const Eigen::Vector3d rv = rotationVector(R);
     EXPECT_LT((rv - axis * angle).norm(), 1e-8) << angle;
     Eigen::Matrix3d back;
-    ASSERT_EQ(rotationFromQuaternion(quaternionWxyz(R), &back), Status::kOk);
+    ASSERT_EQ(rotationFromQuaternion(quaternionWxyz(R), back), Status::kOk);
     EXPECT_LT((back - R).norm(), 1e-14);
   }
   // Exactly pi, exactly zero.
@@ -152,7 +152,7 @@ TEST(Kinematics, RotationHelpersRoundTrip) {
   EXPECT_LT((rpy - rotationAboutAxis(Eigen::Vector3d::UnitZ(), 0.3) * rotationAboutAxis(Eigen::Vector3d::UnitY(), 0.2) *
                        rotationAboutAxis(Eigen::Vector3d::UnitX(), 0.1)).norm(), 1e-15);
   Eigen::Matrix3d R;
-  EXPECT_EQ(rotationFromQuaternion(Eigen::Vector4d::Zero(), &R), Status::kInvalidArgument);
+  EXPECT_EQ(rotationFromQuaternion(Eigen::Vector4d::Zero(), R), Status::kInvalidArgument);
 }
 
 TEST(Kinematics, BadInputGivesStatus) {
@@ -161,27 +161,27 @@ TEST(Kinematics, BadInputGivesStatus) {
   q(2) = std::numeric_limits<double>::quiet_NaN();
   Pose3 T;
   Jacobian J;
-  EXPECT_EQ(c.forward(q, &T), Status::kInvalidArgument);
-  EXPECT_EQ(c.jacobian(q, &T, &J), Status::kInvalidArgument);
+  EXPECT_EQ(c.forward(q, T), Status::kInvalidArgument);
+  EXPECT_EQ(c.jacobian(q, T, J), Status::kInvalidArgument);
   EXPECT_FALSE(c.withinLimits(q));
   q = JointVector::Zero();
   q(8) = std::numeric_limits<double>::quiet_NaN();  // unused entry: ignored
-  EXPECT_EQ(c.forward(q, &T), Status::kOk);
+  EXPECT_EQ(c.forward(q, T), Status::kOk);
 
   ChainSpec bad = generated::kWaistToRightWrist;
   bad.segments[1].axis[0] = bad.segments[1].axis[1] = bad.segments[1].axis[2] = 0.0;
   Chain out;
-  EXPECT_EQ(Chain::build(bad, &out), Status::kDegenerate);
+  EXPECT_EQ(Chain::build(bad, out), Status::kDegenerate);
   bad = generated::kWaistToRightWrist;
   bad.segments[0].xyz_m[1] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(Chain::build(bad, &out), Status::kInvalidArgument);
+  EXPECT_EQ(Chain::build(bad, out), Status::kInvalidArgument);
   bad = generated::kWaistToRightWrist;
   bad.segments[0].lower = 1.0;
   bad.segments[0].upper = -1.0;
-  EXPECT_EQ(Chain::build(bad, &out), Status::kInvalidArgument);
+  EXPECT_EQ(Chain::build(bad, out), Status::kInvalidArgument);
   bad = generated::kWaistToRightWrist;
   bad.segmentCount = limits::kMaxChainSegments + 1;
-  EXPECT_EQ(Chain::build(bad, &out), Status::kCapacityExceeded);
+  EXPECT_EQ(Chain::build(bad, out), Status::kCapacityExceeded);
   // More moving joints than kMaxChainDof.
   ChainSpec many;
   many.segmentCount = limits::kMaxChainDof + 1;
@@ -190,7 +190,7 @@ TEST(Kinematics, BadInputGivesStatus) {
     many.segments[i].lower = -1.0;
     many.segments[i].upper = 1.0;
   }
-  EXPECT_EQ(Chain::build(many, &out), Status::kCapacityExceeded);
+  EXPECT_EQ(Chain::build(many, out), Status::kCapacityExceeded);
 }
 
 TEST(Kinematics, PrismaticAndGeneralAxes) {
@@ -207,7 +207,7 @@ TEST(Kinematics, PrismaticAndGeneralAxes) {
   q(0) = 0.7;
   q(1) = 0.25;
   Pose3 T;
-  ASSERT_EQ(c.forward(q, &T), Status::kOk);
+  ASSERT_EQ(c.forward(q, T), Status::kOk);
   const Eigen::Matrix3d R0 = rotationAboutAxis(Eigen::Vector3d(0.0, 0.6, 0.8), 0.7);
   const Eigen::Matrix3d R1 = rotationFromRpy(0.3, 0.0, 0.0);
   const Eigen::Vector3d p = Eigen::Vector3d(0.1, 0, 0) + R0 * (Eigen::Vector3d(0, 0, 0.2) + R1 * Eigen::Vector3d(0.25, 0, 0));
@@ -223,9 +223,9 @@ TEST(Kinematics, NoHeapAllocation) {
   Jacobian J;
   ::namo::test::AllocationCounter counter;
   Chain built;
-  EXPECT_EQ(Chain::build(generated::kPelvisToLeftWrist, &built), Status::kOk);
-  EXPECT_EQ(c.forward(q, &T), Status::kOk);
-  EXPECT_EQ(c.jacobian(q, &T, &J), Status::kOk);
+  EXPECT_EQ(Chain::build(generated::kPelvisToLeftWrist, built), Status::kOk);
+  EXPECT_EQ(c.forward(q, T), Status::kOk);
+  EXPECT_EQ(c.jacobian(q, T, J), Status::kOk);
   EXPECT_EQ(counter.count(), 0u);
 }
 

@@ -15,7 +15,7 @@ namespace namo::control::test {
 
 inline Chain buildChain(const ChainSpec& spec) {
   Chain c;
-  EXPECT_EQ(Chain::build(spec, &c), common::Status::kOk) << spec.name;
+  EXPECT_EQ(Chain::build(spec, c), common::Status::kOk) << spec.name;
   return c;
 }
 

@@ -16,7 +16,7 @@ TEST(TorsoPositioning, FinalPosePutsTheContactAtTheRegionCentre) {
   const Vec2 contact{2.0, 1.0};
   const Vec2 dir{0.0, 3.0};  // approach along +y
   TorsoPlacement p;
-  ASSERT_EQ(planTorsoPlacement(contact, dir, s, &p), Status::kOk);
+  ASSERT_EQ(planTorsoPlacement({contact, dir}, s, p), Status::kOk);
   EXPECT_NEAR(p.T_world_final.yaw, common::kHalfPi, 1e-15);
   const Vec2 inTorso = p.T_world_final.inverse().apply(contact);
   EXPECT_NEAR(inTorso.x, s.region.centre().x, 1e-12);
@@ -34,14 +34,16 @@ TEST(TorsoPositioning, SecondStepCorrectsTheReachedPose) {
   const Vec2 contact{1.0, -0.5};
   const Vec2 dir{1.0, 0.0};
   TorsoPlacement p;
-  ASSERT_EQ(planTorsoPlacement(contact, dir, s, &p), Status::kOk);
+  ASSERT_EQ(planTorsoPlacement({contact, dir}, s, p), Status::kOk);
   // Walking error on step 1: 4 cm short, 3 cm left, 0.02 rad heading.
   Pose2 reached = p.T_world_approach;
   reached.x -= 0.04;
   reached.y += 0.03;
   reached.yaw += 0.02;
-  Pose2 final, step;
-  ASSERT_EQ(secondStep(reached, contact, dir, s, &final, &step), Status::kOk);
+  SecondStep second;
+  ASSERT_EQ(planSecondStep({reached, contact, dir}, s, second), Status::kOk);
+  const Pose2& final = second.T_world_final;
+  const Pose2& step = second.T_torso_step;
   EXPECT_TRUE(contactInRegion(final, contact, s.region));
   EXPECT_EQ(final.yaw, reached.yaw);  // within tolerance: heading kept
   const Vec2 c = final.inverse().apply(contact);
@@ -55,7 +57,7 @@ TEST(TorsoPositioning, SecondStepCorrectsTheReachedPose) {
   EXPECT_NEAR(step.x, s.standoff_m + 0.04, 0.01);
   // A larger heading error is corrected.
   reached.yaw = 0.3;
-  ASSERT_EQ(secondStep(reached, contact, dir, s, &final, &step), Status::kOk);
+  ASSERT_EQ(planSecondStep({reached, contact, dir}, s, second), Status::kOk);
   EXPECT_NEAR(final.yaw, 0.0, 1e-15);
   EXPECT_TRUE(contactInRegion(final, contact, s.region));
 }
@@ -63,11 +65,11 @@ TEST(TorsoPositioning, SecondStepCorrectsTheReachedPose) {
 TEST(TorsoPositioning, BadInput) {
   TorsoPositioningSettings s;
   TorsoPlacement p;
-  EXPECT_EQ(planTorsoPlacement({0, 0}, {0, 0}, s, &p), Status::kDegenerate);
-  EXPECT_EQ(planTorsoPlacement({NAN, 0}, {1, 0}, s, &p), Status::kInvalidArgument);
+  EXPECT_EQ(planTorsoPlacement({{0, 0}, {0, 0}}, s, p), Status::kDegenerate);
+  EXPECT_EQ(planTorsoPlacement({{NAN, 0}, {1, 0}}, s, p), Status::kInvalidArgument);
   s.region.xMin_m = 1.0;
   s.region.xMax_m = 0.0;
-  EXPECT_EQ(planTorsoPlacement({0, 0}, {1, 0}, s, &p), Status::kInvalidArgument);
+  EXPECT_EQ(planTorsoPlacement({{0, 0}, {1, 0}}, s, p), Status::kInvalidArgument);
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ std::vector<Case> makeCases(const Chain& c, bool warm, std::size_t n) {
     for (std::size_t i = 0; i < c.dof(); ++i) {
       q(static_cast<Eigen::Index>(i)) = std::uniform_real_distribution<double>(c.lower(i), c.upper(i))(rng);
     }
-    c.forwardUnchecked(q, &k.target.T_base_tip);
+    c.forwardUnchecked(q, k.target.T_base_tip);
     k.target.mode = IkMode::kPose;
     k.seed = JointVector::Zero();
     for (std::size_t i = 0; i < c.dof(); ++i) {
@@ -46,7 +46,7 @@ std::vector<Case> makeCases(const Chain& c, bool warm, std::size_t n) {
 
 void runIk(benchmark::State& state, const ChainSpec& spec, bool warm) {
   Chain c;
-  if (Chain::build(spec, &c) != namo::common::Status::kOk) {
+  if (Chain::build(spec, c) != namo::common::Status::kOk) {
     state.SkipWithError("chain build failed");
     return;
   }
@@ -59,7 +59,7 @@ void runIk(benchmark::State& state, const ChainSpec& spec, bool warm) {
   for (auto _ : state) {
     const Case& cs = cases[k];
     k = (k + 1) % cases.size();
-    const namo::common::Status st = solveIk(c, cs.target, cs.seed, settings, &ws, &r);
+    const namo::common::Status st = solveIk({c, cs.target, cs.seed}, settings, ws, r);
     benchmark::DoNotOptimize(r.q);
     iterations += r.iterations;
     ok += st == namo::common::Status::kOk ? 1 : 0;
@@ -80,12 +80,12 @@ BENCHMARK(BM_Ik10DofPoseWarmStart)->Unit(benchmark::kMicrosecond);
 
 void BM_Fk7Dof(benchmark::State& state) {
   Chain c;
-  (void)Chain::build(generated::kWaistToRightWrist, &c);
+  (void)Chain::build(generated::kWaistToRightWrist, c);
   JointVector q = JointVector::Constant(-0.3);
   Pose3 T;
   for (auto _ : state) {
     q(0) += 1e-9;
-    c.forwardUnchecked(q, &T);
+    c.forwardUnchecked(q, T);
     benchmark::DoNotOptimize(T);
   }
 }
@@ -93,13 +93,13 @@ BENCHMARK(BM_Fk7Dof)->Unit(benchmark::kNanosecond);
 
 void BM_Jacobian7Dof(benchmark::State& state) {
   Chain c;
-  (void)Chain::build(generated::kWaistToRightWrist, &c);
+  (void)Chain::build(generated::kWaistToRightWrist, c);
   JointVector q = JointVector::Constant(-0.3);
   Pose3 T;
   Jacobian J;
   for (auto _ : state) {
     q(0) += 1e-9;
-    c.jacobianUnchecked(q, &T, &J);
+    c.jacobianUnchecked(q, T, J);
     benchmark::DoNotOptimize(J);
   }
 }
@@ -109,9 +109,9 @@ BENCHMARK(BM_Jacobian7Dof)->Unit(benchmark::kNanosecond);
 // balancer pitch/roll: one tick = right arm + torso pitch, then left arm.
 void BM_FixedHandsWalkingTick(benchmark::State& state) {
   Chain right, waist, left;
-  (void)Chain::build(generated::kPelvisToRightWrist, &right);
-  (void)Chain::build(generated::kPelvisToWaist, &waist);
-  (void)Chain::build(generated::kWaistToLeftWrist, &left);
+  (void)Chain::build(generated::kPelvisToRightWrist, right);
+  (void)Chain::build(generated::kPelvisToWaist, waist);
+  (void)Chain::build(generated::kWaistToLeftWrist, left);
   JointVector qr = JointVector::Zero(), ql = JointVector::Zero();
   qr(1) = 0.05;
   qr(3) = -0.6;
@@ -121,9 +121,9 @@ void BM_FixedHandsWalkingTick(benchmark::State& state) {
   ql(1) = 0.15;
   ql(3) = -1.2;
   Pose3 T_pr, T_pw, T_wl;
-  right.forwardUnchecked(qr, &T_pr);
-  waist.forwardUnchecked(qr, &T_pw);
-  left.forwardUnchecked(ql, &T_wl);
+  right.forwardUnchecked(qr, T_pr);
+  waist.forwardUnchecked(qr, T_pw);
+  left.forwardUnchecked(ql, T_wl);
   FixedHandsController c;
   if (c.init(right, waist, left, qr, ql, FixedHandsSettings{}) != namo::common::Status::kOk) {
     state.SkipWithError("init failed");
@@ -143,7 +143,7 @@ void BM_FixedHandsWalkingTick(benchmark::State& state) {
     g.T_world_left = T_pw * T_wl;
     g.T_world_right.p += Eigen::Vector3d(0.1 * t, 0.0, 0.8);
     g.T_world_left.p += Eigen::Vector3d(0.1 * t, 0.0, 0.8);
-    ok += c.tick(T_world_pelvis, g, &ws, &out) == namo::common::Status::kOk ? 1 : 0;
+    ok += c.tick(T_world_pelvis, g, ws, out) == namo::common::Status::kOk ? 1 : 0;
     iterations += out.iterations;
     benchmark::DoNotOptimize(out);
     ++tick;
