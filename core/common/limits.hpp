@@ -163,6 +163,24 @@ inline constexpr std::size_t kMaxChainDof = 12;
 // Knots of one cubic spline: a grasp or hand path has a handful of via
 // points; 32 knots of 12 joints are 6 KiB of values and second derivatives.
 inline constexpr std::size_t kMaxSplineKnots = 32;
+// Links of the whole-robot model (RobotModel): JVRC-1 has 60, of which 15
+// are massless sensor or virtual frames; 64 leaves a few for tools. The model
+// keeps 72 B per link (4.5 KiB); one set of link poses (LinkPoses) is 96 B
+// per link, 6 KiB.
+inline constexpr std::size_t kMaxModelLinks = 64;
+// Joints of the model: a URDF tree has one joint per link but the root.
+inline constexpr std::size_t kMaxModelJoints = kMaxModelLinks - 1;
+// Moving joints of the model, i.e. the length of a whole-robot joint vector
+// (ModelJointVector, 384 B) and of the port's joint command: JVRC-1 has 44
+// (12 legs, 3 waist, 3 neck, 14 arms, 12 fingers); 48 leaves room for a few
+// more without a second vector size.
+inline constexpr std::size_t kMaxModelDof = 48;
+// Joint origins with a rotation (URDF rpy not zero), kept apart so the other
+// links store no 3 x 3 matrix: JVRC-1 has 4 (cameras and range finder).
+inline constexpr std::size_t kMaxModelRotatedOrigins = 16;
+// Point masses added to the whole-body COM (PointLoads, 40 B each): a carried
+// object split between the two hands is 2; 4 leaves room for tools.
+inline constexpr std::size_t kMaxPointLoads = 4;
 
 // --- exec ------------------------------------------------------------------
 

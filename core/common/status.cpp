@@ -18,6 +18,7 @@ const char* toString(Status status) {
     case Status::kNotSeen: return "not_seen";
     case Status::kCollision: return "collision";
     case Status::kInternal: return "internal";
+    case Status::kJointLimit: return "joint_limit";
   }
   return "unknown";
 }

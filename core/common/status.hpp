@@ -22,7 +22,10 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kNotSeen = 11,          // perception: object not observed in this frame
   kCollision = 12,        // a motion or placement collides
   kInternal = 13,         // an invariant broke (also reported via the assert hook)
+  kJointLimit = 14,       // the answer needs a joint beyond its limit
 };
+// The highest value above (toString names every one up to it).
+inline constexpr Status kLastStatus = Status::kJointLimit;
 
 // Short, stable snake_case name, e.g. "capacity_exceeded"; never null.
 [[nodiscard]] const char* toString(Status status);

@@ -1,7 +1,9 @@
-# namo_control: whole-body control (kinematics, IK, splines, grasping,
-# fixed-hand walking, compliance). Add sources to this list (one per line).
+# namo_control: whole-body control (kinematics, the robot model, IK, leg IK,
+# whole-body placement, splines, grasping, fixed-hand walking, compliance).
+# Add sources to this list (one per line).
 set(NAMO_CONTROL_SOURCES
   kinematics.cpp
+  robot_model.cpp
   ik.cpp
   compliance.cpp
   grasp.cpp

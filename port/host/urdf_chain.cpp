@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/common/limits.hpp"
+#include "port/host/obj_mesh.hpp"
 
 namespace namo::port::host {
 
@@ -50,6 +51,103 @@ std::string requiredAttribute(const std::string& source, const tinyxml2::XMLElem
   return v;
 }
 
+// xyz and rpy of an optional <origin> child.
+void parseOrigin(const std::string& source, const tinyxml2::XMLElement* parent, double xyz[3], double rpy[3],
+                 const std::string& where) {
+  const auto* o = parent->FirstChildElement("origin");
+  if (o == nullptr) return;
+  if (const char* v = o->Attribute("xyz")) parseTriple(source, v, xyz, where + " origin xyz");
+  if (const char* v = o->Attribute("rpy")) parseTriple(source, v, rpy, where + " origin rpy");
+}
+
+double optionalNumber(const std::string& source, const tinyxml2::XMLElement* e, const char* name, double fallback,
+                      const std::string& where) {
+  const char* v = e->Attribute(name);
+  return v == nullptr ? fallback : parseDouble(source, v, where + " " + name);
+}
+
+UrdfInertial parseInertial(const std::string& source, const tinyxml2::XMLElement* link, const std::string& where) {
+  UrdfInertial in;
+  const auto* e = link->FirstChildElement("inertial");
+  if (e == nullptr) return in;
+  parseOrigin(source, e, in.xyz_m, in.rpy_rad, where + " inertial");
+  const auto* mass = e->FirstChildElement("mass");
+  if (mass == nullptr) fail(source, where + " <inertial> needs <mass>");
+  in.mass_kg = parseDouble(source, requiredAttribute(source, mass, "value", where + " <mass>").c_str(),
+                           where + " mass");
+  if (in.mass_kg < 0.0) fail(source, where + " has a negative mass");
+  const auto* inertia = e->FirstChildElement("inertia");
+  if (inertia == nullptr) fail(source, where + " <inertial> needs <inertia>");
+  const char* names[6] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
+  for (int k = 0; k < 6; ++k) {
+    in.inertia_kg_m2[k] = parseDouble(
+        source, requiredAttribute(source, inertia, names[k], where + " <inertia>").c_str(), where + " " + names[k]);
+  }
+  return in;
+}
+
+std::vector<UrdfGeometry> parseGeometries(const std::string& source, const tinyxml2::XMLElement* link,
+                                          const char* element, const std::string& where) {
+  std::vector<UrdfGeometry> out;
+  for (const auto* e = link->FirstChildElement(element); e; e = e->NextSiblingElement(element)) {
+    UrdfGeometry g;
+    parseOrigin(source, e, g.xyz_m, g.rpy_rad, where + " <" + element + ">");
+    if (const auto* geometry = e->FirstChildElement("geometry")) {
+      if (const auto* mesh = geometry->FirstChildElement("mesh")) {
+        g.mesh = requiredAttribute(source, mesh, "filename", where + " <mesh>");
+      }
+    }
+    out.push_back(g);
+  }
+  return out;
+}
+
+UrdfLink parseLink(const std::string& source, const tinyxml2::XMLElement* l) {
+  UrdfLink link;
+  link.name = requiredAttribute(source, l, "name", "<link>");
+  const std::string where = "link '" + link.name + "'";
+  link.inertial = parseInertial(source, l, where);
+  link.visuals = parseGeometries(source, l, "visual", where);
+  link.collisions = parseGeometries(source, l, "collision", where);
+  return link;
+}
+
+UrdfJoint parseJoint(const std::string& source, const tinyxml2::XMLElement* j) {
+  UrdfJoint joint;
+  joint.name = requiredAttribute(source, j, "name", "<joint>");
+  const std::string where = "joint '" + joint.name + "'";
+  joint.type = requiredAttribute(source, j, "type", where);
+  const auto* parent = j->FirstChildElement("parent");
+  const auto* child = j->FirstChildElement("child");
+  if (!parent || !child) fail(source, where + " needs <parent> and <child>");
+  joint.parent = requiredAttribute(source, parent, "link", where + " <parent>");
+  joint.child = requiredAttribute(source, child, "link", where + " <child>");
+  parseOrigin(source, j, joint.xyz_m, joint.rpy_rad, where);
+  if (const auto* a = j->FirstChildElement("axis")) {
+    if (const char* xyz = a->Attribute("xyz")) parseTriple(source, xyz, joint.axis, where + " axis");
+  }
+  const auto* limit = j->FirstChildElement("limit");
+  if (joint.type == "revolute" || joint.type == "prismatic") {
+    if (limit == nullptr) fail(source, where + " (" + joint.type + ") needs <limit>");
+    joint.lower = optionalNumber(source, limit, "lower", 0.0, where);
+    joint.upper = optionalNumber(source, limit, "upper", 0.0, where);
+    if (joint.lower > joint.upper) fail(source, where + " has lower > upper");
+  } else if (joint.type == "continuous") {
+    joint.lower = -control::kUnlimited;
+    joint.upper = control::kUnlimited;
+  }
+  if (limit != nullptr) {
+    joint.velocity = optionalNumber(source, limit, "velocity", 0.0, where);
+    joint.effort = optionalNumber(source, limit, "effort", 0.0, where);
+  }
+  if (const auto* m = j->FirstChildElement("mimic")) {
+    joint.mimicJoint = requiredAttribute(source, m, "joint", where + " <mimic>");
+    joint.mimicMultiplier = optionalNumber(source, m, "multiplier", 1.0, where + " mimic");
+    joint.mimicOffset = optionalNumber(source, m, "offset", 0.0, where + " mimic");
+  }
+  return joint;
+}
+
 }  // namespace
 
 UrdfModel parseUrdfText(const std::string& xml, const std::string& source) {
@@ -62,39 +160,10 @@ UrdfModel parseUrdfText(const std::string& xml, const std::string& source) {
   UrdfModel model;
   model.robotName = robot->Attribute("name") ? robot->Attribute("name") : "";
   for (const auto* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
-    model.links.push_back(requiredAttribute(source, l, "name", "<link>"));
+    model.links.push_back(parseLink(source, l));
   }
   for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-    UrdfJoint joint;
-    joint.name = requiredAttribute(source, j, "name", "<joint>");
-    const std::string where = "joint '" + joint.name + "'";
-    joint.type = requiredAttribute(source, j, "type", where);
-    const auto* parent = j->FirstChildElement("parent");
-    const auto* child = j->FirstChildElement("child");
-    if (!parent || !child) fail(source, where + " needs <parent> and <child>");
-    joint.parent = requiredAttribute(source, parent, "link", where + " <parent>");
-    joint.child = requiredAttribute(source, child, "link", where + " <child>");
-    if (const auto* o = j->FirstChildElement("origin")) {
-      if (const char* xyz = o->Attribute("xyz")) parseTriple(source, xyz, joint.xyz_m, where + " origin xyz");
-      if (const char* rpy = o->Attribute("rpy")) parseTriple(source, rpy, joint.rpy_rad, where + " origin rpy");
-    }
-    if (const auto* a = j->FirstChildElement("axis")) {
-      if (const char* xyz = a->Attribute("xyz")) parseTriple(source, xyz, joint.axis, where + " axis");
-    }
-    const auto* limit = j->FirstChildElement("limit");
-    if (joint.type == "revolute" || joint.type == "prismatic") {
-      if (limit == nullptr) fail(source, where + " (" + joint.type + ") needs <limit>");
-      joint.lower = limit->Attribute("lower") ? parseDouble(source, limit->Attribute("lower"), where + " lower") : 0.0;
-      joint.upper = limit->Attribute("upper") ? parseDouble(source, limit->Attribute("upper"), where + " upper") : 0.0;
-      if (joint.lower > joint.upper) fail(source, where + " has lower > upper");
-    } else if (joint.type == "continuous") {
-      joint.lower = -control::kUnlimited;
-      joint.upper = control::kUnlimited;
-    }
-    if (limit != nullptr && limit->Attribute("velocity")) {
-      joint.velocity = parseDouble(source, limit->Attribute("velocity"), where + " velocity");
-    }
-    model.joints.push_back(joint);
+    model.joints.push_back(parseJoint(source, j));
   }
   return model;
 }
@@ -111,7 +180,7 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
                        const std::string& tipLink, const std::string& name) {
   const std::string source = model.robotName.empty() ? "urdf" : model.robotName;
   auto hasLink = [&](const std::string& l) {
-    return std::find(model.links.begin(), model.links.end(), l) != model.links.end();
+    return std::any_of(model.links.begin(), model.links.end(), [&](const UrdfLink& k) { return k.name == l; });
   };
   if (!hasLink(baseLink)) fail(source, "no link '" + baseLink + "'");
   if (!hasLink(tipLink)) fail(source, "no link '" + tipLink + "'");
@@ -276,6 +345,165 @@ std::string generateChainHeader(const std::vector<UrdfChain>& chains, const std:
     o << "    },\n};\n";
   }
   o << "\n}  // namespace namo::control::generated\n";
+  return o.str();
+}
+
+namespace {
+
+std::string fileStem(const std::string& path) {
+  const std::size_t slash = path.find_last_of("/\\:");
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.find_last_of('.');
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
+const UrdfLink& findUrdfLink(const UrdfModel& model, const std::string& name) {
+  for (const UrdfLink& l : model.links) {
+    if (l.name == name) return l;
+  }
+  fail(model.robotName.empty() ? "urdf" : model.robotName, "no link '" + name + "'");
+}
+
+// The <visual> or <collision> of `link` whose mesh has the stem of objPath.
+const UrdfGeometry& meshGeometry(const UrdfLink& link, const std::string& objPath) {
+  const std::string stem = fileStem(objPath);
+  for (const auto* list : {&link.visuals, &link.collisions}) {
+    for (const UrdfGeometry& g : *list) {
+      if (!g.mesh.empty() && fileStem(g.mesh) == stem) return g;
+    }
+  }
+  throw std::runtime_error(objPath + ": link '" + link.name + "' has no visual or collision mesh named '" + stem +
+                           ".*'");
+}
+
+}  // namespace
+
+UrdfSole measureSole(const UrdfModel& model, const std::string& ankleLink, const std::string& objPath) {
+  const UrdfLink& link = findUrdfLink(model, ankleLink);
+  const UrdfGeometry& g = meshGeometry(link, objPath);
+  const ObjMesh mesh = readObjFile(objPath);
+  if (mesh.vertices.empty()) throw std::runtime_error(objPath + ": no vertices");
+  const Eigen::Matrix3d R = control::rotationFromRpy(g.rpy_rad[0], g.rpy_rad[1], g.rpy_rad[2]);
+  const Eigen::Vector3d t(g.xyz_m[0], g.xyz_m[1], g.xyz_m[2]);
+  std::vector<Eigen::Vector3d> v;
+  double zMin = INFINITY;
+  for (const geometry::Vec3& p : mesh.vertices) {
+    v.push_back(R * Eigen::Vector3d(p.x, p.y, p.z) + t);
+    zMin = std::fmin(zMin, v.back().z());
+  }
+  UrdfSole sole;
+  sole.ankleLink = ankleLink;
+  sole.meshPath = objPath;
+  sole.xyz_m[2] = zMin;
+  sole.xMin_m = sole.yMin_m = INFINITY;
+  sole.xMax_m = sole.yMax_m = -INFINITY;
+  for (const Eigen::Vector3d& p : v) {
+    if (p.z() > zMin + 1e-6) continue;
+    ++sole.faceVertices;
+    sole.xMin_m = std::fmin(sole.xMin_m, p.x());
+    sole.xMax_m = std::fmax(sole.xMax_m, p.x());
+    sole.yMin_m = std::fmin(sole.yMin_m, p.y());
+    sole.yMax_m = std::fmax(sole.yMax_m, p.y());
+  }
+  return sole;
+}
+
+namespace {
+
+const char* jointTypeName(control::JointType t) {
+  return t == control::JointType::kRevolute    ? "JointType::kRevolute"
+         : t == control::JointType::kPrismatic ? "JointType::kPrismatic"
+                                               : "JointType::kFixed";
+}
+
+// Inertia about the COM in the link frame: R I R^T for an <inertial> origin
+// with rotation R (exactly the given numbers when rpy is zero).
+void linkInertia(const UrdfInertial& in, double out[6]) {
+  for (int k = 0; k < 6; ++k) out[k] = in.inertia_kg_m2[k];
+  if (in.rpy_rad[0] == 0.0 && in.rpy_rad[1] == 0.0 && in.rpy_rad[2] == 0.0) return;
+  const double* i = in.inertia_kg_m2;
+  Eigen::Matrix3d I;
+  I << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];
+  const Eigen::Matrix3d R = control::rotationFromRpy(in.rpy_rad[0], in.rpy_rad[1], in.rpy_rad[2]);
+  const Eigen::Matrix3d J = R * I * R.transpose();
+  const double rotated[6] = {J(0, 0), J(0, 1), J(0, 2), J(1, 1), J(1, 2), J(2, 2)};
+  for (int k = 0; k < 6; ++k) out[k] = rotated[k];
+}
+
+std::string soleInitializer(const UrdfSole& s) {
+  return "{.ankleLink = \"" + s.ankleLink + "\", .xyz_m = " + triple(s.xyz_m) + ",\n               .xMin_m = " +
+         num(s.xMin_m) + ", .xMax_m = " + num(s.xMax_m) + ",\n               .yMin_m = " + num(s.yMin_m) +
+         ", .yMax_m = " + num(s.yMax_m) + "}";
+}
+
+void writeModelLinks(std::ostringstream& o, const UrdfModel& model, const std::string& cppName) {
+  o << "\n// Links in URDF order: mass [kg], COM in the link frame [m], inertia about\n"
+    << "// the COM in link axes [kg m^2] (ixx ixy ixz iyy iyz izz).\n"
+    << "inline constexpr LinkSpec " << cppName << "Links[] = {\n";
+  for (const UrdfLink& l : model.links) {
+    double inertia[6];
+    linkInertia(l.inertial, inertia);
+    o << "    {.name = \"" << l.name << "\", .mass_kg = " << num(l.inertial.mass_kg)
+      << ", .com_m = " << triple(l.inertial.xyz_m) << ",\n     .inertia_kg_m2 = {" << num(inertia[0]);
+    for (int k = 1; k < 6; ++k) o << ", " << num(inertia[k]);
+    o << "}},\n";
+  }
+  o << "};\n";
+}
+
+void writeModelJoints(std::ostringstream& o, const UrdfModel& model, const std::string& cppName) {
+  o << "\n// Joints in URDF order (the model joint order is that of the moving ones).\n"
+    << "inline constexpr JointSpec " << cppName << "Joints[] = {\n";
+  for (const UrdfJoint& j : model.joints) {
+    const control::JointType t = jointType(j.type);
+    if (t == control::JointType::kFixed && j.type != "fixed") {
+      throw std::runtime_error("joint '" + j.name + "' has type '" + j.type + "', which the model cannot hold");
+    }
+    o << "    {.name = \"" << j.name << "\", .type = " << jointTypeName(t) << ", .parentLink = \"" << j.parent
+      << "\", .childLink = \"" << j.child << "\",\n"
+      << "     .xyz_m = " << triple(j.xyz_m) << ", .rpy_rad = " << triple(j.rpy_rad)
+      << ", .axis = " << triple(j.axis) << ",\n"
+      << "     .lower = " << num(j.lower) << ", .upper = " << num(j.upper) << ", .velocity = " << num(j.velocity)
+      << ", .effort = " << num(j.effort) << ",\n"
+      << "     .mimicJoint = \"" << j.mimicJoint << "\", .mimicMultiplier = " << num(j.mimicMultiplier)
+      << ", .mimicOffset = " << num(j.mimicOffset) << "},\n";
+  }
+  o << "};\n";
+}
+
+}  // namespace
+
+std::string generateModelHeader(const UrdfModel& model, const std::string& cppName, const UrdfSole& left,
+                                const UrdfSole& right, const std::string& urdfPath) {
+  std::size_t moving = 0;
+  for (const UrdfJoint& j : model.joints) moving += jointType(j.type) != control::JointType::kFixed ? 1 : 0;
+  std::ostringstream o;
+  o << "// GENERATED FILE: do not edit. Written by tools/urdf_chain_gen from\n"
+    << "//   " << urdfPath << "\n"
+    << "// (" << model.links.size() << " links, " << model.joints.size() << " joints, " << moving
+    << " of them moving) and the sole meshes\n"
+    << "//   left:  " << left.meshPath << " (" << left.faceVertices << " vertices on the sole face)\n"
+    << "//   right: " << right.meshPath << " (" << right.faceVertices << " vertices on the sole face)\n"
+    << "// Regenerate: cmake --build <build dir> --target regen_control_chains\n"
+    << "// The test control_generated_model_current fails when this file differs\n"
+    << "// from what the tool generates now.\n"
+    << "#pragma once\n\n"
+    << "#include \"core/control/robot_model_spec.hpp\"\n\n"
+    << "namespace namo::control::generated {\n";
+  writeModelLinks(o, model, cppName);
+  writeModelJoints(o, model, cppName);
+  o << "\n// Soles: origin under the ankle link origin on the lowest face of the\n"
+    << "// foot mesh, axes parallel to the ankle link; contact face in the sole frame.\n"
+    << "inline constexpr RobotModelSpec " << cppName << "Model = {\n"
+    << "    .name = \"" << model.robotName << "\",\n"
+    << "    .linkCount = " << model.links.size() << ",\n"
+    << "    .links = " << cppName << "Links,\n"
+    << "    .jointCount = " << model.joints.size() << ",\n"
+    << "    .joints = " << cppName << "Joints,\n"
+    << "    .soles = {" << soleInitializer(left) << ",\n"
+    << "              " << soleInitializer(right) << "},\n"
+    << "};\n\n"
+    << "}  // namespace namo::control::generated\n";
   return o.str();
 }
 

@@ -1,7 +1,7 @@
 // Host-side URDF reading (tinyxml2) and chain extraction between two links.
 // One implementation shared by tools/urdf_chain_gen (which writes the
-// constexpr chains of core/control/generated/) and the `namo fk` / `namo ik`
-// commands, which read a URDF at run time. Throws std::runtime_error with a
+// constexpr chains and the whole-robot model of core/control/generated/) and
+// the `namo fk` / `namo ik` commands, which read a URDF at run time. Throws std::runtime_error with a
 // message naming the file and element on malformed input.
 #pragma once
 
@@ -26,11 +26,39 @@ struct UrdfJoint {
   double lower = 0.0;
   double upper = 0.0;
   double velocity = 0.0;
+  double effort = 0.0;          // <limit effort>; 0 when not given
+  std::string mimicJoint;       // <mimic joint>; empty when none
+  double mimicMultiplier = 1.0;
+  double mimicOffset = 0.0;
+};
+
+// <inertial>: mass, and the inertia tensor about the COM in the frame
+// given by the origin (xyz = COM in the link frame).
+struct UrdfInertial {
+  double mass_kg = 0.0;
+  double xyz_m[3] = {0.0, 0.0, 0.0};
+  double rpy_rad[3] = {0.0, 0.0, 0.0};
+  double inertia_kg_m2[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};  // ixx ixy ixz iyy iyz izz
+};
+
+// A <visual> or <collision> element: its origin in the link frame and, for
+// mesh geometry, the file name as written (other shapes: empty).
+struct UrdfGeometry {
+  double xyz_m[3] = {0.0, 0.0, 0.0};
+  double rpy_rad[3] = {0.0, 0.0, 0.0};
+  std::string mesh;
+};
+
+struct UrdfLink {
+  std::string name;
+  UrdfInertial inertial;  // zero mass when the link has no <inertial>
+  std::vector<UrdfGeometry> visuals;
+  std::vector<UrdfGeometry> collisions;
 };
 
 struct UrdfModel {
   std::string robotName;
-  std::vector<std::string> links;
+  std::vector<UrdfLink> links;
   std::vector<UrdfJoint> joints;
 };
 
@@ -80,5 +108,34 @@ struct LoadedChain {
 [[nodiscard]] std::string generateChainHeader(const std::vector<UrdfChain>& chains,
                                               const std::string& urdfPath,
                                               const std::string& chainListPath);
+
+// A foot's sole, measured from the mesh of its ankle link: the OBJ's
+// vertices are put in the link frame with the origin of the link's <visual>
+// or <collision> whose mesh file has the same stem (e.g. R_ANKLE_P_S.dae in
+// the URDF for R_ANKLE_P_S.obj); the vertices within 1e-6 m of the lowest z
+// form the contact face. The sole origin is on that plane under the ankle
+// link origin, (0, 0, z_min); the face's bounding rectangle is given in the
+// sole frame. Throws when the link, a matching mesh or the file is missing.
+struct UrdfSole {
+  std::string ankleLink;
+  std::string meshPath;  // as given (written into the header comment)
+  double xyz_m[3] = {0.0, 0.0, 0.0};
+  double xMin_m = 0.0;
+  double xMax_m = 0.0;
+  double yMin_m = 0.0;
+  double yMax_m = 0.0;
+  std::size_t faceVertices = 0;
+};
+[[nodiscard]] UrdfSole measureSole(const UrdfModel& model, const std::string& ankleLink,
+                                   const std::string& objPath);
+
+// C++ source of the generated whole-robot header (core/control/
+// robot_model_spec.hpp types): every link and joint in URDF order and the
+// two soles, as constexpr <cppName>Links, <cppName>Joints and
+// <cppName>Model. Inertias given in a rotated <inertial> frame are rotated
+// into the link frame. Numbers as in generateChainHeader.
+[[nodiscard]] std::string generateModelHeader(const UrdfModel& model, const std::string& cppName,
+                                              const UrdfSole& left, const UrdfSole& right,
+                                              const std::string& urdfPath);
 
 }  // namespace namo::port::host

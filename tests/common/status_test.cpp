@@ -11,13 +11,16 @@ namespace {
 
 TEST(Status, EveryStatusHasADistinctName) {
   std::set<std::string> names;
-  for (int i = 0; i <= static_cast<int>(Status::kInternal); ++i) {
+  for (int i = 0; i <= static_cast<int>(kLastStatus); ++i) {
     const char* name = toString(static_cast<Status>(i));
     ASSERT_NE(name, nullptr);
     EXPECT_STRNE(name, "unknown") << i;
     names.insert(name);
   }
-  EXPECT_EQ(names.size(), static_cast<std::size_t>(Status::kInternal) + 1);
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(kLastStatus) + 1);
+  EXPECT_STREQ(toString(Status::kJointLimit), "joint_limit");
+  // One past the last is not a status: toString still gives a name.
+  EXPECT_STREQ(toString(static_cast<Status>(static_cast<int>(kLastStatus) + 1)), "unknown");
 }
 
 Status failIfNegative(int x) { return x < 0 ? Status::kInvalidArgument : Status::kOk; }

@@ -4,58 +4,22 @@
 // tinyxml2), walking from the tip link up to the base link.
 #include <gtest/gtest.h>
 
-#include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <kdl/frames.hpp>
 #include <kdl/jacobian.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include <cstdio>
-#include <vector>
 
+#include "tests/control/kdl_support.hpp"
 #include "tests/control/test_chains.hpp"
 
 namespace namo::control {
 namespace {
 
-constexpr const char* kUrdfPath = "data/robots/jvrc1/jvrc1.urdf";
+using test::kdlChain;
+using test::loadModel;
+
 constexpr int kConfigsPerChain = 10000;
-
-KDL::Frame toKdl(const urdf::Pose& p) {
-  return KDL::Frame(KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
-                    KDL::Vector(p.position.x, p.position.y, p.position.z));
-}
-
-// KDL chain base -> tip (tip must descend from base).
-KDL::Chain kdlChain(const urdf::ModelInterface& model, const std::string& base, const std::string& tip) {
-  std::vector<urdf::JointConstSharedPtr> joints;
-  for (urdf::LinkConstSharedPtr link = model.getLink(tip); link && link->name != base; link = link->getParent()) {
-    EXPECT_TRUE(link->parent_joint) << "no path from " << tip << " to " << base;
-    if (!link->parent_joint) break;
-    joints.push_back(link->parent_joint);
-  }
-  KDL::Chain chain;
-  for (auto it = joints.rbegin(); it != joints.rend(); ++it) {
-    const urdf::Joint& j = **it;
-    const KDL::Frame F = toKdl(j.parent_to_joint_origin_transform);
-    const KDL::Vector axis = F.M * KDL::Vector(j.axis.x, j.axis.y, j.axis.z);
-    KDL::Joint kj(j.name, KDL::Joint::None);
-    if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
-      kj = KDL::Joint(j.name, F.p, axis, KDL::Joint::RotAxis);
-    } else if (j.type == urdf::Joint::PRISMATIC) {
-      kj = KDL::Joint(j.name, F.p, axis, KDL::Joint::TransAxis);
-    }
-    chain.addSegment(KDL::Segment(j.child_link_name, kj, F));
-  }
-  return chain;
-}
-
-urdf::ModelInterfaceSharedPtr loadModel() {
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(kUrdfPath);
-  EXPECT_TRUE(model) << kUrdfPath;
-  return model;
-}
 
 struct Worst {
   double position = 0.0, rotation = 0.0, jacobian = 0.0;
