@@ -4,58 +4,22 @@
 // tinyxml2), walking from the tip link up to the base link.
 #include <gtest/gtest.h>
 
-#include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <kdl/frames.hpp>
 #include <kdl/jacobian.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include <cstdio>
-#include <vector>
 
+#include "tests/control/kdl_support.hpp"
 #include "tests/control/test_chains.hpp"
 
 namespace namo::control {
 namespace {
 
-constexpr const char* kUrdfPath = "data/robots/jvrc1/jvrc1.urdf";
+using test::kdlChain;
+using test::loadModel;
+
 constexpr int kConfigsPerChain = 10000;
-
-KDL::Frame toKdl(const urdf::Pose& p) {
-  return KDL::Frame(KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
-                    KDL::Vector(p.position.x, p.position.y, p.position.z));
-}
-
-// KDL chain base -> tip (tip must descend from base).
-KDL::Chain kdlChain(const urdf::ModelInterface& model, const std::string& base, const std::string& tip) {
-  std::vector<urdf::JointConstSharedPtr> joints;
-  for (urdf::LinkConstSharedPtr link = model.getLink(tip); link && link->name != base; link = link->getParent()) {
-    EXPECT_TRUE(link->parent_joint) << "no path from " << tip << " to " << base;
-    if (!link->parent_joint) break;
-    joints.push_back(link->parent_joint);
-  }
-  KDL::Chain chain;
-  for (auto it = joints.rbegin(); it != joints.rend(); ++it) {
-    const urdf::Joint& j = **it;
-    const KDL::Frame F = toKdl(j.parent_to_joint_origin_transform);
-    const KDL::Vector axis = F.M * KDL::Vector(j.axis.x, j.axis.y, j.axis.z);
-    KDL::Joint kj(j.name, KDL::Joint::None);
-    if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
-      kj = KDL::Joint(j.name, F.p, axis, KDL::Joint::RotAxis);
-    } else if (j.type == urdf::Joint::PRISMATIC) {
-      kj = KDL::Joint(j.name, F.p, axis, KDL::Joint::TransAxis);
-    }
-    chain.addSegment(KDL::Segment(j.child_link_name, kj, F));
-  }
-  return chain;
-}
-
-urdf::ModelInterfaceSharedPtr loadModel() {
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(kUrdfPath);
-  EXPECT_TRUE(model) << kUrdfPath;
-  return model;
-}
 
 struct Worst {
   double position = 0.0, rotation = 0.0, jacobian = 0.0;
@@ -76,7 +40,7 @@ Worst compare(const Chain& ours, const KDL::Chain& kdl, std::mt19937_64& rng, in
     EXPECT_GE(jac.JntToJac(q, Jk), 0);
     Pose3 T;
     Jacobian J;
-    EXPECT_EQ(ours.jacobian(qo, &T, &J), common::Status::kOk);
+    EXPECT_EQ(ours.jacobian(qo, T, J), common::Status::kOk);
     for (int r = 0; r < 3; ++r) {
       w.position = std::max(w.position, std::fabs(T.p(r) - F.p(r)));
       for (int c = 0; c < 3; ++c) w.rotation = std::max(w.rotation, std::fabs(T.R(r, c) - F.M(r, c)));
@@ -130,7 +94,7 @@ TEST(KdlCompare, ReversedChainMatchesComposedKdlChains) {
     ASSERT_GE(fkL.JntToCart(ql, Fl), 0);
     const KDL::Frame F = Fr.Inverse() * Fl;
     Pose3 T;
-    ASSERT_EQ(ours.forward(qe, &T), common::Status::kOk);
+    ASSERT_EQ(ours.forward(qe, T), common::Status::kOk);
     for (int r = 0; r < 3; ++r) {
       worst = std::max(worst, std::fabs(T.p(r) - F.p(r)));
       for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(T.R(r, c) - F.M(r, c)));
