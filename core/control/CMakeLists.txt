@@ -5,6 +5,7 @@ set(NAMO_CONTROL_SOURCES
   kinematics.cpp
   robot_model.cpp
   ik.cpp
+  leg_ik.cpp
   compliance.cpp
   grasp.cpp
   torso_positioning.cpp

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "core/control/generated/jvrc1_model.hpp"
+#include "tests/control/model_spec_copy.hpp"
 #include "tests/control/test_chains.hpp"
 #include "tests/support/alloc_counter.hpp"
 
@@ -192,108 +193,90 @@ TEST(RobotModel, LimitsHelpersAndBadPostures) {
   EXPECT_EQ(m.forwardKinematics(q, poses), Status::kInvalidArgument);
 }
 
-// A mutable copy of the JVRC-1 spec to break one thing at a time.
-struct SpecCopy {
-  LinkSpec links[limits::kMaxModelLinks + 1];
-  JointSpec joints[limits::kMaxModelLinks];
-  RobotModelSpec spec = generated::kJvrc1Model;
-  SpecCopy() {
-    std::copy(generated::kJvrc1Links, generated::kJvrc1Links + spec.linkCount, links);
-    std::copy(generated::kJvrc1Joints, generated::kJvrc1Joints + spec.jointCount, joints);
-    spec.links = links;
-    spec.joints = joints;
+// Builds the copy, and checks that a refused spec leaves the model empty.
+Status buildCopy(const test::SpecCopy& c) {
+  RobotModel m;
+  const Status st = RobotModel::build(c.spec, m);
+  if (st != Status::kOk) {
+    EXPECT_EQ(m.dof(), 0u);
+    EXPECT_EQ(m.linkCount(), 0u);
   }
-  JointSpec& joint(const char* name) {
-    for (std::size_t j = 0; j < spec.jointCount; ++j) {
-      if (std::strcmp(joints[j].name, name) == 0) return joints[j];
-    }
-    ADD_FAILURE() << name;
-    return joints[0];
-  }
-  Status build() {
-    RobotModel m;
-    const Status st = RobotModel::build(spec, m);
-    if (st != Status::kOk) {
-      EXPECT_EQ(m.dof(), 0u);
-      EXPECT_EQ(m.linkCount(), 0u);
-    }
-    return st;
-  }
-};
+  return st;
+}
 
 TEST(RobotModel, MalformedSpecsAreRefused) {
-  EXPECT_EQ(SpecCopy().build(), Status::kOk);
+  EXPECT_EQ(buildCopy(test::SpecCopy()), Status::kOk);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.links[5].name = c.links[4].name;  // duplicate link name
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.joint("R_KNEE").name = "R_HIP_P";  // duplicate joint name
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.joint("R_KNEE").parentLink = "nope";
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.joint("L_KNEE").childLink = "R_KNEE_S";  // R_KNEE_S gets a second parent
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.joint("R_HIP_P").parentLink = "R_KNEE_S";  // a loop: the right leg hangs from itself
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.joint("R_KNEE").xyz_m[2] = nan;
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     for (double& a : c.joint("R_KNEE").axis) a = 0.0;
-    EXPECT_EQ(c.build(), Status::kDegenerate);
+    EXPECT_EQ(buildCopy(c), Status::kDegenerate);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.joint("R_KNEE").lower = 3.0;  // above upper
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.links[3].mass_kg = -1.0;
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.links[3].inertia_kg_m2[4] = nan;
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.joint("R_UINDEX").mimicJoint = "waist";  // a fixed joint
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.spec.soles[1].ankleLink = "nope";
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.spec.jointCount -= 1;  // not a tree: a link without a joint
-    EXPECT_EQ(c.build(), Status::kInvalidArgument);
+    EXPECT_EQ(buildCopy(c), Status::kInvalidArgument);
   }
   {
-    SpecCopy c;
+    test::SpecCopy c;
     c.spec.linkCount = limits::kMaxModelLinks + 1;
     c.spec.jointCount = limits::kMaxModelLinks;
-    EXPECT_EQ(c.build(), Status::kCapacityExceeded);
+    EXPECT_EQ(buildCopy(c), Status::kCapacityExceeded);
   }
 }
 

@@ -4,6 +4,8 @@
 //   configurations; cold start (mid-range seed) and warm start (the answer
 //   perturbed by up to 0.05 rad, as in per-tick tracking).
 //   One control tick of two-handed fixed-hand walking (both arms re-solved).
+//   Leg IK per leg: sole targets from FK of random in-limit leg angles,
+//   solved from the nominal seed.
 // Counters: iters = mean IK iterations per solve, ok = success fraction.
 #include <benchmark/benchmark.h>
 
@@ -13,7 +15,9 @@
 #include "core/common/dmath.hpp"
 #include "core/control/fixed_hands.hpp"
 #include "core/control/generated/jvrc1_chains.hpp"
+#include "core/control/generated/jvrc1_model.hpp"
 #include "core/control/ik.hpp"
+#include "core/control/leg_ik.hpp"
 
 namespace {
 
@@ -152,6 +156,72 @@ void BM_FixedHandsWalkingTick(benchmark::State& state) {
   state.counters["ok"] = static_cast<double>(ok) / static_cast<double>(tick);
 }
 BENCHMARK(BM_FixedHandsWalkingTick)->Unit(benchmark::kMicrosecond);
+
+// The JVRC-1 model and its legs, built once for the model benchmarks.
+struct Jvrc1 {
+  RobotModel model;
+  LegModel legs;
+  bool ok = false;
+  Jvrc1() {
+    ok = RobotModel::build(generated::kJvrc1Model, model) == namo::common::Status::kOk &&
+         LegModel::build(model, "PELVIS_S", kJvrc1LegJoints, legs) == namo::common::Status::kOk;
+  }
+};
+const Jvrc1& jvrc1() {
+  static const Jvrc1 j;
+  return j;
+}
+
+void runLegIk(benchmark::State& state, namo::common::Side side) {
+  const Jvrc1& j = jvrc1();
+  if (!j.ok) {
+    state.SkipWithError("model build failed");
+    return;
+  }
+  const Chain& chain = j.legs.chain(side).chain;
+  std::mt19937_64 rng(2027);
+  std::vector<Pose3> targets(2000);
+  for (Pose3& t : targets) {
+    JointVector q = JointVector::Zero();
+    for (std::size_t i = 0; i < chain.dof(); ++i) {
+      q(static_cast<Eigen::Index>(i)) = std::uniform_real_distribution<double>(chain.lower(i), chain.upper(i))(rng);
+    }
+    t = j.legs.T_pelvis_sole(side, q);
+  }
+  const LegIkSettings settings;
+  LegIkWorkspace ws;
+  LegIkResult r;
+  std::size_t k = 0;
+  long solves = 0, ok = 0;
+  for (auto _ : state) {
+    ok += solveLegIk(LegIkInput{j.legs, side, targets[k]}, settings, ws, r) == namo::common::Status::kOk ? 1 : 0;
+    benchmark::DoNotOptimize(r.q);
+    k = (k + 1) % targets.size();
+    ++solves;
+  }
+  state.counters["ok"] = static_cast<double>(ok) / static_cast<double>(solves);
+}
+void BM_LegIkLeft(benchmark::State& s) { runLegIk(s, namo::common::Side::kLeft); }
+void BM_LegIkRight(benchmark::State& s) { runLegIk(s, namo::common::Side::kRight); }
+BENCHMARK(BM_LegIkLeft)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LegIkRight)->Unit(benchmark::kMicrosecond);
+
+// Whole-body FK (all 60 links) and COM of a random posture.
+void BM_WholeBodyFkAndCom(benchmark::State& state) {
+  const Jvrc1& j = jvrc1();
+  ModelJointVector q = ModelJointVector::Zero();
+  for (std::size_t i = 0; i < j.model.dof(); ++i) q(static_cast<Eigen::Index>(i)) = 0.5 * j.model.upper(i);
+  LinkPoses poses;
+  CenterOfMass com;
+  const PointLoads none;
+  for (auto _ : state) {
+    q(0) += 1e-9;
+    (void)j.model.forwardKinematics(q, poses);
+    (void)j.model.centerOfMass(poses, none, com);
+    benchmark::DoNotOptimize(com);
+  }
+}
+BENCHMARK(BM_WholeBodyFkAndCom)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
