@@ -6,6 +6,7 @@ set(NAMO_CONTROL_SOURCES
   robot_model.cpp
   ik.cpp
   leg_ik.cpp
+  whole_body.cpp
   compliance.cpp
   grasp.cpp
   torso_positioning.cpp

@@ -67,7 +67,7 @@ struct IkWorkspace {
 // (clamped to the limits first; held joints keep its value).
 struct IkInput {
   const Chain& chain;
-  IkTarget target;
+  IkTarget target = {};
   JointVector seed = JointVector::Zero();
 };
 

@@ -3,6 +3,7 @@ namo_add_test(control_test
   SOURCES kinematics_test.cpp ik_test.cpp spline_test.cpp compliance_test.cpp
           grasp_test.cpp torso_positioning_test.cpp fixed_hands_test.cpp
           determinism_test.cpp robot_model_test.cpp leg_ik_test.cpp
+          whole_body_test.cpp
   LIBS namo_control)
 
 if(NAMO_TARGET STREQUAL "host")

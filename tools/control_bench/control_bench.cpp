@@ -5,7 +5,11 @@
 //   perturbed by up to 0.05 rad, as in per-tick tracking).
 //   One control tick of two-handed fixed-hand walking (both arms re-solved).
 //   Leg IK per leg: sole targets from FK of random in-limit leg angles,
-//   solved from the nominal seed.
+//   solved from the nominal seed. Whole-body FK + COM of all 60 links.
+//   Whole-body placement per call: walking-like instants (feet 0.09-0.105 m
+//   off the mid-line, 0.2 m steps, pelvis 0.75-0.82 m, arms ready), cold
+//   (pelvis guessed under the COM) and warm (last tick's pelvis, the COM
+//   target 1 mm on); with 15 kg in the hands the pelvis is 0.71-0.78 m.
 // Counters: iters = mean IK iterations per solve, ok = success fraction.
 #include <benchmark/benchmark.h>
 
@@ -18,6 +22,7 @@
 #include "core/control/generated/jvrc1_model.hpp"
 #include "core/control/ik.hpp"
 #include "core/control/leg_ik.hpp"
+#include "core/control/whole_body.hpp"
 
 namespace {
 
@@ -222,6 +227,89 @@ void BM_WholeBodyFkAndCom(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WholeBodyFkAndCom)->Unit(benchmark::kMicrosecond);
+
+// Walking-like whole-body instants (as in tests/control/whole_body_test.cpp).
+std::vector<WholeBodyInput> wholeBodyCases(const Jvrc1& j, bool loaded, std::size_t n) {
+  std::mt19937_64 rng(loaded ? 31 : 30);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto flat = [](double x, double y, double yaw) {
+    Pose3 T;
+    T.R = rotationAboutAxis(Eigen::Vector3d::UnitZ(), yaw);
+    T.p = Eigen::Vector3d(x, y, 0.0);
+    return T;
+  };
+  auto set = [&](WholeBodyInput& in, const char* joint, double v) {
+    in.q(static_cast<Eigen::Index>(j.model.findJoint(joint).value())) = v;
+  };
+  std::vector<WholeBodyInput> cases;
+  for (std::size_t k = 0; k < n; ++k) {
+    WholeBodyInput in{j.model, j.legs};
+    const double yaw = namo::common::kPi * u(rng), stagger = 0.1 * u(rng);
+    const Pose3 mid = flat(2.0 * u(rng), 2.0 * u(rng), yaw);
+    in.T_world_sole[0] = mid * flat(stagger, 0.0975 + 0.0075 * u(rng), 0.05 * u(rng));
+    in.T_world_sole[1] = mid * flat(-stagger, -0.0975 - 0.0075 * u(rng), 0.05 * u(rng));
+    in.pelvisYaw_rad = yaw;
+    in.pelvisHeight_m = (loaded ? 0.745 : 0.785) + 0.035 * u(rng);
+    const double dx = 0.02 * u(rng), dy = 0.05 * u(rng);
+    in.com_world_m = mid.apply(Eigen::Vector3d(dx, dy, 0.0)).head<2>();
+    set(in, "R_SHOULDER_P", -0.6);
+    set(in, "R_SHOULDER_R", -0.15);
+    set(in, "R_ELBOW_P", -1.2);
+    set(in, "L_SHOULDER_P", -0.6);
+    set(in, "L_SHOULDER_R", 0.15);
+    set(in, "L_ELBOW_P", -1.2);
+    if (loaded) {
+      for (const char* wrist : {"r_wrist", "l_wrist"}) {
+        (void)in.loads.pushBack({j.model.findLink(wrist).value(), 7.5, Eigen::Vector3d(0.0, 0.0, -0.1)});
+      }
+    }
+    cases.push_back(in);
+  }
+  return cases;
+}
+
+void runWholeBody(benchmark::State& state, bool loaded, bool warm) {
+  const Jvrc1& j = jvrc1();
+  if (!j.ok) {
+    state.SkipWithError("model build failed");
+    return;
+  }
+  std::vector<WholeBodyInput> cases = wholeBodyCases(j, loaded, 500);
+  const WholeBodySettings settings;
+  WholeBodyWorkspace ws;
+  WholeBodyResult r;
+  if (warm) {
+    // Each case becomes the tick after its cold answer.
+    for (WholeBodyInput& in : cases) {
+      (void)solveWholeBody(in, settings, ws, r);
+      const Eigen::Vector2d move =
+          0.001 * Eigen::Vector2d(namo::common::dcos(in.pelvisYaw_rad), namo::common::dsin(in.pelvisYaw_rad));
+      in.com_world_m += move;
+      in.q = r.q;
+      in.usePelvisGuess = true;
+      in.pelvisGuess_world_m = r.T_world_pelvis.p.head<2>() + move;
+    }
+  }
+  std::size_t k = 0;
+  long solves = 0, ok = 0, iterations = 0;
+  for (auto _ : state) {
+    ok += solveWholeBody(cases[k], settings, ws, r) == namo::common::Status::kOk ? 1 : 0;
+    iterations += r.iterations;
+    benchmark::DoNotOptimize(r.q);
+    k = (k + 1) % cases.size();
+    ++solves;
+  }
+  state.counters["iters"] = static_cast<double>(iterations) / static_cast<double>(solves);
+  state.counters["ok"] = static_cast<double>(ok) / static_cast<double>(solves);
+}
+void BM_WholeBodyCold(benchmark::State& s) { runWholeBody(s, false, false); }
+void BM_WholeBodyWarm(benchmark::State& s) { runWholeBody(s, false, true); }
+void BM_WholeBodyCarrying15kgCold(benchmark::State& s) { runWholeBody(s, true, false); }
+void BM_WholeBodyCarrying15kgWarm(benchmark::State& s) { runWholeBody(s, true, true); }
+BENCHMARK(BM_WholeBodyCold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WholeBodyWarm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WholeBodyCarrying15kgCold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WholeBodyCarrying15kgWarm)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
