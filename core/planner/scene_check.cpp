@@ -25,6 +25,9 @@ const char* toString(SceneIssueKind kind) {
     case SceneIssueKind::kObjectsOverlap: return "objects overlap at the start";
     case SceneIssueKind::kRobotInsideObject: return "robot starts inside an object";
     case SceneIssueKind::kCapacity: return "capacity exceeded";
+    case SceneIssueKind::kReachBelowRadius: return "reach is below the robot radius";
+    case SceneIssueKind::kObjectOutsideBounds: return "object lies wholly outside the bounds";
+    case SceneIssueKind::kGoalBlocked: return "goal lies inside or against a static object";
   }
   return "unknown";
 }
@@ -77,6 +80,32 @@ geometry::Box2 boxOf(const common::VectorBase<Vec2>& poly) {
   return box;
 }
 
+// Distance [m] from p to the nearest edge of the bounds (negative outside).
+double distanceToBoundsEdges(const geometry::Box2& b, Vec2 p) {
+  double d = p.x - b.min.x;
+  if (b.max.x - p.x < d) d = b.max.x - p.x;
+  if (p.y - b.min.y < d) d = p.y - b.min.y;
+  if (b.max.y - p.y < d) d = b.max.y - p.y;
+  return d;
+}
+
+// Area [m^2] of a ccw convex hull inside the bounds.
+Status areaInsideBounds(const common::VectorBase<Vec2>& hull, const geometry::Box2& b, SceneCheckWorkspace& ws,
+                        double* area) {
+  common::FixedVector<Vec2, 4> box;
+  (void)box.pushBack(b.min);
+  (void)box.pushBack({b.max.x, b.min.y});
+  (void)box.pushBack(b.max);
+  (void)box.pushBack({b.min.x, b.max.y});
+  return detail::convexIntersectionArea(hull, box, ws.clipA, ws.clipB, area);
+}
+
+#define NAMO_TRY_SCENE(expr, object)                                                          \
+  do {                                                                                        \
+    const Status s_ = (expr);                                                                 \
+    if (s_ != Status::kOk) return issue(s_, SceneIssueKind::kCapacity, "objects[].footprint", (object)); \
+  } while (0)
+
 #define NAMO_SCENE_NUMBER(expr, field, limit, object, vertex)                          \
   do {                                                                                 \
     const double v_ = (expr);                                                          \
@@ -85,16 +114,14 @@ geometry::Box2 boxOf(const common::VectorBase<Vec2>& poly) {
       return issue(Status::kInvalidArgument, k_, (field), (object), (vertex), v_);     \
   } while (0)
 
-}  // namespace
-
-SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
+// Names, capacities and the scene-wide numbers: every later test assumes
+// finite, moderate values.
+SceneIssue checkHeader(const Scene& scene, const SceneCheckSettings& settings) {
   const double lim = settings.maxCoordinate;
   if (!nameOk(scene.name)) return issue(Status::kInvalidArgument, SceneIssueKind::kEmptyId, "name");
   if (scene.objects.size() > limits::kMaxObjects) {
     return issue(Status::kCapacityExceeded, SceneIssueKind::kCapacity, "objects");
   }
-
-  // Numbers first: every later test assumes finite, moderate values.
   NAMO_SCENE_NUMBER(scene.bounds.min.x, "bounds[0]", lim, -1, -1);
   NAMO_SCENE_NUMBER(scene.bounds.min.y, "bounds[1]", lim, -1, -1);
   NAMO_SCENE_NUMBER(scene.bounds.max.x, "bounds[2]", lim, -1, -1);
@@ -116,6 +143,12 @@ SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCh
     return issue(Status::kInvalidArgument, SceneIssueKind::kOutOfRange, "robot.reach", -1, -1,
                  scene.robot.reach);
   }
+  // A grasp point lies on an object's outline, which the torso keeps about
+  // its radius away from: a shorter reach can never grasp anything.
+  if (scene.robot.reach < scene.robot.radius) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kReachBelowRadius, "robot.reach", -1, -1,
+                 scene.robot.reach);
+  }
   if (scene.goalTolerance < 0.0) {
     return issue(Status::kInvalidArgument, SceneIssueKind::kOutOfRange, "goal_tolerance", -1, -1,
                  scene.goalTolerance);
@@ -123,66 +156,85 @@ SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCh
   if (!(scene.bounds.min.x < scene.bounds.max.x) || !(scene.bounds.min.y < scene.bounds.max.y)) {
     return issue(Status::kInvalidArgument, SceneIssueKind::kBadBounds, "bounds");
   }
+  return SceneIssue{};
+}
 
-  const std::int32_t n = static_cast<std::int32_t>(scene.objects.size());
-  for (std::int32_t i = 0; i < n; ++i) {
-    const SceneObject& o = scene.objects[static_cast<std::size_t>(i)];
-    if (!nameOk(o.id)) return issue(Status::kInvalidArgument, SceneIssueKind::kEmptyId, "objects[].id", i);
-    for (std::int32_t j = 0; j < i; ++j) {
-      if (sameName(o.id, scene.objects[static_cast<std::size_t>(j)].id)) {
-        SceneIssue r = issue(Status::kInvalidArgument, SceneIssueKind::kDuplicateId, "objects[].id", i);
-        r.other = j;
-        return r;
-      }
-    }
-    if (o.footprint.size() > limits::kMaxFootprintVertices) {
-      return issue(Status::kCapacityExceeded, SceneIssueKind::kCapacity, "objects[].footprint", i);
-    }
-    if (o.footprint.size() < 3) {
-      return issue(Status::kInvalidArgument, SceneIssueKind::kTooFewVertices, "objects[].footprint", i, -1,
-                   static_cast<double>(o.footprint.size()));
-    }
-    for (std::size_t k = 0; k < o.footprint.size(); ++k) {
-      const auto vk = static_cast<std::int32_t>(k);
-      NAMO_SCENE_NUMBER(o.footprint[k].x, "objects[].footprint", lim, i, vk);
-      NAMO_SCENE_NUMBER(o.footprint[k].y, "objects[].footprint", lim, i, vk);
-    }
-    NAMO_SCENE_NUMBER(o.zMin, "objects[].height", lim, i, 0);
-    NAMO_SCENE_NUMBER(o.zMax, "objects[].height", lim, i, 1);
-    if (o.zMin > o.zMax) return issue(Status::kInvalidArgument, SceneIssueKind::kBadHeight, "objects[].height", i);
-    NAMO_SCENE_NUMBER(o.mass, "objects[].mass", 1.0e6, i, -1);
-    if (o.mass < 0.0) {
-      return issue(Status::kInvalidArgument, SceneIssueKind::kOutOfRange, "objects[].mass", i, -1, o.mass);
-    }
-    const Status hs = detail::convexHull(o.footprint.data(), o.footprint.size(), ws.hulls[i]);
-    if (hs == Status::kDegenerate) {
-      return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i);
-    }
-    if (hs == Status::kInvalidArgument) {
-      return issue(hs, SceneIssueKind::kNonFinite, "objects[].footprint", i);
-    }
-    if (hs != Status::kOk) return issue(hs, SceneIssueKind::kCapacity, "objects[].footprint", i);
-    const double area = detail::signedArea(ws.hulls[i]);
-    if (!(area >= settings.minFootprintArea)) {
-      return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i, -1, area);
+// Object i on its own: id, numbers, hull (into ws.hulls[i]), inside the bounds.
+SceneIssue checkObject(const Scene& scene, std::int32_t i, SceneCheckWorkspace& ws,
+                       const SceneCheckSettings& settings) {
+  const double lim = settings.maxCoordinate;
+  const SceneObject& o = scene.objects[static_cast<std::size_t>(i)];
+  if (!nameOk(o.id)) return issue(Status::kInvalidArgument, SceneIssueKind::kEmptyId, "objects[].id", i);
+  for (std::int32_t j = 0; j < i; ++j) {
+    if (sameName(o.id, scene.objects[static_cast<std::size_t>(j)].id)) {
+      SceneIssue r = issue(Status::kInvalidArgument, SceneIssueKind::kDuplicateId, "objects[].id", i);
+      r.other = j;
+      return r;
     }
   }
+  if (o.footprint.size() > limits::kMaxFootprintVertices) {
+    return issue(Status::kCapacityExceeded, SceneIssueKind::kCapacity, "objects[].footprint", i);
+  }
+  if (o.footprint.size() < 3) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kTooFewVertices, "objects[].footprint", i, -1,
+                 static_cast<double>(o.footprint.size()));
+  }
+  for (std::size_t k = 0; k < o.footprint.size(); ++k) {
+    const auto vk = static_cast<std::int32_t>(k);
+    NAMO_SCENE_NUMBER(o.footprint[k].x, "objects[].footprint", lim, i, vk);
+    NAMO_SCENE_NUMBER(o.footprint[k].y, "objects[].footprint", lim, i, vk);
+  }
+  NAMO_SCENE_NUMBER(o.zMin, "objects[].height", lim, i, 0);
+  NAMO_SCENE_NUMBER(o.zMax, "objects[].height", lim, i, 1);
+  if (o.zMin > o.zMax) return issue(Status::kInvalidArgument, SceneIssueKind::kBadHeight, "objects[].height", i);
+  NAMO_SCENE_NUMBER(o.mass, "objects[].mass", 1.0e6, i, -1);
+  if (o.mass < 0.0) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kOutOfRange, "objects[].mass", i, -1, o.mass);
+  }
+  const Status hs = detail::convexHull(o.footprint.data(), o.footprint.size(), ws.hulls[i]);
+  if (hs == Status::kDegenerate) {
+    return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i);
+  }
+  if (hs == Status::kInvalidArgument) return issue(hs, SceneIssueKind::kNonFinite, "objects[].footprint", i);
+  if (hs != Status::kOk) return issue(hs, SceneIssueKind::kCapacity, "objects[].footprint", i);
+  const double area = detail::signedArea(ws.hulls[i]);
+  if (!(area >= settings.minFootprintArea)) {
+    return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i, -1, area);
+  }
+  // Walls may reach past the bounds; an object with nothing inside is a
+  // mistake (a wrong transform or unit), never part of the room.
+  double inside = 0.0;
+  NAMO_TRY_SCENE(areaInsideBounds(ws.hulls[i], scene.bounds, ws, &inside), i);
+  if (!(inside > settings.overlapArea)) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kObjectOutsideBounds, "objects[].footprint", i, -1,
+                 inside);
+  }
+  return SceneIssue{};
+}
 
-  // Start configuration.
+// The robot's start and the goal against the bounds and the hulls.
+SceneIssue checkStartAndGoal(const Scene& scene, const SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
   const Vec2 start = scene.robot.start.position();
   const double need = scene.robot.radius - settings.clearanceTolerance;
   const geometry::Box2& b = scene.bounds;
-  {
-    double d = start.x - b.min.x;
-    if (b.max.x - start.x < d) d = b.max.x - start.x;
-    if (start.y - b.min.y < d) d = start.y - b.min.y;
-    if (b.max.y - start.y < d) d = b.max.y - start.y;
-    if (!(d > 0.0) || d < need) {
-      return issue(Status::kInvalidArgument, SceneIssueKind::kRobotOutsideBounds, "robot.pose", -1, -1, d);
-    }
+  const double dStart = distanceToBoundsEdges(b, start);
+  if (!(dStart > 0.0) || dStart < need) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kRobotOutsideBounds, "robot.pose", -1, -1, dStart);
   }
-  if (!(scene.goal.x > b.min.x && scene.goal.x < b.max.x && scene.goal.y > b.min.y && scene.goal.y < b.max.y)) {
-    return issue(Status::kInvalidArgument, SceneIssueKind::kGoalOutsideBounds, "goal");
+  // The torso ends within goalTolerance of the goal, at least `need` from
+  // the bounds and from static objects (plan rule 2): a goal closer than
+  // need - goalTolerance to either can never be reached.
+  const double dGoal = distanceToBoundsEdges(b, scene.goal);
+  if (!(dGoal > 0.0) || dGoal + scene.goalTolerance < need) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kGoalOutsideBounds, "goal", -1, -1, dGoal);
+  }
+  const std::int32_t n = static_cast<std::int32_t>(scene.objects.size());
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (scene.objects[static_cast<std::size_t>(i)].movable) continue;
+    const double d = detail::distanceToConvex(ws.hulls[i], scene.goal);
+    if (d + scene.goalTolerance < need) {
+      return issue(Status::kInvalidArgument, SceneIssueKind::kGoalBlocked, "goal", i, -1, d);
+    }
   }
   for (std::int32_t i = 0; i < n; ++i) {
     const double d = detail::distanceToConvex(ws.hulls[i], start);
@@ -190,6 +242,11 @@ SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCh
       return issue(Status::kCollision, SceneIssueKind::kRobotInsideObject, "robot.pose", i, -1, d);
     }
   }
+  return SceneIssue{};
+}
+
+SceneIssue checkOverlaps(const Scene& scene, SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
+  const std::int32_t n = static_cast<std::int32_t>(scene.objects.size());
   for (std::int32_t i = 0; i < n; ++i) {
     const auto& hi = ws.hulls[i];
     const geometry::Box2 bi = boxOf(hi);
@@ -201,8 +258,7 @@ SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCh
         continue;
       }
       double area = 0.0;
-      const Status s = detail::convexIntersectionArea(hi, hj, ws.clipA, ws.clipB, &area);
-      if (s != Status::kOk) return issue(s, SceneIssueKind::kCapacity, "objects[].footprint", i);
+      NAMO_TRY_SCENE(detail::convexIntersectionArea(hi, hj, ws.clipA, ws.clipB, &area), i);
       if (area > settings.overlapArea) {
         SceneIssue r = issue(Status::kCollision, SceneIssueKind::kObjectsOverlap, "objects", i, -1, area);
         r.other = j;
@@ -213,6 +269,21 @@ SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCh
   return SceneIssue{};
 }
 
+}  // namespace
+
+SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
+  SceneIssue r = checkHeader(scene, settings);
+  if (!r.ok()) return r;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(scene.objects.size()); ++i) {
+    r = checkObject(scene, i, ws, settings);
+    if (!r.ok()) return r;
+  }
+  r = checkStartAndGoal(scene, ws, settings);
+  if (!r.ok()) return r;
+  return checkOverlaps(scene, ws, settings);
+}
+
 #undef NAMO_SCENE_NUMBER
+#undef NAMO_TRY_SCENE
 
 }  // namespace namo::planner

@@ -21,7 +21,8 @@ enum class SceneIssueKind : std::uint8_t {
                               // negative radius/reach/tolerance/mass
   kBadBounds = 3,             // bounds min >= max
   kRobotOutsideBounds = 4,    // robot disc not inside the bounds
-  kGoalOutsideBounds = 5,     // goal xy not strictly inside the bounds
+  kGoalOutsideBounds = 5,     // goal xy outside the bounds, or so close to them that no torso
+                              // position within goal_tolerance keeps the robot inside
   kTooFewVertices = 6,        // footprint with fewer than 3 points
   kDegenerateFootprint = 7,   // footprint hull without area
   kBadHeight = 8,             // zMin > zMax
@@ -30,6 +31,10 @@ enum class SceneIssueKind : std::uint8_t {
   kObjectsOverlap = 11,       // footprints of `object` and `other` overlap at the start
   kRobotInsideObject = 12,    // robot disc overlaps `object` at the start
   kCapacity = 13,             // a FixedVector's size beyond its capacity (corrupted input)
+  kReachBelowRadius = 14,     // robot.reach < robot.radius: no grasp point is within reach
+  kObjectOutsideBounds = 15,  // footprint of `object` wholly outside the bounds
+  kGoalBlocked = 16,          // no torso position within goal_tolerance of the goal keeps
+                              // the robot clear of static `object` (`value`: its distance)
 };
 
 [[nodiscard]] const char* toString(SceneIssueKind kind);
@@ -70,9 +75,11 @@ struct SceneCheckWorkspace {
   common::FixedVector<geometry::Vec2, 2 * limits::kMaxFootprintVertices + 2> clipB;
 };
 
-// Checks numbers, bounds, ids, footprints, the start (objects do not
-// overlap, the robot is clear of every object and of the bounds) and the
-// goal (inside the bounds). Fills workspace.hulls[i] with the ccw convex
+// Checks numbers, bounds, ids, footprints (each at least partly inside the
+// bounds), reach >= radius, the start (objects do not overlap, the robot is
+// clear of every object and of the bounds) and the goal (the robot can stand
+// within goal_tolerance of it inside the bounds, clear of static objects:
+// a refused goal is unreachable for certain, so no plan could exist). Fills workspace.hulls[i] with the ccw convex
 // hull of objects[i] as a side effect (valid when the result is ok).
 [[nodiscard]] SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& workspace,
                                     const SceneCheckSettings& settings = {});

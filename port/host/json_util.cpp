@@ -1,5 +1,7 @@
 #include "port/host/json_util.hpp"
 
+#include "port/host/atomic_file.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -81,18 +83,7 @@ bool readFile(const std::string& path, std::string& text, std::string& error) {
 }
 
 bool writeFile(const std::string& path, const std::string& text, std::string& error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    error = path + ": cannot write (" + std::strerror(errno) + ")";
-    return false;
-  }
-  out << text;
-  out.close();
-  if (!out) {
-    error = path + ": write failed";
-    return false;
-  }
-  return true;
+  return writeFileAtomically(path, text, error);
 }
 
 }  // namespace namo::port::host::json_util

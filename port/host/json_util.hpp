@@ -24,6 +24,7 @@ class Failure : public std::runtime_error {
 [[nodiscard]] bool parseText(std::string_view text, nlohmann::json& out, std::string& message);
 
 [[nodiscard]] bool readFile(const std::string& path, std::string& text, std::string& error);
+// Atomically (port/host/atomic_file.hpp).
 [[nodiscard]] bool writeFile(const std::string& path, const std::string& text, std::string& error);
 
 }  // namespace namo::port::host::json_util

@@ -10,6 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "port/host/atomic_file.hpp"
+#include "port/host/text.hpp"
+
 namespace namo::port::host {
 namespace {
 
@@ -22,7 +25,7 @@ double parseDouble(const std::string& tok, const std::string& name, std::size_t 
   char* end = nullptr;
   const double v = std::strtod(tok.c_str(), &end);
   if (end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-    fail(name, line, "bad number '" + tok + "'");
+    fail(name, line, "bad number " + inQuotes(tok));
   }
   return v;
 }
@@ -35,7 +38,7 @@ std::uint32_t parseIndex(const std::string& tok, std::size_t vertexCount, const 
   char* end = nullptr;
   const long long v = std::strtoll(head.c_str(), &end, 10);
   if (head.empty() || *end != '\0' || errno == ERANGE || v == 0) {
-    fail(name, line, "bad face index '" + tok + "'");
+    fail(name, line, "bad face index " + inQuotes(tok));
   }
   const long long count = static_cast<long long>(vertexCount);
   const long long idx = v > 0 ? v - 1 : count + v;
@@ -101,11 +104,10 @@ void writeObj(std::ostream& out, const ObjMesh& mesh, const std::string& comment
 }
 
 void writeObjFile(const std::string& path, const ObjMesh& mesh, const std::string& comment) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  std::ostringstream out;
   writeObj(out, mesh, comment);
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": write failed");
+  std::string error;
+  if (!writeFileAtomically(path, out.str(), error)) throw std::runtime_error(error);
 }
 
 }  // namespace namo::port::host

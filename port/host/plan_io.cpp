@@ -8,6 +8,7 @@
 
 #include "port/host/json_util.hpp"
 #include "port/host/scene_io.hpp"
+#include "port/host/text.hpp"
 
 namespace namo::port::host {
 
@@ -89,7 +90,7 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
   } else if (status == "error") {
     plan.status = PlanStatus::kError;
   } else {
-    fail("status: unknown status \"" + status + "\"");
+    fail("status: unknown status \"" + printable(status) + "\"");
   }
   plan.error = common::Status::kOk;
   if (plan.status == PlanStatus::kError) {
@@ -137,7 +138,7 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
     } else if (t == "manipulate") {
       step.type = StepType::kManipulate;
     } else {
-      fail(where + ".type: unknown step type \"" + t + "\"");
+      fail(where + ".type: unknown step type \"" + printable(t) + "\"");
     }
     auto path = sj.find("path");
     if (path == sj.end() || !path->is_array() || path->empty()) {
@@ -189,12 +190,12 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
 std::string planToJson(const Scene& scene, const Plan& plan, std::string_view errorMessage) {
   std::ostringstream os;
   os << "{\n  \"namo_plan\": 1,\n";
-  os << "  \"scene\": " << json(std::string(scene.name.text)).dump() << ",\n";
+  os << "  \"scene\": " << jsonString(scene.name.text) << ",\n";
   os << "  \"status\": \"" << toString(plan.status) << "\",\n";
   if (plan.status == PlanStatus::kError) {
     const std::string code = common::toString(plan.error);
     const std::string message = errorMessage.empty() ? code : std::string(errorMessage);
-    os << "  \"error\": { \"code\": " << json(code).dump() << ", \"message\": " << json(message).dump() << " },\n";
+    os << "  \"error\": { \"code\": " << jsonString(code) << ", \"message\": " << jsonString(message) << " },\n";
   }
   os << "  \"steps\": [";
   const bool writeSteps = plan.status != PlanStatus::kError;
@@ -207,7 +208,7 @@ std::string planToJson(const Scene& scene, const Plan& plan, std::string_view er
       const std::string id = s.object >= 0 && static_cast<std::size_t>(s.object) < scene.objects.size()
                                  ? scene.objects[static_cast<std::size_t>(s.object)].id.text
                                  : "";
-      os << "    { \"type\": \"manipulate\", \"object\": " << json(id).dump() << ", \"contacts\": [";
+      os << "    { \"type\": \"manipulate\", \"object\": " << jsonString(id) << ", \"contacts\": [";
       for (std::size_t k = 0; k < s.contactCount && k < 2; ++k) {
         os << (k ? ", " : "") << "[" << num(s.contacts[k].x) << ", " << num(s.contacts[k].y) << ", "
            << num(s.contacts[k].z) << "]";
@@ -365,7 +366,7 @@ PlanFileCheck checkPlanFiles(const std::string& scenePath, const std::string& pl
   const planner::PlanCheckResult r = planner::checkPlan(*scene, *plan, *ws);
   std::string message = describePlanCheck(*scene, *plan, r);
   if (r.violation == planner::PlanViolation::kUnknownObject && !info.unknownObject.empty()) {
-    message += " '" + info.unknownObject + "'";
+    message += " " + inQuotes(info.unknownObject);
   }
   if (r.valid()) {
     out = {0, "ok", message};

@@ -10,6 +10,7 @@
 
 #include "core/geometry/hull.hpp"
 #include "core/geometry/polygon.hpp"
+#include "port/host/atomic_file.hpp"
 #include "port/host/plan_io.hpp"
 
 namespace namo::port::host {
@@ -284,21 +285,48 @@ bool endsWith(const std::string& s, const char* suffix) {
 
 }  // namespace
 
+namespace {
+
+cairo_status_t writeToAtomicFile(void* closure, const unsigned char* data, unsigned int length) {
+  auto* f = static_cast<AtomicFile*>(closure);
+  return f->write(std::string_view(reinterpret_cast<const char*>(data), length)) ? CAIRO_STATUS_SUCCESS
+                                                                                 : CAIRO_STATUS_WRITE_ERROR;
+}
+
+}  // namespace
+
+bool writePng(cairo_surface_t* surface, const std::string& path, std::string& error) {
+  AtomicFile f;
+  if (!f.open(path, error)) return false;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(surface, writeToAtomicFile, &f);
+  if (st != CAIRO_STATUS_SUCCESS && st != CAIRO_STATUS_WRITE_ERROR) {
+    error = path + ": " + cairo_status_to_string(st);
+    return false;
+  }
+  return f.commit(error);
+}
+
 bool renderToFile(const Scene& scene, const Plan* plan, const std::string& path, std::string& error,
                   const RenderOptions& options) {
   const View view(scene, options);
-  if (!(view.width() > 0) || view.width() > 20000 || view.height() > 20000) {
-    error = path + ": image size out of range (lower the scale)";
-    return false;
-  }
   const bool svg = endsWith(path, ".svg");
   const bool png = endsWith(path, ".png");
   if (!svg && !png) {
     error = path + ": output must end in .svg or .png";
     return false;
   }
+  // A PNG holds 4 bytes per pixel in memory: at most 8192 px a side (256 MiB).
+  const double maxSide = svg ? 20000.0 : static_cast<double>(kMaxPngSide);
+  if (!(view.width() > 0) || view.width() > maxSide || view.height() > maxSide) {
+    error = path + ": a " + std::to_string(static_cast<long long>(view.width())) + " x " +
+            std::to_string(static_cast<long long>(view.height())) + " px image is larger than " +
+            std::to_string(static_cast<long long>(maxSide)) + " px a side (lower --scale)";
+    return false;
+  }
+  AtomicFile out;
+  if (!out.open(path, error)) return false;
   cairo_surface_t* surface =
-      svg ? cairo_svg_surface_create(path.c_str(), view.width(), view.height())
+      svg ? cairo_svg_surface_create_for_stream(writeToAtomicFile, &out, view.width(), view.height())
           : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(std::ceil(view.width())),
                                        static_cast<int>(std::ceil(view.height())));
   if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
@@ -310,15 +338,15 @@ bool renderToFile(const Scene& scene, const Plan* plan, const std::string& path,
   draw(cr, view, scene, plan, options);
   cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
-  if (png && st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(surface, path.c_str());
+  if (png && st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png_stream(surface, writeToAtomicFile, &out);
   cairo_surface_finish(surface);
   if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
-  if (st != CAIRO_STATUS_SUCCESS) {
+  if (st != CAIRO_STATUS_SUCCESS && st != CAIRO_STATUS_WRITE_ERROR) {
     error = path + ": " + cairo_status_to_string(st);
     return false;
   }
-  return true;
+  return out.commit(error);  // reports a write error with its cause
 }
 
 }  // namespace namo::port::host

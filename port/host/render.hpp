@@ -5,12 +5,17 @@
 // moved object ends (outlined) and its displacement, start and goal.
 #pragma once
 
+#include <cairo.h>
+
 #include <string>
 
 #include "core/planner/plan.hpp"
 #include "core/planner/scene.hpp"
 
 namespace namo::port::host {
+
+// Largest PNG side [px]: 4 bytes a pixel in memory, 256 MiB at most.
+inline constexpr int kMaxPngSide = 8192;
 
 struct RenderOptions {
   double pixelsPerMetre = 120.0;
@@ -23,5 +28,8 @@ struct RenderOptions {
 // a cairo failure.
 [[nodiscard]] bool renderToFile(const planner::Scene& scene, const planner::Plan* plan, const std::string& path,
                                 std::string& error, const RenderOptions& options = {});
+
+// Writes an image surface as PNG, atomically (port/host/atomic_file.hpp).
+[[nodiscard]] bool writePng(cairo_surface_t* surface, const std::string& path, std::string& error);
 
 }  // namespace namo::port::host

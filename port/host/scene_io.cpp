@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "port/host/json_util.hpp"
+#include "port/host/text.hpp"
 
 namespace namo::port::host {
 
@@ -85,7 +86,7 @@ void parseObject(const json& o, const std::string& where, SceneObject& out) {
   const std::string id = str(member(o, "id", where), where + ".id");
   if (id.empty()) fail(where + ".id: must not be empty");
   if (!setName(out.id, id)) {
-    fail(where + ".id: '" + id + "' is longer than " + std::to_string(limits::kMaxIdLength - 1) +
+    fail(where + ".id: " + inQuotes(id) + " is longer than " + std::to_string(limits::kMaxIdLength - 1) +
          " characters (limits::kMaxIdLength)");
   }
   const json& mv = member(o, "movable", where);
@@ -99,7 +100,7 @@ void parseObject(const json& o, const std::string& where, SceneObject& out) {
     } else if (cls == "large") {
       out.objectClass = planner::ObjectClass::kLarge;
     } else {
-      fail(where + ".class: expected \"small\" or \"large\", got \"" + cls + "\"");
+      fail(where + ".class: expected \"small\" or \"large\", got \"" + printable(cls) + "\"");
     }
   }
   const json& fp = member(o, "footprint", where);
@@ -140,12 +141,12 @@ void parseSceneJson(const json& j, Scene& scene) {
   if (!j.is_object()) fail("expected a JSON object at the top level, got " + typeName(j));
   const json& ver = member(j, "namo_scene", "");
   if (!ver.is_number_integer() || ver.get<long long>() != 1) {
-    fail("namo_scene: expected format version 1, got " + ver.dump());
+    fail("namo_scene: expected format version 1, got " + printable(ver.dump()));
   }
   const std::string name = str(member(j, "name", ""), "name");
   if (name.empty()) fail("name: must not be empty");
   if (!setName(scene.name, name)) {
-    fail("name: '" + name + "' is longer than " + std::to_string(limits::kMaxIdLength - 1) +
+    fail("name: " + inQuotes(name) + " is longer than " + std::to_string(limits::kMaxIdLength - 1) +
          " characters (limits::kMaxIdLength)");
   }
   double b[4] = {};
@@ -193,7 +194,7 @@ void parseSceneJson(const json& j, Scene& scene) {
     parseObject(objs[i], "objects[" + std::to_string(i) + "]", o);
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
       if (std::string_view(scene.objects[k].id.text) == o.id.text) {
-        fail("objects[" + std::to_string(i) + "].id: '" + o.id.text + "' is already used by objects[" +
+        fail("objects[" + std::to_string(i) + "].id: " + inQuotes(o.id.text) + " is already used by objects[" +
              std::to_string(k) + "]");
       }
     }
@@ -204,7 +205,7 @@ void parseSceneJson(const json& j, Scene& scene) {
 std::string objectLabel(const Scene& scene, std::int32_t i) {
   std::string s = "objects[" + std::to_string(i) + "]";
   if (i >= 0 && static_cast<std::size_t>(i) < scene.objects.size()) {
-    s += std::string(" '") + scene.objects[static_cast<std::size_t>(i)].id.text + "'";
+    s += " " + inQuotes(scene.objects[static_cast<std::size_t>(i)].id.text);
   }
   return s;
 }
@@ -237,7 +238,30 @@ std::string describeSceneIssue(const Scene& scene, const planner::SceneIssue& is
          << " m) does not fit inside the bounds at its start";
       return os.str();
     case K::kGoalOutsideBounds:
-      os << "goal: (" << scene.goal.x << ", " << scene.goal.y << ") is outside the bounds";
+      os << "goal: (" << scene.goal.x << ", " << scene.goal.y << ")";
+      if (!(is.value > 0.0)) {
+        os << " is outside the bounds";
+      } else {
+        os << " is " << is.value << " m from the bounds: the robot (radius " << scene.robot.radius
+           << " m) cannot stand within goal_tolerance " << scene.goalTolerance << " m of it";
+      }
+      return os.str();
+    case K::kGoalBlocked:
+      os << "goal: (" << scene.goal.x << ", " << scene.goal.y << ")";
+      if (!(is.value > 0.0)) {
+        os << " is inside static " << objectLabel(scene, is.object);
+      } else {
+        os << " is " << is.value << " m from static " << objectLabel(scene, is.object) << ": the robot (radius "
+           << scene.robot.radius << " m) cannot stand within goal_tolerance " << scene.goalTolerance << " m of it";
+      }
+      return os.str();
+    case K::kReachBelowRadius:
+      os << "robot.reach: " << scene.robot.reach << " m is below robot.radius " << scene.robot.radius
+         << " m: no grasp point would be within reach";
+      return os.str();
+    case K::kObjectOutsideBounds:
+      os << field << ": " << objectLabel(scene, is.object) << " lies wholly outside the bounds [" << scene.bounds.min.x
+         << ", " << scene.bounds.min.y << ", " << scene.bounds.max.x << ", " << scene.bounds.max.y << "]";
       return os.str();
     case K::kDuplicateId:
       os << field << ": duplicate id, also used by " << objectLabel(scene, is.other);
@@ -305,7 +329,7 @@ std::string sceneToJson(const Scene& scene) {
   std::ostringstream os;
   os << "{\n";
   os << "  \"namo_scene\": 1,\n";
-  os << "  \"name\": " << json(std::string(scene.name.text)).dump() << ",\n";
+  os << "  \"name\": " << jsonString(scene.name.text) << ",\n";
   os << "  \"bounds\": [" << num(scene.bounds.min.x) << ", " << num(scene.bounds.min.y) << ", "
      << num(scene.bounds.max.x) << ", " << num(scene.bounds.max.y) << "],\n";
   os << "  \"robot\": { \"pose\": [" << num(scene.robot.start.x) << ", " << num(scene.robot.start.y) << ", "
@@ -319,7 +343,7 @@ std::string sceneToJson(const Scene& scene) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
     os << (i == 0 ? "\n" : ",\n");
-    os << "    { \"id\": " << json(std::string(o.id.text)).dump()
+    os << "    { \"id\": " << jsonString(o.id.text)
        << ", \"movable\": " << (o.movable ? "true" : "false");
     if (o.movable) os << ", \"class\": \"" << (o.objectClass == planner::ObjectClass::kLarge ? "large" : "small") << "\"";
     os << ",\n      \"footprint\": [";

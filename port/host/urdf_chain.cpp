@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/common/limits.hpp"
+#include "port/host/text.hpp"
 
 namespace namo::port::host {
 
@@ -28,7 +29,7 @@ double parseDouble(const std::string& source, const char* text, const std::strin
   while (*end != '\0') ++end;
   double v = 0.0;
   const auto r = std::from_chars(begin, end, v);
-  if (r.ec != std::errc() || !std::isfinite(v)) fail(source, "bad number '" + std::string(text) + "' in " + where);
+  if (r.ec != std::errc() || !std::isfinite(v)) fail(source, "bad number " + inQuotes(text) + " in " + where);
   return v;
 }
 
@@ -67,7 +68,7 @@ UrdfModel parseUrdfText(const std::string& xml, const std::string& source) {
   for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     UrdfJoint joint;
     joint.name = requiredAttribute(source, j, "name", "<joint>");
-    const std::string where = "joint '" + joint.name + "'";
+    const std::string where = "joint " + inQuotes(joint.name);
     joint.type = requiredAttribute(source, j, "type", where);
     const auto* parent = j->FirstChildElement("parent");
     const auto* child = j->FirstChildElement("child");
@@ -83,7 +84,7 @@ UrdfModel parseUrdfText(const std::string& xml, const std::string& source) {
     }
     const auto* limit = j->FirstChildElement("limit");
     if (joint.type == "revolute" || joint.type == "prismatic") {
-      if (limit == nullptr) fail(source, where + " (" + joint.type + ") needs <limit>");
+      if (limit == nullptr) fail(source, where + " (" + inQuotes(joint.type) + ") needs <limit>");
       joint.lower = limit->Attribute("lower") ? parseDouble(source, limit->Attribute("lower"), where + " lower") : 0.0;
       joint.upper = limit->Attribute("upper") ? parseDouble(source, limit->Attribute("upper"), where + " upper") : 0.0;
       if (joint.lower > joint.upper) fail(source, where + " has lower > upper");
@@ -113,11 +114,11 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
   auto hasLink = [&](const std::string& l) {
     return std::find(model.links.begin(), model.links.end(), l) != model.links.end();
   };
-  if (!hasLink(baseLink)) fail(source, "no link '" + baseLink + "'");
-  if (!hasLink(tipLink)) fail(source, "no link '" + tipLink + "'");
+  if (!hasLink(baseLink)) fail(source, "no link " + inQuotes(baseLink));
+  if (!hasLink(tipLink)) fail(source, "no link " + inQuotes(tipLink));
   std::map<std::string, const UrdfJoint*> jointOfChild;
   for (const UrdfJoint& j : model.joints) {
-    if (!jointOfChild.emplace(j.child, &j).second) fail(source, "link '" + j.child + "' has two parents");
+    if (!jointOfChild.emplace(j.child, &j).second) fail(source, "link " + inQuotes(j.child) + " has two parents");
   }
   // Links from a link up to the root, the link itself first.
   auto ancestry = [&](const std::string& link) {
@@ -125,7 +126,7 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
     while (true) {
       const auto it = jointOfChild.find(up.back());
       if (it == jointOfChild.end()) break;
-      if (up.size() > model.links.size()) fail(source, "kinematic loop at '" + link + "'");
+      if (up.size() > model.links.size()) fail(source, "kinematic loop at " + inQuotes(link));
       up.push_back(it->second->parent);
     }
     return up;
@@ -141,7 +142,7 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
       iTip = t;
     }
   }
-  if (iBase == upBase.size()) fail(source, "links '" + baseLink + "' and '" + tipLink + "' are not connected");
+  if (iBase == upBase.size()) fail(source, "links " + inQuotes(baseLink) + " and " + inQuotes(tipLink) + " are not connected");
   UrdfChain chain;
   chain.name = name;
   chain.baseLink = baseLink;
@@ -151,7 +152,7 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
   for (const UrdfChainSegment& s : chain.segments) {
     const std::string& t = s.joint.type;
     if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed") {
-      fail(source, "joint '" + s.joint.name + "' of type '" + t + "' cannot be on a chain");
+      fail(source, "joint " + inQuotes(s.joint.name) + " of type " + inQuotes(t) + " cannot be on a chain");
     }
   }
   return chain;

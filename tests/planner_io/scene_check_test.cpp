@@ -132,6 +132,58 @@ TEST_F(SceneCheck, GoalAndRobotOutsideTheBoundsAreRefused) {
   EXPECT_EQ(checkScene(*s, *ws).kind, SceneIssueKind::kBadBounds);
 }
 
+// Goals no torso position within goal_tolerance can reach, objects with
+// nothing inside the room and a reach shorter than the radius: the scene is
+// refused (bad input) instead of planned to a bare no_plan.
+TEST_F(SceneCheck, UnreachableGoalsAreRefusedNamingTheObstacle) {
+  auto s = room();
+  s->goal = {1.0, 1.0};  // inside the static wall_s
+  SceneIssue r = checkScene(*s, *ws);
+  EXPECT_EQ(r.kind, SceneIssueKind::kGoalBlocked);
+  EXPECT_EQ(r.object, 1);
+  EXPECT_EQ(r.value, 0.0);
+  s = room();
+  s->goal = {1.0, 2.05};  // 0.15 m from the wall: 0.15 + 0.1 < 0.29
+  r = checkScene(*s, *ws);
+  EXPECT_EQ(r.kind, SceneIssueKind::kGoalBlocked);
+  EXPECT_NEAR(r.value, 0.15, 1e-12);
+  s = room();
+  s->goal = {1.0, 2.1};  // 0.2 + 0.1 >= 0.29: a torso can stand within tolerance
+  EXPECT_TRUE(checkScene(*s, *ws).ok());
+  s = room();
+  s->goal = {2.5, 2.45};  // inside the movable chair: moving it may free the goal
+  EXPECT_TRUE(checkScene(*s, *ws).ok());
+  s = room();
+  s->goal = {4.95, 2.5};  // inside the bounds, 5 cm from the east side
+  r = checkScene(*s, *ws);
+  EXPECT_EQ(r.kind, SceneIssueKind::kGoalOutsideBounds);
+  EXPECT_NEAR(r.value, 0.05, 1e-12);
+}
+
+TEST_F(SceneCheck, ObjectsWhollyOutsideTheBoundsAreRefused) {
+  auto s = room();
+  addBox(*s, "far_box", true, 40.0, 40.0, 40.5, 40.5);
+  SceneIssue r = checkScene(*s, *ws);
+  EXPECT_EQ(r.kind, SceneIssueKind::kObjectOutsideBounds);
+  EXPECT_EQ(r.object, 2);
+  s = room();
+  addBox(*s, "outer_wall", false, -1.0, 4.9, 6.0, 6.0);  // reaches past the bounds: fine
+  EXPECT_TRUE(checkScene(*s, *ws).ok());
+  s = room();
+  addBox(*s, "touching", false, 5.0, 1.0, 6.0, 2.0);  // only its edge on the bounds
+  EXPECT_EQ(checkScene(*s, *ws).kind, SceneIssueKind::kObjectOutsideBounds);
+}
+
+TEST_F(SceneCheck, ReachBelowTheRadiusIsRefused) {
+  auto s = room();
+  s->robot.reach = 0.25;
+  const SceneIssue r = checkScene(*s, *ws);
+  EXPECT_EQ(r.kind, SceneIssueKind::kReachBelowRadius);
+  EXPECT_EQ(r.value, 0.25);
+  s->robot.reach = 0.3;
+  EXPECT_TRUE(checkScene(*s, *ws).ok());
+}
+
 TEST_F(SceneCheck, DegenerateAndDuplicateObjectsAreRefused) {
   auto s = room();
   s->objects[0].footprint.clear();
