@@ -30,7 +30,9 @@ ${_calls}}
 # The simulation and its replay (sim/), shared by `namo` and
 # tests/exec/exec_sim_test. Pictures need cairo: NAMO_HAVE_CAIRO=0 leaves
 # them out (cross builds).
+# command.cpp (exit codes, error messages) is shared by both.
 file(GLOB NAMO_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+list(APPEND NAMO_SIM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/command.cpp)
 add_library(namo_sim STATIC ${NAMO_SIM_SOURCES})
 target_include_directories(namo_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(namo_sim PUBLIC namo_port_host namo_firmware_core

@@ -349,16 +349,19 @@ PlanFileCheck checkPlanFiles(const std::string& scenePath, const std::string& pl
   auto scene = std::make_unique<Scene>();
   std::string error;
   if (!loadSceneFile(scenePath, *scene, error)) {
-    out = {2, "unreadable", "unreadable input: " + error};
+    out = {2, "unreadable", error};
     return out;
   }
   auto plan = std::make_unique<Plan>();
   PlanReadInfo info;
   if (!loadPlanFile(planPath, *scene, *plan, error, &info)) {
     if (info.kind == PlanReadError::kFormat) {
-      out = {1, "format", "invalid: format: " + error};
+      // Not a plan document (wrong version, missing or mistyped fields):
+      // bad input, as for every reader; a plan that parses and breaks a
+      // rule is the checker's "invalid" (1).
+      out = {2, "format", error + " (not a version 1 plan document)"};
     } else {
-      out = {2, "unreadable", "unreadable input: " + error};
+      out = {2, "unreadable", error};
     }
     return out;
   }

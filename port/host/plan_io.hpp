@@ -48,8 +48,11 @@ struct PlanReadInfo {
                                             const planner::PlanCheckResult& result);
 
 // `namo check` as a function: loads both files, runs planner::checkPlan.
-// exitCode 0 valid, 1 invalid (rule broken or plan format), 2 unreadable;
-// rule is "ok", "format", "1".."6" or "unreadable"; message is one line.
+// exitCode 0 valid, 1 invalid (the checker's verdict: a rule broken, or
+// "format" for a parsed plan without steps or naming an unknown object),
+// 2 unreadable or not a plan document (rule "format" when the JSON parses
+// but breaks the plan schema); rule is "ok", "format", "1".."6" or
+// "unreadable"; message is one line.
 struct PlanFileCheck {
   int exitCode = 2;
   std::string rule;

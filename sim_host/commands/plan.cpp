@@ -1,7 +1,8 @@
 // `namo plan SCENE.json [-o PLAN.json]`: runs NAMO-PLAN on a scene file and
-// writes the plan (stdout by default). Exit 0 solved, 3 no_plan, 4 budget
-// exhausted (status error, code budget_exhausted), 2 bad input (the message
-// names the field or line), 1 any other planner error (status error).
+// writes the plan (stdout by default, a file atomically). Exit 0 solved,
+// 3 no_plan, 4 budget or capacity exhausted (status error: the plan file
+// says which), 2 bad input (the message names the field, line or flag),
+// 5 an internal planner error (status error).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,10 +23,13 @@ struct PlanArgs {
   std::string output;
   double resolution = 0.05;
   bool resolutionGiven = false;
-  long long budget = 0;
-  int maxDepth = -1;
+  long long budget = planner::NamoSettings{}.maxExpansions;
+  int maxDepth = planner::NamoSettings{}.maxDepth;
   bool quiet = false;
 };
+
+// Largest --budget: about 20 s of planning (5 M expansions a second).
+constexpr long long kMaxBudget = 100000000;
 
 // Smallest preset that holds the scene's grid; only planNamo is timed (the
 // workspace is allocated and zeroed before the clock starts).
@@ -50,6 +54,72 @@ common::Status runPlanner(const planner::Scene& scene, const planner::NamoSettin
   return status;
 }
 
+void runPlan(const PlanArgs& args) {
+  if (!args.output.empty() && sameFile(args.output, args.scene)) {
+    fail("plan", kExitBadInput, "-o " + args.output + ": is the input scene; refusing to overwrite it");
+    return;
+  }
+  auto scene = std::make_unique<planner::Scene>();
+  std::string error;
+  if (!port::host::loadSceneFile(args.scene, *scene, error)) {
+    fail("plan", kExitBadInput, error);
+    return;
+  }
+  planner::NamoSettings settings;
+  settings.resolution = args.resolution;
+  if (!args.resolutionGiven) {
+    // A scene larger than the biggest preset (100 m^2 at 5 cm) is planned
+    // on a coarser grid rather than refused: the smallest resolution, in
+    // 5 mm steps, whose grid fits.
+    const double res = planner::resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells100);
+    if (res != settings.resolution) {
+      if (!args.quiet) {
+        std::fprintf(stderr, "namo plan: %s: more than %zu cells at %.3f m: planning at %.3f m\n",
+                     args.scene.c_str(), limits::kGridCells100, settings.resolution, res);
+      }
+      settings.resolution = res;
+    }
+  }
+  settings.maxExpansions = args.budget;
+  settings.maxDepth = args.maxDepth;
+  auto plan = std::make_unique<planner::Plan>();
+  const common::Status status = runPlanner(*scene, settings, *plan);
+  if (status == common::Status::kInvalidArgument || status == common::Status::kDegenerate) {
+    fail("plan", kExitBadInput,
+         args.scene + ": the planner refused the scene at --resolution " + std::to_string(settings.resolution) +
+             " m (" + common::toString(status) + ")");
+    return;
+  }
+  std::string message;
+  if (status == common::Status::kBudgetExhausted) {
+    message = "work budget of " + std::to_string(settings.maxExpansions) + " expansions exhausted (--budget)";
+  } else if (status == common::Status::kCapacityExceeded) {
+    message = "a fixed capacity of the planner is too small for this scene (grid cells at --resolution " +
+              std::to_string(settings.resolution) + " m, objects, grasps, plan poses or avoid list; README, Limits)";
+  }
+  if (args.output.empty()) {
+    std::fputs(port::host::planToJson(*scene, *plan, message).c_str(), stdout);
+  } else if (!port::host::savePlanFile(args.output, *scene, *plan, error, message)) {
+    fail("plan", kExitBadInput, "-o: " + error);
+    return;
+  }
+  if (!args.quiet) {
+    std::fprintf(stderr, "%s: %s, %zu steps, %lld expansions, %lld us\n", scene->name.text,
+                 port::host::toString(plan->status), plan->steps.size(), static_cast<long long>(plan->stats.expansions),
+                 static_cast<long long>(plan->stats.planTimeUs));
+    if (!message.empty()) std::fprintf(stderr, "namo plan: %s\n", message.c_str());
+  }
+  switch (plan->status) {
+    case planner::PlanStatus::kSolved: setExitCode(kExitOk); break;
+    case planner::PlanStatus::kNoPlan: setExitCode(kExitNoPlan); break;
+    case planner::PlanStatus::kError:
+      setExitCode(plan->error == common::Status::kBudgetExhausted || plan->error == common::Status::kCapacityExceeded
+                      ? kExitBudget
+                      : kExitExecutionFailed);
+      break;
+  }
+}
+
 }  // namespace
 
 void registerCommand_plan(CLI::App& app) {
@@ -58,73 +128,16 @@ void registerCommand_plan(CLI::App& app) {
   cmd->add_option("scene", args->scene, "scene file (*.scene.json)")->required();
   cmd->add_option("-o,--output", args->output, "plan file to write (default: stdout)");
   cmd->add_option("--resolution", args->resolution,
-                  "grid resolution [m] (default 0.05, coarser when a large scene needs it)")
-      ->check(CLI::PositiveNumber)
+                  "grid resolution [m]; without it, 0.05 or coarser when a large scene needs it")
+      ->check(finiteIn(0.005, 1.0))
       ->each([args](const std::string&) { args->resolutionGiven = true; });
-  cmd->add_option("--budget", args->budget, "work budget in expansions (default: planner's)");
-  cmd->add_option("--max-depth", args->maxDepth, "most manipulations in a plan (default: planner's)");
+  cmd->add_option("--budget", args->budget, "work budget in search expansions")
+      ->check(integerIn(1, kMaxBudget));
+  cmd->add_option("--max-depth", args->maxDepth, "most manipulations in a plan")
+      ->check(integerIn(0, static_cast<long long>(limits::kMaxPlanDepth)));
   cmd->add_flag("-q,--quiet", args->quiet, "no summary on stderr");
-  cmd->callback([args] {
-    auto scene = std::make_unique<planner::Scene>();
-    std::string error;
-    if (!port::host::loadSceneFile(args->scene, *scene, error)) {
-      std::fprintf(stderr, "bad input: %s\n", error.c_str());
-      setExitCode(kExitBadInput);
-      return;
-    }
-    planner::NamoSettings settings;
-    settings.resolution = args->resolution;
-    if (!args->resolutionGiven) {
-      // A scene larger than the biggest preset (100 m^2 at 5 cm) is planned
-      // on a coarser grid rather than refused: the smallest resolution, in
-      // 5 mm steps, whose grid fits.
-      const double res = planner::resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells100);
-      if (res != settings.resolution) {
-        if (!args->quiet) {
-          std::fprintf(stderr, "%s: more than %zu cells at %.3f m: planning at %.3f m\n", args->scene.c_str(),
-                       limits::kGridCells100, settings.resolution, res);
-        }
-        settings.resolution = res;
-      }
-    }
-    if (args->budget > 0) settings.maxExpansions = args->budget;
-    if (args->maxDepth >= 0) settings.maxDepth = args->maxDepth;
-    auto plan = std::make_unique<planner::Plan>();
-    const common::Status status = runPlanner(*scene, settings, *plan);
-    if (status == common::Status::kInvalidArgument || status == common::Status::kDegenerate) {
-      std::fprintf(stderr, "bad input: %s: the planner refused the scene (%s)\n", args->scene.c_str(),
-                   common::toString(status));
-      setExitCode(kExitBadInput);
-      return;
-    }
-    std::string message;
-    if (status == common::Status::kBudgetExhausted) {
-      message = "work budget of " + std::to_string(settings.maxExpansions) + " expansions exhausted";
-    } else if (status == common::Status::kCapacityExceeded) {
-      message = "a fixed capacity of the planner is too small for this scene (grid cells, objects, "
-                "grasps, plan poses or avoid list)";
-    }
-    if (args->output.empty()) {
-      std::fputs(port::host::planToJson(*scene, *plan, message).c_str(), stdout);
-    } else if (!port::host::savePlanFile(args->output, *scene, *plan, error, message)) {
-      std::fprintf(stderr, "cannot write plan: %s\n", error.c_str());
-      setExitCode(kExitFailure);
-      return;
-    }
-    if (!args->quiet) {
-      std::fprintf(stderr, "%s: %s, %zu steps, %lld expansions, %lld us\n", scene->name.text,
-                   port::host::toString(plan->status), plan->steps.size(),
-                   static_cast<long long>(plan->stats.expansions),
-                   static_cast<long long>(plan->stats.planTimeUs));
-    }
-    switch (plan->status) {
-      case planner::PlanStatus::kSolved: setExitCode(kExitOk); break;
-      case planner::PlanStatus::kNoPlan: setExitCode(kExitNoPlan); break;
-      case planner::PlanStatus::kError:
-        setExitCode(plan->error == common::Status::kBudgetExhausted ? kExitBudget : kExitFailure);
-        break;
-    }
-  });
+  describeExitCodes(cmd);
+  cmd->callback([args] { runPlan(*args); });
 }
 
 }  // namespace namo::sim_host

@@ -1,7 +1,9 @@
 // `namo sim SCENE.json -o RUN_DIR [--seed N] [--no-noise] [--fault slip|occlude|swap]`:
 // the whole NAMO run (perceive, plan, walk, grasp, manipulate, walk to the
 // goal) through the firmware loop against a simulated world (firmware/
-// sim_plant). RUN_DIR receives:
+// sim_plant). RUN_DIR is built in a temporary sibling and appears only when
+// complete; an existing one is replaced only with --force (and only if it
+// holds a run.txt). It receives:
 //   scene.json, run.txt   the scene and the run's seed / fault (for replay)
 //   plan.json             the last NAMO plan the executive made
 //   run.trc               what the simulated tracker saw (30 Hz, metres)
@@ -12,7 +14,10 @@
 //   plots.png             lateral ZMP / COM, balancer, arm angles (Figure 6)
 //                         (no pictures in builds without cairo: it says so)
 //   hash.txt, result.txt  the determinism hash and the result line
-// Exit 0 when the goal was reached, 1 when the run stopped short, 2 bad input.
+// Exit codes: sim_host/sim/run.hpp (0 goal reached without collision, 2 bad
+// input, 3 no plan, 4 budget or --max-time, 5 execution failed).
+#include <unistd.h>
+
 #include <memory>
 #include <string>
 
@@ -29,21 +34,24 @@ void registerCommand_sim(CLI::App& app) {
     bool noNoise = false;
     bool noPictures = false;
     bool quiet = false;
+    bool force = false;
     std::string fault = "none";
     double maxTime = 900.0;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("sim", "simulate the whole NAMO run of a scene through the firmware loop");
   cmd->add_option("scene", args->scene, "scene file (*.scene.json)")->required();
-  cmd->add_option("-o,--out", args->out, "run directory")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed of drift, noise and marker templates")->capture_default_str();
+  cmd->add_option("-o,--output,--out", args->out, "run directory (created whole once the run is complete)");
+  cmd->add_flag("--force", args->force, "replace an existing run directory");
+  cmd->add_option("--seed", args->seed, "seed of drift, noise and marker templates");
   cmd->add_flag("--no-noise", args->noNoise, "perfect odometry and tracker");
   cmd->add_flag("--no-pictures", args->noPictures, "skip scene.png and plots.png");
-  cmd->add_flag("-q,--quiet", args->quiet, "no progress line");
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress line (it is shown only when stderr is a terminal)");
   cmd->add_option("--fault", args->fault, "inject a fault: none, slip, occlude, swap")
-      ->check(CLI::IsMember({"none", "slip", "occlude", "swap"}))
-      ->capture_default_str();
-  cmd->add_option("--max-time", args->maxTime, "simulated seconds before giving up")->capture_default_str();
+      ->check(CLI::IsMember({"none", "slip", "occlude", "swap"}));
+  cmd->add_option("--max-time", args->maxTime, "simulated seconds before giving up (exit 4)")
+      ->check(finiteIn(1.0, 7200.0));
+  describeExitCodes(cmd);
   cmd->callback([args] {
     SimOptions o;
     o.scenePath = args->scene;
@@ -52,7 +60,8 @@ void registerCommand_sim(CLI::App& app) {
     o.noise = !args->noNoise;
     o.fault = parseFaultName(args->fault);
     o.pictures = !args->noPictures;
-    o.progress = !args->quiet;
+    o.progress = !args->quiet && ::isatty(STDERR_FILENO) == 1;
+    o.force = args->force;
     o.maxSimTime = args->maxTime;
     setExitCode(runSimulation(o, nullptr));
   });

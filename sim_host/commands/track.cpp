@@ -6,6 +6,8 @@
 // are visible (model frame: tracker axes, origin at their centroid). Every
 // frame then goes to the labeller as an unlabelled cloud: all valid markers
 // of the frame, names dropped, order shuffled with a fixed seed.
+// Exit 0 when every label agrees with the file, 1 when one does not, 2 for
+// a malformed file or --body.
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
@@ -18,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "core/perception/marker_labeler.hpp"
+#include "port/host/text.hpp"
 #include "port/host/trc_reader.hpp"
 #include "sim_host/command.hpp"
 
@@ -62,7 +65,7 @@ std::uint64_t splitMix(std::uint64_t* state) {
 bool parseBody(const std::string& spec, const port::host::TrcHeader& header, Body* body, std::string* error) {
   const std::size_t eq = spec.find('=');
   if (eq == std::string::npos || eq == 0) {
-    *error = "--body '" + spec + "': expected NAME=MARKER,MARKER,...";
+    *error = "--body " + port::host::inQuotes(spec) + ": expected NAME=MARKER,MARKER,...";
     return false;
   }
   body->name = spec.substr(0, eq);
@@ -72,19 +75,22 @@ bool parseBody(const std::string& spec, const port::host::TrcHeader& header, Bod
     if (marker.empty()) continue;
     const auto it = std::find(header.markerNames.begin(), header.markerNames.end(), marker);
     if (it == header.markerNames.end()) {
-      *error = "--body " + body->name + ": no marker '" + marker + "' in the file";
+      *error = "--body " + port::host::inQuotes(body->name) + ": no marker " + port::host::inQuotes(marker) +
+               " in the file";
       return false;
     }
     const std::size_t column = static_cast<std::size_t>(it - header.markerNames.begin());
     if (std::find(body->columns.begin(), body->columns.end(), column) != body->columns.end()) {
-      *error = "--body " + body->name + ": marker '" + marker + "' listed twice";
+      *error = "--body " + port::host::inQuotes(body->name) + ": marker " + port::host::inQuotes(marker) +
+               " listed twice";
       return false;
     }
     body->markerNames.push_back(marker);
     body->columns.push_back(column);
   }
   if (body->columns.size() < limits::kMinMarkersPerObject || body->columns.size() > limits::kMaxMarkersPerObject) {
-    *error = "--body " + body->name + ": needs 3 to 8 markers, got " + std::to_string(body->columns.size());
+    *error = "--body " + port::host::inQuotes(body->name) + ": needs 3 to 8 markers, got " +
+             std::to_string(body->columns.size());
     return false;
   }
   return true;
@@ -92,11 +98,7 @@ bool parseBody(const std::string& spec, const port::host::TrcHeader& header, Bod
 
 void reportReaderError(const port::host::TrcReader& reader, const std::string& path) {
   const port::host::TrcError& e = reader.error();
-  if (e.line == 0) {
-    std::fprintf(stderr, "%s: %s\n", path.c_str(), e.message.c_str());
-  } else {
-    std::fprintf(stderr, "%s\n", e.format().c_str());
-  }
+  reportError("track", e.line == 0 ? path + ": " + e.message : e.format());
 }
 
 double median(std::vector<double> v) {
@@ -118,12 +120,13 @@ int runTrack(const TrackOptions& options) {
   for (std::size_t k = 0; k < options.bodies.size(); ++k) {
     std::string error;
     if (!parseBody(options.bodies[k], header, &bodies[k], &error)) {
-      std::fprintf(stderr, "%s\n", error.c_str());
+      reportError("track", error);
       return kExitBadInput;
     }
   }
   if (bodies.size() > limits::kMaxTrackedObjects) {
-    std::fprintf(stderr, "at most %zu bodies\n", limits::kMaxTrackedObjects);
+    reportError("track", "--body: at most " + std::to_string(limits::kMaxTrackedObjects) +
+                             " bodies (limits::kMaxTrackedObjects), got " + std::to_string(bodies.size()));
     return kExitBadInput;
   }
   auto frame = std::make_unique<MarkerFrame>();
@@ -153,7 +156,7 @@ int runTrack(const TrackOptions& options) {
   std::vector<perception::MarkerTemplate> templates;
   for (const Body& b : bodies) {
     if (!b.haveTemplate) {
-      std::fprintf(stderr, "--body %s: no frame has all its markers visible\n", b.name.c_str());
+      reportError("track", "--body " + port::host::inQuotes(b.name) + ": no frame has all its markers visible");
       return kExitBadInput;
     }
     templates.push_back(b.tmpl);
@@ -165,8 +168,8 @@ int runTrack(const TrackOptions& options) {
   auto labeler = std::make_unique<perception::MarkerLabeler>();
   const Status configured = labeler->configure(templates.data(), templates.size(), settings);
   if (configured != Status::kOk) {
-    std::fprintf(stderr, "cannot use these bodies as templates (%s): markers collinear, closer than twice the "
-                         "tolerance, or settings out of range\n", common::toString(configured));
+    reportError("track", std::string("--body: cannot use these bodies as templates (") + common::toString(configured) +
+                             "): markers collinear, or closer than twice --tolerance");
     return kExitBadInput;
   }
   std::printf("file %s: %zu markers, %g Hz; seed %" PRIu64 "; tolerance %.1f mm, max rms %.1f mm\n",
@@ -249,7 +252,7 @@ int runTrack(const TrackOptions& options) {
     std::printf("\n");
     anyWrong = anyWrong || b.wrongLabels > 0;
   }
-  return anyWrong ? kExitFailure : kExitOk;
+  return anyWrong ? kExitDiffers : kExitOk;
 }
 
 }  // namespace
@@ -260,11 +263,15 @@ void registerCommand_track(CLI::App& app) {
   cmd->add_option("file", options->file, "TRC file")->required();
   cmd->add_option("--body", options->bodies, "NAME=MARKER,MARKER,... (3 to 8 markers; repeat for more bodies)")
       ->required();
-  cmd->add_option("--tolerance", options->toleranceMm, "distance tolerance for labelling [mm]");
-  cmd->add_option("--max-rms", options->maxRmsMm, "largest accepted fit residual [mm]");
-  cmd->add_option("--min-markers", options->minMarkers, "fewest matched markers for a body to count as seen");
+  cmd->add_option("--tolerance", options->toleranceMm, "distance tolerance for labelling [mm]")
+      ->check(finiteIn(0.01, 1000.0));
+  cmd->add_option("--max-rms", options->maxRmsMm, "largest accepted fit residual [mm]")->check(finiteIn(0.01, 1000.0));
+  cmd->add_option("--min-markers", options->minMarkers, "fewest matched markers for a body to count as seen")
+      ->check(integerIn(static_cast<long long>(limits::kMinMarkersPerObject),
+                        static_cast<long long>(limits::kMaxMarkersPerObject)));
   cmd->add_option("--seed", options->seed, "seed of the shuffle of each frame's markers");
   cmd->add_flag("--summary-only", options->summaryOnly, "print only the summary lines");
+  describeExitCodes(cmd);
   cmd->callback([options] { setExitCode(runTrack(*options)); });
 }
 

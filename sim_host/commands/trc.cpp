@@ -1,5 +1,6 @@
 // `namo trc FILE.trc`: what a TRC marker file holds (markers, frames, rate,
-// units, missing samples). Malformed input: exit 2, "FILE:LINE:COLUMN: message".
+// units, missing samples). Malformed input: exit 2,
+// "namo trc: error: FILE:LINE:COLUMN: message".
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -17,11 +18,7 @@ int runTrc(const std::string& path) {
   const common::Status opened = reader.open(path);
   if (opened != common::Status::kOk) {
     const port::host::TrcError& e = reader.error();
-    if (e.line == 0) {
-      std::fprintf(stderr, "%s: %s\n", path.c_str(), e.message.c_str());
-    } else {
-      std::fprintf(stderr, "%s\n", e.format().c_str());
-    }
+    reportError("trc", e.line == 0 ? path + ": " + e.message : e.format());
     return kExitBadInput;
   }
   const port::host::TrcHeader& h = reader.header();
@@ -36,7 +33,7 @@ int runTrc(const std::string& path) {
     for (std::size_t i = 0; i < h.numMarkers; ++i) missingPerMarker[i] += frame.valid[i] ? 0 : 1;
   }
   if (s == common::Status::kParseError) {
-    std::fprintf(stderr, "%s\n", reader.error().format().c_str());
+    reportError("trc", reader.error().format());
     return kExitBadInput;
   }
   const std::size_t frames = reader.framesRead();
@@ -61,6 +58,7 @@ void registerCommand_trc(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("trc", "summarise a TRC marker file (markers, frames, rate, units, gaps)");
   auto path = std::make_shared<std::string>();
   cmd->add_option("file", *path, "TRC file")->required();
+  describeExitCodes(cmd);
   cmd->callback([path] { setExitCode(runTrc(*path)); });
 }
 

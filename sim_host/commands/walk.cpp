@@ -12,8 +12,12 @@
 //   lattice.plan.json  the plan with its navigate paths replaced by the lattice
 //                      paths (check it with namo check / namo_check.py)
 //   walk.png           lateral torso, ZMP and feet against time (paper Fig. 6a)
-// Exit: 0 all steps walked, 3 a lattice query failed (no solution), 4 budget
-// or capacity, 2 unreadable input.
+// DIR is built in a temporary sibling and appears whole (an existing one is
+// replaced only with --force, and only if it holds a walk.csv). The plan is
+// checked first (core/planner/plan_check): one its own check rejects is
+// refused. Exit: 0 all steps walked, 2 unreadable input, an unsolved or
+// invalid plan, or an unwritable DIR, 3 a lattice query found no path, 4 a
+// lattice budget or a capacity ran out, 5 an internal step failed.
 #include <cairo.h>
 
 #include <cmath>
@@ -33,7 +37,9 @@
 #include "core/locomotion/walk_generator.hpp"
 #include "core/planner/plan_check.hpp"
 #include "port/host/plan_io.hpp"
+#include "port/host/render.hpp"
 #include "port/host/scene_io.hpp"
+#include "port/host/staged_dir.hpp"
 #include "sim_host/command.hpp"
 
 namespace namo::sim_host {
@@ -105,7 +111,7 @@ std::vector<Pose2> straightPoses(const Pose2& a, const Pose2& b) {
 
 double lateralIn(const Pose2& frame, const Vec2& p) { return frame.inverse().apply(p).y; }
 
-void writePlot(const std::string& path, const std::vector<Segment>& segs, double footOffset) {
+bool writePlot(const std::string& path, const std::vector<Segment>& segs, double footOffset) {
   double tEnd = 0.0;
   double yMin = -0.15;
   double yMax = 0.15;
@@ -201,9 +207,16 @@ void writePlot(const std::string& path, const std::vector<Segment>& segs, double
     curve(0.1, 0.2, 0.9, 2.0, [&](const loco::WalkSample& m) { return lateralIn(frame, m.com_world); });
   }
   (void)footOffset;
-  cairo_surface_write_to_png(surf, path.c_str());
+  std::string error;
+  const bool ok = port::host::writePng(surf, path, error);
   cairo_destroy(cr);
   cairo_surface_destroy(surf);
+  return ok;
+}
+
+bool closeOk(std::FILE* f) {
+  const bool ok = std::ferror(f) == 0;
+  return std::fclose(f) == 0 && ok;
 }
 
 }  // namespace
@@ -213,6 +226,8 @@ void registerCommand_walk(CLI::App& app) {
     std::string scene;
     std::string plan;
     std::string out = "walk_out";
+    bool force = false;
+    bool quiet = false;
     double navTolerance = 0.05;
     std::size_t budget = 20000;
     double weight = loco::NavSettings{}.heuristicWeight;
@@ -221,42 +236,54 @@ void registerCommand_walk(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("walk", "lattice paths, footsteps, ZMP and COM of a plan");
   cmd->add_option("scene", args->scene, "scene file (*.scene.json)")->required();
   cmd->add_option("plan", args->plan, "plan file (*.plan.json)")->required();
-  cmd->add_option("-o,--out", args->out, "output directory")->capture_default_str();
-  cmd->add_option("--nav-tolerance", args->navTolerance,
-                  "lattice goal tolerance before a manipulation [m]")->capture_default_str();
-  cmd->add_option("--budget", args->budget, "lattice expansion budget per query")->capture_default_str();
-  cmd->add_option("--weight", args->weight, "heuristic weight (1: A*)")->capture_default_str();
+  cmd->add_option("-o,--output,--out", args->out, "output directory (created whole once every file is written)");
+  cmd->add_flag("--force", args->force, "replace an existing output directory");
+  cmd->add_flag("-q,--quiet", args->quiet, "no per-step lines on stdout");
+  cmd->add_option("--nav-tolerance", args->navTolerance, "lattice goal tolerance before a manipulation [m]")
+      ->check(finiteIn(0.001, 1.0));
+  cmd->add_option("--budget", args->budget, "lattice expansion budget per query")
+      ->check(integerIn(1, static_cast<long long>(limits::kMaxNavNodes) * 16));
+  cmd->add_option("--weight", args->weight, "heuristic weight (1: A*)")->check(finiteIn(1.0, 100.0));
+  describeExitCodes(cmd);
   cmd->callback([args] {
     auto scene = std::make_unique<planner::Scene>();
     std::string error;
     if (!port::host::loadSceneFile(args->scene, *scene, error)) {
-      std::printf("unreadable input: %s\n", error.c_str());
-      setExitCode(kExitBadInput);
+      fail("walk", kExitBadInput, error);
       return;
     }
     auto plan = std::make_unique<planner::Plan>();
     if (!port::host::loadPlanFile(args->plan, *scene, *plan, error)) {
-      std::printf("unreadable input: %s\n", error.c_str());
-      setExitCode(kExitBadInput);
+      fail("walk", kExitBadInput, error);
       return;
     }
     if (plan->status != planner::PlanStatus::kSolved) {
-      std::printf("plan is not solved (%s): nothing to walk\n", port::host::toString(plan->status));
-      setExitCode(kExitFailure);
+      fail("walk", kExitBadInput,
+           args->plan + ": the plan's status is " + port::host::toString(plan->status) + ": nothing to walk");
       return;
     }
-    std::error_code ec;
-    std::filesystem::create_directories(args->out, ec);
-    if (ec) {
-      std::printf("cannot create %s: %s\n", args->out.c_str(), ec.message().c_str());
-      setExitCode(kExitBadInput);
+    {
+      auto cws = std::make_unique<planner::PlanCheckWorkspace>();
+      const planner::PlanCheckResult r = planner::checkPlan(*scene, *plan, *cws);
+      if (!r.valid()) {
+        fail("walk", kExitBadInput,
+             args->plan + ": the plan does not check against the scene (namo check): " +
+                 port::host::describePlanCheck(*scene, *plan, r));
+        return;
+      }
+    }
+    port::host::StagedDirectory staged;
+    if (!staged.open(args->out, args->force, "walk.csv", error)) {
+      fail("walk", kExitBadInput, "-o: " + error);
       return;
     }
+    const auto say = [&](const char* format, auto... values) {
+      if (!args->quiet) std::printf(format, values...);
+    };
 
     auto gains = std::make_unique<loco::PreviewGains>();
     if (loco::computePreviewGains(loco::PreviewSettings{}, gains.get()) != common::Status::kOk) {
-      std::printf("preview gains failed\n");
-      setExitCode(kExitFailure);
+      fail("walk", kExitExecutionFailed, "the default preview gains failed (internal error)");
       return;
     }
     const loco::FootstepSettings footSettings;
@@ -299,16 +326,16 @@ void registerCommand_walk(CLI::App& app) {
         ns.expansionBudget = args->budget;
         ns.heuristicWeight = args->weight;
         if (!buildObstacles(*scene, footprints, -1, obs.get())) {
-          std::printf("step %zu: footprint hull failed\n", si);
-          setExitCode(kExitBadInput);
+          fail("walk", kExitBudget, "step " + std::to_string(si) + ": the lattice obstacles exceed their capacity");
           return;
         }
         loco::planNavigation(*obs, q, ns, ws.get(), result.get());
         seg.latticeStatus = result->status;
         seg.expansions = result->expansions;
         if (result->status != common::Status::kOk) {
-          std::printf("step %zu navigate: lattice %s after %zu expansions\n", si,
-                      common::toString(result->status), result->expansions);
+          std::fprintf(stderr, "namo walk: step %zu navigate: lattice %s after %zu expansions%s\n", si,
+                       common::toString(result->status), result->expansions,
+                       result->status == common::Status::kBudgetExhausted ? " (--budget)" : "");
           exit = result->status == common::Status::kNoSolution ? kExitNoPlan : kExitBudget;
           break;
         }
@@ -324,7 +351,8 @@ void registerCommand_walk(CLI::App& app) {
           if (geometry::norm(target.position() - end.position()) > 1e-6 ||
               std::fabs(common::wrapAngle(target.yaw - end.yaw)) > 1e-9) {
             if (!loco::segmentClear(*obs, end.position(), target.position(), scene->robot.radius - 0.01)) {
-              std::printf("step %zu navigate: adjustment onto the plan pose is not clear\n", si);
+              std::fprintf(stderr, "namo walk: step %zu navigate: the adjustment onto the plan pose is not clear\n",
+                           si);
             }
             seg.walkPath.push_back(target);
             seg.actions.push_back(-2);
@@ -341,11 +369,14 @@ void registerCommand_walk(CLI::App& app) {
         }
         if (step.object >= 0) footprints[step.object] = transformed(footprints[step.object], relative(b, a));
       }
-      for (const Pose2& p : seg.lattice) {
-        if (latticePlan->poses.pushBack(p) != common::Status::kOk) {
-          std::printf("lattice plan: too many poses\n");
-          break;
-        }
+      bool posesFit = true;
+      for (const Pose2& p : seg.lattice) posesFit = posesFit && latticePlan->poses.pushBack(p) == common::Status::kOk;
+      if (!posesFit || seg.walkPath.size() > limits::kMaxNavPathPoses) {
+        std::fprintf(stderr, "namo walk: step %zu: %zu walking poses exceed a capacity (limits::kMaxPlanPoses %zu, "
+                     "kMaxNavPathPoses %zu)\n", si, seg.walkPath.size(), limits::kMaxPlanPoses,
+                     limits::kMaxNavPathPoses);
+        exit = kExitBudget;
+        break;
       }
       outStep.poseCount = static_cast<std::uint32_t>(latticePlan->poses.size() - outStep.firstPose);
       (void)latticePlan->steps.pushBack(outStep);
@@ -355,14 +386,16 @@ void registerCommand_walk(CLI::App& app) {
       common::FixedVector<Pose2, limits::kMaxNavPathPoses> path;
       for (const Pose2& p : seg.walkPath) (void)path.pushBack(p);
       seg.plan = std::make_unique<loco::WalkPlan>();
-      if (loco::planFootsteps(path, footSettings, seg.plan.get()) != common::Status::kOk) {
-        std::printf("step %zu: footsteps failed\n", si);
-        exit = kExitFailure;
+      const common::Status fs = loco::planFootsteps(path, footSettings, seg.plan.get());
+      if (fs != common::Status::kOk) {
+        std::fprintf(stderr, "namo walk: step %zu: footsteps failed (%s)\n", si, common::toString(fs));
+        exit = fs == common::Status::kCapacityExceeded ? kExitBudget : kExitExecutionFailed;
         break;
       }
       loco::WalkGenerator gen;
       if (gen.start(seg.plan.get(), gains.get()) != common::Status::kOk) {
-        exit = kExitFailure;
+        std::fprintf(stderr, "namo walk: step %zu: the walk generator refused the footsteps\n", si);
+        exit = kExitExecutionFailed;
         break;
       }
       loco::WalkSample smp;
@@ -387,22 +420,33 @@ void registerCommand_walk(CLI::App& app) {
           kp.push_back(seg.samples[i].T_world_torso);
         }
         seg.hands = std::make_unique<loco::FixedHandTrajectory>();
-        if (seg.hands->build(kt.data(), kp.data(), std::min(kt.size(), limits::kMaxHandKnots),
-                             seg.handStart.data(), seg.handStart.size()) != common::Status::kOk) {
+        if (kt.size() > limits::kMaxHandKnots) {
+          std::fprintf(stderr, "namo walk: step %zu: a %.0f s carry needs %zu hand knots, more than the capacity of "
+                       "%zu (limits::kMaxHandKnots)\n", si, seg.samples.back().t, kt.size(), limits::kMaxHandKnots);
+          exit = kExitBudget;
+          break;
+        }
+        if (seg.hands->build(kt.data(), kp.data(), kt.size(), seg.handStart.data(), seg.handStart.size()) !=
+            common::Status::kOk) {
           seg.hands.reset();
         }
       }
       seg.t0 = clock;
       clock += seg.samples.empty() ? 0.0 : seg.samples.back().t + gains->dt;
-      std::printf("step %zu %s: %zu poses%s, %zu footsteps, %zu ticks, max mid-SS ZMP error %.4f m\n",
+      say("step %zu %s: %zu poses%s, %zu footsteps, %zu ticks, max mid-SS ZMP error %.4f m\n",
                   si, seg.manipulate ? "manipulate" : "navigate", seg.walkPath.size(),
                   seg.manipulate ? "" : (" (lattice, " + std::to_string(seg.expansions) + " expansions)").c_str(),
                   seg.plan->footsteps.size(), seg.samples.size(), seg.maxMidSsError);
       segs.push_back(std::move(seg));
     }
 
-    const std::string dir = args->out + "/";
-    if (FILE* f = std::fopen((dir + "lattice_paths.csv").c_str(), "w")) {
+    const std::string dir = staged.path();
+    std::vector<std::string> failed;
+    const auto open = [&](const char* name) { return std::fopen((dir + name).c_str(), "w"); };
+    const auto closed = [&](std::FILE* f, const char* name) {
+      if (f == nullptr || !closeOk(f)) failed.emplace_back(name);
+    };
+    if (FILE* f = open("lattice_paths.csv")) {
       std::fprintf(f, "step,index,x,y,yaw,action\n");
       for (const Segment& s : segs) {
         if (s.manipulate) continue;
@@ -411,9 +455,11 @@ void registerCommand_walk(CLI::App& app) {
                        s.lattice[i].yaw, s.actions[i]);
         }
       }
-      std::fclose(f);
+      closed(f, "lattice_paths.csv");
+    } else {
+      failed.emplace_back("lattice_paths.csv");
     }
-    if (FILE* f = std::fopen((dir + "footsteps.csv").c_str(), "w")) {
+    if (FILE* f = open("footsteps.csv")) {
       std::fprintf(f, "segment,step,index,foot,x,y,yaw,t_land\n");
       for (std::size_t k = 0; k < segs.size(); ++k) {
         const auto& fs = segs[k].plan->footsteps;
@@ -423,9 +469,11 @@ void registerCommand_walk(CLI::App& app) {
                        fs[i].T_world_foot.y, fs[i].T_world_foot.yaw, segs[k].t0 + fs[i].tLand);
         }
       }
-      std::fclose(f);
+      closed(f, "footsteps.csv");
+    } else {
+      failed.emplace_back("footsteps.csv");
     }
-    if (FILE* f = std::fopen((dir + "walk.csv").c_str(), "w")) {
+    if (FILE* f = open("walk.csv")) {
       std::fprintf(f,
                    "segment,step,t,zmp_ref_x,zmp_ref_y,zmp_x,zmp_y,com_x,com_y,torso_x,torso_y,torso_yaw,"
                    "lateral_zmp_ref,lateral_zmp,lateral_com\n");
@@ -439,9 +487,11 @@ void registerCommand_walk(CLI::App& app) {
                        lateralIn(frame, m.zmpModel_world), lateralIn(frame, m.com_world));
         }
       }
-      std::fclose(f);
+      closed(f, "walk.csv");
+    } else {
+      failed.emplace_back("walk.csv");
     }
-    if (FILE* f = std::fopen((dir + "hands.csv").c_str(), "w")) {
+    if (FILE* f = open("hands.csv")) {
       std::fprintf(f, "segment,step,t,hand,x,y,z\n");
       for (std::size_t k = 0; k < segs.size(); ++k) {
         if (!segs[k].hands) continue;
@@ -453,19 +503,36 @@ void registerCommand_walk(CLI::App& app) {
           }
         }
       }
-      std::fclose(f);
+      closed(f, "hands.csv");
+    } else {
+      failed.emplace_back("hands.csv");
     }
-    if (!segs.empty()) writePlot(dir + "walk.png", segs, footSettings.footOffset);
+    if (!segs.empty() && !writePlot(dir + "walk.png", segs, footSettings.footOffset)) failed.emplace_back("walk.png");
+    std::string latticeCheck;
     if (exit == kExitOk) {
       std::string err;
       if (!port::host::savePlanFile(dir + "lattice.plan.json", *scene, *latticePlan, err)) {
-        std::printf("lattice plan: %s\n", err.c_str());
+        failed.emplace_back("lattice.plan.json");
       }
       auto cws = std::make_unique<planner::PlanCheckWorkspace>();
       const planner::PlanCheckResult r = planner::checkPlan(*scene, *latticePlan, *cws);
-      std::printf("lattice plan check: %s\n", port::host::describePlanCheck(*scene, *latticePlan, r).c_str());
+      latticeCheck = port::host::describePlanCheck(*scene, *latticePlan, r);
     }
-    std::printf("wrote %s{lattice_paths,footsteps,walk,hands}.csv, walk.png\n", dir.c_str());
+    if (!failed.empty()) {
+      std::string names;
+      for (const std::string& n : failed) names += (names.empty() ? "" : ", ") + n;
+      fail("walk", kExitBadInput, "could not write " + names + " (disk full or a file size limit?); " + args->out +
+                                      " was left as it was");
+      return;
+    }
+    if (!staged.commit(error)) {
+      fail("walk", kExitBadInput, "-o: " + error);
+      return;
+    }
+    const std::string shown = args->out + (args->out.back() == '/' ? "" : "/");
+    if (!latticeCheck.empty()) say("lattice plan check: %s\n", latticeCheck.c_str());
+    say("wrote %s{lattice_paths,footsteps,walk,hands}.csv, walk.png%s\n", shown.c_str(),
+        exit == kExitOk ? ", lattice.plan.json" : "");
     setExitCode(exit);
   });
 }

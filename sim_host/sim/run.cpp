@@ -2,6 +2,8 @@
 
 #if NAMO_HAVE_CAIRO
 #include <cairo.h>
+
+#include "port/host/render.hpp"  // writePng
 #endif
 
 #include <chrono>
@@ -21,11 +23,14 @@
 #include "firmware/main_loop.hpp"
 #include "firmware/sim_plant.hpp"
 #include "port/clock.hpp"
+#include "port/host/atomic_file.hpp"
 #include "port/host/plan_io.hpp"
 #include "port/host/scene_io.hpp"
+#include "port/host/staged_dir.hpp"
 #include "port/host/trc_replay.hpp"
 #include "port/host/trc_writer.hpp"
 #include "sim_host/command.hpp"
+#include "sim_host/sim/run_dir.hpp"
 
 namespace namo::sim_host {
 namespace {
@@ -95,22 +100,15 @@ class TrcHook final : public firmware::FrameHook {
   port::host::TrcWriter* writer = nullptr;
 };
 
-// Sensors as the loop read them, one line per tick in hex floats (exact).
+// Sensors as the loop read them, one line per tick in hex floats (exact;
+// format in run_dir.hpp).
 class RecordingRobotIo final : public port::RobotIo {
  public:
   RecordingRobotIo(port::RobotIo& inner, std::FILE* out) : m_inner(inner), m_out(out) {}
   Status read(port::RobotSensors* s) override {
     NAMO_TRY(m_inner.read(s));
-    std::fprintf(m_out, "%" PRId64 " %zu", s->timeUs, s->jointCount);
-    for (std::size_t i = 0; i < s->jointCount; ++i) std::fprintf(m_out, " %a", s->jointAngle[i]);
-    for (int f = 0; f < 2; ++f)
-      for (int k = 0; k < 3; ++k) std::fprintf(m_out, " %a", s->footForce[f][k]);
-    for (int f = 0; f < 2; ++f)
-      for (int k = 0; k < 2; ++k) std::fprintf(m_out, " %a", s->footZmp[f][k]);
-    for (int f = 0; f < 2; ++f)
-      for (int k = 0; k < 3; ++k) std::fprintf(m_out, " %a", s->handForce[f][k]);
-    for (int k = 0; k < 3; ++k) std::fprintf(m_out, " %a", s->torsoPose[k]);
-    std::fprintf(m_out, "\n");
+    const std::string line = formatSensorLine(*s);
+    std::fwrite(line.data(), 1, line.size(), m_out);
     return Status::kOk;
   }
   Status write(const port::RobotCommand& c) override { return m_inner.write(c); }
@@ -126,24 +124,7 @@ class PlaybackRobotIo final : public port::RobotIo {
   Status read(port::RobotSensors* s) override {
     std::string line;
     if (!std::getline(m_in, line)) return Status::kNotFound;
-    std::istringstream is(line);
-    *s = port::RobotSensors{};
-    std::string tok;
-    const auto num = [&](double* v) {
-      is >> tok;
-      *v = std::strtod(tok.c_str(), nullptr);
-    };
-    is >> s->timeUs >> s->jointCount;
-    if (!is || s->jointCount > port::kMaxJoints) return Status::kParseError;
-    for (std::size_t i = 0; i < s->jointCount; ++i) num(&s->jointAngle[i]);
-    for (int f = 0; f < 2; ++f)
-      for (int k = 0; k < 3; ++k) num(&s->footForce[f][k]);
-    for (int f = 0; f < 2; ++f)
-      for (int k = 0; k < 2; ++k) num(&s->footZmp[f][k]);
-    for (int f = 0; f < 2; ++f)
-      for (int k = 0; k < 3; ++k) num(&s->handForce[f][k]);
-    for (int k = 0; k < 3; ++k) num(&s->torsoPose[k]);
-    return is ? Status::kOk : Status::kParseError;
+    return parseSensorLine(line, s);
   }
   Status write(const port::RobotCommand&) override { return Status::kOk; }
 
@@ -184,9 +165,15 @@ class TrajectoryTap final : public firmware::SetpointSink {
   firmware::SimPlant* m_plant;
 };
 
-void writeTrajectoryCsv(const std::string& path, const std::vector<TrajRow>& rows) {
+// Closes f; false when any write to it failed (a full disk, a size limit).
+bool closeOk(std::FILE* f) {
+  const bool ok = std::ferror(f) == 0;
+  return std::fclose(f) == 0 && ok;
+}
+
+bool writeTrajectoryCsv(const std::string& path, const std::vector<TrajRow>& rows) {
   std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) return;
+  if (f == nullptr) return false;
   std::fprintf(f,
                "t,phase,step,torso_x,torso_y,torso_yaw,odom_x,odom_y,odom_yaw,com_x,com_y,zmp_ref_x,zmp_ref_y,"
                "zmp_model_x,zmp_model_y,zmp_meas_x,zmp_meas_y,bal_x,bal_y,lfoot_x,lfoot_y,rfoot_x,rfoot_y,"
@@ -209,12 +196,12 @@ void writeTrajectoryCsv(const std::string& path, const std::vector<TrajRow>& row
     for (int i = 0; i < 7; ++i) std::fprintf(f, ",%.17g", c.qLeft(i));
     std::fprintf(f, "\n");
   }
-  std::fclose(f);
+  return closeOk(f);
 }
 
-void writeTruthCsv(const std::string& path, const std::vector<TrajRow>& rows) {
+bool writeTruthCsv(const std::string& path, const std::vector<TrajRow>& rows) {
   std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) return;
+  if (f == nullptr) return false;
   std::fprintf(f, "t,true_x,true_y,true_yaw,est_x,est_y,est_yaw,held,held_cx,held_cy,hand_r_x,hand_r_y,hand_r_z,"
                   "hand_l_x,hand_l_y,hand_l_z,close_r\n");
   for (std::size_t i = 0; i < rows.size(); i += 4) {
@@ -225,12 +212,12 @@ void writeTruthCsv(const std::string& path, const std::vector<TrajRow>& rows) {
                  r.heldCentroid.y, r.handR.x(), r.handR.y(), r.handR.z(), r.handL.x(), r.handL.y(), r.handL.z(),
                  r.c.handClose[0]);
   }
-  std::fclose(f);
+  return closeOk(f);
 }
 
-void writeEventsCsv(const std::string& path, const std::vector<exec::Event>& events, const planner::Scene& scene) {
+bool writeEventsCsv(const std::string& path, const std::vector<exec::Event>& events, const planner::Scene& scene) {
   std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) return;
+  if (f == nullptr) return false;
   std::fprintf(f, "t,event,status,step,object,value,a,b,c\n");
   for (const exec::Event& e : events) {
     const char* obj = e.object >= 0 && static_cast<std::size_t>(e.object) < scene.objects.size()
@@ -240,7 +227,7 @@ void writeEventsCsv(const std::string& path, const std::vector<exec::Event>& eve
                  exec::toString(e.type), common::toString(e.status), static_cast<int>(e.step), obj,
                  static_cast<int>(e.value), e.a, e.b, e.c);
   }
-  std::fclose(f);
+  return closeOk(f);
 }
 
 // --- pictures ----------------------------------------------------------------
@@ -257,7 +244,7 @@ void drawPolygon(cairo_t* cr, const std::vector<Vec2>& pts, const auto& X, const
 }
 
 // The scene with the plan(s) and the executed traces (paper Figure 4b).
-void writeScenePicture(const std::string& path, const planner::Scene& scene, const planner::Plan& plan,
+bool writeScenePicture(const std::string& path, const planner::Scene& scene, const planner::Plan& plan,
                        const std::vector<TrajRow>& rows, const std::vector<Pose2>& finalMotion, bool live) {
   const double sx = scene.bounds.max.x - scene.bounds.min.x;
   const double sy = scene.bounds.max.y - scene.bounds.min.y;
@@ -354,14 +341,16 @@ void writeScenePicture(const std::string& path, const planner::Scene& scene, con
                        ": plan (blue walk, red manipulate), executed torso estimate (green), true torso (black), "
                        "objects start (dashed) and end (filled)")
                           .c_str());
-  cairo_surface_write_to_png(surf, path.c_str());
+  std::string error;
+  const bool ok = port::host::writePng(surf, path, error);
   cairo_destroy(cr);
   cairo_surface_destroy(surf);
+  return ok;
 }
 
 // ZMP, COM and arm angles against time (paper Figure 6).
-void writePlots(const std::string& path, const std::vector<TrajRow>& rows) {
-  if (rows.empty()) return;
+bool writePlots(const std::string& path, const std::vector<TrajRow>& rows) {
+  if (rows.empty()) return true;
   const int w = 1400;
   const int panelH = 260;
   const int panels = 3;
@@ -447,9 +436,11 @@ void writePlots(const std::string& path, const std::vector<TrajRow>& rows) {
          {"L shoulder P", 0.1, 0.3, 0.9, [](const TrajRow& r) { return r.c.qLeft(0); }},
          {"L elbow P", 0.1, 0.7, 0.7, [](const TrajRow& r) { return r.c.qLeft(3); }},
          {"waist P", 0.3, 0.3, 0.3, [](const TrajRow& r) { return r.c.qRight(1); }}});
-  cairo_surface_write_to_png(surf, path.c_str());
+  std::string error;
+  const bool ok = port::host::writePng(surf, path, error);
   cairo_destroy(cr);
   cairo_surface_destroy(surf);
+  return ok;
 }
 #endif  // NAMO_HAVE_CAIRO
 
@@ -487,29 +478,54 @@ void progressLine(const exec::Executive& ex, std::int64_t nowUs, std::size_t ste
   std::fflush(stderr);
 }
 
+// The exit-code contract for a finished run (sim_host/command.hpp).
+int simExitCode(const SimSummary& s, const exec::ExecResult& r, Status loopStatus,
+                const std::vector<exec::Event>& events) {
+  if (loopStatus != Status::kOk) return kExitExecutionFailed;
+  if (s.goalReached) {
+    return s.robotCollisionTicks == 0 && s.objectCollisionTicks == 0 ? kExitOk : kExitExecutionFailed;
+  }
+  if (r.phase != exec::Phase::kFailed && r.phase != exec::Phase::kDone) return kExitBudget;  // --max-time
+  // The first plan, made from the first perception before any motion, is
+  // the scene's answer: no plan (3) or a planner budget or capacity (4).
+  // Everything after that is execution: replans, walks, the goal itself.
+  for (const exec::Event& e : events) {
+    if (e.type != exec::EventType::kPlanEnd) continue;
+    if (e.status == Status::kNoSolution) return kExitNoPlan;
+    if (e.status == Status::kBudgetExhausted || e.status == Status::kCapacityExceeded) return kExitBudget;
+    break;
+  }
+  return kExitExecutionFailed;
+}
+
 }  // namespace
 
 int runSimulation(const SimOptions& o, SimSummary* summary) {
   auto m = std::make_unique<Machine>();
   std::string error;
   if (!port::host::loadSceneFile(o.scenePath, m->scene, error)) {
-    std::printf("unreadable input: %s\n", error.c_str());
+    reportError("sim", error);
     return kExitBadInput;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(o.runDir, ec);
-  if (ec) {
-    std::printf("cannot create %s: %s\n", o.runDir.c_str(), ec.message().c_str());
+  // Everything is written into a temporary sibling of RUN_DIR, which
+  // becomes RUN_DIR only once the run and all its files are complete.
+  port::host::StagedDirectory staged;
+  if (!staged.open(o.runDir, o.force, "run.txt", error)) {
+    reportError("sim", "-o: " + error);
     return kExitBadInput;
   }
-  const std::string dir = o.runDir + "/";
-  std::filesystem::copy_file(o.scenePath, dir + "scene.json", std::filesystem::copy_options::overwrite_existing, ec);
-  if (FILE* f = std::fopen((dir + "run.txt").c_str(), "w")) {
-    std::fprintf(f, "seed %" PRIu64 "\nnoise %d\nfault %s\n", o.seed, o.noise ? 1 : 0, firmware::toString(o.fault));
-    std::fclose(f);
+  const std::string dir = staged.path();
+  const std::string runDirShown = o.runDir + (o.runDir.empty() || o.runDir.back() == '/' ? "" : "/");
+  std::string sceneText;
+  if (!readFile(o.scenePath, &sceneText) || !port::host::writeFileAtomically(dir + "scene.json", sceneText, error) ||
+      !port::host::writeFileAtomically(dir + "run.txt", formatRunInfo({o.seed, o.noise, firmware::toString(o.fault)}),
+                                       error)) {
+    reportError("sim", "cannot write the run directory: " + error);
+    return kExitBadInput;
   }
   if (firmware::generateTemplates(m->scene, o.seed, &m->templates) != Status::kOk) {
-    std::printf("could not generate distinct marker templates for %zu objects\n", m->scene.objects.size());
+    reportError("sim", o.scenePath + ": could not generate distinct marker templates for " +
+                           std::to_string(m->scene.objects.size()) + " objects");
     return kExitBadInput;
   }
   firmware::SimSettings ss;
@@ -517,7 +533,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   ss.noise = o.noise;
   ss.fault = o.fault;
   if (m->plant.configure(m->scene, m->templates, ss) != Status::kOk) {
-    std::printf("simulated plant: bad scene\n");
+    reportError("sim", o.scenePath + ": the simulated plant refused the scene");
     return kExitBadInput;
   }
   // TRC recording.
@@ -535,7 +551,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
     ws.markerNames.push_back(name);
   }
   if (writer.begin(trc, ws) != Status::kOk) {
-    std::printf("TRC writer refused the header\n");
+    reportError("sim", "run.trc: the TRC writer refused the header (an object id with a tab or line break?)");
     return kExitBadInput;
   }
   TrcHook hook;
@@ -545,7 +561,9 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   std::FILE* logFile = std::fopen((dir + "events.log").c_str(), "w");
   std::FILE* sensorFile = std::fopen((dir + "sensors.log").c_str(), "w");
   if (logFile == nullptr || sensorFile == nullptr) {
-    std::printf("cannot write into %s\n", dir.c_str());
+    reportError("sim", "cannot write into " + dir);
+    if (logFile != nullptr) std::fclose(logFile);
+    if (sensorFile != nullptr) std::fclose(sensorFile);
     return kExitBadInput;
   }
   FileLog log(logFile);
@@ -553,7 +571,9 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   firmware::LogEventSink events(log, &recorder);
   const exec::ExecSettings es;
   if (m->executive.configure(m->scene, m->templates, es, &m->ws, &events) != Status::kOk) {
-    std::printf("executive: bad configuration\n");
+    reportError("sim", o.scenePath + ": the executive refused the scene or its settings");
+    std::fclose(logFile);
+    std::fclose(sensorFile);
     return kExitBadInput;
   }
   port::VirtualClock clock;
@@ -579,30 +599,34 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
     progressLine(m->executive, clock.nowUs(), m->executive.plan().steps.size());
     std::fprintf(stderr, "\n");
   }
-  std::fclose(sensorFile);
-  std::fclose(logFile);
+  // Every file must be whole for the run directory to appear.
+  std::vector<std::string> failed;
+  const auto wrote = [&](bool ok, const char* name) {
+    if (!ok) failed.emplace_back(name);
+  };
+  wrote(closeOk(sensorFile), "sensors.log");
+  wrote(closeOk(logFile), "events.log");
   trc.close();
+  wrote(!trc.fail(), "run.trc");
 
   const exec::ExecResult& r = m->executive.result();
   std::string planError;
-  (void)port::host::savePlanFile(dir + "plan.json", m->ws.planScene, m->executive.plan(), planError);
-  writeTrajectoryCsv(dir + "trajectory.csv", tap.rows);
-  writeTruthCsv(dir + "truth.csv", tap.rows);
-  writeEventsCsv(dir + "events.csv", recorder.events, m->scene);
+  wrote(port::host::savePlanFile(dir + "plan.json", m->ws.planScene, m->executive.plan(), planError), "plan.json");
+  wrote(writeTrajectoryCsv(dir + "trajectory.csv", tap.rows), "trajectory.csv");
+  wrote(writeTruthCsv(dir + "truth.csv", tap.rows), "truth.csv");
+  wrote(writeEventsCsv(dir + "events.csv", recorder.events, m->scene), "events.csv");
   const std::uint64_t hash = m->executive.hash();
-  if (FILE* f = std::fopen((dir + "hash.txt").c_str(), "w")) {
-    std::fprintf(f, "0x%016" PRIx64 "\n", hash);
-    std::fclose(f);
-  }
+  wrote(port::host::writeFileAtomically(dir + "hash.txt", formatRunHash(hash), planError), "hash.txt");
   const firmware::SimCollisions& col = m->plant.collisions();
   std::vector<Pose2> finalMotion;
   for (std::size_t i = 0; i < m->scene.objects.size(); ++i) finalMotion.push_back(m->plant.objectMotion(i));
   if (o.pictures) {
 #if NAMO_HAVE_CAIRO
-    writeScenePicture(dir + "scene.png", m->scene, m->executive.plan(), tap.rows, finalMotion, true);
-    writePlots(dir + "plots.png", tap.rows);
+    wrote(writeScenePicture(dir + "scene.png", m->scene, m->executive.plan(), tap.rows, finalMotion, true),
+          "scene.png");
+    wrote(writePlots(dir + "plots.png", tap.rows), "plots.png");
 #else
-    std::printf("scene.png, plots.png not written: pictures are not available in this build (no cairo)\n");
+    std::fprintf(stderr, "namo sim: scene.png, plots.png not written: pictures are not available in this build (no cairo)\n");
 #endif
   }
   const bool wrotePictures = o.pictures && kPicturesAvailable;
@@ -647,47 +671,42 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
                 m->scene.name.text, s.goalReached ? "reached" : "NOT reached", s.status.c_str(), trueGoal,
                 s.moved.c_str(), s.replans, s.planTimeS, s.navTimeS, s.execTimeS, col.robotTicks, col.objectTicks,
                 firstHit.c_str(), s.faultInfo.c_str());
-  if (FILE* f = std::fopen((dir + "result.txt").c_str(), "w")) {
-    std::fprintf(f, "%s\n", line);
-    std::fclose(f);
+  wrote(port::host::writeFileAtomically(dir + "result.txt", std::string(line) + "\n", planError), "result.txt");
+  if (summary != nullptr) *summary = s;
+  if (!failed.empty()) {
+    std::string names;
+    for (const std::string& n : failed) names += (names.empty() ? "" : ", ") + n;
+    reportError("sim", "could not write " + names + " (disk full or a file size limit?); " + o.runDir +
+                           " was left as it was");
+    return kExitBadInput;
+  }
+  if (!staged.commit(error)) {
+    reportError("sim", "-o: " + error);
+    return kExitBadInput;
   }
   std::printf("wrote %s{plan.json,run.trc,events.log,events.csv,sensors.log,trajectory.csv,truth.csv,%shash.txt,"
               "result.txt}\n",
-              dir.c_str(), wrotePictures ? "scene.png,plots.png," : "");
+              runDirShown.c_str(), wrotePictures ? "scene.png,plots.png," : "");
   std::printf("%s\n", line);
-  if (summary != nullptr) *summary = s;
-  return s.goalReached ? kExitOk : kExitFailure;
+  return simExitCode(s, r, loopStatus, recorder.events);
 }
 
 int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHash, std::uint64_t* liveHash) {
-  const std::string dir = runDir + "/";
+  const std::string dir = runDir.empty() || runDir.back() == '/' ? runDir : runDir + "/";
   auto m = std::make_unique<Machine>();
   std::string error;
-  if (!port::host::loadSceneFile(dir + "scene.json", m->scene, error)) {
-    std::printf("unreadable input: %s\n", error.c_str());
+  // Every file is read and checked first: a malformed one is bad input
+  // named with its line, not a replay that differs.
+  RunDirectory run;
+  if (!loadRunDirectory(runDir, &run, &error)) {
+    reportError("replay", error);
     return kExitBadInput;
   }
-  std::string runText;
-  std::string hashText;
-  if (!readFile(dir + "run.txt", &runText) || !readFile(dir + "hash.txt", &hashText)) {
-    std::printf("unreadable input: %s lacks run.txt or hash.txt\n", dir.c_str());
-    return kExitBadInput;
-  }
-  std::uint64_t seed = 1;
-  {
-    std::istringstream is(runText);
-    std::string key;
-    while (is >> key) {
-      if (key == "seed") is >> seed;
-      else {
-        std::string v;
-        is >> v;
-      }
-    }
-  }
-  const std::uint64_t live = std::strtoull(hashText.c_str(), nullptr, 16);
+  m->scene = *run.scene;
+  const std::uint64_t seed = run.info.seed;
+  const std::uint64_t live = run.liveHash;
   if (firmware::generateTemplates(m->scene, seed, &m->templates) != Status::kOk) {
-    std::printf("templates: cannot regenerate\n");
+    reportError("replay", dir + "scene.json: could not regenerate the marker templates");
     return kExitBadInput;
   }
   port::VirtualClock clock;
@@ -696,19 +715,19 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
   port::host::TrcReplaySettings rs;
   rs.log = &log;
   if (tracker.open(dir + "run.trc", rs) != Status::kOk) {
-    std::printf("unreadable input: %srun.trc\n", dir.c_str());
+    reportError("replay", dir + "run.trc: cannot open");
     return kExitBadInput;
   }
   std::ifstream sensors(dir + "sensors.log");
   if (!sensors) {
-    std::printf("unreadable input: %ssensors.log\n", dir.c_str());
+    reportError("replay", dir + "sensors.log: cannot open");
     return kExitBadInput;
   }
   PlaybackRobotIo robot(sensors);
   Recorder recorder;
   const exec::ExecSettings es;
   if (m->executive.configure(m->scene, m->templates, es, &m->ws, &recorder) != Status::kOk) {
-    std::printf("executive: bad configuration\n");
+    reportError("replay", dir + "scene.json: the executive refused the scene");
     return kExitBadInput;
   }
   TrajectoryTap tap(nullptr, nullptr);
@@ -720,7 +739,8 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
     const Status s = loop.tick();
     if (s == Status::kNotFound) break;  // the sensor log ended
     if (s != Status::kOk && !m->executive.finished()) {
-      std::printf("replay stopped: %s\n", common::toString(s));
+      std::fprintf(stderr, "namo replay: the replay stopped at %.3f s: %s\n", 1e-6 * static_cast<double>(clock.nowUs()),
+                   common::toString(s));
       break;
     }
     if (progress && clock.nowUs() / 1000000 != lastProgress) {
@@ -729,9 +749,13 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
     }
   }
   if (progress) std::fprintf(stderr, "\n");
-  std::filesystem::create_directories(dir + "replay");
-  writeTrajectoryCsv(dir + "replay/trajectory.csv", tap.rows);
-  writeEventsCsv(dir + "replay/events.csv", recorder.events, m->scene);
+  port::host::StagedDirectory out;
+  if (!out.open(dir + "replay", true, "trajectory.csv", error) ||
+      !writeTrajectoryCsv(out.path() + "trajectory.csv", tap.rows) ||
+      !writeEventsCsv(out.path() + "events.csv", recorder.events, m->scene) || !out.commit(error)) {
+    reportError("replay", dir + "replay/: cannot write" + (error.empty() ? "" : ": " + error));
+    return kExitBadInput;
+  }
   const std::uint64_t h = m->executive.hash();
   if (replayHash != nullptr) *replayHash = h;
   if (liveHash != nullptr) *liveHash = live;
@@ -740,7 +764,7 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
               ": %s\n",
               runDir.c_str(), tap.rows.size(), recorder.events.size(), exec::toString(r.phase),
               static_cast<int>(r.replans), h, live, h == live ? "identical" : "DIFFERENT");
-  return h == live ? kExitOk : kExitFailure;
+  return h == live ? kExitOk : kExitDiffers;
 }
 
 firmware::SimFault parseFaultName(const std::string& s) { return parseFault(s); }

@@ -18,6 +18,7 @@ struct SimOptions {
   firmware::SimFault fault = firmware::SimFault::kNone;
   bool pictures = true;
   bool progress = true;
+  bool force = false;         // replace an existing run directory (once the new one is complete)
   double maxSimTime = 900.0;  // [s] of simulated time before giving up
 };
 
@@ -41,9 +42,14 @@ struct SimSummary {
 // "slip", "occlude", "swap"; anything else is kNone.
 firmware::SimFault parseFaultName(const std::string& name);
 
-// Runs the simulation; exit code (0 goal reached, 1 stopped short, 2 bad input).
+// Runs the simulation into a temporary sibling of runDir, renamed to runDir
+// once complete. Exit code (sim_host/command.hpp): 0 goal reached without
+// collision, 2 bad input or unwritable output, 3 the first plan found none,
+// 4 a planner budget or capacity or --max-time ran out, 5 execution failed
+// (collided, replans exhausted, object lost, goal not reached).
 int runSimulation(const SimOptions& options, SimSummary* summary);
-// Replays RUN_DIR; exit 0 when the hash equals the live run's.
+// Replays RUN_DIR; exit 0 when the hash equals the live run's, 1 when it
+// differs, 2 when a file of the run directory is missing or malformed.
 int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHash, std::uint64_t* liveHash);
 
 }  // namespace namo::sim_host

@@ -1,0 +1,63 @@
+// The files of a `namo sim` run directory that `namo replay` reads, and
+// their strict readers: run.txt (seed, noise, fault), hash.txt (the live
+// hash), sensors.log (the robot's sensors per tick, hex floats), plus the
+// scene (scene.json) and the tracker recording (run.trc) through their own
+// readers. A malformed file is bad input named with its line, never a
+// replay that "differs". The sensor line writer lives here too, so the
+// format has one definition.
+#pragma once
+
+#include <cstdint>
+#include <istream>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "core/common/status.hpp"
+#include "core/planner/scene.hpp"
+#include "port/robot_io.hpp"
+
+namespace namo::sim_host {
+
+// run.txt: "seed N" (decimal, required), "noise 0|1", "fault NAME".
+struct RunInfo {
+  std::uint64_t seed = 0;
+  bool noise = true;
+  std::string fault = "none";
+};
+[[nodiscard]] bool parseRunInfo(std::string_view text, RunInfo* info, std::string* error);
+[[nodiscard]] std::string formatRunInfo(const RunInfo& info);
+
+// hash.txt: "0x" and 16 hex digits, one line.
+[[nodiscard]] bool parseRunHash(std::string_view text, std::uint64_t* hash, std::string* error);
+[[nodiscard]] std::string formatRunHash(std::uint64_t hash);
+
+// sensors.log: one line per tick, "TIME_US JOINTS" then every value in %a.
+[[nodiscard]] std::string formatSensorLine(const port::RobotSensors& s);
+// kParseError when the line is not exactly one such record.
+[[nodiscard]] common::Status parseSensorLine(std::string_view line, port::RobotSensors* s);
+
+// What a run directory holds, read and checked whole before a replay.
+struct RunDirectory {
+  std::unique_ptr<planner::Scene> scene = std::make_unique<planner::Scene>();
+  RunInfo info;
+  std::uint64_t liveHash = 0;
+  std::size_t sensorLines = 0;
+  std::size_t trcFrames = 0;
+};
+
+// The files' contents (the fuzz harness passes them in memory). `dir`
+// prefixes messages: "RUN/run.txt:2: seed: expected a decimal number, got 'banana'".
+struct RunFiles {
+  std::string_view scene;
+  std::string_view runText;
+  std::string_view hashText;
+  std::istream* sensors = nullptr;
+  std::istream* trc = nullptr;
+};
+[[nodiscard]] bool checkRunFiles(const RunFiles& files, const std::string& dir, RunDirectory* out,
+                                 std::string* error);
+// Reads RUN_DIR's files and checks them with checkRunFiles.
+[[nodiscard]] bool loadRunDirectory(const std::string& dir, RunDirectory* out, std::string* error);
+
+}  // namespace namo::sim_host
