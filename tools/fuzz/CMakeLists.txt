@@ -7,6 +7,8 @@
 #             -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 #       cmake --build build/fuzz --target trc_fuzz
 #       build/fuzz/bin/trc_fuzz -max_total_time=180 tests/fuzz_corpus/trc
+#     tools/fuzz/run_fuzzers.sh SECONDS builds them all and runs each (CI:
+#     the fuzz stage of tools/test_all.sh).
 #  2. From the main build when CMAKE_CXX_COMPILER_ID is Clang (the targets
 #     then build without sanitizers unless NAMO_SANITIZE is on).
 #
@@ -50,13 +52,33 @@ function(namo_add_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
+# Every reader of the host port, with what it needs (port/host/*.cpp):
+# one library for all harnesses.
+if(NOT TARGET namo_port_host)
+  return()
+endif()
+
 # TRC reader (port/host/trc_reader.cpp): corpus tests/fuzz_corpus/trc/.
-namo_add_fuzzer(trc_fuzz
-  SOURCES trc_fuzz.cpp ${PROJECT_SOURCE_DIR}/port/host/trc_reader.cpp
-  LIBS namo_common)
+namo_add_fuzzer(trc_fuzz SOURCES trc_fuzz.cpp LIBS namo_port_host)
 
 # Scene loader (port/host/scene_io.cpp) and the core checkers on what it
 # accepts: corpus tests/fuzz_corpus/scene/.
-namo_add_fuzzer(scene_fuzz
-  SOURCES scene_fuzz.cpp ${PROJECT_SOURCE_DIR}/port/host/scene_io.cpp ${PROJECT_SOURCE_DIR}/port/host/json_util.cpp
-  LIBS namo_planner nlohmann_json::nlohmann_json)
+namo_add_fuzzer(scene_fuzz SOURCES scene_fuzz.cpp LIBS namo_port_host)
+
+# Plan reader (port/host/plan_io.cpp) and the plan checker: tests/fuzz_corpus/plan/.
+namo_add_fuzzer(plan_fuzz SOURCES plan_fuzz.cpp LIBS namo_port_host)
+
+# URDF reader and chain extraction (port/host/urdf_chain.cpp): tests/fuzz_corpus/urdf/.
+namo_add_fuzzer(urdf_fuzz SOURCES urdf_fuzz.cpp LIBS namo_port_host)
+
+# OBJ mesh reader and writer (port/host/obj_mesh.cpp): tests/fuzz_corpus/obj/.
+namo_add_fuzzer(obj_fuzz SOURCES obj_fuzz.cpp LIBS namo_port_host)
+
+# namosim SVG importer (port/host/namosim_import.cpp): tests/fuzz_corpus/namosim/.
+namo_add_fuzzer(namosim_fuzz SOURCES namosim_fuzz.cpp LIBS namo_port_host)
+
+# Run-directory readers of `namo replay` (sim_host/sim/run_dir.cpp):
+# tests/fuzz_corpus/run_dir/ (one file per directory, "@@@ NAME" sections).
+namo_add_fuzzer(run_dir_fuzz
+  SOURCES run_dir_fuzz.cpp ${PROJECT_SOURCE_DIR}/sim_host/sim/run_dir.cpp
+  LIBS namo_port_host)
