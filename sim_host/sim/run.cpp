@@ -481,11 +481,12 @@ void progressLine(const exec::Executive& ex, std::int64_t nowUs, std::size_t ste
 // The exit-code contract for a finished run (sim_host/command.hpp).
 int simExitCode(const SimSummary& s, const exec::ExecResult& r, Status loopStatus,
                 const std::vector<exec::Event>& events) {
-  if (loopStatus != Status::kOk) return kExitExecutionFailed;
   if (s.goalReached) {
     return s.robotCollisionTicks == 0 && s.objectCollisionTicks == 0 ? kExitOk : kExitExecutionFailed;
   }
-  if (r.phase != exec::Phase::kFailed && r.phase != exec::Phase::kDone) return kExitBudget;  // --max-time
+  const bool finished = r.phase == exec::Phase::kFailed || r.phase == exec::Phase::kDone;
+  // The loop stops with the executive's failure; any other stop is the loop's.
+  if (!finished) return loopStatus != Status::kOk ? kExitExecutionFailed : kExitBudget;  // else --max-time
   // The first plan, made from the first perception before any motion, is
   // the scene's answer: no plan (3) or a planner budget or capacity (4).
   // Everything after that is execution: replans, walks, the goal itself.
