@@ -33,10 +33,10 @@ Status Arms::configure(const ArmsSettings& settings, ArmsListener* listener) {
   m_listener = listener;
   for (control::Compliance& c : m_compliance) NAMO_TRY(c.configure(settings.compliance));
   namespace gen = control::generated;
-  NAMO_TRY(control::Chain::build(gen::kPelvisToRightWrist, &m_pelvisToRight));
-  NAMO_TRY(control::Chain::build(gen::kPelvisToWaist, &m_pelvisToWaist));
-  NAMO_TRY(control::Chain::build(gen::kPelvisToLeftWrist, &m_pelvisToLeft));
-  NAMO_TRY(control::Chain::build(gen::kWaistToLeftWrist, &m_waistToLeft));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToRightWrist, m_pelvisToRight));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToWaist, m_pelvisToWaist));
+  NAMO_TRY(control::Chain::build(gen::kPelvisToLeftWrist, m_pelvisToLeft));
+  NAMO_TRY(control::Chain::build(gen::kWaistToLeftWrist, m_waistToLeft));
   if (m_pelvisToRight.dof() != kWaistJoints + kArmJoints || m_waistToLeft.dof() != kArmJoints ||
       m_pelvisToWaist.dof() != kWaistJoints || m_pelvisToLeft.dof() != kWaistJoints + kArmJoints) {
     return Status::kInvalidArgument;
@@ -108,7 +108,7 @@ Status Arms::startGrasp(const Pose2& torso, const Eigen::Vector3d* contacts_worl
 Status Arms::startHand(int hand) {
   Hand& h = m_hand[hand];
   h.pending = false;
-  if (hand == kLeft && m_hand[kRight].active) (void)m_pelvisToRight.forward(m_q[kRight], &m_T_pelvis_rightHold);
+  if (hand == kLeft && m_hand[kRight].active) (void)m_pelvisToRight.forward(m_q[kRight], m_T_pelvis_rightHold);
   const Pose2 torso = m_graspTorso;
   const control::Pose3 T_pelvis_world = pelvisPose(torso).inverse();
   const Eigen::Vector3d& p_world = h.contact_world;
@@ -132,9 +132,9 @@ Status Arms::startHand(int hand) {
   pre.T_base_tip.p = p_base + Eigen::Vector3d(0.0, 0.0, gs.preshapeHeight_m) - gs.preshapeBack_m * dirFlat;
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   control::Pose3 T;
-  if (arm.forward(q, &T) == Status::kOk) R = T.R;
-  if (control::solveIk(arm, pre, q, gs.ik, &m_ikWs, &m_ikResult) == Status::kOk &&
-      arm.forward(m_ikResult.q, &T) == Status::kOk) {
+  if (arm.forward(q, T) == Status::kOk) R = T.R;
+  if (control::solveIk({arm, pre, q}, gs.ik, m_ikWs, m_ikResult) == Status::kOk &&
+      arm.forward(m_ikResult.q, T) == Status::kOk) {
     R = T.R;
   }
   m_listener->onArmsEvent(EventType::kGraspBegin, Status::kOk, p_world.x(), p_world.y(), p_world.z(), hand);
@@ -155,7 +155,7 @@ void Arms::holdRightHand() {
   t.T_base_tip = m_T_pelvis_rightHold;
   control::IkSettings ik = m_settings.grasp.trackingIk;
   ik.heldMask |= 0x7u;
-  if (control::solveIk(m_pelvisToRight, t, m_q[kRight], ik, &m_ikWs, &m_ikResult) != Status::kOk) ++m_ikWarnings;
+  if (control::solveIk({m_pelvisToRight, t, m_q[kRight]}, ik, m_ikWs, m_ikResult) != Status::kOk) ++m_ikWarnings;
   m_q[kRight] = m_ikResult.q;
 }
 
@@ -166,7 +166,7 @@ Status Arms::tickHand(int hand, const ArmsSensors& sensors, bool* done) {
   in.wristForce_N = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
   in.fingerForce_N = sensors.gripForce[hand];
   control::GraspCommand gc;
-  const Status s = m_grasp[hand].tick(in, &gc);
+  const Status s = m_grasp[hand].tick(in, gc);
   if (hand == kRight) {
     // Once closed, the right arm is held by holdRightHand while the left grasps.
     if (!(gc.phase == control::GraspPhase::kDone && m_hand[kLeft].active)) {
@@ -179,7 +179,7 @@ Status Arms::tickHand(int hand, const ArmsSensors& sensors, bool* done) {
   }
   m_hand[hand].close = gc.handClosure;
   if (s != Status::kOk || gc.phase == control::GraspPhase::kFailed) {
-    const Status why = s != Status::kOk ? s : gc.status;
+    const Status why = s != Status::kOk ? s : m_grasp[hand].status();
     m_listener->onArmsEvent(EventType::kGraspEnd, why, 0.0, 0.0, 0.0, hand);
     return why;
   }
@@ -213,8 +213,8 @@ Status Arms::startCarry() {
   control::JointVector qLeftChain = control::JointVector::Zero();
   for (int i = 0; i < kWaistJoints; ++i) qLeftChain(i) = m_q[kRight](i);
   for (int i = 0; i < kArmJoints; ++i) qLeftChain(kWaistJoints + i) = m_q[kLeft](i);
-  (void)m_pelvisToRight.forward(m_q[kRight], &m_hand[kRight].T_pelvis_hand);
-  (void)m_pelvisToLeft.forward(qLeftChain, &m_hand[kLeft].T_pelvis_hand);
+  (void)m_pelvisToRight.forward(m_q[kRight], m_hand[kRight].T_pelvis_hand);
+  (void)m_pelvisToLeft.forward(qLeftChain, m_hand[kLeft].T_pelvis_hand);
   for (control::Compliance& c : m_compliance) c.reset();
   m_gripLostTicks = 0;
   if (m_fixedHands.init(m_pelvisToRight, m_pelvisToWaist, m_waistToLeft, m_q[kRight], m_q[kLeft],
@@ -252,7 +252,7 @@ ArmsProgress Arms::tickCarry(const control::Pose3& nominal, const control::Pose3
   }
   control::FixedHandsTargets targets;
   fixedHandTargets(nominal, actual, &targets);
-  const Status s = m_fixedHands.tick(actual, targets, &m_fixedWs, &m_fixedOut);
+  const Status s = m_fixedHands.tick(actual, targets, m_fixedWs, m_fixedOut);
   m_q[kRight] = m_fixedOut.qRight;
   m_q[kLeft] = m_fixedOut.qLeft;
   if (s != Status::kOk) warn(s, m_fixedOut.rightPositionError_m, m_fixedOut.leftPositionError_m);

@@ -13,6 +13,7 @@
 
 #include "core/common/limits.hpp"
 #include "port/host/obj_mesh.hpp"
+#include "port/host/text.hpp"
 
 namespace namo::port::host {
 
@@ -29,7 +30,7 @@ double parseDouble(const std::string& source, const char* text, const std::strin
   while (*end != '\0') ++end;
   double v = 0.0;
   const auto r = std::from_chars(begin, end, v);
-  if (r.ec != std::errc() || !std::isfinite(v)) fail(source, "bad number '" + std::string(text) + "' in " + where);
+  if (r.ec != std::errc() || !std::isfinite(v)) fail(source, "bad number " + inQuotes(text) + " in " + where);
   return v;
 }
 
@@ -105,7 +106,7 @@ std::vector<UrdfGeometry> parseGeometries(const std::string& source, const tinyx
 UrdfLink parseLink(const std::string& source, const tinyxml2::XMLElement* l) {
   UrdfLink link;
   link.name = requiredAttribute(source, l, "name", "<link>");
-  const std::string where = "link '" + link.name + "'";
+  const std::string where = "link " + inQuotes(link.name);
   link.inertial = parseInertial(source, l, where);
   link.visuals = parseGeometries(source, l, "visual", where);
   link.collisions = parseGeometries(source, l, "collision", where);
@@ -115,7 +116,7 @@ UrdfLink parseLink(const std::string& source, const tinyxml2::XMLElement* l) {
 UrdfJoint parseJoint(const std::string& source, const tinyxml2::XMLElement* j) {
   UrdfJoint joint;
   joint.name = requiredAttribute(source, j, "name", "<joint>");
-  const std::string where = "joint '" + joint.name + "'";
+  const std::string where = "joint " + inQuotes(joint.name);
   joint.type = requiredAttribute(source, j, "type", where);
   const auto* parent = j->FirstChildElement("parent");
   const auto* child = j->FirstChildElement("child");
@@ -128,7 +129,7 @@ UrdfJoint parseJoint(const std::string& source, const tinyxml2::XMLElement* j) {
   }
   const auto* limit = j->FirstChildElement("limit");
   if (joint.type == "revolute" || joint.type == "prismatic") {
-    if (limit == nullptr) fail(source, where + " (" + joint.type + ") needs <limit>");
+    if (limit == nullptr) fail(source, where + " (" + inQuotes(joint.type) + ") needs <limit>");
     joint.lower = optionalNumber(source, limit, "lower", 0.0, where);
     joint.upper = optionalNumber(source, limit, "upper", 0.0, where);
     if (joint.lower > joint.upper) fail(source, where + " has lower > upper");
@@ -182,11 +183,11 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
   auto hasLink = [&](const std::string& l) {
     return std::any_of(model.links.begin(), model.links.end(), [&](const UrdfLink& k) { return k.name == l; });
   };
-  if (!hasLink(baseLink)) fail(source, "no link '" + baseLink + "'");
-  if (!hasLink(tipLink)) fail(source, "no link '" + tipLink + "'");
+  if (!hasLink(baseLink)) fail(source, "no link " + inQuotes(baseLink));
+  if (!hasLink(tipLink)) fail(source, "no link " + inQuotes(tipLink));
   std::map<std::string, const UrdfJoint*> jointOfChild;
   for (const UrdfJoint& j : model.joints) {
-    if (!jointOfChild.emplace(j.child, &j).second) fail(source, "link '" + j.child + "' has two parents");
+    if (!jointOfChild.emplace(j.child, &j).second) fail(source, "link " + inQuotes(j.child) + " has two parents");
   }
   // Links from a link up to the root, the link itself first.
   auto ancestry = [&](const std::string& link) {
@@ -194,7 +195,7 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
     while (true) {
       const auto it = jointOfChild.find(up.back());
       if (it == jointOfChild.end()) break;
-      if (up.size() > model.links.size()) fail(source, "kinematic loop at '" + link + "'");
+      if (up.size() > model.links.size()) fail(source, "kinematic loop at " + inQuotes(link));
       up.push_back(it->second->parent);
     }
     return up;
@@ -210,7 +211,7 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
       iTip = t;
     }
   }
-  if (iBase == upBase.size()) fail(source, "links '" + baseLink + "' and '" + tipLink + "' are not connected");
+  if (iBase == upBase.size()) fail(source, "links " + inQuotes(baseLink) + " and " + inQuotes(tipLink) + " are not connected");
   UrdfChain chain;
   chain.name = name;
   chain.baseLink = baseLink;
@@ -220,7 +221,7 @@ UrdfChain extractChain(const UrdfModel& model, const std::string& baseLink,
   for (const UrdfChainSegment& s : chain.segments) {
     const std::string& t = s.joint.type;
     if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed") {
-      fail(source, "joint '" + s.joint.name + "' of type '" + t + "' cannot be on a chain");
+      fail(source, "joint " + inQuotes(s.joint.name) + " of type " + inQuotes(t) + " cannot be on a chain");
     }
   }
   return chain;
@@ -361,7 +362,7 @@ const UrdfLink& findUrdfLink(const UrdfModel& model, const std::string& name) {
   for (const UrdfLink& l : model.links) {
     if (l.name == name) return l;
   }
-  fail(model.robotName.empty() ? "urdf" : model.robotName, "no link '" + name + "'");
+  fail(model.robotName.empty() ? "urdf" : model.robotName, "no link " + inQuotes(name));
 }
 
 // The <visual> or <collision> of `link` whose mesh has the stem of objPath.
