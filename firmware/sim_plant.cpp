@@ -133,7 +133,7 @@ bool headingObservable(const perception::MarkerTemplate& a) {
       if (i != skip) subset[n++] = a.p_model[i];
     }
     perception::RigidFitResult fit;
-    if (perception::fitRigid(subset, subset, n, gate, &fit) != Status::kOk) return false;
+    if (perception::solveRigidFit({subset, subset, n}, gate, fit) != Status::kOk) return false;
   }
   return true;
 }

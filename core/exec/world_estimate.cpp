@@ -39,7 +39,8 @@ Status WorldEstimate::update(const perception::MarkerFrame& frame, std::int64_t 
                              perception::LabelWorkspace* workspace) {
   m_robotSeenNow = false;
   m_seenLastFrame = 0;
-  const Status s = m_labeler.label(frame, workspace, &m_result);
+  if (workspace == nullptr) return Status::kInvalidArgument;
+  const Status s = m_labeler.label(frame, *workspace, m_result);
   if (s != Status::kOk) return s;
   if (m_result.objects[0].seen()) {
     m_robot.pose = planarPose(m_result.objects[0].T_tracker_model);

@@ -281,7 +281,7 @@ Status MarkerLabeler::configure(const MarkerTemplate* templates, std::size_t cou
 }
 
 void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, const LabelWorkspace& ws,
-                                ObjectObservation* out) const {
+                                ObjectObservation& out) const {
   const Prepared& p = m_templates[object];
   Search s;
   s.low = p.lowSquared;
@@ -379,13 +379,13 @@ void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, co
   }
   s.sortTies();
 
-  *out = ObjectObservation{};
+  out = ObjectObservation{};
   if (s.overflow || s.overflowTies) {
-    out->outcome = LabelOutcome::kAmbiguous;
+    out.outcome = LabelOutcome::kAmbiguous;
     return;
   }
   if (s.bestCount < m_settings.minMatchedMarkers) {
-    out->outcome = LabelOutcome::kTooFewMarkers;
+    out.outcome = LabelOutcome::kTooFewMarkers;
     return;
   }
   // Every equally good assignment must pass the rigid fit to count: a
@@ -397,7 +397,7 @@ void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, co
       if (s.ties[t][b] >= 0) matched[m++] = b;
     }
     if ((p.sharedTriangles >> triangleIndex(matched[0], matched[1], matched[2])) & 1U) {
-      out->outcome = LabelOutcome::kAmbiguous;
+      out.outcome = LabelOutcome::kAmbiguous;
       return;
     }
   }
@@ -406,7 +406,7 @@ void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, co
   ObjectObservation closestFailure;
   for (std::size_t t = 0; t < s.tieCount; ++t) {
     ObjectObservation candidate;
-    fitAssignment(p, frame, s.ties[t], &candidate);
+    fitAssignment(p, frame, s.ties[t], candidate);
     if (candidate.seen()) {
       passing[passed++] = candidate;
     } else if (t == 0 || candidate.rmsResidual < closestFailure.rmsResidual) {
@@ -414,11 +414,11 @@ void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, co
     }
   }
   if (passed == 0) {
-    *out = closestFailure;
+    out = closestFailure;
     return;
   }
   if (passed == 1) {
-    *out = passing[0];
+    out = passing[0];
     return;
   }
   // Several fit. If they never disagree on a marker (subsets of one
@@ -432,12 +432,12 @@ void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, co
       const std::int16_t f = passing[t].frameIndex[b];
       if (f < 0) continue;
       if (merged[b] >= 0 && merged[b] != f) {
-        out->outcome = LabelOutcome::kAmbiguous;
+        out.outcome = LabelOutcome::kAmbiguous;
         return;
       }
       for (std::size_t c = 0; c < n; ++c) {
         if (c != b && merged[c] == f) {
-          out->outcome = LabelOutcome::kAmbiguous;
+          out.outcome = LabelOutcome::kAmbiguous;
           return;
         }
       }
@@ -445,47 +445,47 @@ void MarkerLabeler::labelObject(std::size_t object, const MarkerFrame& frame, co
     }
   }
   ObjectObservation unionFit;
-  fitAssignment(p, frame, merged, &unionFit);
+  fitAssignment(p, frame, merged, unionFit);
   if (unionFit.seen()) {
-    *out = unionFit;
+    out = unionFit;
     return;
   }
   std::size_t bestFit = 0;
   for (std::size_t t = 1; t < passed; ++t) {
     if (passing[t].rmsResidual < passing[bestFit].rmsResidual) bestFit = t;
   }
-  *out = passing[bestFit];
+  out = passing[bestFit];
 }
 
 void MarkerLabeler::fitAssignment(const Prepared& p, const MarkerFrame& frame, const std::int16_t* assign,
-                                  ObjectObservation* out) const {
-  *out = ObjectObservation{};
+                                  ObjectObservation& out) const {
+  out = ObjectObservation{};
   Eigen::Vector3d model[kN];
   Eigen::Vector3d observed[kN];
   std::size_t m = 0;
   for (std::size_t b = 0; b < p.tmpl.count; ++b) {
-    out->frameIndex[b] = assign[b];
+    out.frameIndex[b] = assign[b];
     if (assign[b] < 0) continue;
     model[m] = p.tmpl.p_model[b];
     observed[m] = position(frame, static_cast<std::size_t>(assign[b]));
     ++m;
   }
-  out->matchedCount = m;
+  out.matchedCount = m;
   RigidFitResult fit;
-  const Status status = fitRigid(model, observed, m, m_settings.fit, &fit);
-  out->rmsResidual = fit.rmsResidual;
-  out->rotationSigma = fit.rotationSigma;
+  const Status status = solveRigidFit(RigidFitInput{model, observed, m}, m_settings.fit, fit);
+  out.rmsResidual = fit.rmsResidual;
+  out.rotationSigma = fit.rotationSigma;
   if (status == Status::kOk) {
-    out->outcome = LabelOutcome::kSeen;
-    out->T_tracker_model = fit.T_observed_model;
+    out.outcome = LabelOutcome::kSeen;
+    out.T_tracker_model = fit.T_observed_model;
   } else if (status == Status::kOutOfRange) {
-    out->outcome = LabelOutcome::kResidualTooHigh;
+    out.outcome = LabelOutcome::kResidualTooHigh;
   } else {
-    out->outcome = LabelOutcome::kDegenerate;
+    out.outcome = LabelOutcome::kDegenerate;
   }
 }
 
-Status MarkerLabeler::buildNeighbours(const MarkerFrame& frame, LabelWorkspace* workspace) const {
+Status MarkerLabeler::buildNeighbours(const MarkerFrame& frame, LabelWorkspace& ws) const {
   // Valid markers by ascending x: a pair farther apart in x than the radius
   // is farther apart in space, so each marker only sweeps forward until the
   // x gap alone exceeds it. Sorted by a bucket pass (the bucket is monotonic
@@ -551,7 +551,6 @@ Status MarkerLabeler::buildNeighbours(const MarkerFrame& frame, LabelWorkspace* 
   // Neighbour lists: count the pairs (keeping them at the far end of the
   // neighbour array while they stay clear of the lists), lay out, fill
   // (from the kept pairs, else by a second sweep), sort each list.
-  LabelWorkspace& ws = *workspace;
   ws.neighbourCount = 0;
   constexpr std::size_t kEntries = 2 * limits::kMaxLabelPairs;
   std::uint16_t cursor[limits::kMaxMarkersPerFrame];
@@ -621,11 +620,10 @@ Status MarkerLabeler::buildNeighbours(const MarkerFrame& frame, LabelWorkspace* 
   return Status::kOk;
 }
 
-Status MarkerLabeler::label(const MarkerFrame& frame, LabelWorkspace* workspace, LabelResult* result) const {
-  if (workspace == nullptr || result == nullptr) return Status::kInvalidArgument;
-  result->objectCount = m_count;
-  result->seenCount = 0;
-  for (std::size_t k = 0; k < m_count; ++k) result->objects[k] = ObjectObservation{};
+Status MarkerLabeler::label(const MarkerFrame& frame, LabelWorkspace& ws, LabelResult& result) const {
+  result.objectCount = m_count;
+  result.seenCount = 0;
+  for (std::size_t k = 0; k < m_count; ++k) result.objects[k] = ObjectObservation{};
   if (frame.count > limits::kMaxMarkersPerFrame) return Status::kInvalidArgument;
   for (std::size_t i = 0; i < frame.count; ++i) {
     if (!frame.valid[i]) continue;
@@ -633,15 +631,14 @@ Status MarkerLabeler::label(const MarkerFrame& frame, LabelWorkspace* workspace,
     if (!std::isfinite(mk.x) || !std::isfinite(mk.y) || !std::isfinite(mk.z)) return Status::kInvalidArgument;
   }
 
-  LabelWorkspace& ws = *workspace;
-  NAMO_TRY(buildNeighbours(frame, &ws));
-  for (std::size_t k = 0; k < m_count; ++k) labelObject(k, frame, ws, &result->objects[k]);
+  NAMO_TRY(buildNeighbours(frame, ws));
+  for (std::size_t k = 0; k < m_count; ++k) labelObject(k, frame, ws, result.objects[k]);
 
   // A marker claimed by two seen objects: neither pose can be trusted.
   std::int16_t owner[limits::kMaxMarkersPerFrame];
   for (std::size_t i = 0; i < frame.count; ++i) owner[i] = -1;
   for (std::size_t k = 0; k < m_count; ++k) {
-    const ObjectObservation& o = result->objects[k];
+    const ObjectObservation& o = result.objects[k];
     if (!o.seen()) continue;
     for (std::size_t b = 0; b < kN; ++b) {
       if (o.frameIndex[b] < 0) continue;
@@ -650,7 +647,7 @@ Status MarkerLabeler::label(const MarkerFrame& frame, LabelWorkspace* workspace,
     }
   }
   for (std::size_t k = 0; k < m_count; ++k) {
-    ObjectObservation& o = result->objects[k];
+    ObjectObservation& o = result.objects[k];
     if (!o.seen()) continue;
     bool conflict = false;
     for (std::size_t b = 0; b < kN; ++b) {
@@ -660,7 +657,7 @@ Status MarkerLabeler::label(const MarkerFrame& frame, LabelWorkspace* workspace,
       o = ObjectObservation{};
       o.outcome = LabelOutcome::kConflict;
     } else {
-      ++result->seenCount;
+      ++result.seenCount;
     }
   }
   return Status::kOk;

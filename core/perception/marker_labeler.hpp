@@ -117,12 +117,12 @@ class MarkerLabeler {
                                          const LabelSettings& settings);
 
   // Labels one frame (positions in the tracker frame [m]). Every configured
-  // object gets an observation in result->objects, in template order.
+  // object gets an observation in result.objects, in template order.
   // kInvalidArgument: frame count above capacity or a valid marker with a
   // non-finite coordinate; kCapacityExceeded: more than kMaxLabelPairs
   // nearby pairs (a pathologically dense cloud). On failure no object is seen.
-  [[nodiscard]] common::Status label(const MarkerFrame& frame, LabelWorkspace* workspace,
-                                     LabelResult* result) const;
+  [[nodiscard]] common::Status label(const MarkerFrame& frame, LabelWorkspace& workspace,
+                                     LabelResult& result) const;
 
   [[nodiscard]] std::size_t objectCount() const { return m_count; }
   [[nodiscard]] const MarkerTemplate& markerTemplate(std::size_t i) const { return m_templates[i].tmpl; }
@@ -148,11 +148,11 @@ class MarkerLabeler {
     std::uint8_t binHigh[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
   };
 
-  [[nodiscard]] common::Status buildNeighbours(const MarkerFrame& frame, LabelWorkspace* ws) const;
+  [[nodiscard]] common::Status buildNeighbours(const MarkerFrame& frame, LabelWorkspace& ws) const;
   void labelObject(std::size_t object, const MarkerFrame& frame, const LabelWorkspace& ws,
-                   ObjectObservation* out) const;
+                   ObjectObservation& out) const;
   void fitAssignment(const Prepared& p, const MarkerFrame& frame, const std::int16_t* assign,
-                     ObjectObservation* out) const;
+                     ObjectObservation& out) const;
 
   Prepared m_templates[limits::kMaxTrackedObjects];
   std::size_t m_count = 0;

@@ -25,7 +25,7 @@ common::Status validateTemplate(const MarkerTemplate& tmpl, double minSeparation
   settings.maxRmsResidual = 1.0;
   settings.maxRotationSigma = INFINITY;  // size is the user's business here
   RigidFitResult fit;
-  return fitRigid(tmpl.p_model, tmpl.p_model, tmpl.count, settings, &fit);
+  return solveRigidFit(RigidFitInput{tmpl.p_model, tmpl.p_model, tmpl.count}, settings, fit);
 }
 
 }  // namespace namo::perception

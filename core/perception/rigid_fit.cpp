@@ -12,11 +12,13 @@ bool allFinite(const Eigen::Vector3d& v) {
 }
 }  // namespace
 
-common::Status fitRigid(const Eigen::Vector3d* p_model, const Eigen::Vector3d* p_observed, std::size_t count,
-                        const RigidFitSettings& settings, RigidFitResult* result) {
+common::Status solveRigidFit(const RigidFitInput& input, const RigidFitSettings& settings, RigidFitResult& result) {
   using common::Status;
-  if (result == nullptr || p_model == nullptr || p_observed == nullptr) return Status::kInvalidArgument;
-  *result = RigidFitResult{};
+  result = RigidFitResult{};
+  const Eigen::Vector3d* p_model = input.p_model;
+  const Eigen::Vector3d* p_observed = input.p_observed;
+  const std::size_t count = input.count;
+  if (p_model == nullptr || p_observed == nullptr) return Status::kInvalidArgument;
   if (count < limits::kMinMarkersPerObject || count > limits::kMaxMarkersPerObject) {
     return Status::kInvalidArgument;
   }
@@ -71,7 +73,7 @@ common::Status fitRigid(const Eigen::Vector3d* p_model, const Eigen::Vector3d* p
                       det
                 : INFINITY;
   out.rotationSigma = settings.markerNoiseSigma * std::sqrt(traceInverse);
-  *result = out;
+  result = out;
   if (!(out.rotationSigma <= settings.maxRotationSigma)) return Status::kDegenerate;
   if (!(out.rmsResidual <= settings.maxRmsResidual)) return Status::kOutOfRange;
   return Status::kOk;

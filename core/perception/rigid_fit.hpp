@@ -51,6 +51,14 @@ struct RigidFitSettings {
   double maxRotationSigma = 0.02;
 };
 
+// The point pairs to fit: p_model[i] onto p_observed[i] for i < count
+// (arrays owned by the caller).
+struct RigidFitInput {
+  const Eigen::Vector3d* p_model = nullptr;     // [m], model frame
+  const Eigen::Vector3d* p_observed = nullptr;  // [m], observed frame
+  std::size_t count = 0;                        // 3 .. kMaxMarkersPerObject
+};
+
 struct RigidFitResult {
   RigidTransform3 T_observed_model;  // maps model-frame points onto the observed ones
   double rmsResidual = 0.0;          // [m] sqrt(mean |T p_model - p_observed|^2)
@@ -59,14 +67,14 @@ struct RigidFitResult {
   double rotationSigma = 0.0;        // [rad] predicted 1-sigma rotation error (see settings)
 };
 
-// Fits T_observed_model minimising sum |T p_model[i] - p_observed[i]|^2 over
-// count pairs (3 .. kMaxMarkersPerObject). Returns kInvalidArgument for a
-// bad count or non-finite points, kDegenerate for collinear or coincident
-// model points or weak geometry (rotationSigma above the limit; *result
-// then holds the fit), kOutOfRange when the residual exceeds the threshold; in the
-// last case *result still holds the fit, for diagnostics.
-[[nodiscard]] common::Status fitRigid(const Eigen::Vector3d* p_model, const Eigen::Vector3d* p_observed,
-                                      std::size_t count, const RigidFitSettings& settings,
-                                      RigidFitResult* result);
+// Fits T_observed_model minimising sum |T p_model[i] - p_observed[i]|^2.
+// Returns kInvalidArgument for a count outside 3 .. kMaxMarkersPerObject,
+// missing arrays or non-finite points, kDegenerate for collinear or
+// coincident model points or weak geometry (rotationSigma above the limit;
+// result then holds the fit), kOutOfRange when the residual exceeds the
+// threshold; in the last case result still holds the fit, for diagnostics.
+// No workspace: the solver needs only fixed 3x3 matrices on the stack.
+[[nodiscard]] common::Status solveRigidFit(const RigidFitInput& input, const RigidFitSettings& settings,
+                                           RigidFitResult& result);
 
 }  // namespace namo::perception

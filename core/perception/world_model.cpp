@@ -74,14 +74,14 @@ Status WorldModelUpdater::configure(const ObjectModel* objects, std::size_t coun
   return Status::kOk;
 }
 
-void WorldModelUpdater::reset(WorldModel* world) const {
-  world->frameNumber = 0;
-  world->time = 0.0;
-  world->started = false;
-  world->robot = RobotEstimate{};
-  world->objectCount = m_count;
+void WorldModelUpdater::reset(WorldModel& world) const {
+  world.frameNumber = 0;
+  world.time = 0.0;
+  world.started = false;
+  world.robot = RobotEstimate{};
+  world.objectCount = m_count;
   for (std::size_t k = 0; k < m_count; ++k) {
-    WorldObject& o = world->objects[k];
+    WorldObject& o = world.objects[k];
     o.everSeen = false;
     o.seenThisFrame = false;
     o.lastOutcome = LabelOutcome::kTooFewMarkers;
@@ -101,46 +101,45 @@ void WorldModelUpdater::reset(WorldModel* world) const {
   }
 }
 
-void WorldModelUpdater::computeGeometry(std::size_t k, WorldModelWorkspace* ws, WorldObject* object) const {
+void WorldModelUpdater::computeGeometry(std::size_t k, WorldModelWorkspace& ws, WorldObject& object) const {
   const ObjectModel& model = m_objects[k];
-  object->hull.clear();
-  object->cspace.clear();
-  object->contacts.clear();
-  object->geometryPose = object->pose;
-  const geometry::Pose3 T = toPose3(object->T_world_model);
+  object.hull.clear();
+  object.cspace.clear();
+  object.contacts.clear();
+  object.geometryPose = object.pose;
+  const geometry::Pose3 T = toPose3(object.T_world_model);
   geometry::MeshProjectionResult projection;
-  object->geometryStatus = geometry::projectMeshHull(model.mesh, model.meshCount, T, m_settings.projection, ws->mesh,
-                                                     object->hull, projection);
-  if (object->geometryStatus != Status::kOk) return;
-  object->hullBound = projection.bound;
+  object.geometryStatus = geometry::projectMeshHull(model.mesh, model.meshCount, T, m_settings.projection, ws.mesh,
+                                                    object.hull, projection);
+  if (object.geometryStatus != Status::kOk) return;
+  object.hullBound = projection.bound;
   // The hull may lie up to `bound` inside the projected mesh: grow the
   // robot disc by it so the C-space polygon still contains the exact one.
   geometry::MinkowskiSettings cspace = m_settings.cspace;
   cspace.robotRadius += projection.bound;
   geometry::MinkowskiResult minkowski;
-  object->geometryStatus = geometry::minkowskiDisc(object->hull, cspace, object->cspace, minkowski);
-  if (object->geometryStatus != Status::kOk) return;
+  object.geometryStatus = geometry::minkowskiDisc(object.hull, cspace, object.cspace, minkowski);
+  if (object.geometryStatus != Status::kOk) return;
   if (model.movable) {
-    object->geometryStatus = geometry::contactPoints(object->hull, model.mesh, model.meshCount, T,
-                                                     m_settings.contacts, ws->mesh, object->contacts);
+    object.geometryStatus = geometry::contactPoints(object.hull, model.mesh, model.meshCount, T,
+                                                    m_settings.contacts, ws.mesh, object.contacts);
     // An object without graspable vertices is still an obstacle.
-    if (object->geometryStatus == Status::kNotFound) object->geometryStatus = Status::kOk;
+    if (object.geometryStatus == Status::kNotFound) object.geometryStatus = Status::kOk;
   }
 }
 
-Status WorldModelUpdater::update(const MarkerFrame& frame, WorldModelWorkspace* workspace, WorldModel* world) const {
-  if (workspace == nullptr || world == nullptr) return Status::kInvalidArgument;
+Status WorldModelUpdater::update(const MarkerFrame& frame, WorldModelWorkspace& workspace, WorldModel& world) const {
   if (!std::isfinite(frame.time)) return Status::kInvalidArgument;
-  if (world->started && frame.time < world->time) return Status::kInvalidArgument;
-  if (world->objectCount != m_count) reset(world);
-  NAMO_TRY(m_labeler.label(frame, &workspace->label, &workspace->labels));
-  world->started = true;
-  world->frameNumber = frame.frameNumber;
-  world->time = frame.time;
+  if (world.started && frame.time < world.time) return Status::kInvalidArgument;
+  if (world.objectCount != m_count) reset(world);
+  NAMO_TRY(m_labeler.label(frame, workspace.label, workspace.labels));
+  world.started = true;
+  world.frameNumber = frame.frameNumber;
+  world.time = frame.time;
 
   for (std::size_t k = 0; k < m_count; ++k) {
-    const ObjectObservation& seen = workspace->labels.objects[k];
-    WorldObject& o = world->objects[k];
+    const ObjectObservation& seen = workspace.labels.objects[k];
+    WorldObject& o = world.objects[k];
     o.seenThisFrame = seen.seen();
     o.lastOutcome = seen.outcome;
     if (!seen.seen()) {
@@ -162,12 +161,12 @@ Status WorldModelUpdater::update(const MarkerFrame& frame, WorldModelWorkspace* 
     const double dyaw = std::fabs(common::wrapAngle(o.pose.yaw - o.geometryPose.yaw));
     if (first || o.geometryStatus != Status::kOk || std::sqrt(dx * dx + dy * dy) > m_settings.regeometryDistance ||
         dyaw > m_settings.regeometryAngle) {
-      computeGeometry(k, workspace, &o);
+      computeGeometry(k, workspace, o);
     }
   }
 
-  const ObjectObservation& r = workspace->labels.objects[m_count];
-  RobotEstimate& robot = world->robot;
+  const ObjectObservation& r = workspace.labels.objects[m_count];
+  RobotEstimate& robot = world.robot;
   robot.seenThisFrame = r.seen();
   robot.lastOutcome = r.outcome;
   if (r.seen()) {

@@ -117,20 +117,20 @@ class WorldModelUpdater {
                                          const WorldModelSettings& settings);
 
   // Resets world to "nothing seen yet" for the configured objects.
-  void reset(WorldModel* world) const;
+  void reset(WorldModel& world) const;
 
   // One tracker frame (positions in the tracker frame [m], time [s]).
   //   kInvalidArgument  non-finite time, time before the previous frame, or
   //                     a frame the labeller refuses (world then unchanged)
   //   kCapacityExceeded the labeller's pair capacity (world unchanged)
   // Geometry failures of one object are recorded in its geometryStatus.
-  [[nodiscard]] common::Status update(const MarkerFrame& frame, WorldModelWorkspace* workspace,
-                                      WorldModel* world) const;
+  [[nodiscard]] common::Status update(const MarkerFrame& frame, WorldModelWorkspace& workspace,
+                                      WorldModel& world) const;
 
   [[nodiscard]] std::size_t objectCount() const { return m_count; }
 
  private:
-  void computeGeometry(std::size_t k, WorldModelWorkspace* ws, WorldObject* object) const;
+  void computeGeometry(std::size_t k, WorldModelWorkspace& ws, WorldObject& object) const;
 
   ObjectModel m_objects[limits::kMaxObjects];
   std::size_t m_count = 0;

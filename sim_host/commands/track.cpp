@@ -204,7 +204,7 @@ int runTrack(const TrackOptions& options) {
       std::swap(cloud->markers[i - 1], cloud->markers[j]);
       std::swap(truth[i - 1], truth[j]);
     }
-    const Status labelled = labeler->label(*cloud, workspace.get(), result.get());
+    const Status labelled = labeler->label(*cloud, *workspace, *result);
     for (std::size_t k = 0; k < bodies.size(); ++k) {
       Body& b = bodies[k];
       const perception::ObjectObservation& o = result->objects[k];

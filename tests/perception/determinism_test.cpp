@@ -47,7 +47,7 @@ TEST(PerceptionDeterminism, LabelAndFitHashMatchesGolden) {
   for (int f = 0; f < 300; ++f) {
     if (f % 25 == 0) synth::placeObjects(rng, &g_scene);
     synth::makeFrame(rng, g_scene, options, f, &g_frame, g_truth);
-    ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+    ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
     for (std::size_t k = 0; k < g_result.objectCount; ++k) {
       const ObjectObservation& o = g_result.objects[k];
       hash.addU64(static_cast<std::uint64_t>(o.outcome));

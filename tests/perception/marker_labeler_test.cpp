@@ -84,7 +84,7 @@ void runSynthetic(std::uint64_t seed, std::size_t frames, const synth::FrameOpti
   for (std::size_t f = 0; f < frames; ++f) {
     if (f % 50 == 0) synth::placeObjects(rng, &g_scene);  // new poses now and then
     synth::makeFrame(rng, g_scene, options, static_cast<std::int64_t>(f), &g_frame, g_truth);
-    ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+    ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
     check(g_scene, g_frame, g_truth, g_result, tally);
   }
 }
@@ -164,7 +164,7 @@ TEST(MarkerLabeler, LabelsExactFrameAndOneToThreeMissingMarkers) {
   for (std::size_t missing = 0; missing <= 3; ++missing) {
     frameOf(&t, &pose, 1, &g_frame);
     for (std::size_t i = 0; i < missing; ++i) g_frame.valid[2 * i % 5] = false;  // markers 0, 2, 4
-    ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+    ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
     const ObjectObservation& o = g_result.objects[0];
     if (missing <= 2) {
       ASSERT_TRUE(o.seen()) << "missing " << missing << ": " << toString(o.outcome);
@@ -189,7 +189,7 @@ TEST(MarkerLabeler, SymmetricTemplateIsAmbiguousNotGuessed) {
   ASSERT_EQ(g_labeler.configure(&square, 1, LabelSettings{}), Status::kOk);
   RigidTransform3 pose;
   frameOf(&square, &pose, 1, &g_frame);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   EXPECT_EQ(g_result.objects[0].outcome, LabelOutcome::kAmbiguous);
   EXPECT_EQ(g_result.seenCount, 0u);
 }
@@ -211,7 +211,7 @@ TEST(MarkerLabeler, MirrorSymmetricLayoutIsResolvedByTheFit) {
   pose.rotation = rng.rotation();
   pose.translation = {0.3, -0.2, 0.9};
   frameOf(&pelvis, &pose, 1, &g_frame);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   const ObjectObservation& o = g_result.objects[0];
   ASSERT_TRUE(o.seen()) << toString(o.outcome);
   for (int b = 0; b < 5; ++b) EXPECT_EQ(o.frameIndex[b], b);
@@ -220,7 +220,7 @@ TEST(MarkerLabeler, MirrorSymmetricLayoutIsResolvedByTheFit) {
   for (std::size_t i = 0; i < 5; ++i) flat.p_model[i].z() = 0.0;
   ASSERT_EQ(g_labeler.configure(&flat, 1, LabelSettings{}), Status::kOk);
   frameOf(&flat, &pose, 1, &g_frame);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   EXPECT_EQ(g_result.objects[0].outcome, LabelOutcome::kAmbiguous);
 }
 
@@ -243,7 +243,7 @@ TEST(MarkerLabeler, CompatibleSubsetsAreMergedNotAmbiguous) {
   RigidTransform3 pose;
   pose.translation = {1.0, 1.0, 1.0};
   frameOf(&moved, &pose, 1, &g_frame);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   const ObjectObservation& o = g_result.objects[0];
   ASSERT_TRUE(o.seen()) << toString(o.outcome);
   EXPECT_EQ(o.matchedCount, 5u);  // {0,1,2,4} and {1,2,3,4} tie; their union fits
@@ -260,12 +260,12 @@ TEST(MarkerLabeler, TwoObjectsWithTheSameTemplateAreBothNotSeen) {
   poses[1].translation = {2.0, 0.0, 0.0};
   ASSERT_EQ(g_labeler.configure(t, 2, LabelSettings{}), Status::kOk);
   frameOf(t, poses, 2, &g_frame);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   EXPECT_FALSE(g_result.objects[0].seen());
   EXPECT_FALSE(g_result.objects[1].seen());
   // Only one copy in view: both templates claim it, a conflict.
   frameOf(t, poses, 1, &g_frame);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   EXPECT_EQ(g_result.objects[0].outcome, LabelOutcome::kConflict);
   EXPECT_EQ(g_result.objects[1].outcome, LabelOutcome::kConflict);
 }
@@ -277,7 +277,7 @@ TEST(MarkerLabeler, MirrorImageIsRejectedByTheFit) {
   ASSERT_EQ(g_labeler.configure(&t, 1, LabelSettings{}), Status::kOk);
   RigidTransform3 pose;
   frameOf(&mirrored, &pose, 1, &g_frame);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   EXPECT_EQ(g_result.objects[0].outcome, LabelOutcome::kResidualTooHigh);
 }
 
@@ -289,14 +289,14 @@ TEST(MarkerLabeler, ResultDoesNotDependOnMarkerOrder) {
   synth::FrameOptions options;
   options.shuffle = false;
   synth::makeFrame(rng, g_scene, options, 0, &g_frame, g_truth);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   static LabelResult first;
   first = g_result;
   // Reverse the frame: labels follow the markers, poses stay bit-identical.
   static MarkerFrame reversed;
   reversed = g_frame;
   for (std::size_t i = 0; i < g_frame.count; ++i) reversed.markers[i] = g_frame.markers[g_frame.count - 1 - i];
-  ASSERT_EQ(g_labeler.label(reversed, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(reversed, g_workspace, g_result), Status::kOk);
   ASSERT_GT(first.seenCount, 5u);
   EXPECT_EQ(first.seenCount, g_result.seenCount);
   for (std::size_t k = 0; k < 10; ++k) {
@@ -317,12 +317,12 @@ TEST(MarkerLabeler, RefusesBadInputAndTemplates) {
   RigidTransform3 pose;
   frameOf(&t, &pose, 1, &g_frame);
   g_frame.markers[3].y = std::nan("");
-  EXPECT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kInvalidArgument);
+  EXPECT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kInvalidArgument);
   EXPECT_EQ(g_result.seenCount, 0u);
   g_frame.valid[3] = false;  // an invalid marker may hold anything
-  EXPECT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  EXPECT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   g_frame.count = limits::kMaxMarkersPerFrame + 1;
-  EXPECT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kInvalidArgument);
+  EXPECT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kInvalidArgument);
 
   MarkerTemplate two = t;
   two.count = 2;
@@ -350,7 +350,7 @@ TEST(MarkerLabeler, DenseCloudReportsCapacityNotOverflow) {
     g_frame.markers[i] = Marker{p.x(), p.y(), p.z()};
     g_frame.valid[i] = true;
   }
-  EXPECT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kCapacityExceeded);
+  EXPECT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kCapacityExceeded);
   EXPECT_EQ(g_result.seenCount, 0u);
 }
 
@@ -364,7 +364,7 @@ TEST(MarkerLabeler, DenseClutterWithinCapacityKeepsTheLabel) {
   RigidTransform3 pose;
   pose.translation = Eigen::Vector3d(1.0, 2.0, 0.5);
   frameOf(&t, &pose, 1, &g_frame);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   ASSERT_TRUE(g_result.objects[0].seen());
   static LabelResult alone;
   alone = g_result;
@@ -377,7 +377,7 @@ TEST(MarkerLabeler, DenseClutterWithinCapacityKeepsTheLabel) {
     ++g_frame.count;
   }
   ASSERT_GT(g_frame.count, 64u);
-  ASSERT_EQ(g_labeler.label(g_frame, &g_workspace, &g_result), Status::kOk);
+  ASSERT_EQ(g_labeler.label(g_frame, g_workspace, g_result), Status::kOk);
   EXPECT_GT(g_workspace.neighbourCount, 2u * 5461u);
   const ObjectObservation& o = g_result.objects[0];
   ASSERT_TRUE(o.seen()) << toString(o.outcome);
@@ -398,7 +398,7 @@ TEST(MarkerLabeler, LabelNeverAllocates) {
   ASSERT_EQ(g_labeler.configure(g_scene.templates, 10, LabelSettings{}), Status::kOk);
   synth::makeFrame(rng, g_scene, synth::FrameOptions{}, 0, &g_frame, g_truth);
   ::namo::test::AllocationCounter counter;
-  const Status s = g_labeler.label(g_frame, &g_workspace, &g_result);
+  const Status s = g_labeler.label(g_frame, g_workspace, g_result);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(s, Status::kOk);
 }

@@ -52,7 +52,7 @@ TEST(RigidFit, RecoversRandomTransformsExactlyWithoutNoise) {
     const std::size_t n = 3 + rng.index(6);
     const Case c = randomCase(rng, n, 0.0);
     RigidFitResult fit;
-    ASSERT_EQ(fitRigid(c.model, c.observed, n, anyGeometry(), &fit), Status::kOk) << "trial " << trial;
+    ASSERT_EQ(solveRigidFit({c.model, c.observed, n}, anyGeometry(), fit), Status::kOk) << "trial " << trial;
     worstRotation = std::fmax(worstRotation, (fit.T_observed_model.rotation - c.truth.rotation).cwiseAbs().maxCoeff());
     worstTranslation = std::fmax(worstTranslation,
                                  (fit.T_observed_model.translation - c.truth.translation).cwiseAbs().maxCoeff());
@@ -96,7 +96,7 @@ TEST(RigidFit, NoiseErrorMatchesFirstOrderTheory) {
     Case c = base;
     for (std::size_t i = 0; i < n; ++i) c.observed[i] = c.truth.apply(c.model[i]) + rng.noise(sigma);
     RigidFitResult fit;
-    ASSERT_EQ(fitRigid(c.model, c.observed, n, RigidFitSettings{}, &fit), Status::kOk);
+    ASSERT_EQ(solveRigidFit({c.model, c.observed, n}, RigidFitSettings{}, fit), Status::kOk);
     const double angle = synth::rotationAngle(c.truth.rotation, fit.T_observed_model.rotation);
     sumRotation2 += angle * angle;
     const Eigen::Vector3d dt = fit.T_observed_model.apply(centroid) - c.truth.apply(centroid);
@@ -139,7 +139,7 @@ TEST(RigidFit, HandlesOneToThreeMissingMarkers) {
         ++m;
       }
       RigidFitResult fit;
-      ASSERT_EQ(fitRigid(model, observed, m, anyGeometry(), &fit), Status::kOk);
+      ASSERT_EQ(solveRigidFit({model, observed, m}, anyGeometry(), fit), Status::kOk);
       EXPECT_EQ(fit.count, 6 - missing);
       EXPECT_LT((fit.T_observed_model.rotation - c.truth.rotation).cwiseAbs().maxCoeff(), 1e-9);
       EXPECT_LT((fit.T_observed_model.translation - c.truth.translation).cwiseAbs().maxCoeff(), 1e-9);
@@ -165,7 +165,7 @@ TEST(RigidFit, ReflectionFixRecoversPlanarSets) {
       c.observed[i] = c.truth.apply(c.model[i]);
     }
     RigidFitResult fit;
-    ASSERT_EQ(fitRigid(c.model, c.observed, c.n, anyGeometry(), &fit), Status::kOk);
+    ASSERT_EQ(solveRigidFit({c.model, c.observed, c.n}, anyGeometry(), fit), Status::kOk);
     fixedCount += fit.reflectionFixed ? 1 : 0;
     EXPECT_NEAR(fit.T_observed_model.rotation.determinant(), 1.0, 1e-12);
     EXPECT_LT((fit.T_observed_model.rotation - c.truth.rotation).cwiseAbs().maxCoeff(), 1e-9);
@@ -181,7 +181,7 @@ TEST(RigidFit, MirroredObservationIsRejectedNotReflected) {
   Case c = randomCase(rng, 5, 0.0);
   for (std::size_t i = 0; i < c.n; ++i) c.observed[i] = c.truth.apply(Eigen::Vector3d(c.model[i].x(), c.model[i].y(), -c.model[i].z()));
   RigidFitResult fit;
-  EXPECT_EQ(fitRigid(c.model, c.observed, c.n, RigidFitSettings{}, &fit), Status::kOutOfRange);
+  EXPECT_EQ(solveRigidFit({c.model, c.observed, c.n}, RigidFitSettings{}, fit), Status::kOutOfRange);
   EXPECT_TRUE(fit.reflectionFixed);
   EXPECT_NEAR(fit.T_observed_model.rotation.determinant(), 1.0, 1e-12);
   EXPECT_GT(fit.rmsResidual, 0.005);
@@ -191,26 +191,27 @@ TEST(RigidFit, RefusesBadInput) {
   Rng rng(17);
   Case c = randomCase(rng, 4, 0.0);
   RigidFitResult fit;
-  EXPECT_EQ(fitRigid(c.model, c.observed, 2, RigidFitSettings{}, &fit), Status::kInvalidArgument);
-  EXPECT_EQ(fitRigid(c.model, c.observed, limits::kMaxMarkersPerObject + 1, RigidFitSettings{}, &fit),
+  EXPECT_EQ(solveRigidFit({c.model, c.observed, 2}, RigidFitSettings{}, fit), Status::kInvalidArgument);
+  EXPECT_EQ(solveRigidFit({c.model, c.observed, limits::kMaxMarkersPerObject + 1}, RigidFitSettings{}, fit),
             Status::kInvalidArgument);
   Case bad = c;
   bad.observed[1].y() = std::nan("");
-  EXPECT_EQ(fitRigid(bad.model, bad.observed, 4, RigidFitSettings{}, &fit), Status::kInvalidArgument);
+  EXPECT_EQ(solveRigidFit({bad.model, bad.observed, 4}, RigidFitSettings{}, fit), Status::kInvalidArgument);
   bad = c;
   bad.model[2].x() = INFINITY;
-  EXPECT_EQ(fitRigid(bad.model, bad.observed, 4, RigidFitSettings{}, &fit), Status::kInvalidArgument);
+  EXPECT_EQ(solveRigidFit({bad.model, bad.observed, 4}, RigidFitSettings{}, fit), Status::kInvalidArgument);
   // Collinear and coincident model points leave a rotation unobservable.
   Case line = c;
   for (std::size_t i = 0; i < 4; ++i) {
     line.model[i] = Eigen::Vector3d(0.1 * static_cast<double>(i), 0.2 * static_cast<double>(i), 0.0);
     line.observed[i] = line.truth.apply(line.model[i]);
   }
-  EXPECT_EQ(fitRigid(line.model, line.observed, 4, RigidFitSettings{}, &fit), Status::kDegenerate);
+  EXPECT_EQ(solveRigidFit({line.model, line.observed, 4}, RigidFitSettings{}, fit), Status::kDegenerate);
   Case same = c;
   for (std::size_t i = 0; i < 4; ++i) same.model[i] = same.model[0];
-  EXPECT_EQ(fitRigid(same.model, same.observed, 4, RigidFitSettings{}, &fit), Status::kDegenerate);
-  EXPECT_EQ(fitRigid(c.model, c.observed, 4, RigidFitSettings{}, nullptr), Status::kInvalidArgument);
+  EXPECT_EQ(solveRigidFit({same.model, same.observed, 4}, RigidFitSettings{}, fit), Status::kDegenerate);
+  EXPECT_EQ(solveRigidFit({nullptr, c.observed, 4}, RigidFitSettings{}, fit), Status::kInvalidArgument);
+  EXPECT_EQ(solveRigidFit({c.model, nullptr, 4}, RigidFitSettings{}, fit), Status::kInvalidArgument);
 }
 
 TEST(RigidFit, RejectsMarkersTooCloseToFixTheRotation) {
@@ -222,7 +223,7 @@ TEST(RigidFit, RejectsMarkersTooCloseToFixTheRotation) {
   c.model[2] = {0.0, 0.02, 0.0};
   for (std::size_t i = 0; i < 3; ++i) c.observed[i] = c.truth.apply(c.model[i]);
   RigidFitResult fit;
-  EXPECT_EQ(fitRigid(c.model, c.observed, 3, RigidFitSettings{}, &fit), Status::kDegenerate);
+  EXPECT_EQ(solveRigidFit({c.model, c.observed, 3}, RigidFitSettings{}, fit), Status::kDegenerate);
   EXPECT_GT(fit.rotationSigma, 0.05);
   EXPECT_LT(fit.rmsResidual, 1e-12);  // the fit itself is still reported
   // Scaled up twenty times it is fine.
@@ -230,7 +231,7 @@ TEST(RigidFit, RejectsMarkersTooCloseToFixTheRotation) {
     c.model[i] *= 20.0;
     c.observed[i] = c.truth.apply(c.model[i]);
   }
-  EXPECT_EQ(fitRigid(c.model, c.observed, 3, RigidFitSettings{}, &fit), Status::kOk);
+  EXPECT_EQ(solveRigidFit({c.model, c.observed, 3}, RigidFitSettings{}, fit), Status::kOk);
   EXPECT_LT(fit.rotationSigma, 0.01);
 }
 
@@ -240,7 +241,7 @@ TEST(RigidFit, NeverAllocates) {
   const Case c = randomCase(rng, 8, 0.001);
   RigidFitResult fit;
   ::namo::test::AllocationCounter counter;
-  const Status s = fitRigid(c.model, c.observed, 8, RigidFitSettings{}, &fit);
+  const Status s = solveRigidFit({c.model, c.observed, 8}, RigidFitSettings{}, fit);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(s, Status::kOk);
 }

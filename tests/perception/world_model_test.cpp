@@ -119,10 +119,10 @@ TEST(WorldModel, PosesHullsCSpaceAndContactsFromOneFrame) {
   f.T_world_object[1] = yawPose(4.0, 2.5, -1.2);
   f.T_world_robot = yawPose(0.8, 2.5, 0.5);
   ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
-  g_updater.reset(&g_world);
+  g_updater.reset(g_world);
   Rng rng(41);
   makeFrame(f, rng, 0.0, 0.0, -1, &g_frame);
-  ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
   ASSERT_EQ(g_world.objectCount, 3u);
   ASSERT_TRUE(g_world.robot.seenThisFrame);
   EXPECT_NEAR(g_world.robot.pose.x, 0.8, 1e-9);
@@ -167,16 +167,16 @@ TEST(WorldModel, PosesHullsCSpaceAndContactsFromOneFrame) {
 TEST(WorldModel, UnseenObjectKeepsItsPoseAndAges) {
   Fixture f = makeFixture();
   ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
-  g_updater.reset(&g_world);
+  g_updater.reset(g_world);
   Rng rng(43);
   makeFrame(f, rng, 0.0005, 1.0, -1, &g_frame);
-  ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
   const geometry::Pose2 before = g_world.objects[1].pose;
   ASSERT_TRUE(g_world.objects[1].seenThisFrame);
   for (int i = 1; i <= 3; ++i) {
     f.T_world_object[1].translation.x() += 1.0;  // moves while hidden: not observed
     makeFrame(f, rng, 0.0005, 1.0 + i / 30.0, 1, &g_frame);
-    ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+    ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
     const WorldObject& o = g_world.objects[1];
     EXPECT_FALSE(o.seenThisFrame);
     EXPECT_TRUE(o.everSeen);
@@ -189,14 +189,14 @@ TEST(WorldModel, UnseenObjectKeepsItsPoseAndAges) {
   }
   // Seen again: new pose, age 0.
   makeFrame(f, rng, 0.0005, 2.0, -1, &g_frame);
-  ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
   EXPECT_TRUE(g_world.objects[1].seenThisFrame);
   EXPECT_NEAR(g_world.objects[1].pose.x, 7.0, 0.005);
   EXPECT_EQ(g_world.objects[1].age, 0.0);
   // Never seen: no pose, age stays 0, nothing claimed.
-  g_updater.reset(&g_world);
+  g_updater.reset(g_world);
   makeFrame(f, rng, 0.0005, 3.0, 2, &g_frame);
-  ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
   EXPECT_FALSE(g_world.objects[2].everSeen);
   EXPECT_TRUE(g_world.objects[2].hull.empty());
 }
@@ -204,37 +204,37 @@ TEST(WorldModel, UnseenObjectKeepsItsPoseAndAges) {
 TEST(WorldModel, StillObjectKeepsBitIdenticalGeometryUnderNoise) {
   Fixture f = makeFixture();
   ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
-  g_updater.reset(&g_world);
+  g_updater.reset(g_world);
   Rng rng(47);
   makeFrame(f, rng, 0.001, 0.0, -1, &g_frame);
-  ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
   static geometry::Polygon first;
   first = g_world.objects[0].hull;
   for (int i = 1; i < 30; ++i) {
     makeFrame(f, rng, 0.001, i / 30.0, -1, &g_frame);
-    ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+    ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
   }
   ASSERT_EQ(g_world.objects[0].hull.size(), first.size());
   for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(g_world.objects[0].hull[i], first[i]);
   // Moved by 5 cm: geometry follows.
   f.T_world_object[0].translation.x() += 0.05;
   makeFrame(f, rng, 0.001, 1.0, -1, &g_frame);
-  ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
   EXPECT_NEAR(geometry::centroid(g_world.objects[0].hull).x, geometry::centroid(first).x + 0.05, 0.005);
 }
 
 TEST(WorldModel, RefusesTimeGoingBackAndBadModels) {
   Fixture f = makeFixture();
   ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
-  g_updater.reset(&g_world);
+  g_updater.reset(g_world);
   Rng rng(53);
   makeFrame(f, rng, 0.0, 5.0, -1, &g_frame);
-  ASSERT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kOk);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
   makeFrame(f, rng, 0.0, 4.0, -1, &g_frame);
-  EXPECT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kInvalidArgument);
+  EXPECT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kInvalidArgument);
   EXPECT_EQ(g_world.time, 5.0);
   g_frame.time = std::nan("");
-  EXPECT_EQ(g_updater.update(g_frame, &g_workspace, &g_world), Status::kInvalidArgument);
+  EXPECT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kInvalidArgument);
 
   Fixture bad = makeFixture();
   bad.objects[1].mesh = nullptr;
@@ -253,11 +253,11 @@ TEST(WorldModel, UpdateNeverAllocates) {
   NAMO_REQUIRE_ALLOCATION_COUNTING();
   Fixture f = makeFixture();
   ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
-  g_updater.reset(&g_world);
+  g_updater.reset(g_world);
   Rng rng(59);
   makeFrame(f, rng, 0.001, 0.0, -1, &g_frame);
   ::namo::test::AllocationCounter counter;
-  const Status s = g_updater.update(g_frame, &g_workspace, &g_world);
+  const Status s = g_updater.update(g_frame, g_workspace, g_world);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(s, Status::kOk);
   EXPECT_EQ(g_world.objects[0].geometryStatus, Status::kOk);

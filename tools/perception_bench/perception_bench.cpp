@@ -40,7 +40,7 @@ void BM_LabelFrame(benchmark::State& state) {
   std::size_t f = 0;
   std::size_t seen = 0;
   for (auto _ : state) {
-    const common::Status s = g_labeler.label(g_frames[f++ & 63], &g_workspace, &g_result);
+    const common::Status s = g_labeler.label(g_frames[f++ & 63], g_workspace, g_result);
     benchmark::DoNotOptimize(s);
     seen += g_result.seenCount;
   }
@@ -78,7 +78,7 @@ void BM_WorldModelUpdate(benchmark::State& state) {
   RobotModel robot;
   robot.markers = scene.templates[10];
   if (g_updater.configure(objects, 10, robot, WorldModelSettings{}) != common::Status::kOk) std::abort();
-  g_updater.reset(&g_world);
+  g_updater.reset(g_world);
   synth::FrameOptions options;
   options.maxSpurious = static_cast<std::size_t>(state.range(0));
   for (std::size_t f = 0; f < 64; ++f) {
@@ -91,7 +91,7 @@ void BM_WorldModelUpdate(benchmark::State& state) {
     MarkerFrame& frame = g_frames[f++ & 63];
     frame.time = time;
     time += 1.0 / 30.0;
-    const common::Status s = g_updater.update(frame, &g_worldWorkspace, &g_world);
+    const common::Status s = g_updater.update(frame, g_worldWorkspace, g_world);
     benchmark::DoNotOptimize(s);
   }
   std::size_t seen = 0;
