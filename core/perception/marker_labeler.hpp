@@ -146,11 +146,23 @@ class MarkerLabeler {
     // Distance bins (distanceBin) of the float bands, for the prefilter.
     std::uint8_t binLow[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
     std::uint8_t binHigh[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
-  };
 
+    // The steps of configure, in order, for tmpl: the distance bands
+    // (returns the largest marker distance [m]), byDistance, the bins.
+    double setBands(double tolerance);
+    void sortByDistance();
+    void setBins(float binScale);
+  };
+  // One object's search for distance-consistent assignments (marker_labeler.cpp).
+  struct Search;
+
+  void markSharedTriangles(std::size_t count, double tolerance);
   [[nodiscard]] common::Status buildNeighbours(const MarkerFrame& frame, LabelWorkspace& ws) const;
   void labelObject(std::size_t object, const MarkerFrame& frame, const LabelWorkspace& ws,
                    ObjectObservation& out) const;
+  void chooseAssignment(const Prepared& p, const MarkerFrame& frame, const Search& s, ObjectObservation& out) const;
+  void chooseAmongFits(const Prepared& p, const MarkerFrame& frame, const ObjectObservation* passing,
+                       std::size_t passed, ObjectObservation& out) const;
   void fitAssignment(const Prepared& p, const MarkerFrame& frame, const std::int16_t* assign,
                      ObjectObservation& out) const;
 
