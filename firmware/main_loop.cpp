@@ -12,37 +12,29 @@ void LogEventSink::onEvent(const exec::Event& e) {
   if (m_next != nullptr) m_next->onEvent(e);
 }
 
-void toExecSensors(const port::RobotSensors& s, const exec::ExecCommand& last, exec::ExecSensors* out) {
+void toExecSensors(const port::RobotSensors& s, exec::ExecSensors* out) {
   out->timeUs = s.timeUs;
-  out->T_odom_torso = {s.torsoPose[0], s.torsoPose[1], s.torsoPose[2]};
-  // ZMP of both feet: the force-weighted mean of each foot's ZMP, placed with
-  // the commanded foot poses (the feet are where they were told to step).
-  double fz = 0.0;
-  geometry::Vec2 sum;
-  for (int f = 0; f < 2; ++f) {
-    const double w = s.footForce[f][2];
-    if (!(w > 0.0)) continue;
-    const geometry::Vec2 p = last.T_odom_foot[f].apply({s.footZmp[f][0], s.footZmp[f][1]});
-    sum = sum + p * w;
-    fz += w;
+  out->jointCount = s.jointCount;
+  out->jointAngle.setZero();
+  for (std::size_t i = 0; i < s.jointCount && i < port::kMaxJoints; ++i) {
+    out->jointAngle(static_cast<int>(i)) = s.jointAngle_rad[i];
   }
-  out->zmpValid = fz > 50.0;  // [N] less means the robot is not standing on its feet
-  out->zmp_odom = out->zmpValid ? sum * (1.0 / fz) : geometry::Vec2{};
-  for (int k = 0; k < 3; ++k) {
-    out->handForce_world[0][k] = s.handForce[1][k];  // port: left, right
-    out->handForce_world[1][k] = s.handForce[0][k];
+  for (std::size_t side = 0; side < common::kSideCount; ++side) {
+    for (int k = 0; k < 3; ++k) {
+      out->foot[side].force_N(k) = s.foot[side].force_N[k];
+      out->foot[side].torque_Nm(k) = s.foot[side].torque_Nm[k];
+      out->wrist[side].force_N(k) = s.wrist[side].force_N[k];
+      out->wrist[side].torque_Nm(k) = s.wrist[side].torque_Nm[k];
+    }
+    out->gripForce_N[side] = s.gripForce_N[side];
   }
-  out->fingerForce[0] = s.jointCount > kGripForceSlot ? s.jointAngle[kGripForceSlot] : 0.0;
-  out->fingerForce[1] = s.jointCount > kGripForceSlot + 1 ? s.jointAngle[kGripForceSlot + 1] : 0.0;
 }
 
 void toRobotCommand(const exec::ExecCommand& c, port::RobotCommand* out) {
   out->timeUs = c.timeUs;
-  out->jointCount = kCommandJoints;
-  for (std::size_t i = 0; i < 10; ++i) out->jointTarget[kRightChainSlot + i] = c.qRight(static_cast<int>(i));
-  for (std::size_t i = 0; i < 7; ++i) out->jointTarget[kLeftArmSlot + i] = c.qLeft(static_cast<int>(i));
-  out->handClose[0] = c.handClose[1];  // port: left, right
-  out->handClose[1] = c.handClose[0];
+  out->jointCount = c.jointCount < port::kMaxJoints ? c.jointCount : port::kMaxJoints;
+  for (std::size_t i = 0; i < out->jointCount; ++i) out->jointTarget_rad[i] = c.jointTarget(static_cast<int>(i));
+  for (std::size_t side = 0; side < common::kSideCount; ++side) out->grip[side] = c.grip[side];
 }
 
 Status MainLoop::tick() {
@@ -70,10 +62,9 @@ Status MainLoop::tick() {
 
   if (m_ports.executive != nullptr) {
     m_sensors.timeUs = nowUs;
-    toExecSensors(m_sensors, m_execCommand, &m_execSensors);
+    toExecSensors(m_sensors, &m_execSensors);
     const Status s = m_ports.executive->tick(m_execSensors, &m_execCommand);
     toRobotCommand(m_execCommand, &m_command);
-    if (m_ports.setpoints != nullptr) m_ports.setpoints->onCommand(m_execCommand);
     NAMO_TRY(m_ports.robot.write(m_command));
     ++m_stats.ticks;
     m_nextTickUs += m_settings.controlPeriodUs;
@@ -83,7 +74,7 @@ Status MainLoop::tick() {
   m_command.timeUs = nowUs;
   m_command.jointCount = m_sensors.jointCount;
   for (std::size_t i = 0; i < m_sensors.jointCount && i < port::kMaxJoints; ++i)
-    m_command.jointTarget[i] = m_sensors.jointAngle[i];
+    m_command.jointTarget_rad[i] = m_sensors.jointAngle_rad[i];
   NAMO_TRY(m_ports.robot.write(m_command));
 
   ++m_stats.ticks;

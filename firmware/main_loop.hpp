@@ -4,16 +4,8 @@
 //
 // Each tick: read the robot's sensors; at the perception rate hand every
 // tracker frame that has arrived to the executive; run one executive tick
-// (core/exec) and write its joint and hand commands to the robot. Plants
-// that follow torso and foot set-points kinematically (the simulators) get
-// the whole command through a SetpointSink.
-//
-// Joint layout of port::RobotCommand / RobotSensors used by this firmware
-// (the port has no named fields for these yet):
-//   jointTarget[0..9]   WAIST_Y, WAIST_P, WAIST_R, right arm (7), chain order
-//   jointTarget[10..16] left arm (7)
-//   jointAngle[kGripForceSlot + 0 / + 1] measured grip force [N] of the
-//   right / left hand (port::RobotSensors has no finger force field).
+// (core/exec) and write its joint targets and grips to the robot. Everything
+// the robot is told goes through port::RobotCommand.
 #pragma once
 
 #include <cstdint>
@@ -29,25 +21,11 @@
 
 namespace namo::firmware {
 
-inline constexpr std::size_t kRightChainSlot = 0;   // 10 joints
-inline constexpr std::size_t kLeftArmSlot = 10;     // 7 joints
-inline constexpr std::size_t kCommandJoints = 17;
-inline constexpr std::size_t kGripForceSlot = 17;   // sensors: right, left grip force [N]
-
 struct LoopSettings {
   std::int64_t controlPeriodUs = 5000;      // 200 Hz control tick
   std::int64_t perceptionPeriodUs = 33333;  // 30 Hz tracker update
   std::int64_t maxTicks = 0;                // 0: run until stopped (or the executive finishes)
   std::int64_t ticksAfterFinish = 20;       // keep commanding a standstill this long after
-};
-
-// Receives the executive's whole command each tick (simulated plants).
-class SetpointSink {
- public:
-  virtual void onCommand(const exec::ExecCommand& command) = 0;
-
- protected:
-  ~SetpointSink() = default;
 };
 
 struct LoopPorts {
@@ -56,7 +34,6 @@ struct LoopPorts {
   port::RobotIo& robot;
   port::LogSink& log;
   exec::Executive* executive = nullptr;   // nullptr: hold the joints (smoke runs)
-  SetpointSink* setpoints = nullptr;
 };
 
 struct LoopStats {
@@ -78,10 +55,8 @@ class LogEventSink final : public exec::EventSink {
   exec::EventSink* m_next;
 };
 
-// Port sensors to the executive's (ZMP of both feet from their force
-// sensors and the commanded foot poses, hand indices swapped to right/left).
-void toExecSensors(const port::RobotSensors& sensors, const exec::ExecCommand& lastCommand,
-                   exec::ExecSensors* out);
+// Port sensors to the executive's, field by field (same joints, frames and sides).
+void toExecSensors(const port::RobotSensors& sensors, exec::ExecSensors* out);
 // The executive's command to the port's.
 void toRobotCommand(const exec::ExecCommand& command, port::RobotCommand* out);
 

@@ -32,10 +32,13 @@ ${_calls}}
 # them out (cross builds).
 # command.cpp (exit codes, error messages) is shared by both.
 file(GLOB NAMO_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+if(NOT NAMO_HAVE_CAIRO)
+  list(REMOVE_ITEM NAMO_SIM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim/pictures.cpp)
+endif()
 list(APPEND NAMO_SIM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/command.cpp)
 add_library(namo_sim STATIC ${NAMO_SIM_SOURCES})
 target_include_directories(namo_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(namo_sim PUBLIC namo_port_host namo_firmware_core
+target_link_libraries(namo_sim PUBLIC namo_port_host namo_sim_plant namo_firmware_core
                       PRIVATE CLI11::CLI11 namo_warnings namo_determinism)
 target_compile_definitions(namo_sim PRIVATE NAMO_HAVE_CAIRO=$<BOOL:${NAMO_HAVE_CAIRO}>)
 if(NAMO_HAVE_CAIRO)

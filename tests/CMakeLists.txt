@@ -16,7 +16,8 @@ endforeach()
 # core/ and port/ (the port/host ones on the host only), built with the flags
 # of its layer.
 file(GLOB_RECURSE _core_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
-     ${PROJECT_SOURCE_DIR}/core/*.hpp ${PROJECT_SOURCE_DIR}/port/*.hpp ${PROJECT_SOURCE_DIR}/firmware/*.hpp)
+     ${PROJECT_SOURCE_DIR}/core/*.hpp ${PROJECT_SOURCE_DIR}/port/*.hpp ${PROJECT_SOURCE_DIR}/firmware/*.hpp
+     ${PROJECT_SOURCE_DIR}/sim_host/plant/*.hpp)
 list(SORT _core_headers)
 set(_embedded_tus "")
 set(_host_tus "")

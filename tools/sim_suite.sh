@@ -22,7 +22,7 @@ trap 'rm -rf "$out"' EXIT
 total=0 reached=0 clean=0 reachedClean=0
 for s in "${scenes[@]}"; do
   name=$(basename "$s" .scene.json)
-  line=$(timeout 600 "$bin" sim "$s" --seed "$seed" --no-pictures -q -o "$out/$name" 2>&1 | tail -1)
+  line=$(timeout 600 "$bin" sim "$s" --seed "$seed" --no-pictures -q -o "$out/$name" 2>&1 | grep ": goal " | tail -1)
   total=$((total + 1))
   hit=1
   case "$line" in *"collisions robot 0 object 0 ticks"*) hit=0 ;; esac

@@ -203,15 +203,15 @@ inline constexpr std::size_t kEmbeddedNamoGridCells = 50 * 50;
 // would coarsen the grid further and change the paths the robot walks.
 inline constexpr std::size_t kEmbeddedNavHeuristicCells = 50 * 50;
 // Lattice search nodes (24 B each): the largest lattice query of the
-// built-in run creates 4,831 nodes and holds at most 3,954 open entries
-// (tests/firmware prints both); 5632 nodes and 4608 entries leave about
-// 15 % to spare. A query needing more fails with kCapacityExceeded, and the
+// built-in run creates 5,805 nodes and holds at most 4,753 open entries
+// (tests/firmware prints both); 6144 nodes and 5120 entries leave about
+// 6 % to spare. A query needing more fails with kCapacityExceeded, and the
 // test that compares the run with the host's capacities catches it.
-inline constexpr std::size_t kEmbeddedNavNodes = 5632;
+inline constexpr std::size_t kEmbeddedNavNodes = 6144;
 // Hash slots: a power of two above the nodes (load factor <= 0.69; linear
 // probing stays short at that load, and the host's 0.5 would cost 32 KiB).
 inline constexpr std::size_t kEmbeddedNavHashSlots = 8192;
 // Open list entries (16 B): the open list peaks below the node count.
-inline constexpr std::size_t kEmbeddedNavOpen = 4608;
+inline constexpr std::size_t kEmbeddedNavOpen = 5120;
 
 }  // namespace namo::limits

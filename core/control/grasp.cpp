@@ -55,20 +55,17 @@ Status GraspSequence::start(const Chain& arm, const JointVector& q_current,
   target.T_base_tip.R = m_R;
   target.T_base_tip.p = m_preshape;
   target.mode = IkMode::kPose;
+  // The preshape must be reachable before the hand sets off.
   IkResult r;
   const Status st = solveIk(IkInput{arm, target, m_q}, s.ik, m_ikWorkspace, r);
   if (st != Status::kOk) {
     fail(st);
     return m_status;
   }
-  const Status sp = m_spline.buildRestToRest(0.0, m_q, s.preshapeDuration_s, r.q);
-  if (sp != Status::kOk) {
-    fail(sp);
-    return m_status;
-  }
   Pose3 T;
   arm.forwardUnchecked(m_q, T);
   m_hand = T.p;
+  m_startR = T.R;
   enter(GraspPhase::kMoveToPreshape);
   return Status::kOk;
 }
@@ -85,14 +82,38 @@ void GraspSequence::enter(GraspPhase phase) {
   m_phaseStart = m_hand;
 }
 
-Status GraspSequence::track(const Eigen::Vector3d& p_target) {
+void GraspSequence::rebase(const Pose3& T) {
+  m_contact = T.apply(m_contact);
+  m_preshape = T.apply(m_preshape);
+  m_hand = T.apply(m_hand);
+  m_phaseStart = T.apply(m_phaseStart);
+  m_forward = T.R * m_forward;
+  m_R = T.R * m_R;
+  m_startR = T.R * m_startR;
+}
+
+namespace {
+
+// Minimum-jerk progress 0..1 of a rest-to-rest motion at fraction u of its time.
+double minimumJerk(double u) {
+  const double v = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+  return v * v * v * (10.0 - 15.0 * v + 6.0 * v * v);
+}
+
+}  // namespace
+
+Status GraspSequence::track(const Eigen::Vector3d& p_target) { return track(p_target, m_R, false); }
+
+// tolerant: a solve that misses still moves the arm to its best (in-limit)
+// answer (on the way to the preshape, whose own solve succeeded at start).
+Status GraspSequence::track(const Eigen::Vector3d& p_target, const Eigen::Matrix3d& R_target, bool tolerant) {
   IkTarget target;
-  target.T_base_tip.R = m_R;
+  target.T_base_tip.R = R_target;
   target.T_base_tip.p = p_target;
   target.mode = IkMode::kPose;
   IkResult r;
   const Status st = solveIk(IkInput{*m_arm, target, m_q}, m_settings.trackingIk, m_ikWorkspace, r);
-  if (st != Status::kOk) return st;
+  if (st != Status::kOk && !(tolerant && st == Status::kNotConverged)) return st;
   m_q = r.q;
   m_hand = p_target;
   return Status::kOk;
@@ -118,11 +139,17 @@ Status GraspSequence::tick(const GraspInput& input, GraspCommand& command) {
   m_phaseTime_s += input.dt_s;
   switch (m_phase) {
     case GraspPhase::kMoveToPreshape: {
-      m_spline.evaluate(m_phaseTime_s, &m_q);
-      Pose3 T;
-      m_arm->forwardUnchecked(m_q, T);
-      m_hand = T.p;
-      if (m_phaseTime_s >= m_spline.endTime()) {
+      const double k = minimumJerk(m_phaseTime_s / s.preshapeDuration_s);
+      const Eigen::Vector3d turn = rotationVector(m_startR.transpose() * m_R);
+      const double angle = turn.norm();
+      const Eigen::Matrix3d R =
+          angle > 1e-12 ? Eigen::Matrix3d(m_startR * rotationAboutAxis(turn / angle, k * angle)) : m_R;
+      const Status st = track(m_phaseStart + k * (m_preshape - m_phaseStart), R, true);
+      if (st != Status::kOk) {
+        fail(st);
+        break;
+      }
+      if (m_phaseTime_s >= s.preshapeDuration_s) {
         m_hand = m_preshape;
         enter(GraspPhase::kApproachDown);
       }

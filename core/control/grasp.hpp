@@ -2,7 +2,9 @@
 // rate. All positions are in the arm chain's base frame (the torso, z up).
 //   1. IK for the preshape point: preshapeHeight_m above the contact and
 //      preshapeBack_m closer to the robot (against the approach direction).
-//   2. Rest-to-rest cubic spline in joint space to the preshape solution.
+//   2. Rest-to-rest minimum-jerk motion of the hand to the preshape point
+//      (position along the straight line, orientation about one axis),
+//      solved by IK every tick.
 //   3. Move down (-z) at approachSpeed until the wrist force passes
 //      wristForceThreshold_N, then
 //   4. move forward (approach direction) likewise. Each approach re-solves
@@ -19,7 +21,6 @@
 #include "core/common/status.hpp"
 #include "core/control/ik.hpp"
 #include "core/control/kinematics.hpp"
-#include "core/control/spline.hpp"
 
 namespace namo::control {
 
@@ -89,6 +90,10 @@ class GraspSequence {
   // status: kOk while running or done, the failure once kFailed;
   // kInvalidArgument for a bad sample (the sequence goes on).
   [[nodiscard]] common::Status tick(const GraspInput& input, GraspCommand& command);
+  // The chain's base moved (the whole-body balance moves the pelvis as the
+  // arm reaches): every point and direction of the sequence is re-expressed
+  // in the new base frame, so the hand keeps its course in the world.
+  void rebase(const Pose3& T_newBase_oldBase);
 
   [[nodiscard]] GraspPhase phase() const { return m_phase; }
   [[nodiscard]] GraspPhase failedPhase() const { return m_failedPhase; }
@@ -99,16 +104,17 @@ class GraspSequence {
   void fail(common::Status status);
   void enter(GraspPhase phase);
   [[nodiscard]] common::Status track(const Eigen::Vector3d& p_target);
+  [[nodiscard]] common::Status track(const Eigen::Vector3d& p_target, const Eigen::Matrix3d& R_target, bool tolerant);
   void fillCommand(GraspCommand& command) const;
 
   const Chain* m_arm = nullptr;
   GraspSettings m_settings;
   IkWorkspace m_ikWorkspace;
-  JointSpline m_spline;
   JointVector m_q = JointVector::Zero();
   Eigen::Vector3d m_contact = Eigen::Vector3d::Zero();
   Eigen::Vector3d m_forward = Eigen::Vector3d::UnitX();
-  Eigen::Matrix3d m_R = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d m_R = Eigen::Matrix3d::Identity();       // hand orientation from the preshape on
+  Eigen::Matrix3d m_startR = Eigen::Matrix3d::Identity();  // at the start of the move to the preshape
   Eigen::Vector3d m_preshape = Eigen::Vector3d::Zero();
   Eigen::Vector3d m_hand = Eigen::Vector3d::Zero();
   Eigen::Vector3d m_phaseStart = Eigen::Vector3d::Zero();

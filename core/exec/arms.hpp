@@ -1,5 +1,5 @@
 // The executive's arms (paper 6.2 to 6.4): grasp, carry, release, with one
-// hand (small objects) or two (large), on JVRC-1's waist and 7-DOF arms.
+// hand (small objects) or two (large), on the robot model's waist and arms.
 //   grasp:   one grasp sequence (core/control/grasp) per contact; the right
 //            hand first, its solve moving the waist too, then the left with
 //            the closed right hand kept on its grasp by an arm re-solve;
@@ -8,44 +8,63 @@
 //            whose grip force drops for a while has lost its object;
 //   release: hands open over the first half of releaseTime_s, then the arms
 //            return to the ready posture.
-// Hands are indexed [0] right, [1] left. Joint vectors: qRight() is the
-// pelvis-to-right-wrist chain (waist yaw, pitch, roll + 7 right arm joints),
-// qLeft() the 7 left arm joints. No heap.
+// The arms own the upper body's joints (waist, arms, fingers) in a model
+// joint vector; the fingers follow each hand's closure (the thumb from open
+// at 0 to its far limit, the other fingers as the URDF's mimic rules say).
+// Joints are found by name through the model (ArmsSettings names them).
+// Hands are indexed by common::Side. No heap.
 #pragma once
 
 #include <cstdint>
 
 #include <Eigen/Core>
 
+#include "core/common/side.hpp"
 #include "core/common/status.hpp"
 #include "core/control/compliance.hpp"
 #include "core/control/fixed_hands.hpp"
 #include "core/control/grasp.hpp"
 #include "core/control/ik.hpp"
-#include "core/control/kinematics.hpp"
+#include "core/control/robot_model.hpp"
 #include "core/exec/event.hpp"
 #include "core/geometry/vec2.hpp"
 
 namespace namo::exec {
+
+// A joint of the ready posture.
+struct JointValue {
+  const char* joint = "";
+  double value_rad = 0.0;
+};
 
 struct ArmsSettings {
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;
   double releaseTime_s = 1.0;   // opening the hands and returning the arms, > 0
-  double pelvisHeight_m = 0.8;  // PELVIS_S above the floor, > 0
   double dt_s = 0.005;          // the control tick
   // A holding hand whose grip force stays below gripLossFraction of the
   // grasp's finger-force threshold for more than gripLossTicks ticks has
   // lost its object.
   double gripLossFraction = 0.5;
   int gripLossTicks = 10;
+  // JVRC-1's links and joints the arms use.
+  const char* pelvisLink = "PELVIS_S";
+  const char* torsoLink = "WAIST_R_S";       // after the waist joints
+  const char* handLink[common::kSideCount] = {"l_wrist", "r_wrist"};
+  const char* thumbJoint[common::kSideCount] = {"L_UTHUMB", "R_UTHUMB"};
+  // Upper arms down, elbows bent: the hands in front of the hips, and the
+  // arms' 16 kg close over the pelvis (the whole-body COM 4 cm in front of
+  // it rather than 7 with the arms raised forward), so the pelvis swings
+  // little off its path when the walk turns. Joints not named are 0.
+  JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", -0.15}, {"R_ELBOW_P", -1.2},
+                         {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.15},  {"L_ELBOW_P", -1.2}};
 };
 
 // What the arms read each tick.
 struct ArmsSensors {
-  double wristForce_world[2][3] = {};  // [N], [0] right, [1] left
-  double gripForce[2] = {};            // [N]
+  Eigen::Vector3d wristForce_world[common::kSideCount] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // [N]
+  double gripForce_N[common::kSideCount] = {};
 };
 
 // Receives the arms' events (the executive adds step and object, and hashes them).
@@ -67,16 +86,22 @@ enum class ArmsProgress : std::uint8_t {
 
 class Arms {
  public:
-  // Builds the chains and the ready posture. kInvalidArgument for bad settings.
-  [[nodiscard]] common::Status configure(const ArmsSettings& settings, ArmsListener* listener);
+  // Builds the chains and the ready posture from the model (which must
+  // outlive the arms). kNotFound for a link or joint the model lacks,
+  // kInvalidArgument for bad settings.
+  [[nodiscard]] common::Status configure(const control::RobotModel& model, const ArmsSettings& settings,
+                                         ArmsListener* listener);
 
-  // Starts the grasp of up to two contacts (world frame [m]) from the
-  // standing torso pose. One contact: the right hand; two: each to the hand
-  // on its side. The first failure is returned (after its kGraspEnd event).
-  [[nodiscard]] common::Status startGrasp(const geometry::Pose2& T_world_torso, const Eigen::Vector3d* contacts_world,
+  // Starts the grasp of up to two contacts (world frame [m]) with the pelvis
+  // at T_world_pelvis. One contact: the right hand; two: each to the hand on
+  // its side. The first failure is returned (after its kGraspEnd event).
+  [[nodiscard]] common::Status startGrasp(const control::Pose3& T_world_pelvis, const Eigen::Vector3d* contacts_world,
                                           std::size_t count);
-  // One grasp tick; *status holds the failure when kFailed.
-  [[nodiscard]] ArmsProgress tickGrasp(const ArmsSensors& sensors, common::Status* status);
+  // One grasp tick with the pelvis now at T_world_pelvis (it moves as the
+  // arms reach: the grasp keeps its course in the world); *status holds the
+  // failure when kFailed.
+  [[nodiscard]] ArmsProgress tickGrasp(const ArmsSensors& sensors, const control::Pose3& T_world_pelvis,
+                                       common::Status* status);
 
   // The grasp offsets in the pelvis frame from the arm angles that closed,
   // and the fixed-hand controller. kInvalidArgument when it cannot start.
@@ -90,18 +115,19 @@ class Arms {
   // t_s: time since startRelease.
   [[nodiscard]] ArmsProgress tickRelease(double t_s);
 
-  [[nodiscard]] const control::JointVector& qRight() const { return m_q[0]; }
-  [[nodiscard]] const control::JointVector& qLeft() const { return m_q[1]; }
-  [[nodiscard]] double handClose(int hand) const { return m_hand[hand].close; }
+  // The upper body's joints (waist, arms, fingers; the rest 0), model order.
+  [[nodiscard]] const control::ModelJointVector& joints() const { return m_q; }
+  [[nodiscard]] double handClose(common::Side side) const { return m_hand[common::index(side)].close; }
   // Desired hand position [m] while grasping or holding, else zero.
-  [[nodiscard]] const Eigen::Vector3d& handTarget(int hand) const { return m_hand[hand].target_world; }
-  [[nodiscard]] bool holding(int hand) const { return m_hand[hand].active; }
+  [[nodiscard]] const Eigen::Vector3d& handTarget(common::Side side) const {
+    return m_hand[common::index(side)].target_world;
+  }
+  [[nodiscard]] bool holding(common::Side side) const { return m_hand[common::index(side)].active; }
   // Releasing: the hands have opened (the object is free).
   [[nodiscard]] bool handsOpen() const { return m_handsOpen; }
   [[nodiscard]] std::int32_t ikWarnings() const { return m_ikWarnings; }
-
-  // The pelvis frame of a planar torso pose at the pelvis height.
-  [[nodiscard]] control::Pose3 pelvisPose(const geometry::Pose2& T_world_torso) const;
+  // The hand link of a side (for loads and wrist frames).
+  [[nodiscard]] std::size_t handLink(common::Side side) const { return m_handLink[common::index(side)]; }
 
  private:
   // What one hand does; reset together.
@@ -114,27 +140,34 @@ class Arms {
     control::Pose3 T_pelvis_hand;  // grasp offset while holding
   };
 
-  [[nodiscard]] common::Status startHand(int hand);
-  [[nodiscard]] common::Status tickHand(int hand, const ArmsSensors& sensors, bool* done);
+  [[nodiscard]] common::Status buildChains(const control::RobotModel& model);
+  [[nodiscard]] common::Status buildFingers(const control::RobotModel& model);
+  [[nodiscard]] common::Status startHand(common::Side side);
+  [[nodiscard]] common::Status tickHand(common::Side side, const ArmsSensors& sensors, bool* done);
   void holdRightHand();
+  void setFingers();
   void fixedHandTargets(const control::Pose3& nominal, const control::Pose3& actual,
                         control::FixedHandsTargets* targets) const;
   void warn(common::Status status, double a, double b);
+  [[nodiscard]] Hand& hand(common::Side side) { return m_hand[common::index(side)]; }
 
   ArmsSettings m_settings;
   ArmsListener* m_listener = nullptr;
-  control::Chain m_pelvisToRight;  // waist + right arm
-  control::Chain m_pelvisToWaist;
-  control::Chain m_pelvisToLeft;   // waist + left arm (grasping)
-  control::Chain m_waistToLeft;
-  control::JointVector m_ready[2];
-  control::JointVector m_q[2];
-  control::JointVector m_releaseFrom[2];
-  Hand m_hand[2];
-  geometry::Pose2 m_graspTorso;           // where the robot stands while grasping
+  const control::RobotModel* m_model = nullptr;
+  control::ModelChain m_pelvisToHand[common::kSideCount];  // waist + arm
+  control::ModelChain m_pelvisToTorso;                     // the waist
+  control::ModelChain m_torsoToLeft;                       // the left arm after the waist
+  std::size_t m_handLink[common::kSideCount] = {};
+  std::size_t m_thumb[common::kSideCount] = {};
+  double m_thumbClosed[common::kSideCount] = {};
+  control::ModelJointVector m_ready = control::ModelJointVector::Zero();
+  control::ModelJointVector m_q = control::ModelJointVector::Zero();
+  control::ModelJointVector m_releaseFrom = control::ModelJointVector::Zero();
+  Hand m_hand[common::kSideCount];
+  control::Pose3 m_graspPelvis;           // the pelvis while grasping (world)
   control::Pose3 m_T_pelvis_rightHold;    // the closed right hand while the left grasps
-  control::GraspSequence m_grasp[2];
-  control::Compliance m_compliance[2];
+  control::GraspSequence m_grasp[common::kSideCount];
+  control::Compliance m_compliance[common::kSideCount];
   control::FixedHandsController m_fixedHands;
   control::FixedHandsWorkspace m_fixedWs;
   control::FixedHandsOutput m_fixedOut;

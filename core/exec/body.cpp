@@ -17,48 +17,75 @@ Status Body::configure(const locomotion::FootstepSettings& footsteps, const loco
   return Status::kOk;
 }
 
-void Body::placeAt(const Pose2& torso) {
-  m_feet[0] = {torso.compose({0.0, m_footsteps.footOffset, 0.0}), 0.0};
-  m_feet[1] = {torso.compose({0.0, -m_footsteps.footOffset, 0.0}), 0.0};
+void Body::placeFeet(const Pose2 (&T_odom_sole)[2]) {
+  m_planted[0] = T_odom_sole[0];
+  m_planted[1] = T_odom_sole[1];
 }
 
-Status Body::startWalk(const common::VectorBase<Pose2>& path) {
-  NAMO_TRY(locomotion::planFootsteps(path, m_footsteps, m_walk));
+void Body::placeFeetBeside(const Pose2& torso) {
+  const Pose2 feet[2] = {torso.compose({0.0, m_footsteps.footOffset, 0.0}),
+                         torso.compose({0.0, -m_footsteps.footOffset, 0.0})};
+  placeFeet(feet);
+}
+
+Status Body::startWalk(const common::VectorBase<Pose2>& path, const Pose2& T_world_odom, const Vec2& comNow) {
+  const Pose2 feet[2] = {T_world_odom.compose(m_planted[0]), T_world_odom.compose(m_planted[1])};
+  NAMO_TRY(locomotion::planFootsteps(path, feet, m_footsteps, m_walk));
+  // The pattern's first ZMP point is where the COM stands now (the walk
+  // generator starts the COM at rest over it).
+  m_walk->phases[0].zmp_world = comNow;
   NAMO_TRY(m_walker.start(m_walk, m_gains));
   m_balancer.reset();
+  m_onStep[0] = 0;  // planFootsteps: [0] the left foot, [1] the right one as they stand
+  m_onStep[1] = 1;
   return Status::kOk;
 }
 
-bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, BodySample* out) {
-  if (m_walker.done() || m_walker.tick(&m_sample) != Status::kOk) {
-    m_feet[0].lift_m = 0.0;
-    m_feet[1].lift_m = 0.0;
-    return false;
+// A landed foot is planted where the walk put it; a swinging one moves from
+// where it was planted (in the world now) to its next footstep.
+void Body::moveFeet(const Pose2& T_world_odom, BodySample* out) {
+  locomotion::FootPhase phases[2];
+  locomotion::footPhasesAt(*m_walk, m_sample.t, m_footsteps, phases);
+  const Pose2 T_odom_world = T_world_odom.inverse();
+  for (std::size_t side = 0; side < 2; ++side) {
+    const locomotion::FootPhase& ph = phases[side];
+    if (ph.landed && ph.on != m_onStep[side]) {
+      m_onStep[side] = ph.on;
+      m_planted[side] = T_odom_world.compose(m_walk->footsteps[ph.on].T_world_foot);
+    }
+    const Pose2 from = T_world_odom.compose(m_planted[side]);
+    out->feet[side].T_world_foot = ph.swinging ? geometry::lerp(from, m_walk->footsteps[ph.to].T_world_foot, ph.s) : from;
+    out->feet[side].lift_m = ph.swinging ? ph.lift_m : 0.0;
   }
+}
+
+bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Pose2& T_world_odom, BodySample* out) {
+  if (m_walker.done() || m_walker.tick(&m_sample) != Status::kOk) return false;
   const Vec2 offset = zmpValid ? m_balancer.update(zmpMeasured, m_sample.zmpModel_world) : m_balancer.offset();
-  const Pose2& plan = m_sample.T_world_torso;
-  locomotion::feetAt(*m_walk, m_sample.t, m_footsteps, m_feet);
-  out->T_world_torso = {plan.x + offset.x, plan.y + offset.y, plan.yaw};
-  out->com_world = m_sample.com_world;
+  moveFeet(T_world_odom, out);
+  out->walking = true;
+  out->com_world = m_sample.com_world + offset;
+  out->comPattern_world = m_sample.com_world;
+  out->torsoYaw = m_sample.T_world_torso.yaw;
   out->zmpReference_world = m_sample.zmpReference_world;
   out->zmpModel_world = m_sample.zmpModel_world;
   out->balancerOffset_world = offset;
-  out->feet[0] = m_feet[0];
-  out->feet[1] = m_feet[1];
   return true;
 }
 
-void Body::stand(const Pose2& torso, BodySample* out) {
-  m_feet[0].lift_m = 0.0;
-  m_feet[1].lift_m = 0.0;
-  const Vec2 mid = (m_feet[0].T_world_foot.position() + m_feet[1].T_world_foot.position()) * 0.5;
-  out->T_world_torso = torso;
-  out->com_world = torso.position();
+void Body::stand(double torsoYaw, const Pose2& T_world_odom, BodySample* out) const {
+  for (std::size_t side = 0; side < 2; ++side) {
+    out->feet[side].T_world_foot = T_world_odom.compose(m_planted[side]);
+    out->feet[side].lift_m = 0.0;
+  }
+  const Vec2 mid = (out->feet[0].T_world_foot.position() + out->feet[1].T_world_foot.position()) * 0.5;
+  out->walking = false;
+  out->com_world = mid;
+  out->comPattern_world = mid;
+  out->torsoYaw = torsoYaw;
   out->zmpReference_world = mid;
   out->zmpModel_world = mid;
   out->balancerOffset_world = Vec2{};
-  out->feet[0] = m_feet[0];
-  out->feet[1] = m_feet[1];
 }
 
 }  // namespace namo::exec

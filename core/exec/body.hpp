@@ -1,9 +1,20 @@
 // The executive's walking body (paper 6.1): a walk's footsteps and ZMP
-// reference, ZMP preview control for the COM and the torso, the online
-// balancer's correction from the measured ZMP, and where both feet are.
-// Standing, the torso holds a pose and the ZMP reference is the midpoint
-// of the feet. World frame (the executive's estimate), [m], [rad]; no heap.
+// reference, ZMP preview control for the whole-body COM, the online
+// balancer's correction from the measured ZMP, and where both feet go.
+//
+// Feet. A foot on the floor is planted where it landed, in the odometry
+// frame (where the robot put it: it does not move with the world estimate);
+// a swinging foot moves from where it was planted to the walk's next
+// footstep in the world estimate, so each landing corrects the odometry's
+// drift. A walk starts from the planted feet, with the COM at rest where it
+// is. The body's path is the path of the whole-body COM (the robot's
+// reference point): walking, the COM follows the preview-control COM plus
+// the balancer's offset; standing, it stays over the middle of the feet.
+// World frame: the executive's estimate (T_world_odom given each tick).
+// [m], [rad]; no heap.
 #pragma once
+
+#include <cstddef>
 
 #include "core/common/fixed_vector.hpp"
 #include "core/common/status.hpp"
@@ -15,14 +26,16 @@
 
 namespace namo::exec {
 
-// What the body does in one tick.
+// What the body wants in one tick.
 struct BodySample {
-  geometry::Pose2 T_world_torso;        // commanded torso (pelvis), balancer included
-  geometry::Vec2 com_world;             // planned COM [m]
+  bool walking = false;                 // the COM follows the walk's pattern (else it stands)
+  geometry::Vec2 com_world;             // the whole-body COM wanted: the pattern's plus the balancer's [m]
+  geometry::Vec2 comPattern_world;      // the preview-control COM (standing: the middle of the feet) [m]
+  double torsoYaw = 0.0;                // pelvis heading [rad]
   geometry::Vec2 zmpReference_world;    // r(k) [m]
-  geometry::Vec2 zmpModel_world;        // cart-table ZMP of the plan [m]
+  geometry::Vec2 zmpModel_world;        // cart-table ZMP of the pattern [m]
   geometry::Vec2 balancerOffset_world;  // [m]
-  locomotion::FootState feet[2];        // [0] left, [1] right
+  locomotion::FootState feet[2];        // [0] left, [1] right (common::Side)
 };
 
 class Body {
@@ -31,26 +44,35 @@ class Body {
   [[nodiscard]] common::Status configure(const locomotion::FootstepSettings& footsteps,
                                          const locomotion::BalancerSettings& balancer,
                                          const locomotion::PreviewGains* gains, locomotion::WalkPlan* walk);
-  // Feet beside the pose, standing there.
-  void placeAt(const geometry::Pose2& T_world_torso);
+  // The feet planted at these odometry poses ([0] left), standing.
+  void placeFeet(const geometry::Pose2 (&T_odom_sole)[2]);
+  // Feet beside a torso pose (odometry frame), footOffset either side.
+  void placeFeetBeside(const geometry::Pose2& T_odom_torso);
 
-  // Footsteps along the torso path, then walking.
-  [[nodiscard]] common::Status startWalk(const common::VectorBase<geometry::Pose2>& path_world);
+  // Footsteps along the path (of the COM, with the torso's heading) from
+  // the planted feet, then walking. The walk's COM starts at rest at comNow_world.
+  [[nodiscard]] common::Status startWalk(const common::VectorBase<geometry::Pose2>& path_world,
+                                         const geometry::Pose2& T_world_odom, const geometry::Vec2& comNow_world);
   // One walking tick; false once the walk is over (nothing is written then).
-  [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world, BodySample* out);
-  // Standing with the torso at T_world_torso.
-  void stand(const geometry::Pose2& T_world_torso, BodySample* out);
+  [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
+                              const geometry::Pose2& T_world_odom, BodySample* out);
+  // Standing on the planted feet, the torso heading torsoYaw.
+  void stand(double torsoYaw, const geometry::Pose2& T_world_odom, BodySample* out) const;
 
+  [[nodiscard]] const geometry::Pose2& planted(std::size_t side) const { return m_planted[side]; }
   [[nodiscard]] const locomotion::WalkPlan& walk() const { return *m_walk; }
 
  private:
+  void moveFeet(const geometry::Pose2& T_world_odom, BodySample* out);
+
   locomotion::FootstepSettings m_footsteps;
   const locomotion::PreviewGains* m_gains = nullptr;
   locomotion::WalkPlan* m_walk = nullptr;
   locomotion::WalkGenerator m_walker;
   locomotion::ZmpBalancer m_balancer;
   locomotion::WalkSample m_sample;
-  locomotion::FootState m_feet[2];
+  geometry::Pose2 m_planted[2];   // odometry frame
+  std::size_t m_onStep[2] = {};   // the footstep each foot is planted on (this walk)
 };
 
 }  // namespace namo::exec

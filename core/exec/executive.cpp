@@ -38,7 +38,7 @@ bool validSettings(const ExecSettings& s) {
          s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
          s.preferredExtraClearance >= 0.0 && s.preferredExtraClearance <= 0.5 && s.escapeShrink >= 0.0 &&
-         s.gripLossFraction >= 0.0 && s.gripLossTicks >= 0;
+         s.gripLossFraction >= 0.0 && s.gripLossTicks >= 0 && s.robot != nullptr && s.legJoints != nullptr;
 }
 
 }  // namespace
@@ -61,21 +61,26 @@ void hashCommand(const ExecCommand& c, common::Hash64* h) {
   h->add(c.timeUs);
   h->addU64(static_cast<std::uint64_t>(c.phase));
   h->add(static_cast<std::int64_t>(c.step));
+  h->addU64(c.jointCount);
+  for (std::size_t i = 0; i < c.jointCount; ++i) h->add(c.jointTarget(static_cast<int>(i)));
   addPose(c.T_odom_torso, h);
   addPose(c.T_world_torso, h);
+  h->add(c.pelvisHeight);
   for (int f = 0; f < 2; ++f) {
     addPose(c.T_odom_foot[f], h);
     h->add(c.footLift[f]);
-    h->add(c.handClose[f]);
+    h->add(c.grip[f]);
     for (int k = 0; k < 3; ++k) h->add(c.handTarget_world[f][k]);
   }
+  h->addU64(c.walking ? 1u : 0u);
   addVec(c.com_world, h);
+  addVec(c.comPattern_world, h);
+  addVec(c.comAchieved_world, h);
   addVec(c.zmpReference_world, h);
   addVec(c.zmpModel_world, h);
   addVec(c.zmpMeasured_world, h);
+  h->addU64(c.zmpValid ? 1u : 0u);
   addVec(c.balancerOffset_world, h);
-  for (int i = 0; i < c.qRight.size(); ++i) h->add(c.qRight(i));
-  for (int i = 0; i < c.qLeft.size(); ++i) h->add(c.qLeft(i));
   h->add(static_cast<std::int64_t>(c.heldObject));
 }
 
@@ -101,14 +106,26 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_phase = Phase::kIdle;
   m_progress = PlanProgress{};
   m_carry = Carry{};
+  m_sensed = Sensed{};
   m_finalWalks = 0;
   m_nowUs = 0;
   m_phaseStartUs = 0;
+  m_postureWarned = false;
   for (Pose2& e : m_expected) e = Pose2{};
   m_walkSettings = {settings.nav, settings.releaseRetreat, settings.preferredExtraClearance, settings.escapeShrink};
+  NAMO_TRY(configureParts(templates));
+  return standingStart();
+}
 
-  NAMO_TRY(locomotion::computePreviewGains(settings.preview, &workspace->gains));
-  NAMO_TRY(m_body.configure(settings.footsteps, settings.balancer, &workspace->gains, &workspace->walk));
+// The robot and the parts of the executive.
+Status Executive::configureParts(const TrackingTemplates& templates) {
+  const ExecSettings& settings = m_settings;
+  NAMO_TRY(control::RobotModel::build(*settings.robot, m_model));
+  NAMO_TRY(control::LegModel::build(m_model, ArmsSettings{}.pelvisLink, *settings.legJoints, m_legs));
+  NAMO_TRY(m_legOdometry.configure(m_model, settings.legOdometry));
+  NAMO_TRY(locomotion::computePreviewGains(settings.preview, &m_ws->gains));
+  NAMO_TRY(m_body.configure(settings.footsteps, settings.balancer, &m_ws->gains, &m_ws->walk));
+  NAMO_TRY(m_posture.configure(m_model, m_legs, {settings.pelvisHeight, settings.wholeBody}));
   NAMO_TRY(m_world.configure(templates, settings.label));
   NAMO_TRY(m_localiser.configure({settings.localisationGain, settings.localisationTime, settings.preview.dt}));
   ArmsSettings arms;
@@ -116,13 +133,23 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   arms.fixedHands = settings.fixedHands;
   arms.compliance = settings.compliance;
   arms.releaseTime_s = settings.releaseTime;
-  arms.pelvisHeight_m = settings.pelvisHeight;
   arms.dt_s = settings.preview.dt;
   arms.gripLossFraction = settings.gripLossFraction;
   arms.gripLossTicks = settings.gripLossTicks;
-  NAMO_TRY(m_arms.configure(arms, this));
-  m_body.placeAt(scene.robot.start);
-  m_standPose = scene.robot.start;
+  return m_arms.configure(m_model, arms, this);
+}
+
+// Standing at the start pose (the odometry frame is the world at the
+// start; the pose is the robot's reference, the whole-body COM with the
+// torso's heading): the feet beside it, the COM between them, the arms ready.
+Status Executive::standingStart() {
+  const Pose2 start = m_scene.robot.start;
+  m_standOdom = start;
+  m_body.placeFeetBeside(start);
+  BodySample body;
+  m_body.stand(start.yaw, Pose2{}, &body);
+  NAMO_TRY(m_posture.solve(body, m_arms.joints(), control::PointLoads{}, m_postureResult));
+  m_initialJoints = m_postureResult.q;
   return Status::kOk;
 }
 
@@ -155,7 +182,7 @@ void Executive::fail(Status status) {
   m_phase = Phase::kFailed;
   m_result.phase = m_phase;
   m_result.endUs = m_nowUs;
-  m_standPose = torsoEstimate();
+  holdStand(torsoEstimate());
   emit(EventType::kFailed, status);
 }
 
@@ -368,7 +395,8 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
 }
 
 bool Executive::startWalk(Phase phase) {
-  const Status s = m_body.startWalk(m_ws->walkResult.path_world);
+  const Vec2 comNow{m_postureResult.com_world.x(), m_postureResult.com_world.y()};
+  const Status s = m_body.startWalk(m_ws->walkResult.path_world, m_localiser.worldFromOdom(), comNow);
   if (s != Status::kOk) {
     fail(s);
     return false;
@@ -385,8 +413,8 @@ bool Executive::startGrasp(const planner::PlanStep& step) {
   for (std::size_t k = 0; k < count; ++k) {
     contacts[k] = Eigen::Vector3d(step.contacts[k].x + delta.x, step.contacts[k].y + delta.y, step.contacts[k].z);
   }
-  m_standPose = torsoEstimate();
-  const Status s = m_arms.startGrasp(m_standPose, contacts, count);
+  holdStand(torsoEstimate());
+  const Status s = m_arms.startGrasp(m_posture.lastPelvis(), contacts, count);
   if (s != Status::kOk) {
     fail(s);
     return false;
@@ -395,11 +423,10 @@ bool Executive::startGrasp(const planner::PlanStep& step) {
   return true;
 }
 
-void Executive::startCarry() {
+void Executive::startCarry(const BodySample& body) {
   const planner::PlanStep& step = m_ws->plan.steps[m_progress.stepIndex];
   const Pose2 a = m_ws->plan.poses[step.firstPose];
   const Pose2 b = m_ws->plan.poses[step.firstPose + step.poseCount - 1];
-  const Pose2 torso = torsoEstimate();
   if (m_arms.startCarry() != Status::kOk) {
     fail(Status::kInvalidArgument);
     return;
@@ -414,9 +441,11 @@ void Executive::startCarry() {
   m_carry.length = geometry::norm(d);
   m_carry.direction = m_carry.length > 1e-9 ? d * (1.0 / m_carry.length) : Vec2{1.0, 0.0};
   m_carry.yaw = a.yaw;
-  m_carry.start = torso.position();
+  m_carry.comStart = body.com_world;
+  m_carry.pelvisStart = m_posture.lastPelvis();
   m_carry.active = true;
-  const Status s = straightWalk({m_carry.start.x, m_carry.start.y, a.yaw}, d, m_ws->walkResult.path_world);
+  const Pose2 torso = torsoEstimate();
+  const Status s = straightWalk({torso.x, torso.y, a.yaw}, d, m_ws->walkResult.path_world);
   if (s != Status::kOk) {
     fail(s);
     return;
@@ -427,7 +456,7 @@ void Executive::startCarry() {
 void Executive::startRelease() {
   m_arms.startRelease();
   enter(Phase::kRelease);
-  m_standPose = torsoEstimate();
+  holdStand(torsoEstimate());
 }
 
 void Executive::finishStep() {
@@ -435,14 +464,14 @@ void Executive::finishStep() {
   ++m_progress.stepIndex;
   ++m_result.stepsDone;
   enter(Phase::kSettle);
-  m_standPose = torsoEstimate();
+  holdStand(torsoEstimate());
 }
 
 // The walk is over: release what was carried, or the step is done.
 void Executive::endWalk() {
   const Pose2 t = torsoEstimate();
   emit(EventType::kWalkEnd, Status::kOk, t.x, t.y, t.yaw);
-  m_standPose = t;
+  holdStand(t);
   if (m_phase != Phase::kCarry) {
     finishStep();
     return;
@@ -455,95 +484,159 @@ void Executive::endWalk() {
   startRelease();
 }
 
-// --- phases ----------------------------------------------------------------
+// --- sensing ---------------------------------------------------------------
 
-namespace {
-
-ArmsSensors armsSensors(const ExecSensors& s) {
-  ArmsSensors a;
-  for (int h = 0; h < 2; ++h) {
-    for (int k = 0; k < 3; ++k) a.wristForce_world[h][k] = s.handForce_world[h][k];
-    a.gripForce[h] = s.fingerForce[h];
+Status Executive::sense(const ExecSensors& sensors) {
+  if (sensors.jointCount != m_model.dof()) return Status::kInvalidArgument;
+  NAMO_TRY(m_model.forwardKinematics(sensors.jointAngle, m_ws->poses));
+  const control::LinkPoses& poses = m_ws->poses;
+  if (!m_sensed.started) {
+    m_legOdometry.reset(m_scene.robot.start, poses);
+    const Pose2 feet[2] = {planarPose(m_legOdometry.sole(common::Side::kLeft)),
+                           planarPose(m_legOdometry.sole(common::Side::kRight))};
+    m_body.placeFeet(feet);
+    m_sensed.started = true;
+  } else {
+    const double load[2] = {sensors.foot[0].force_N.z(), sensors.foot[1].force_N.z()};
+    m_legOdometry.update(poses, load);
   }
-  return a;
+  const Status s = m_localiser.tick(sensors.timeUs, m_legOdometry.pelvisPlanar());
+  control::CenterOfMass com;
+  if (m_model.centerOfMass(poses, control::PointLoads{}, com) == Status::kOk) {
+    m_sensed.comOffset = {com.p_root_m.x(), com.p_root_m.y()};
+  }
+  m_sensed.zmpValid = measuredZmp(m_model, poses, m_legOdometry.pelvis(), sensors.foot,
+                                  m_settings.legOdometry.minLoad_N, &m_sensed.zmp_odom);
+  // Wrist forces in the world estimate.
+  const Eigen::Matrix3d R_world_pelvis = flatPose(m_localiser.worldFromOdom()).R * m_legOdometry.pelvis().R;
+  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+    const std::size_t i = common::index(side);
+    const Eigen::Matrix3d R = R_world_pelvis * poses.T_root_link[m_arms.handLink(side)].R;
+    m_sensed.arms.wristForce_world[i] = R * sensors.wrist[i].force_N;
+    m_sensed.arms.gripForce_N[i] = sensors.gripForce_N[i];
+  }
+  return s;
 }
 
-}  // namespace
+Vec2 Executive::zmpMeasured() const { return m_localiser.worldFromOdom().apply(m_sensed.zmp_odom); }
+
+// What the holding hands carry of an object's weight: the wrists' downward
+// force as a point mass at each (objects on casters leave it near zero).
+void Executive::heldLoads(common::VectorBase<control::PointLoad>& loads) const {
+  loads.clear();
+  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+    const double fz = m_sensed.arms.wristForce_world[common::index(side)].z();
+    if (!m_arms.holding(side) || !(fz < 0.0)) continue;
+    (void)loads.pushBack({m_arms.handLink(side), -fz / m_settings.preview.gravity, Eigen::Vector3d::Zero()});
+  }
+}
+
+// --- phases ----------------------------------------------------------------
+
+// Standing, the torso keeps this heading (odometry frame: it turns with the feet, not the estimate).
+void Executive::holdStand(const Pose2& T_world_torso) {
+  m_standOdom = m_localiser.worldFromOdom().inverse().compose(T_world_torso);
+}
+
+void Executive::stand(BodySample* body) {
+  const Pose2& T_world_odom = m_localiser.worldFromOdom();
+  m_body.stand(T_world_odom.compose(m_standOdom).yaw, T_world_odom, body);
+}
 
 void Executive::tickSettle(BodySample* body) {
-  m_body.stand(m_standPose, body);
+  stand(body);
   if (1e-6 * static_cast<double>(m_nowUs - m_phaseStartUs) >= m_settings.settleTime) nextAction();
 }
 
-void Executive::tickWalk(const ExecSensors& sensors, BodySample* body) {
-  const Vec2 zmpMeasured = m_localiser.worldFromOdom().apply(sensors.zmp_odom);
-  if (!m_body.tickWalk(sensors.zmpValid, zmpMeasured, body)) {
+void Executive::tickWalk(BodySample* body) {
+  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), m_localiser.worldFromOdom(), body)) {
     endWalk();
-    m_body.stand(m_standPose, body);
+    stand(body);
   }
 }
 
-void Executive::tickCarry(const ExecSensors& sensors, BodySample* body) {
-  const Vec2 zmpMeasured = m_localiser.worldFromOdom().apply(sensors.zmp_odom);
-  if (!m_body.tickWalk(sensors.zmpValid, zmpMeasured, body)) {
+void Executive::tickCarry(BodySample* body) {
+  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), m_localiser.worldFromOdom(), body)) {
     endWalk();
-    m_body.stand(m_standPose, body);
+    stand(body);
     return;
   }
   // Hands follow the straight carry path (not the COM sway): the nominal
-  // torso is the COM projected on the path.
-  double s = geometry::dot(body->com_world - m_carry.start, m_carry.direction);
+  // pelvis moves from where it was as the pattern's COM progresses on the path.
+  double s = geometry::dot(body->comPattern_world - m_carry.comStart, m_carry.direction);
   s = s < 0.0 ? 0.0 : (s > m_carry.length ? m_carry.length : s);
-  const Pose2 nominal{m_carry.start.x + s * m_carry.direction.x, m_carry.start.y + s * m_carry.direction.y,
-                      m_carry.yaw};
+  control::Pose3 nominal = m_carry.pelvisStart;
+  nominal.p.x() += s * m_carry.direction.x;
+  nominal.p.y() += s * m_carry.direction.y;
   const ArmsProgress p =
-      m_arms.tickCarry(m_arms.pelvisPose(nominal), m_arms.pelvisPose(body->T_world_torso), armsSensors(sensors));
+      m_arms.tickCarry(nominal, m_posture.predictPelvis(body->com_world, body->torsoYaw), m_sensed.arms);
   if (p == ArmsProgress::kGripLost) {
     m_progress.forceReplan = true;
     startRelease();
-    m_body.stand(m_standPose, body);
+    stand(body);
   }
 }
 
-void Executive::tickGrasp(const ExecSensors& sensors, BodySample* body) {
+void Executive::tickGrasp(BodySample* body) {
   Status status = Status::kOk;
-  const ArmsProgress p = m_arms.tickGrasp(armsSensors(sensors), &status);
+  const ArmsProgress p = m_arms.tickGrasp(m_sensed.arms, m_posture.lastPelvis(), &status);
   if (p == ArmsProgress::kFailed) fail(status);
-  m_body.stand(m_standPose, body);
-  if (p == ArmsProgress::kDone) startCarry();
+  stand(body);
+  if (p == ArmsProgress::kDone) startCarry(*body);
 }
 
 void Executive::tickRelease(BodySample* body) {
   const ArmsProgress p = m_arms.tickRelease(1e-6 * static_cast<double>(m_nowUs - m_phaseStartUs));
   if (m_arms.handsOpen()) m_progress.heldObject = -1;
-  m_body.stand(m_standPose, body);
+  stand(body);
   if (p != ArmsProgress::kDone) return;
   m_progress.heldObject = -1;
   emit(EventType::kReleaseEnd);
   finishStep();
 }
 
-void Executive::fillCommand(const ExecSensors& sensors, const BodySample& body, ExecCommand* command) {
+// Every joint's target for the body's wish and the arms' joints.
+Status Executive::solvePosture(const BodySample& body) {
+  control::PointLoads loads;
+  heldLoads(loads);
+  const Status s = m_posture.solve(body, m_arms.joints(), loads, m_postureResult);
+  if (s == Status::kOk) return s;
+  ++m_result.postureWarnings;
+  if (!m_postureWarned) {
+    m_postureWarned = true;
+    const Eigen::Vector3d& c = m_postureResult.com_world;
+    emit(EventType::kIkWarning, s, geometry::norm(Vec2{c.x(), c.y()} - body.com_world), c.x(), c.y(), 1);
+  }
+  return s;
+}
+
+void Executive::fillCommand(const BodySample& body, ExecCommand* command) {
   const Pose2& T_world_odom = m_localiser.worldFromOdom();
   const Pose2 T_odom_world = T_world_odom.inverse();
   command->timeUs = m_nowUs;
   command->phase = m_phase;
   command->step = m_progress.havePlan ? static_cast<std::int32_t>(m_progress.stepIndex) : -1;
-  command->T_world_torso = body.T_world_torso;
-  command->T_odom_torso = T_odom_world.compose(body.T_world_torso);
+  command->jointCount = m_model.dof();
+  command->jointTarget = m_postureResult.q;
+  command->T_world_torso = planarPose(m_postureResult.T_world_pelvis);
+  command->T_odom_torso = T_odom_world.compose(command->T_world_torso);
+  command->pelvisHeight = m_postureResult.T_world_pelvis.p.z();
+  command->walking = body.walking;
   command->com_world = body.com_world;
+  command->comPattern_world = body.comPattern_world;
+  command->comAchieved_world = {m_postureResult.com_world.x(), m_postureResult.com_world.y()};
   command->zmpReference_world = body.zmpReference_world;
   command->zmpModel_world = body.zmpModel_world;
-  command->zmpMeasured_world = T_world_odom.apply(sensors.zmp_odom);
+  command->zmpMeasured_world = zmpMeasured();
+  command->zmpValid = m_sensed.zmpValid;
   command->balancerOffset_world = body.balancerOffset_world;
-  for (int f = 0; f < 2; ++f) {
+  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+    const std::size_t f = common::index(side);
     command->T_odom_foot[f] = T_odom_world.compose(body.feet[f].T_world_foot);
     command->footLift[f] = body.feet[f].lift_m;
-    command->handClose[f] = m_arms.handClose(f);
-    for (int k = 0; k < 3; ++k) command->handTarget_world[f][k] = m_arms.handTarget(f)(k);
+    command->grip[f] = m_arms.handClose(side);
+    for (int k = 0; k < 3; ++k) command->handTarget_world[f][k] = m_arms.handTarget(side)(k);
   }
-  command->qRight = m_arms.qRight();
-  command->qLeft = m_arms.qLeft();
   command->heldObject = m_progress.heldObject;
   m_result.phase = m_phase;
   m_result.ikWarnings = m_arms.ikWarnings();
@@ -552,29 +645,28 @@ void Executive::fillCommand(const ExecSensors& sensors, const BodySample& body, 
 Status Executive::tick(const ExecSensors& sensors, ExecCommand* command) {
   if (m_ws == nullptr || command == nullptr) return Status::kInvalidArgument;
   m_nowUs = sensors.timeUs;
-  if (m_localiser.tick(sensors.timeUs, sensors.T_odom_torso) != Status::kOk && m_phase != Phase::kFailed) {
-    fail(Status::kInvalidArgument);
-  }
+  if (sense(sensors) != Status::kOk && m_phase != Phase::kFailed) fail(Status::kInvalidArgument);
   *command = ExecCommand{};
   if (m_phase == Phase::kIdle) {
     m_result.startUs = m_nowUs;
     const Pose2 t = torsoEstimate();
     emit(EventType::kStart, Status::kOk, t.x, t.y, t.yaw);
     enter(Phase::kSettle);
-    m_standPose = t;
+    holdStand(t);
   }
   BodySample body;
   switch (m_phase) {
     case Phase::kSettle: tickSettle(&body); break;
-    case Phase::kWalk: tickWalk(sensors, &body); break;
-    case Phase::kCarry: tickCarry(sensors, &body); break;
-    case Phase::kGrasp: tickGrasp(sensors, &body); break;
+    case Phase::kWalk: tickWalk(&body); break;
+    case Phase::kCarry: tickCarry(&body); break;
+    case Phase::kGrasp: tickGrasp(&body); break;
     case Phase::kRelease: tickRelease(&body); break;
     case Phase::kIdle:
     case Phase::kDone:
-    case Phase::kFailed: m_body.stand(m_standPose, &body); break;
+    case Phase::kFailed: stand(&body); break;
   }
-  fillCommand(sensors, body, command);
+  (void)solvePosture(body);
+  fillCommand(body, command);
   hashCommand(*command, &m_hash);
   return m_phase == Phase::kFailed ? m_result.status : Status::kOk;
 }

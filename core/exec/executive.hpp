@@ -41,15 +41,22 @@
 #include "core/common/hash.hpp"
 #include "core/common/limits.hpp"
 #include "core/common/status.hpp"
+#include "core/common/side.hpp"
 #include "core/control/compliance.hpp"
 #include "core/control/fixed_hands.hpp"
 #include "core/control/grasp.hpp"
+#include "core/control/generated/jvrc1_model.hpp"
 #include "core/control/kinematics.hpp"
+#include "core/control/leg_ik.hpp"
+#include "core/control/robot_model.hpp"
+#include "core/control/whole_body.hpp"
 #include "core/exec/arms.hpp"
 #include "core/exec/body.hpp"
 #include "core/exec/event.hpp"
+#include "core/exec/leg_odometry.hpp"
 #include "core/exec/localiser.hpp"
 #include "core/exec/planning_memory.hpp"
+#include "core/exec/posture.hpp"
 #include "core/exec/walk_policy.hpp"
 #include "core/exec/world_estimate.hpp"
 #include "core/geometry/vec2.hpp"
@@ -85,13 +92,18 @@ struct ExecSettings {
   std::int64_t controlPeriodUs = 5000;   // [us] the tick; must match preview.dt
   planner::NamoSettings namo;
   locomotion::NavSettings nav = navDefaults();
-  locomotion::FootstepSettings footsteps;
+  locomotion::FootstepSettings footsteps = footstepDefaults();
   locomotion::PreviewSettings preview;
   locomotion::BalancerSettings balancer;
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;
   perception::LabelSettings label;
+  LegOdometrySettings legOdometry;
+  control::WholeBodySettings wholeBody;
+  // The robot: its model (from the URDF) and the names of its leg joints.
+  const control::RobotModelSpec* robot = &control::generated::kJvrc1Model;
+  const control::LegJointNames (*legJoints)[common::kSideCount] = &control::kJvrc1LegJoints;
 
   double navTolerance = 0.05;      // [m] lattice goal tolerance before a manipulation
   double navYawTolerance = 0.05;   // [rad]
@@ -107,7 +119,7 @@ struct ExecSettings {
   double replanDistance = 0.05;
   double replanYaw = 0.1;
   int maxReplans = 8;              // then kFailed with kBudgetExhausted
-  double pelvisHeight = 0.8;       // [m] of PELVIS_S above the floor while walking
+  double pelvisHeight = 0.72;      // [m] of PELVIS_S above the floor while walking
   double localisationGain = 0.2;   // per tracker frame in which the robot is seen
   // The applied correction follows the tracker's estimate through a first-
   // order filter at the tick rate, so commanded torso motion stays smooth
@@ -137,6 +149,15 @@ struct ExecSettings {
   double gripLossFraction = 0.5;
   int gripLossTicks = 10;
 
+  static locomotion::FootstepSettings footstepDefaults() {
+    locomotion::FootstepSettings s;
+    // The whole-body COM sways less with the ZMP inside the sole centres, and
+    // the pelvis sways 1.5 (walking) to 2.5 (carrying, the arms held on the
+    // object) times as much as the COM: the legs' and arms' mass stays behind.
+    s.zmpInward = 0.02;
+    return s;
+  }
+
   static locomotion::NavSettings navDefaults() {
     locomotion::NavSettings s;
     s.expansionBudget = 60000;
@@ -147,34 +168,42 @@ struct ExecSettings {
   }
 };
 
-// Sensor values of one tick, as the firmware derives them from the port.
+// Sensor values of one tick, as the firmware takes them from the robot port
+// (port::RobotSensors; frames as stated there).
 struct ExecSensors {
   std::int64_t timeUs = 0;
-  geometry::Pose2 T_odom_torso;          // odometry
-  bool zmpValid = false;
-  geometry::Vec2 zmp_odom;               // measured ZMP of both feet, odometry frame [m]
-  double handForce_world[2][3] = {};     // wrist force [N], [0] right, [1] left
-  double fingerForce[2] = {};            // grip force [N], right, left
+  std::size_t jointCount = 0;            // must be the robot model's dof()
+  control::ModelJointVector jointAngle = control::ModelJointVector::Zero();  // [rad], model order
+  Wrench foot[common::kSideCount];       // ankle frames (lfsensor, rfsensor)
+  Wrench wrist[common::kSideCount];      // wrist frames (lhsensor, rhsensor)
+  double gripForce_N[common::kSideCount] = {};
 };
 
-// Commands of one tick (and what the plots show).
+// Commands of one tick: a position target for every model joint and a grip
+// per hand, then what they mean (plots and checks; world: the executive's
+// estimate, odom: the robot's odometry frame). Sides: common::Side order.
 struct ExecCommand {
   std::int64_t timeUs = 0;
   Phase phase = Phase::kIdle;
   std::int32_t step = -1;
-  geometry::Pose2 T_odom_torso;          // commanded torso (pelvis) pose, odometry frame
-  geometry::Pose2 T_world_torso;         // the same in the world estimate
-  geometry::Pose2 T_odom_foot[2];        // [0] left, [1] right (locomotion::Foot order)
-  double footLift[2] = {};               // [m] swing height, 0 in contact
-  geometry::Vec2 com_world;              // planned COM [m]
+  std::size_t jointCount = 0;            // the model's dof()
+  control::ModelJointVector jointTarget = control::ModelJointVector::Zero();  // [rad], model order
+  double grip[common::kSideCount] = {};  // 0 open .. 1 closed
+  geometry::Pose2 T_world_torso;         // the pelvis the joints put (planar)
+  geometry::Pose2 T_odom_torso;          // the same in the odometry frame
+  double pelvisHeight = 0.0;             // [m]
+  geometry::Pose2 T_odom_foot[common::kSideCount];  // sole centres asked for
+  double footLift[common::kSideCount] = {};          // [m] swing height, 0 in contact
+  bool walking = false;                  // the COM follows a walk's pattern (else it stands over the feet)
+  geometry::Vec2 com_world;              // COM asked for: the pattern's plus the balancer's [m]
+  geometry::Vec2 comPattern_world;       // the preview-control COM [m]
+  geometry::Vec2 comAchieved_world;      // the whole-body COM of the targets [m]
   geometry::Vec2 zmpReference_world;     // r(k) [m]
-  geometry::Vec2 zmpModel_world;         // cart-table ZMP of the plan [m]
+  geometry::Vec2 zmpModel_world;         // cart-table ZMP of the pattern [m]
   geometry::Vec2 zmpMeasured_world;      // from the feet [m]
+  bool zmpValid = false;                 // the feet carry the robot
   geometry::Vec2 balancerOffset_world;   // [m]
-  control::JointVector qRight = control::JointVector::Zero();  // WAIST_Y, _P, _R + right arm (7) [rad]
-  control::JointVector qLeft = control::JointVector::Zero();   // left arm (7) [rad]
-  double handClose[2] = {};              // right, left: 0 open .. 1 closed
-  double handTarget_world[2][3] = {};    // desired hand positions [m] (0 when free)
+  double handTarget_world[common::kSideCount][3] = {};  // desired hand positions [m] (0 when free)
   std::int32_t heldObject = -1;          // scene object in the hands, -1 none
 };
 
@@ -191,7 +220,8 @@ struct ExecResult {
   std::int64_t planExpansions = 0;
   std::int32_t stepsDone = 0;             // plan steps completed (all plans)
   std::int32_t manipulations = 0;
-  std::int32_t ikWarnings = 0;
+  std::int32_t ikWarnings = 0;           // arm solves that missed
+  std::int32_t postureWarnings = 0;      // ticks whose whole-body solve missed (reach, limits)
   std::uint64_t movedMask = 0;            // bit i: scene object i was manipulated (i < 64)
   double goalDistance = 0.0;              // [m] at the end
   std::int64_t startUs = -1;              // first tick
@@ -214,6 +244,7 @@ struct ExecWorkspace {
   WalkResult walkResult;            // the current walk's path
   locomotion::WalkPlan walk;
   locomotion::PreviewGains gains;
+  control::LinkPoses poses;         // FK of the measured joints, this tick
 };
 
 class Executive final : private ArmsListener {
@@ -240,6 +271,10 @@ class Executive final : private ArmsListener {
   [[nodiscard]] const WorldEstimate& world() const { return m_world; }
   [[nodiscard]] geometry::Pose2 worldFromOdom() const { return m_localiser.worldFromOdom(); }
   [[nodiscard]] Phase phase() const { return m_phase; }
+  [[nodiscard]] const control::RobotModel& model() const { return m_model; }
+  // The posture of the first command (standing at the start pose): a
+  // simulated robot starts in it, so the first tick does not jump.
+  [[nodiscard]] const control::ModelJointVector& initialJoints() const { return m_initialJoints; }
 
  private:
   // Progress through the current plan; reset together when a plan is made.
@@ -253,10 +288,19 @@ class Executive final : private ArmsListener {
   // The straight path of the current carry (world); reset per carry.
   struct Carry {
     bool active = false;             // the last walk was a carry (retreat first)
-    geometry::Vec2 start;
+    geometry::Vec2 comStart;         // the COM when the carry started
+    control::Pose3 pelvisStart;      // the pelvis then: the hands' offsets are from it
     geometry::Vec2 direction;        // unit
     double length = 0.0;             // [m]
     double yaw = 0.0;                // [rad]
+  };
+  // What the executive senses this tick (from the joints and force sensors).
+  struct Sensed {
+    bool started = false;            // leg odometry has been reset
+    bool zmpValid = false;
+    geometry::Vec2 zmp_odom;
+    geometry::Vec2 comOffset;        // the whole-body COM in the pelvis frame (x, y) [m]
+    ArmsSensors arms;
   };
 
   void onArmsEvent(EventType type, common::Status status, double a, double b, double c,
@@ -265,7 +309,13 @@ class Executive final : private ArmsListener {
             double c = 0.0, std::int32_t value = 0);
   void fail(common::Status status);
   void enter(Phase phase);
-  [[nodiscard]] geometry::Pose2 torsoEstimate() const { return m_localiser.torso(); }
+  // The robot's reference pose now: the whole-body COM (x, y; from the
+  // measured joints) with the torso's heading. Plans, walks and the safety
+  // cylinder are about this point (the arms' 16 kg put it 4 to 12 cm in
+  // front of the pelvis).
+  [[nodiscard]] geometry::Pose2 torsoEstimate() const {
+    return m_localiser.torso().compose({m_sensed.comOffset.x, m_sensed.comOffset.y, 0.0});
+  }
   [[nodiscard]] geometry::Vec2 objectOffset(std::size_t object) const;
   void buildPlanScene();
   [[nodiscard]] bool replan();
@@ -278,27 +328,43 @@ class Executive final : private ArmsListener {
   [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
   [[nodiscard]] bool startWalk(Phase phase);
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
-  void startCarry();
+  void startCarry(const BodySample& body);
   void startRelease();
   void finishStep();
   void endWalk();
 
   // One handler per phase.
   void tickSettle(BodySample* body);
-  void tickWalk(const ExecSensors& sensors, BodySample* body);
-  void tickCarry(const ExecSensors& sensors, BodySample* body);
-  void tickGrasp(const ExecSensors& sensors, BodySample* body);
+  void tickWalk(BodySample* body);
+  void tickCarry(BodySample* body);
+  void tickGrasp(BodySample* body);
   void tickRelease(BodySample* body);
-  void fillCommand(const ExecSensors& sensors, const BodySample& body, ExecCommand* command);
+  void stand(BodySample* body);
+  void holdStand(const geometry::Pose2& T_world_torso);
+  [[nodiscard]] common::Status configureParts(const TrackingTemplates& templates);
+  [[nodiscard]] common::Status standingStart();
+  [[nodiscard]] common::Status sense(const ExecSensors& sensors);
+  [[nodiscard]] geometry::Vec2 zmpMeasured() const;
+  void heldLoads(common::VectorBase<control::PointLoad>& loads) const;
+  [[nodiscard]] common::Status solvePosture(const BodySample& body);
+  void fillCommand(const BodySample& body, ExecCommand* command);
 
   ExecSettings m_settings;
   planner::Scene m_scene;          // as given (object footprints at the start)
   ExecWorkspace* m_ws = nullptr;
   EventSink* m_sink = nullptr;
   WorldEstimate m_world;
+  control::RobotModel m_model;
+  control::LegModel m_legs;
+  LegOdometry m_legOdometry;
   Localiser m_localiser;
   Body m_body;
+  Posture m_posture;
+  PostureResult m_postureResult;
   Arms m_arms;
+  Sensed m_sensed;
+  control::ModelJointVector m_initialJoints = control::ModelJointVector::Zero();
+  bool m_postureWarned = false;
   WalkSettings m_walkSettings;
   common::Hash64 m_hash;
   ExecResult m_result;
@@ -308,7 +374,7 @@ class Executive final : private ArmsListener {
   PlanProgress m_progress;
   Carry m_carry;
   geometry::Pose2 m_expected[limits::kMaxObjects];  // object motion the plan expects now
-  geometry::Pose2 m_standPose;     // torso command while standing (world)
+  geometry::Pose2 m_standOdom;     // standing: the torso's heading (odometry frame)
   int m_finalWalks = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "core/geometry/intersect.hpp"
 
+#include <limits>
+
 #include <ccd/ccd.h>
 
 #include "core/geometry/predicates.hpp"
@@ -154,6 +156,45 @@ bool intersectSat(const PolygonBase& a, const PolygonBase& b) {
   if (a.size() < 3 || b.size() < 3) return intersectGeneral(a, b);
   // Convex polygons are disjoint iff an edge of one separates them.
   return !separatedByEdgeOf(a, b) && !separatedByEdgeOf(b, a);
+}
+
+namespace {
+
+void project(const PolygonBase& p, const Vec2& axis, double* lo, double* hi) {
+  *lo = 1e300;
+  *hi = -1e300;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double v = dot(p[k], axis);
+    *lo = v < *lo ? v : *lo;
+    *hi = v > *hi ? v : *hi;
+  }
+}
+
+// The least overlap along the edge normals of `edges`.
+double leastOverlap(const PolygonBase& edges, const PolygonBase& a, const PolygonBase& b) {
+  double least = 1e300;
+  const std::size_t n = edges.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e = edges[(i + 1) % n] - edges[i];
+    const double len = norm(e);
+    if (!(len > 0.0)) continue;
+    const Vec2 axis{-e.y / len, e.x / len};
+    double alo = 0.0, ahi = 0.0, blo = 0.0, bhi = 0.0;
+    project(a, axis, &alo, &ahi);
+    project(b, axis, &blo, &bhi);
+    const double overlap = (ahi < bhi ? ahi : bhi) - (alo > blo ? alo : blo);
+    if (overlap < least) least = overlap;
+  }
+  return least;
+}
+
+}  // namespace
+
+double penetrationDepth(const PolygonBase& a, const PolygonBase& b) {
+  if (a.size() < 3 || b.size() < 3) return -std::numeric_limits<double>::infinity();
+  const double da = leastOverlap(a, a, b);
+  const double db = leastOverlap(b, a, b);
+  return da < db ? da : db;
 }
 
 }  // namespace namo::geometry

@@ -31,4 +31,10 @@ struct CcdSettings {
 // than 3 vertices are treated as point/segment sets (still exact).
 [[nodiscard]] bool intersectSat(const PolygonBase& a, const PolygonBase& b);
 
+// Penetration depth [m] of two convex polygons by separating axes: the least
+// overlap of their projections on the edge normals of both (> 0: they
+// overlap that deep along every such axis; <= 0: apart or touching). O(n m).
+// Zero-length edges are skipped; -inf when either has fewer than 3 vertices.
+[[nodiscard]] double penetrationDepth(const PolygonBase& a, const PolygonBase& b);
+
 }  // namespace namo::geometry

@@ -24,77 +24,95 @@ bool finitePositive(double v) { return std::isfinite(v) && v > 0.0; }
 
 }  // namespace
 
-Status planFootsteps(const common::VectorBase<Pose2>& path, const FootstepSettings& s, WalkPlan* plan) {
-  if (plan == nullptr) return Status::kInvalidArgument;
-  plan->footsteps.clear();
-  plan->phases.clear();
-  plan->duration = 0.0;
+namespace {
+
+Status checkInput(const common::VectorBase<Pose2>& path, const FootstepSettings& s) {
   if (path.empty()) return Status::kInvalidArgument;
   if (!finitePositive(s.footOffset) || !finitePositive(s.singleSupport) ||
       !finitePositive(s.doubleSupport) || !std::isfinite(s.initialHold) || s.initialHold < 0.0 ||
-      !std::isfinite(s.finalHold) || s.finalHold < 0.0) {
+      !std::isfinite(s.finalHold) || s.finalHold < 0.0 || !std::isfinite(s.zmpInward) || s.zmpInward < 0.0 ||
+      s.zmpInward >= s.footOffset) {
     return Status::kInvalidArgument;
   }
   for (const Pose2& p : path) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) return Status::kInvalidArgument;
   }
   if (path.size() > limits::kMaxNavPathPoses) return Status::kCapacityExceeded;
+  return Status::kOk;
+}
 
+ZmpPhase phaseAtZmp(const Vec2& zmp, double tStart, double tEnd, double yawStart, double yawEnd) {
+  ZmpPhase ph;
+  ph.zmp_world = zmp;
+  ph.tHoldStart = tStart;
+  ph.tHoldEnd = tEnd;
+  ph.torsoYawStart = yawStart;
+  ph.torsoYawEnd = yawEnd;
+  return ph;
+}
+
+// Swings 1..n-1 follow the path; swing n closes beside the last pose.
+// t: the time the swings start, then the time the last one lands.
+Status planSwings(const common::VectorBase<Pose2>& path, const FootstepSettings& s, Foot swing, Footstep stance,
+                  WalkPlan* out, double* t, double* yaw) {
   const std::size_t n = path.size();
-  // Torso yaw unwrapped along the path so turns interpolate the short way.
-  double yawPrev = path[0].yaw;
-
-  Foot swing = Foot::kLeft;
-  if (n > 1 && common::wrapAngle(path[1].yaw - path[0].yaw) < 0.0) swing = Foot::kRight;
-
-  Footstep left{footBeside(path[0], Foot::kLeft, s.footOffset), Foot::kLeft, 0.0};
-  Footstep right{footBeside(path[0], Foot::kRight, s.footOffset), Foot::kRight, 0.0};
-  NAMO_TRY(plan->footsteps.pushBack(left));
-  NAMO_TRY(plan->footsteps.pushBack(right));
-
-  double t = s.initialHold;
-  ZmpPhase first;
-  first.zmp_world = (left.T_world_foot.position() + right.T_world_foot.position()) * 0.5;
-  first.tHoldStart = 0.0;
-  first.tHoldEnd = t;
-  first.torsoYawStart = yawPrev;
-  first.torsoYawEnd = yawPrev;
-  NAMO_TRY(plan->phases.pushBack(first));
-
-  Footstep stance = swing == Foot::kLeft ? right : left;
-  // Swings 1..n-1 follow the path; swing n closes beside the last pose.
   for (std::size_t i = 1; i <= n; ++i) {
     const Pose2& target = path[i < n ? i : n - 1];
-    const double yawNext = i < n ? yawPrev + common::wrapAngle(target.yaw - path[i - 1].yaw) : yawPrev;
-    t += s.doubleSupport;
-    ZmpPhase ph;
-    ph.zmp_world = stance.T_world_foot.position();
-    ph.tHoldStart = t;
-    t += s.singleSupport;
-    ph.tHoldEnd = t;
-    ph.torsoYawStart = yawPrev;
-    ph.torsoYawEnd = yawNext;
-    NAMO_TRY(plan->phases.pushBack(ph));
-    const Footstep landed{footBeside(target, swing, s.footOffset), swing, t};
-    NAMO_TRY(plan->footsteps.pushBack(landed));
-    stance = landed;
+    const double yawNext = i < n ? *yaw + common::wrapAngle(target.yaw - path[i - 1].yaw) : *yaw;
+    *t += s.doubleSupport;
+    const Vec2 zmp = stance.T_world_foot.apply({0.0, stance.foot == Foot::kLeft ? -s.zmpInward : s.zmpInward});
+    NAMO_TRY(out->phases.pushBack(phaseAtZmp(zmp, *t, *t + s.singleSupport, *yaw, yawNext)));
+    *t += s.singleSupport;
+    stance = Footstep{footBeside(target, swing, s.footOffset), swing, *t};
+    NAMO_TRY(out->footsteps.pushBack(stance));
     swing = other(swing);
-    yawPrev = yawNext;
+    *yaw = yawNext;
   }
+  return Status::kOk;
+}
+
+Status planFrom(const common::VectorBase<Pose2>& path, const Pose2* startFeet, const FootstepSettings& s,
+                WalkPlan* plan) {
+  if (plan == nullptr) return Status::kInvalidArgument;
+  plan->footsteps.clear();
+  plan->phases.clear();
+  plan->duration = 0.0;
+  NAMO_TRY(checkInput(path, s));
+  const std::size_t n = path.size();
+  // Torso yaw unwrapped along the path so turns interpolate the short way.
+  double yaw = path[0].yaw;
+  Foot swing = Foot::kLeft;
+  if (n > 1 && common::wrapAngle(path[1].yaw - path[0].yaw) < 0.0) swing = Foot::kRight;
+  const Footstep left{startFeet != nullptr ? startFeet[0] : footBeside(path[0], Foot::kLeft, s.footOffset), Foot::kLeft,
+                      0.0};
+  const Footstep right{startFeet != nullptr ? startFeet[1] : footBeside(path[0], Foot::kRight, s.footOffset),
+                       Foot::kRight, 0.0};
+  NAMO_TRY(plan->footsteps.pushBack(left));
+  NAMO_TRY(plan->footsteps.pushBack(right));
+  double t = s.initialHold;
+  const Vec2 mid = (left.T_world_foot.position() + right.T_world_foot.position()) * 0.5;
+  NAMO_TRY(plan->phases.pushBack(phaseAtZmp(mid, 0.0, t, yaw, yaw)));
+  NAMO_TRY(planSwings(path, s, swing, swing == Foot::kLeft ? right : left, plan, &t, &yaw));
   // Back to double support between the last two feet.
   const std::size_t m = plan->footsteps.size();
-  ZmpPhase last;
-  last.zmp_world =
-      (plan->footsteps[m - 1].T_world_foot.position() + plan->footsteps[m - 2].T_world_foot.position()) * 0.5;
-  t += s.doubleSupport;
-  last.tHoldStart = t;
-  t += s.finalHold;
-  last.tHoldEnd = t;
-  last.torsoYawStart = yawPrev;
-  last.torsoYawEnd = yawPrev;
-  NAMO_TRY(plan->phases.pushBack(last));
-  plan->duration = t;
+  const Vec2 end = (plan->footsteps[m - 1].T_world_foot.position() + plan->footsteps[m - 2].T_world_foot.position()) * 0.5;
+  NAMO_TRY(plan->phases.pushBack(phaseAtZmp(end, t + s.doubleSupport, t + s.doubleSupport + s.finalHold, yaw, yaw)));
+  plan->duration = t + s.doubleSupport + s.finalHold;
   return Status::kOk;
+}
+
+}  // namespace
+
+Status planFootsteps(const common::VectorBase<Pose2>& path, const FootstepSettings& s, WalkPlan* walk) {
+  return planFrom(path, nullptr, s, walk);
+}
+
+Status planFootsteps(const common::VectorBase<Pose2>& path, const Pose2 (&startFeet)[2], const FootstepSettings& s,
+                     WalkPlan* walk) {
+  for (const Pose2& f : startFeet) {
+    if (!std::isfinite(f.x) || !std::isfinite(f.y) || !std::isfinite(f.yaw)) return Status::kInvalidArgument;
+  }
+  return planFrom(path, startFeet, s, walk);
 }
 
 namespace {
@@ -137,30 +155,43 @@ double torsoYawAt(const WalkPlan& plan, double t) {
 }
 
 
-void feetAt(const WalkPlan& plan, double t, const FootstepSettings& settings, FootState feet[2]) {
+void footPhasesAt(const WalkPlan& plan, double t, const FootstepSettings& settings, FootPhase phases[2]) {
   for (int side = 0; side < 2; ++side) {
     const Foot foot = side == 0 ? Foot::kLeft : Foot::kRight;
-    const Footstep* prev = nullptr;
-    const Footstep* next = nullptr;
-    for (const Footstep& f : plan.footsteps) {
+    FootPhase& ph = phases[side];
+    ph = FootPhase{};
+    bool haveNext = false;
+    for (std::size_t i = 0; i < plan.footsteps.size(); ++i) {
+      const Footstep& f = plan.footsteps[i];
       if (f.foot != foot) continue;
       if (f.tLand <= t) {
-        prev = &f;
+        ph.landed = true;
+        ph.on = i;
       } else {
-        next = &f;
+        ph.to = i;
+        haveNext = true;
         break;
       }
     }
-    if (prev == nullptr) continue;
-    FootState& out = feet[side];
-    out.T_world_foot = prev->T_world_foot;
-    out.lift_m = 0.0;
     const double ss = settings.singleSupport;
-    if (next == nullptr || !(ss > 0.0) || !(t > next->tLand - ss)) continue;
-    double s = (t - (next->tLand - ss)) / ss;
+    if (!ph.landed || !haveNext || !(ss > 0.0) || !(t > plan.footsteps[ph.to].tLand - ss)) continue;
+    double s = (t - (plan.footsteps[ph.to].tLand - ss)) / ss;
     s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
-    out.T_world_foot = geometry::lerp(prev->T_world_foot, next->T_world_foot, s);
-    out.lift_m = settings.swingHeight * common::dsin(common::kPi * s);
+    ph.swinging = true;
+    ph.s = s;
+    ph.lift_m = settings.swingHeight * common::dsin(common::kPi * s);
+  }
+}
+
+void feetAt(const WalkPlan& plan, double t, const FootstepSettings& settings, FootState feet[2]) {
+  FootPhase phases[2];
+  footPhasesAt(plan, t, settings, phases);
+  for (int side = 0; side < 2; ++side) {
+    const FootPhase& ph = phases[side];
+    if (!ph.landed) continue;
+    const Pose2& on = plan.footsteps[ph.on].T_world_foot;
+    feet[side].T_world_foot = ph.swinging ? geometry::lerp(on, plan.footsteps[ph.to].T_world_foot, ph.s) : on;
+    feet[side].lift_m = ph.lift_m;
   }
 }
 

@@ -11,8 +11,8 @@
 // Timing and ZMP reference r(t), world frame [m], t [s] from the walk start:
 //   hold the midpoint of the initial feet for initialHold, then for each
 //   swing: a linear double-support transition of doubleSupport to the
-//   stance foot, held for singleSupport while the other foot swings and
-//   lands; after the closing step a transition to the midpoint of the final
+//   stance foot (zmpInward inside its centre), held for singleSupport while
+//   the other foot swings and lands; after the closing step a transition to the midpoint of the final
 //   feet, held for finalHold.
 // The torso yaw turns linearly from P_{i-1}'s to P_i's yaw during the
 // single support of the swing that places P_i's foot.
@@ -54,6 +54,10 @@ struct FootstepSettings {
                                 // horizon: the first step enters the preview gently)
   double finalHold = 1.6;       // [s] standing at the end (the preview horizon)
   double swingHeight = 0.05;    // [m] highest lift of a swinging sole
+  // [m] the single-support ZMP sits this far inside the stance sole centre,
+  // towards the other foot: less lateral COM sway (BaselineWalkingController
+  // walks JVRC-1 with 0.02 m). 0 keeps it at the centre.
+  double zmpInward = 0.0;
 };
 
 struct WalkPlan {
@@ -66,6 +70,11 @@ struct WalkPlan {
 // kCapacityExceeded (more poses than kMaxNavPathPoses allows).
 [[nodiscard]] common::Status planFootsteps(const common::VectorBase<geometry::Pose2>& torsoPath_world,
                                            const FootstepSettings& settings, WalkPlan* plan);
+// The same from where the feet stand now (startFeet_world: [0] left, [1]
+// right) instead of beside the path's first pose.
+[[nodiscard]] common::Status planFootsteps(const common::VectorBase<geometry::Pose2>& torsoPath_world,
+                                           const geometry::Pose2 (&startFeet_world)[2],
+                                           const FootstepSettings& settings, WalkPlan* plan);
 
 // Where one foot is at a moment of a walk.
 struct FootState {
@@ -73,11 +82,25 @@ struct FootState {
   double lift_m = 0.0;           // sole height above the floor, 0 in contact
 };
 
-// Both feet at t [s] ([0] left, [1] right): a foot stands on the last of its
-// footsteps that has landed; during the single support before its next
-// landing it moves linearly from there to the next footstep, lifted by
-// swingHeight sin(pi s) (s: the fraction of the single support). A foot
-// with no footstep landed by t keeps its value in `feet`.
+// What one foot does at a moment of a walk: it stands on footstep `on`
+// (the last of its footsteps that has landed) or, during the single support
+// before its next landing, swings from there to footstep `to`, a fraction
+// `s` of the way, lifted by swingHeight sin(pi s).
+struct FootPhase {
+  bool landed = false;    // some footstep of this foot has landed by t
+  bool swinging = false;
+  std::size_t on = 0;     // footstep index
+  std::size_t to = 0;     // footstep index while swinging
+  double s = 0.0;         // [0, 1]
+  double lift_m = 0.0;
+};
+
+// Both feet's phases at t [s] ([0] left, [1] right).
+void footPhasesAt(const WalkPlan& plan, double t, const FootstepSettings& settings, FootPhase phases[2]);
+
+// Both feet at t [s] ([0] left, [1] right), moving linearly between the
+// footsteps while they swing. A foot with no footstep landed by t keeps
+// its value in `feet`.
 void feetAt(const WalkPlan& plan, double t, const FootstepSettings& settings, FootState feet[2]);
 
 // r(t) [m]; before 0 and after duration it holds the first / last point.

@@ -17,7 +17,7 @@ namespace {
 // Static instances: the firmware owns no heap. Sizes: the map file
 // (build/<dir>/bin/namo_firmware.map) and tools/size_report.sh; the linker
 // script's 512 KiB RAM region refuses an image that needs more.
-namo::firmware::EmbeddedBuiltinRunStorage g_storage;
+namo::sim_host::EmbeddedBuiltinRunStorage g_storage;
 
 constexpr std::uint32_t kStackPaint = 0x5AC4C0DEu;
 

@@ -10,7 +10,7 @@
 namespace {
 
 // Static instances: the firmware owns no heap.
-namo::firmware::EmbeddedBuiltinRunStorage g_storage;
+namo::sim_host::EmbeddedBuiltinRunStorage g_storage;
 namo::firmware::StdoutLog g_log;
 
 }  // namespace

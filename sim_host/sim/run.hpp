@@ -6,16 +6,22 @@
 #include <cstdint>
 #include <string>
 
-#include "firmware/sim_plant.hpp"
+#include "sim_host/plant/kinematic_plant.hpp"
+#include "sim_host/sim/trajectory.hpp"
 
 namespace namo::sim_host {
+
+// Faults a run can inject: the plant's (slip: the held object slips) or the
+// tracker's (occlude: an object unseen for 2 s; swap: two bodies trade a marker).
+enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap = 3 };
+[[nodiscard]] const char* toString(SimFault fault);
 
 struct SimOptions {
   std::string scenePath;
   std::string runDir;
   std::uint64_t seed = 1;
   bool noise = true;
-  firmware::SimFault fault = firmware::SimFault::kNone;
+  SimFault fault = SimFault::kNone;
   bool pictures = true;
   bool progress = true;
   bool force = false;         // replace an existing run directory (once the new one is complete)
@@ -37,10 +43,11 @@ struct SimSummary {
   double minRobotClearance = 0.0;
   std::uint64_t hash = 0;
   std::string faultInfo;
+  PostureCheck posture;        // how the joint targets met what was asked
 };
 
 // "slip", "occlude", "swap"; anything else is kNone.
-firmware::SimFault parseFaultName(const std::string& name);
+SimFault parseFaultName(const std::string& name);
 
 // Runs the simulation into a temporary sibling of runDir, renamed to runDir
 // once complete. Exit code (sim_host/command.hpp): 0 goal reached without

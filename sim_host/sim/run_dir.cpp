@@ -141,21 +141,36 @@ std::string formatRunHash(std::uint64_t hash) {
   return buf;
 }
 
+namespace {
+
+// Every value of a sensor record after the time and joint count, in file
+// order: angles, velocities, foot wrenches, wrist wrenches, IMU, grips.
+template <class Sensors, class Visit>
+void forEachValue(Sensors& s, Visit&& visit) {
+  for (std::size_t i = 0; i < s.jointCount; ++i) visit(s.jointAngle_rad[i]);
+  for (std::size_t i = 0; i < s.jointCount; ++i) visit(s.jointVelocity_rad_s[i]);
+  for (auto* wrenches : {&s.foot, &s.wrist}) {
+    for (auto& w : *wrenches) {
+      for (int k = 0; k < 3; ++k) visit(w.force_N[k]);
+      for (int k = 0; k < 3; ++k) visit(w.torque_Nm[k]);
+    }
+  }
+  for (int k = 0; k < 3; ++k) visit(s.imu.gyro_rad_s[k]);
+  for (int k = 0; k < 3; ++k) visit(s.imu.accel_m_s2[k]);
+  for (auto& g : s.gripForce_N) visit(g);
+}
+
+}  // namespace
+
 std::string formatSensorLine(const port::RobotSensors& s) {
   std::string out = std::to_string(s.timeUs) + " " + std::to_string(s.jointCount);
   char buf[40];
-  const auto add = [&](double v) {
+  port::RobotSensors copy = s;
+  if (copy.jointCount > port::kMaxJoints) copy.jointCount = port::kMaxJoints;
+  forEachValue(copy, [&](double v) {
     std::snprintf(buf, sizeof buf, " %a", v);
     out += buf;
-  };
-  for (std::size_t i = 0; i < s.jointCount && i < port::kMaxJoints; ++i) add(s.jointAngle[i]);
-  for (int f = 0; f < 2; ++f)
-    for (int k = 0; k < 3; ++k) add(s.footForce[f][k]);
-  for (int f = 0; f < 2; ++f)
-    for (int k = 0; k < 2; ++k) add(s.footZmp[f][k]);
-  for (int f = 0; f < 2; ++f)
-    for (int k = 0; k < 3; ++k) add(s.handForce[f][k]);
-  for (int k = 0; k < 3; ++k) add(s.torsoPose[k]);
+  });
   out += "\n";
   return out;
 }
@@ -174,15 +189,7 @@ common::Status parseSensorLine(std::string_view line, port::RobotSensors* s) {
   if (!parseUnsigned(nextToken(&rest), 10, &u) || u > port::kMaxJoints) return common::Status::kParseError;
   s->jointCount = static_cast<std::size_t>(u);
   bool ok = true;
-  const auto num = [&](double* v) { ok = ok && parseDouble(nextToken(&rest), v); };
-  for (std::size_t i = 0; i < s->jointCount; ++i) num(&s->jointAngle[i]);
-  for (int f = 0; f < 2; ++f)
-    for (int k = 0; k < 3; ++k) num(&s->footForce[f][k]);
-  for (int f = 0; f < 2; ++f)
-    for (int k = 0; k < 2; ++k) num(&s->footZmp[f][k]);
-  for (int f = 0; f < 2; ++f)
-    for (int k = 0; k < 3; ++k) num(&s->handForce[f][k]);
-  for (int k = 0; k < 3; ++k) num(&s->torsoPose[k]);
+  forEachValue(*s, [&](double& v) { ok = ok && parseDouble(nextToken(&rest), &v); });
   if (!ok || !nextToken(&rest).empty()) return common::Status::kParseError;
   return common::Status::kOk;
 }

@@ -32,7 +32,10 @@ struct RunInfo {
 [[nodiscard]] bool parseRunHash(std::string_view text, std::uint64_t* hash, std::string* error);
 [[nodiscard]] std::string formatRunHash(std::uint64_t hash);
 
-// sensors.log: one line per tick, "TIME_US JOINTS" then every value in %a.
+// sensors.log: one line per tick, "TIME_US JOINTS" then every value in %a:
+// the joint angles and velocities, the foot and then the wrist wrenches
+// (left, right; force then torque), the IMU's gyro and accelerometer, the
+// grip forces (left, right).
 [[nodiscard]] std::string formatSensorLine(const port::RobotSensors& s);
 // kParseError when the line is not exactly one such record.
 [[nodiscard]] common::Status parseSensorLine(std::string_view line, port::RobotSensors* s);

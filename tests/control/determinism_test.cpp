@@ -20,7 +20,7 @@ namespace {
 using common::Status;
 
 // Golden value; update only for an intended change of control numerics.
-constexpr std::uint64_t kGoldenHash = 0x428e177f1d426900ULL;
+constexpr std::uint64_t kGoldenHash = 0x396977e0c3d7a4b9ULL;
 
 void addPose(common::Hash64* h, const Pose3& T) {
   for (int r = 0; r < 3; ++r) {

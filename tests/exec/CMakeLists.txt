@@ -1,6 +1,6 @@
-# Portable: the executive with the firmware's simulated plant on the
+# Portable: the executive with the kinematic plant (sim_host/plant) on the
 # compiled-in Figure 1 scene (also under qemu on aarch64).
-namo_add_test(exec_test SOURCES executive_test.cpp planning_memory_test.cpp LIBS namo_exec namo_firmware_core)
+namo_add_test(exec_test SOURCES executive_test.cpp planning_memory_test.cpp LIBS namo_exec namo_firmware_core namo_sim_plant)
 
 if(NAMO_SIM_HOST)
   # End to end through the host simulator: scenes from data/, the replay

@@ -7,7 +7,9 @@
 
 #include "firmware/generated/figure1_scene.hpp"
 #include "firmware/main_loop.hpp"
-#include "firmware/sim_plant.hpp"
+#include "sim_host/plant/kinematic_plant.hpp"
+#include "sim_host/plant/sim_tracker.hpp"
+#include "sim_host/plant/templates.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace namo::exec {
@@ -17,7 +19,7 @@ using common::Status;
 
 // Hash of the executive's events and commands on the compiled-in Figure 1
 // scene with seed 7 (drift and noise on). The same on every target.
-constexpr std::uint64_t kGoldenFigure1Hash = 0xbb22b5c7565f3d58ull;  // same on x86-64 and aarch64
+constexpr std::uint64_t kGoldenFigure1Hash = 0xcc4ea0add73b61daull;  // same on x86-64 and aarch64
 
 class CountingSink final : public EventSink {
  public:
@@ -35,7 +37,8 @@ class CountingSink final : public EventSink {
 SeparatePlanningMemory<planner::NamoWorkspace25, locomotion::NavWorkspace> g_planning;
 ExecWorkspace g_ws(g_planning);
 Executive g_exec;
-firmware::SimPlant g_plant;
+sim_host::KinematicPlant g_plant;
+sim_host::SimTracker g_tracker;
 TrackingTemplates g_templates;
 planner::Scene g_scene;
 
@@ -43,7 +46,7 @@ struct RunOutcome {
   Status status = Status::kInternal;
   ExecResult result;
   std::uint64_t hash = 0;
-  firmware::SimCollisions collisions;
+  sim_host::SimCollisions collisions;
   double trueGoalDistance = 0.0;
   double chairMoved = 0.0;
   int events = 0;
@@ -60,19 +63,23 @@ RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAft
   EXPECT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
   g_scene.bounds.max.x += growBounds;
   g_scene.bounds.max.y += growBounds;
-  EXPECT_EQ(firmware::generateTemplates(g_scene, seed, &g_templates), Status::kOk);
-  firmware::SimSettings ss;
-  ss.seed = seed;
-  ss.noise = noise;
-  EXPECT_EQ(g_plant.configure(g_scene, g_templates, ss), Status::kOk);
+  EXPECT_EQ(sim_host::generateTemplates(g_scene, seed, &g_templates), Status::kOk);
   CountingSink sink;
   const ExecSettings es;
   EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kOk);
+  sim_host::PlantSettings ps;
+  ps.seed = seed;
+  ps.noise = noise;
+  EXPECT_EQ(g_plant.configure(g_scene, g_exec.model(), g_exec.initialJoints(), ps), Status::kOk);
+  sim_host::TrackerSettings ts;
+  ts.seed = seed;
+  ts.noise = noise;
+  EXPECT_EQ(g_tracker.configure(g_scene, g_templates, ts, g_plant), Status::kOk);
   port::VirtualClock clock;
   port::NullLogSink log;
   firmware::LoopSettings ls;
   ls.maxTicks = 200 * 150;  // 150 s
-  firmware::MainLoop loop(ls, {clock, g_plant, g_plant, log, &g_exec, &g_plant});
+  firmware::MainLoop loop(ls, {clock, g_tracker, g_plant, log, &g_exec});
   int chair = -1;
   for (std::size_t i = 0; i < g_scene.objects.size(); ++i) {
     const char* id = g_scene.objects[i].id.text;
@@ -97,7 +104,7 @@ RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAft
   out.result = g_exec.result();
   out.hash = g_exec.hash();
   out.collisions = g_plant.collisions();
-  out.trueGoalDistance = geometry::norm(g_plant.trueTorso().position() - g_scene.goal);
+  out.trueGoalDistance = geometry::norm(g_plant.trueRobot().position() - g_scene.goal);
   out.chairMoved = geometry::norm(g_plant.objectCentroid(static_cast<std::size_t>(chair)) - chair0);
   out.events = sink.count;
   out.replans = sink.replans;
@@ -159,7 +166,7 @@ TEST(Executive, ReplansWhenTheObjectIsNotWherePlanned) {
 
 TEST(Executive, RefusesInconsistentSettings) {
   ASSERT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
-  ASSERT_EQ(firmware::generateTemplates(g_scene, 1, &g_templates), Status::kOk);
+  ASSERT_EQ(sim_host::generateTemplates(g_scene, 1, &g_templates), Status::kOk);
   CountingSink sink;
   ExecSettings es;
   es.controlPeriodUs = 4000;  // preview.dt stays 5 ms
@@ -175,23 +182,27 @@ TEST(Executive, RefusesInconsistentSettings) {
 
 TEST(Executive, TrackerSeesEveryBodyOfThePlant) {
   ASSERT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
-  ASSERT_EQ(firmware::generateTemplates(g_scene, 3, &g_templates), Status::kOk);
-  firmware::SimSettings ss;
-  ss.seed = 3;
-  ss.markerDropout = 0.0;
-  ss.occlusionNearRobot = 0.0;
-  ss.frameDropout = 0.0;
-  ASSERT_EQ(g_plant.configure(g_scene, g_templates, ss), Status::kOk);
+  ASSERT_EQ(sim_host::generateTemplates(g_scene, 3, &g_templates), Status::kOk);
+  CountingSink sink;
+  ASSERT_EQ(g_exec.configure(g_scene, g_templates, ExecSettings{}, &g_ws, &sink), Status::kOk);
+  ASSERT_EQ(g_plant.configure(g_scene, g_exec.model(), g_exec.initialJoints(), sim_host::PlantSettings{}), Status::kOk);
+  sim_host::TrackerSettings ts;
+  ts.seed = 3;
+  ts.markerDropout = 0.0;
+  ts.occlusionNearRobot = 0.0;
+  ts.frameDropout = 0.0;
+  ASSERT_EQ(g_tracker.configure(g_scene, g_templates, ts, g_plant), Status::kOk);
   WorldEstimate world;
   ASSERT_EQ(world.configure(g_templates, perception::LabelSettings{}), Status::kOk);
   static perception::MarkerFrame frame;
   static perception::LabelWorkspace ws;
-  ASSERT_EQ(g_plant.poll(0, &frame), Status::kOk);
+  ASSERT_EQ(g_tracker.poll(0, &frame), Status::kOk);
   ASSERT_EQ(world.update(frame, 0, &ws), Status::kOk);
   EXPECT_TRUE(world.robotSeenThisFrame());
-  EXPECT_NEAR(world.robot().pose.x, g_scene.robot.start.x, 0.005);
-  EXPECT_NEAR(world.robot().pose.y, g_scene.robot.start.y, 0.005);
-  EXPECT_NEAR(world.robot().pose.yaw, g_scene.robot.start.yaw, 0.02);
+  // The markers ride on the torso (pelvis), a few cm behind the COM at the start pose.
+  EXPECT_NEAR(world.robot().pose.x, g_plant.trueTorso().x, 0.005);
+  EXPECT_NEAR(world.robot().pose.y, g_plant.trueTorso().y, 0.005);
+  EXPECT_NEAR(world.robot().pose.yaw, g_plant.trueTorso().yaw, 0.02);
   for (std::size_t i = 0; i < g_scene.objects.size(); ++i) {
     if (!g_scene.objects[i].movable) continue;
     EXPECT_GE(world.object(i).lastSeenUs, 0) << i;

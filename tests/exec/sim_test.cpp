@@ -6,7 +6,10 @@
 #include <unistd.h>
 
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -19,7 +22,7 @@ namespace {
 // commands): x86-64 and aarch64 must both give it, so that the replay
 // identity below also holds across targets. After an intended change of
 // behaviour (core, firmware, sim plant), paste the value the failure prints.
-constexpr std::uint64_t kFigure1Seed11Hash = 0xcbde1f70da12e283ull;
+constexpr std::uint64_t kFigure1Seed11Hash = 0xc4b6238587684b4full;
 
 // One directory per process: builds for several targets (or two build
 // trees) may run this test at the same time.
@@ -32,7 +35,7 @@ std::string runDirFor(const std::string& name) {
 // Runs a scene into runDirFor(name); the directory is removed afterwards
 // unless `keep`.
 SimSummary simulate(const std::string& scene, const std::string& name, std::uint64_t seed,
-                    firmware::SimFault fault = firmware::SimFault::kNone, int* exitCode = nullptr,
+                    SimFault fault = SimFault::kNone, int* exitCode = nullptr,
                     bool keep = false) {
   SimOptions o;
   o.scenePath = scene;
@@ -42,7 +45,7 @@ SimSummary simulate(const std::string& scene, const std::string& name, std::uint
   o.fault = fault;
   o.pictures = false;
   o.progress = false;
-  std::printf("scene %s seed %" PRIu64 " fault %s\n", scene.c_str(), seed, firmware::toString(fault));
+  std::printf("scene %s seed %" PRIu64 " fault %s\n", scene.c_str(), seed, toString(fault));
   SimSummary s;
   const int code = runSimulation(o, &s);
   if (exitCode != nullptr) *exitCode = code;
@@ -53,7 +56,7 @@ SimSummary simulate(const std::string& scene, const std::string& name, std::uint
 TEST(Sim, Figure1ReachesTheGoalAndReplaysBitIdentically) {
   int code = -1;
   const SimSummary s =
-      simulate("data/scenes/figure1_chair.scene.json", "fig1", 11, firmware::SimFault::kNone, &code, true);
+      simulate("data/scenes/figure1_chair.scene.json", "fig1", 11, SimFault::kNone, &code, true);
   EXPECT_EQ(code, 0);
   EXPECT_TRUE(s.goalReached) << s.status;
   EXPECT_EQ(s.moved, "chair");
@@ -69,16 +72,56 @@ TEST(Sim, Figure1ReachesTheGoalAndReplaysBitIdentically) {
   if (!HasFailure()) std::filesystem::remove_all(dir);  // kept for a look when it failed
 }
 
-// Figure 4 with drift and noise (seed 1, the main job's).
-TEST(Sim, Figure4PullsTheTablePushesTheChairAndReachesTheGoal) {
+// Figure 4 with drift and noise (seed 1, the main job's), driven by joint
+// targets alone: every tick the commanded joints put the soles where the
+// executive asked (relative to the pelvis) and, walking, the whole-body COM
+// where the walk asked; the knees bend and straighten in joints.csv.
+TEST(Sim, Figure4MovesTheTableAndTheChairWithEveryJointCommanded) {
   int code = -1;
   const SimSummary s =
-      simulate("data/scenes/figure4_table_chair.scene.json", "fig4", 1, firmware::SimFault::kNone, &code);
+      simulate("data/scenes/figure4_table_chair.scene.json", "fig4", 1, SimFault::kNone, &code, true);
   EXPECT_EQ(code, 0);
   EXPECT_TRUE(s.goalReached) << s.status;
-  EXPECT_GE(s.manipulations, 2);
+  EXPECT_EQ(s.moved, "table,chair");
   EXPECT_EQ(s.robotCollisionTicks, 0);
   EXPECT_EQ(s.objectCollisionTicks, 0);
+  EXPECT_GT(s.posture.walkingTicks, 10000);
+  EXPECT_LT(s.posture.footPosition_m, 1e-3);
+  EXPECT_LT(s.posture.footAngle_rad, 0.01);
+  EXPECT_LT(s.posture.comAsked_m, 5e-3);
+  std::printf("%s\n", describe(s.posture).c_str());
+  // joints.csv: a header naming the URDF joints, one row a tick; the knees move.
+  std::FILE* f = std::fopen((runDirFor("fig4") + "/joints.csv").c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char header[4096];
+  ASSERT_NE(std::fgets(header, sizeof header, f), nullptr);
+  const std::string h = header;
+  EXPECT_EQ(h.rfind("t,", 0), 0u);
+  EXPECT_NE(h.find(",R_KNEE,"), std::string::npos);
+  EXPECT_NE(h.find(",L_ANKLE_P,"), std::string::npos);
+  int knee = -1;
+  int column = 0;
+  for (std::size_t i = 0, start = 0; i <= h.size(); ++i) {
+    if (i == h.size() || h[i] == ',' || h[i] == '\n') {
+      if (h.compare(start, i - start, "R_KNEE") == 0) knee = column;
+      ++column;
+      start = i + 1;
+    }
+  }
+  ASSERT_GT(knee, 0);
+  double lo = 1e9;
+  double hi = -1e9;
+  char row[8192];
+  while (std::fgets(row, sizeof row, f) != nullptr) {
+    const char* p = row;
+    for (int c = 0; c < knee; ++c) p = std::strchr(p, ',') + 1;
+    const double q = std::strtod(p, nullptr);
+    lo = std::fmin(lo, q);
+    hi = std::fmax(hi, q);
+  }
+  std::fclose(f);
+  EXPECT_GT(hi - lo, 0.2) << "R_KNEE " << lo << " .. " << hi;
+  if (!HasFailure()) std::filesystem::remove_all(runDirFor("fig4"));
 }
 
 // Seeds that used to fail: 2 (the sway brushed the table while turning away
@@ -95,29 +138,29 @@ TEST(Sim, Figure4ReachesTheGoalWithoutCollisionOnOtherSeeds) {
 }
 
 // Each fault: the goal, or a clear stop; never a collision.
-SimSummary expectFaultHandled(firmware::SimFault f, std::uint64_t seed) {
-  const SimSummary s = simulate("data/scenes/figure1_chair.scene.json", firmware::toString(f), seed, f);
-  EXPECT_TRUE(s.goalReached || (s.status != "done" && !s.status.empty())) << firmware::toString(f);
-  EXPECT_EQ(s.robotCollisionTicks, 0) << firmware::toString(f);
-  EXPECT_EQ(s.objectCollisionTicks, 0) << firmware::toString(f);
-  std::printf("fault %s seed %llu: %s, status %s, replans %d%s\n", firmware::toString(f),
+SimSummary expectFaultHandled(SimFault f, std::uint64_t seed) {
+  const SimSummary s = simulate("data/scenes/figure1_chair.scene.json", toString(f), seed, f);
+  EXPECT_TRUE(s.goalReached || (s.status != "done" && !s.status.empty())) << toString(f);
+  EXPECT_EQ(s.robotCollisionTicks, 0) << toString(f);
+  EXPECT_EQ(s.objectCollisionTicks, 0) << toString(f);
+  std::printf("fault %s seed %llu: %s, status %s, replans %d%s\n", toString(f),
               static_cast<unsigned long long>(seed), s.goalReached ? "goal reached" : "stopped", s.status.c_str(),
               s.replans, s.faultInfo.c_str());
   return s;
 }
 
 TEST(Sim, TrackerLosingAnObjectFor2sEndsAtTheGoalWithoutCollision) {
-  EXPECT_TRUE(expectFaultHandled(firmware::SimFault::kOcclude, 21).goalReached);
+  EXPECT_TRUE(expectFaultHandled(SimFault::kOcclude, 21).goalReached);
 }
 
 TEST(Sim, SwappedMarkerEndsAtTheGoalWithoutCollision) {
-  EXPECT_TRUE(expectFaultHandled(firmware::SimFault::kSwap, 21).goalReached);
+  EXPECT_TRUE(expectFaultHandled(SimFault::kSwap, 21).goalReached);
 }
 
 // A 10 cm slip during the carry: the executive sees the object off plan,
 // replans and still reaches the goal.
 TEST(Sim, SlippedObjectIsReplannedAndTheGoalReachedWithoutCollision) {
-  const SimSummary s = expectFaultHandled(firmware::SimFault::kSlip, 2);
+  const SimSummary s = expectFaultHandled(SimFault::kSlip, 2);
   EXPECT_TRUE(s.goalReached);
   EXPECT_GE(s.replans, 1);
 }
@@ -125,7 +168,7 @@ TEST(Sim, SlippedObjectIsReplannedAndTheGoalReachedWithoutCollision) {
 // With seed 21 the replanned carries keep failing: the run stops with the
 // replan budget's status, without touching anything.
 TEST(Sim, SlipThatCannotBeRecoveredStopsWithAClearStatusWithoutCollision) {
-  const SimSummary s = expectFaultHandled(firmware::SimFault::kSlip, 21);
+  const SimSummary s = expectFaultHandled(SimFault::kSlip, 21);
   if (!s.goalReached) {
     EXPECT_EQ(s.status, "budget_exhausted");
   }

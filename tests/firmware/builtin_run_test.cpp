@@ -1,4 +1,4 @@
-#include "firmware/builtin_run.hpp"
+#include "sim_host/plant/builtin_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 
 #include "tests/support/alloc_counter.hpp"
 
-namespace namo::firmware {
+namespace namo::sim_host {
 namespace {
 
 // Static: the workspaces are large (as on the firmware).
@@ -24,7 +24,7 @@ void print(const char* what, const BuiltinRunResult& r) {
 
 // The shared constant: the host and aarch64 firmware and the Cortex-M7 image
 // under qemu check the same one. On an intended change of behaviour, paste
-// the hash this prints into kBuiltinRunHash (firmware/builtin_run.hpp).
+// the hash this prints into kBuiltinRunHash (sim_host/plant/builtin_run.hpp).
 TEST(BuiltinRun, ReachesTheGoalWithoutCollisionsAndGivesTheSharedHash) {
   BuiltinRunResult r;
   test::AllocationCounter counter;
@@ -59,4 +59,4 @@ TEST(BuiltinRun, EmbeddedCapacitiesGiveTheHostSizedResult) {
 }
 
 }  // namespace
-}  // namespace namo::firmware
+}  // namespace namo::sim_host

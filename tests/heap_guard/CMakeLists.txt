@@ -8,7 +8,8 @@ foreach(lib ${_core})
   endif()
 endforeach()
 add_test(NAME heap_guard.core
-         COMMAND ${PROJECT_SOURCE_DIR}/tools/heap_guard.sh ${CMAKE_NM} ${_libs} $<TARGET_FILE:namo_port>)
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/heap_guard.sh ${CMAKE_NM} ${_libs} $<TARGET_FILE:namo_port>
+                 $<TARGET_FILE:namo_firmware_core> $<TARGET_FILE:namo_sim_plant>)
 set_tests_properties(heap_guard.core PROPERTIES LABELS "heap;${NAMO_TARGET}")
 
 add_library(heap_guard_bad_fixture STATIC bad_new.cpp)

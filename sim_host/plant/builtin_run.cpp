@@ -1,4 +1,4 @@
-#include "firmware/builtin_run.hpp"
+#include "sim_host/plant/builtin_run.hpp"
 
 #include <new>
 #include <type_traits>
@@ -7,8 +7,9 @@
 #include "firmware/generated/figure1_scene.hpp"
 #include "firmware/main_loop.hpp"
 #include "port/clock.hpp"
+#include "sim_host/plant/templates.hpp"
 
-namespace namo::firmware {
+namespace namo::sim_host {
 namespace {
 
 using common::Status;
@@ -71,27 +72,31 @@ Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, Built
   port::LogSink& sinkLog = log != nullptr ? *log : nullLog;
 
   planner::Scene& scene = memory.scene;
-  NAMO_TRY(generated::figure1Scene(&scene));
+  NAMO_TRY(firmware::generated::figure1Scene(&scene));
   NAMO_TRY(generateTemplates(scene, kBuiltinRunSeed, &memory.templates));
-  SimSettings sim;  // `namo sim`'s defaults: drift and noise on, no fault
-  sim.seed = kBuiltinRunSeed;
-  NAMO_TRY(memory.plant.configure(scene, memory.templates, sim));
 
   common::Hash64 hash;
-  LogEventSink logEvents(sinkLog);
+  firmware::LogEventSink logEvents(sinkLog);
   RunSink events(memory, hash, log != nullptr ? &logEvents : nullptr);
   exec::ExecSettings settings;
   settings.namo.resolution = kBuiltinPlannerResolution;
   settings.nav.gridCellSize = kBuiltinNavGridCell;
   NAMO_TRY(memory.executive.configure(scene, memory.templates, settings, &memory.workspace, &events));
+  // `namo sim`'s defaults: drift and noise on, no fault.
+  PlantSettings plant;
+  plant.seed = kBuiltinRunSeed;
+  NAMO_TRY(memory.plant.configure(scene, memory.executive.model(), memory.executive.initialJoints(), plant));
+  TrackerSettings tracker;
+  tracker.seed = kBuiltinRunSeed;
+  NAMO_TRY(memory.tracker.configure(scene, memory.templates, tracker, memory.plant));
 
   port::VirtualClock clock;
-  LoopSettings loopSettings;
+  firmware::LoopSettings loopSettings;
   loopSettings.maxTicks = kBuiltinMaxTicks;
   // Placement into the caller's storage (no heap); trivially destructible.
-  static_assert(std::is_trivially_destructible_v<MainLoop>);
-  MainLoop& loop = *new (memory.loop.bytes)
-      MainLoop(loopSettings, {clock, memory.plant, memory.plant, sinkLog, &memory.executive, &memory.plant});
+  static_assert(std::is_trivially_destructible_v<firmware::MainLoop>);
+  firmware::MainLoop& loop = *new (memory.loop.bytes)
+      firmware::MainLoop(loopSettings, {clock, memory.tracker, memory.plant, sinkLog, &memory.executive});
   // As `namo sim`: tick until the executive has finished and held the robot
   // standing for ticksAfterFinish ticks, or the tick budget ends.
   Status loopStatus = Status::kOk;
@@ -100,7 +105,7 @@ Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, Built
     loopStatus = loop.tick();
     if (loopStatus != Status::kOk) break;
     if (loop.stats().ticks % kBuiltinTorsoSampleTicks == 0) {
-      hashPose(memory.plant.trueTorso(), &hash);
+      hashPose(memory.plant.trueRobot(), &hash);
       hash.add(static_cast<std::int64_t>(memory.plant.heldObject()));
     }
     if (memory.executive.finished() && ++finishedTicks > loopSettings.ticksAfterFinish) break;
@@ -115,10 +120,11 @@ Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, Built
   out.manipulations = r.manipulations;
   out.ticks = loop.stats().ticks;
   out.execTimeUs = r.startUs >= 0 ? (r.endUs >= 0 ? r.endUs : clock.nowUs()) - r.startUs : 0;
-  out.trueGoalDistance = geometry::norm(memory.plant.trueTorso().position() - scene.goal);
+  out.trueGoalDistance = geometry::norm(memory.plant.trueRobot().position() - scene.goal);
   out.goalReached = loopStatus == Status::kOk && r.phase == exec::Phase::kDone &&
                     out.trueGoalDistance <= scene.goalTolerance;
   out.collisions = memory.plant.collisions();
+  out.postureWarnings = r.postureWarnings;
   out.maxNavNodes = events.maxNavNodes;
   out.maxNavOpen = events.maxNavOpen;
   out.execHash = memory.executive.hash();
@@ -138,4 +144,4 @@ Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, Built
   return Status::kOk;
 }
 
-}  // namespace namo::firmware
+}  // namespace namo::sim_host

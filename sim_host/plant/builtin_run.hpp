@@ -1,9 +1,11 @@
 // The built-in run every firmware image performs after its self test: the
 // paper's Figure 1 scene (compiled in, firmware/generated/figure1_scene.hpp)
 // planned and executed end to end through the firmware loop (MainLoop) with
-// the simulated plant (SimPlant), seed kBuiltinRunSeed, drift and noise on
-// as `namo sim` runs by default. Portable: no heap, no I/O (the log goes to
-// the caller's LogSink), every big object in caller-owned (static) memory.
+// the kinematic plant and the simulated tracker (sim_host/plant), seed
+// kBuiltinRunSeed, drift and noise on as `namo sim` runs by default.
+// Portable: no heap, no I/O (the log goes to the caller's LogSink), every
+// big object in caller-owned (static) memory. Only the images that run the
+// built-in scene link it (the plant is not firmware).
 //
 // The run's hash covers what the run decided and did: every plan the
 // executive made (steps, contacts, poses), the true torso every
@@ -13,7 +15,7 @@
 //
 // Regenerating kBuiltinRunHash after an intended change of behaviour (core
 // planner, locomotion, executive, simulated plant): run the host test
-// (ctest -R firmware_test, or build/<dir>/bin/namo_firmware), which prints
+// (ctest -R builtin, or build/<dir>/bin/namo_firmware), which prints
 // the actual hash on mismatch, paste it below, and check that aarch64
 // (ctest under qemu-aarch64) and the Cortex-M7 image agree.
 #pragma once
@@ -29,13 +31,14 @@
 #include "core/planner/namo_planner.hpp"
 #include "core/planner/scene.hpp"
 #include "firmware/main_loop.hpp"
-#include "firmware/sim_plant.hpp"
 #include "port/log_sink.hpp"
+#include "sim_host/plant/kinematic_plant.hpp"
+#include "sim_host/plant/sim_tracker.hpp"
 
-namespace namo::firmware {
+namespace namo::sim_host {
 
 // The hash every target must produce for the built-in run.
-inline constexpr std::uint64_t kBuiltinRunHash = 0x70878785db5ff9faULL;
+inline constexpr std::uint64_t kBuiltinRunHash = 0xadc57b0141365664ULL;
 
 inline constexpr std::uint64_t kBuiltinRunSeed = 1;            // `namo sim`'s default seed
 inline constexpr std::int64_t kBuiltinMaxTicks = 200 * 300;     // 300 s at 200 Hz, then "timeout"
@@ -59,7 +62,7 @@ using EmbeddedNavWorkspace =
 // Room for the run's MainLoop (8 KiB: a tracker frame and the commands), so
 // it is static rather than on the 32 KiB stack the planner's calls need.
 struct LoopStorage {
-  alignas(MainLoop) unsigned char bytes[sizeof(MainLoop)];
+  alignas(firmware::MainLoop) unsigned char bytes[sizeof(firmware::MainLoop)];
 };
 
 // Caller-owned memory of the run (static storage on the firmware). The
@@ -68,7 +71,8 @@ struct BuiltinRunMemory {
   LoopStorage& loop;
   exec::ExecWorkspace& workspace;
   exec::Executive& executive;
-  SimPlant& plant;
+  KinematicPlant& plant;
+  SimTracker& tracker;
   exec::TrackingTemplates& templates;
   planner::Scene& scene;
 };
@@ -80,11 +84,12 @@ struct BuiltinRunStorage {
   Planning planning;
   exec::ExecWorkspace workspace{planning};
   exec::Executive executive;
-  SimPlant plant;
+  KinematicPlant plant;
+  SimTracker tracker;
   exec::TrackingTemplates templates;
   planner::Scene scene;
   LoopStorage loop;
-  BuiltinRunMemory memory() { return {loop, workspace, executive, plant, templates, scene}; }
+  BuiltinRunMemory memory() { return {loop, workspace, executive, plant, tracker, templates, scene}; }
 };
 // The images share one storage between the two planners (the larger of the
 // two, not their sum).
@@ -102,6 +107,7 @@ struct BuiltinRunResult {
   std::int64_t execTimeUs = 0;          // simulated time from the first tick to done / failed [us]
   double trueGoalDistance = 0.0;        // [m] true torso to the goal at the end
   SimCollisions collisions;
+  std::int32_t postureWarnings = 0;     // ticks whose whole-body solve missed
   std::size_t maxNavNodes = 0;          // largest lattice search (nodes created) of the run
   std::size_t maxNavOpen = 0;           // most lattice open-list entries at once
   std::uint64_t execHash = 0;           // the executive's hash (events and commands)
@@ -114,4 +120,4 @@ struct BuiltinRunResult {
 [[nodiscard]] common::Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log,
                                              BuiltinRunResult* result);
 
-}  // namespace namo::firmware
+}  // namespace namo::sim_host
