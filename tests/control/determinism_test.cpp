@@ -11,6 +11,9 @@
 #include "core/control/fixed_hands.hpp"
 #include "core/control/grasp.hpp"
 #include "core/control/ik.hpp"
+#include "core/control/leg_ik.hpp"
+#include "core/control/whole_body.hpp"
+#include "core/control/generated/jvrc1_model.hpp"
 #include "core/control/spline.hpp"
 #include "core/control/generated/jvrc1_chains.hpp"
 
@@ -19,8 +22,9 @@ namespace {
 
 using common::Status;
 
-// Golden value; update only for an intended change of control numerics.
+// Golden values; update only for an intended change of control numerics.
 constexpr std::uint64_t kGoldenHash = 0x428e177f1d426900ULL;
+constexpr std::uint64_t kModelGoldenHash = 0x588b5757408e3f2cULL;
 
 void addPose(common::Hash64* h, const Pose3& T) {
   for (int r = 0; r < 3; ++r) {
@@ -154,6 +158,86 @@ TEST(ControlDeterminism, HashOfFixedScenarioMatchesGolden) {
 
   std::printf("control determinism hash = 0x%016" PRIx64 "\n", h.value());
   EXPECT_EQ(h.value(), kGoldenHash) << std::hex << "got 0x" << h.value();
+}
+
+// The robot model, leg IK and whole-body placement on a fixed input set:
+// whole-body FK and COM of 20 postures, 200 leg IK solves per leg, and 40
+// whole-body placements (half with 15 kg in the hands).
+TEST(ControlDeterminism, ModelLegIkAndWholeBodyHashMatchesGolden) {
+  common::Hash64 h;
+  Lcg lcg;
+  RobotModel model;
+  LegModel legs;
+  ASSERT_EQ(RobotModel::build(generated::kJvrc1Model, model), Status::kOk);
+  ASSERT_EQ(LegModel::build(model, "PELVIS_S", kJvrc1LegJoints, legs), Status::kOk);
+  LinkPoses poses;
+  CenterOfMass com;
+  for (int k = 0; k < 20; ++k) {
+    ModelJointVector q = ModelJointVector::Zero();
+    for (std::size_t i = 0; i < model.dof(); ++i) {
+      q(static_cast<Eigen::Index>(i)) = model.lower(i) + (model.upper(i) - model.lower(i)) * lcg.next01();
+    }
+    ASSERT_EQ(model.forwardKinematics(q, poses), Status::kOk);
+    ASSERT_EQ(model.centerOfMass(poses, PointLoads{}, com), Status::kOk);
+    for (int c = 0; c < 3; ++c) h.add(com.p_root_m(c));
+    addPose(&h, poses.T_root_link[model.findLink("r_wrist").value()]);
+  }
+  LegIkWorkspace lws;
+  LegIkResult lr;
+  int ok = 0;
+  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+    const Chain& chain = legs.chain(side).chain;
+    for (int k = 0; k < 200; ++k) {
+      JointVector q = JointVector::Zero();
+      for (std::size_t i = 0; i < chain.dof(); ++i) {
+        q(static_cast<Eigen::Index>(i)) = chain.lower(i) + (chain.upper(i) - chain.lower(i)) * lcg.next01();
+      }
+      const Status st = solveLegIk(LegIkInput{legs, side, legs.T_pelvis_sole(side, q)}, LegIkSettings{}, lws, lr);
+      h.add(static_cast<std::int64_t>(st));
+      ok += st == Status::kOk ? 1 : 0;
+      addJoints(&h, lr.q);
+      h.add(lr.positionError_m);
+    }
+  }
+  WholeBodyWorkspace wws;
+  WholeBodyResult wr;
+  for (int k = 0; k < 40; ++k) {
+    WholeBodyInput in{model, legs};
+    const double yaw = common::kPi * (2.0 * lcg.next01() - 1.0);
+    const double stagger = 0.2 * lcg.next01() - 0.1;
+    const double c = common::dcos(yaw), s = common::dsin(yaw);
+    for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+      const double along = side == common::Side::kLeft ? stagger : -stagger;
+      const double across = common::lateralSign(side) * (0.09 + 0.015 * lcg.next01());
+      Pose3& T = in.T_world_sole[common::index(side)];
+      T.R = rotationAboutAxis(Eigen::Vector3d::UnitZ(), yaw);
+      T.p = Eigen::Vector3d(c * along - s * across, s * along + c * across, 0.0);
+    }
+    in.pelvisYaw_rad = yaw;
+    in.pelvisHeight_m = 0.74 + 0.04 * lcg.next01();
+    // Draws in separate statements: argument evaluation order is unspecified.
+    const double comX = 0.02 * lcg.next01() - 0.01;
+    const double comY = 0.04 * lcg.next01() - 0.02;
+    in.com_world_m = Eigen::Vector2d(comX, comY);
+    in.q(static_cast<Eigen::Index>(model.findJoint("R_ELBOW_P").value())) = -1.2;
+    in.q(static_cast<Eigen::Index>(model.findJoint("L_ELBOW_P").value())) = -1.2;
+    if (k % 2 == 1) {
+      for (const char* wrist : {"r_wrist", "l_wrist"}) {
+        ASSERT_EQ(in.loads.pushBack({model.findLink(wrist).value(), 7.5, Eigen::Vector3d(0.0, 0.0, -0.1)}),
+                  Status::kOk);
+      }
+    }
+    const Status st = solveWholeBody(in, WholeBodySettings{}, wws, wr);
+    h.add(static_cast<std::int64_t>(st));
+    ok += st == Status::kOk ? 1 : 0;
+    h.add(static_cast<std::int64_t>(wr.iterations));
+    addPose(&h, wr.T_world_pelvis);
+    for (int i = 0; i < wr.q.size(); ++i) h.add(wr.q(i));
+    for (int i = 0; i < 3; ++i) h.add(wr.com_world_m(i));
+  }
+  EXPECT_EQ(ok, 400 + 40);  // every solve succeeds: the hash covers answers, not failures
+  std::printf("model, leg IK and whole-body determinism hash = 0x%016" PRIx64 "\n", h.value());
+  EXPECT_EQ(h.value(), kModelGoldenHash) << std::hex << "got 0x" << h.value();
 }
 
 }  // namespace

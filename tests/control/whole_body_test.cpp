@@ -69,7 +69,8 @@ Pose3 flatPose(double x, double y, double yaw) {
 WholeBodyInput walkingInstant(const Robot& r, std::mt19937_64& rng, double maxPelvisHeight_m) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double yaw = common::kPi * u(rng);
-  const Pose3 T_world_mid = flatPose(2.0 * u(rng), 2.0 * u(rng), yaw);
+  const double x = 2.0 * u(rng), y = 2.0 * u(rng);  // two declarators: drawn in order
+  const Pose3 T_world_mid = flatPose(x, y, yaw);
   const double stagger = 0.1 * u(rng);
   const double wl = 0.0975 + 0.0075 * u(rng), wr = 0.0975 + 0.0075 * u(rng);
   WholeBodyInput in{r.model, r.legs};

@@ -245,9 +245,12 @@ std::vector<WholeBodyInput> wholeBodyCases(const Jvrc1& j, bool loaded, std::siz
   for (std::size_t k = 0; k < n; ++k) {
     WholeBodyInput in{j.model, j.legs};
     const double yaw = namo::common::kPi * u(rng), stagger = 0.1 * u(rng);
-    const Pose3 mid = flat(2.0 * u(rng), 2.0 * u(rng), yaw);
-    in.T_world_sole[0] = mid * flat(stagger, 0.0975 + 0.0075 * u(rng), 0.05 * u(rng));
-    in.T_world_sole[1] = mid * flat(-stagger, -0.0975 - 0.0075 * u(rng), 0.05 * u(rng));
+    const double x = 2.0 * u(rng), y = 2.0 * u(rng);  // two declarators: drawn in order
+    const Pose3 mid = flat(x, y, yaw);
+    const double wl = 0.0975 + 0.0075 * u(rng), yawL = 0.05 * u(rng);
+    const double wr = 0.0975 + 0.0075 * u(rng), yawR = 0.05 * u(rng);
+    in.T_world_sole[0] = mid * flat(stagger, wl, yawL);
+    in.T_world_sole[1] = mid * flat(-stagger, -wr, yawR);
     in.pelvisYaw_rad = yaw;
     in.pelvisHeight_m = (loaded ? 0.745 : 0.785) + 0.035 * u(rng);
     const double dx = 0.02 * u(rng), dy = 0.05 * u(rng);
