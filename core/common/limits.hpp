@@ -175,6 +175,10 @@ inline constexpr std::size_t kMaxModelJoints = kMaxModelLinks - 1;
 // (12 legs, 3 waist, 3 neck, 14 arms, 12 fingers); 48 leaves room for a few
 // more without a second vector size.
 inline constexpr std::size_t kMaxModelDof = 48;
+// Levels of the model tree: JVRC-1's deepest link (a finger tip) is 13
+// joints below the root. The stack-only COM keeps one pose per level
+// (96 B each, 2.3 KiB).
+inline constexpr std::size_t kMaxModelDepth = 24;
 // Joint origins with a rotation (URDF rpy not zero), kept apart so the other
 // links store no 3 x 3 matrix: JVRC-1 has 4 (cameras and range finder).
 inline constexpr std::size_t kMaxModelRotatedOrigins = 16;

@@ -127,11 +127,20 @@ Status RobotModel::buildTree() {
   for (std::size_t k = 0; k < m_linkCount; ++k) {
     if (m_links[k].joint == kNone) m_root = k;
   }
-  std::size_t count = 0;
-  m_order[count++] = static_cast<std::uint8_t>(m_root);
-  for (std::size_t head = 0; head < count; ++head) {
-    for (std::size_t k = 0; k < m_linkCount; ++k) {
-      if (m_links[k].parent == m_order[head]) m_order[count++] = static_cast<std::uint8_t>(k);
+  // Depth-first preorder (children in link order): a link's parent is the
+  // last link visited one level up, so the COM needs only a pose per level.
+  std::uint8_t stack[limits::kMaxModelLinks];
+  std::size_t top = 0, count = 0;
+  stack[top++] = static_cast<std::uint8_t>(m_root);
+  m_depth[m_root] = 0;
+  while (top > 0) {
+    const std::uint8_t link = stack[--top];
+    m_order[count++] = link;
+    for (std::size_t k = m_linkCount; k-- > 0;) {
+      if (m_links[k].parent != link) continue;
+      m_depth[k] = static_cast<std::uint8_t>(m_depth[link] + 1);
+      if (m_depth[k] >= limits::kMaxModelDepth) return Status::kCapacityExceeded;
+      stack[top++] = static_cast<std::uint8_t>(k);
     }
   }
   return count == m_linkCount ? Status::kOk : Status::kInvalidArgument;
@@ -185,6 +194,7 @@ void RobotModel::clear() {
   m_spec = nullptr;
   for (Link& l : m_links) l = Link{};
   m_linkCount = m_dof = m_rotatedCount = m_root = 0;
+  for (std::uint8_t& d : m_depth) d = 0;
   m_totalMass_kg = 0.0;
 }
 
@@ -231,44 +241,87 @@ void RobotModel::clampToLimits(ModelJointVector& q) const {
   }
 }
 
+void RobotModel::linkPose(std::size_t k, const Pose3& T_root_parent, const ModelJointVector& q, Pose3& T) const {
+  const Link& l = m_links[k];
+  T = T_root_parent;
+  T.p += T.R * l.originP;
+  if (l.originR != kNone) T.R = T.R * m_originR[l.originR];
+  if (l.dof != kNone) l.motion.apply(q(l.dof), T);
+}
+
 Status RobotModel::forwardKinematics(const ModelJointVector& q, LinkPoses& poses) const {
   if (!q.head(static_cast<Eigen::Index>(m_dof)).allFinite()) return Status::kInvalidArgument;
   poses.T_root_link[m_root] = Pose3{};
   for (std::size_t n = 1; n < m_linkCount; ++n) {
     const std::size_t k = m_order[n];
-    const Link& l = m_links[k];
-    Pose3 T = poses.T_root_link[l.parent];
-    T.p += T.R * l.originP;
-    if (l.originR != kNone) T.R = T.R * m_originR[l.originR];
-    if (l.dof != kNone) l.motion.apply(q(l.dof), T);
-    poses.T_root_link[k] = T;
+    linkPose(k, poses.T_root_link[m_links[k].parent], q, poses.T_root_link[k]);
   }
   return Status::kOk;
 }
 
-Status RobotModel::centerOfMass(const LinkPoses& poses, const common::VectorBase<PointLoad>& loads,
-                                CenterOfMass& com) const {
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // sum of m p [kg m]
-  double mass = 0.0;
-  for (std::size_t k = 0; k < m_linkCount; ++k) {
-    const LinkSpec& l = m_spec->links[k];
-    if (l.mass_kg == 0.0) continue;
-    const Pose3& T = poses.T_root_link[k];
-    moment += l.mass_kg * T.apply(Eigen::Vector3d(l.com_m[0], l.com_m[1], l.com_m[2]));
-    mass += l.mass_kg;
-  }
+Status RobotModel::checkLoads(const common::VectorBase<PointLoad>& loads) const {
   for (const PointLoad& load : loads) {
     if (load.link >= m_linkCount) return Status::kOutOfRange;
     if (!std::isfinite(load.mass_kg) || !(load.mass_kg >= 0.0) || !load.p_link_m.allFinite()) {
       return Status::kInvalidArgument;
     }
-    moment += load.mass_kg * poses.T_root_link[load.link].apply(load.p_link_m);
+  }
+  return Status::kOk;
+}
+
+// Adds link k's mass and the loads on it, at pose T, to the moment and mass.
+void RobotModel::addMass(std::size_t k, const Pose3& T, const common::VectorBase<PointLoad>& loads,
+                         Eigen::Vector3d& moment, double& mass) const {
+  const LinkSpec& l = m_spec->links[k];
+  if (l.mass_kg != 0.0) {
+    moment += l.mass_kg * T.apply(Eigen::Vector3d(l.com_m[0], l.com_m[1], l.com_m[2]));
+    mass += l.mass_kg;
+  }
+  for (const PointLoad& load : loads) {
+    if (load.link != k) continue;
+    moment += load.mass_kg * T.apply(load.p_link_m);
     mass += load.mass_kg;
   }
+}
+
+Status RobotModel::finishCom(const Eigen::Vector3d& moment, double mass, CenterOfMass& com) {
   if (!(mass > 0.0)) return Status::kInvalidArgument;
   com.p_root_m = moment / mass;
   com.mass_kg = mass;
   return Status::kOk;
+}
+
+Status RobotModel::centerOfMass(const LinkPoses& poses, const common::VectorBase<PointLoad>& loads,
+                                CenterOfMass& com) const {
+  NAMO_TRY(checkLoads(loads));
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // sum of m p [kg m]
+  double mass = 0.0;
+  for (std::size_t n = 0; n < m_linkCount; ++n) {
+    const std::size_t k = m_order[n];
+    addMass(k, poses.T_root_link[k], loads, moment, mass);
+  }
+  return finishCom(moment, mass, com);
+}
+
+Status RobotModel::centerOfMass(const ModelJointVector& q, const common::VectorBase<PointLoad>& loads,
+                                CenterOfMass& com) const {
+  if (!q.head(static_cast<Eigen::Index>(m_dof)).allFinite()) return Status::kInvalidArgument;
+  NAMO_TRY(checkLoads(loads));
+  // The pose of the current link's ancestors, one per level (preorder).
+  Pose3 path[limits::kMaxModelDepth];
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (std::size_t n = 0; n < m_linkCount; ++n) {
+    const std::size_t k = m_order[n];
+    const std::size_t d = m_depth[k];
+    if (n == 0) {
+      path[0] = Pose3{};
+    } else {
+      linkPose(k, path[d - 1], q, path[d]);
+    }
+    addMass(k, path[d], loads, moment, mass);
+  }
+  return finishCom(moment, mass, com);
 }
 
 Pose3 RobotModel::T_root_sole(const LinkPoses& poses, common::Side side) const {

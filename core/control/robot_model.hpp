@@ -115,6 +115,8 @@ class RobotModel {
   [[nodiscard]] const char* linkName(std::size_t k) const { return m_spec->links[k].name; }
   [[nodiscard]] common::Result<std::size_t> findLink(const char* linkName) const;
   [[nodiscard]] std::size_t rootLink() const { return m_root; }
+  // Joints between the root and link k (the root: 0).
+  [[nodiscard]] std::size_t linkDepth(std::size_t k) const { return m_depth[k]; }
   [[nodiscard]] double linkMass_kg(std::size_t k) const { return m_spec->links[k].mass_kg; }
   [[nodiscard]] double totalMass_kg() const { return m_totalMass_kg; }
 
@@ -127,6 +129,11 @@ class RobotModel {
   // kOutOfRange for a load on no link; kInvalidArgument for a negative or
   // non-finite load mass or position, or a zero total mass.
   [[nodiscard]] common::Status centerOfMass(const LinkPoses& poses, const common::VectorBase<PointLoad>& loads,
+                                            CenterOfMass& com) const;
+  // The same COM (same bits) straight from q, keeping one pose per tree
+  // level on the stack (kMaxModelDepth of them) instead of LinkPoses.
+  // kInvalidArgument also for a non-finite q.
+  [[nodiscard]] common::Status centerOfMass(const ModelJointVector& q, const common::VectorBase<PointLoad>& loads,
                                             CenterOfMass& com) const;
   // The sole frame in the root frame from link poses.
   [[nodiscard]] Pose3 T_root_sole(const LinkPoses& poses, common::Side side) const;
@@ -152,6 +159,12 @@ class RobotModel {
 
   void clear();
   [[nodiscard]] static common::Status checkSpec(const RobotModelSpec& spec);
+  // T = T_root_parent * Origin_k * Motion_k(q).
+  void linkPose(std::size_t k, const Pose3& T_root_parent, const ModelJointVector& q, Pose3& T) const;
+  [[nodiscard]] common::Status checkLoads(const common::VectorBase<PointLoad>& loads) const;
+  void addMass(std::size_t k, const Pose3& T, const common::VectorBase<PointLoad>& loads, Eigen::Vector3d& moment,
+               double& mass) const;
+  [[nodiscard]] static common::Status finishCom(const Eigen::Vector3d& moment, double mass, CenterOfMass& com);
   [[nodiscard]] common::Status buildTree();
   [[nodiscard]] common::Status buildJoints();
   [[nodiscard]] common::Status buildSoles();
@@ -160,7 +173,8 @@ class RobotModel {
 
   const RobotModelSpec* m_spec = nullptr;
   Link m_links[limits::kMaxModelLinks] = {};
-  std::uint8_t m_order[limits::kMaxModelLinks] = {};  // parents before children, root first
+  std::uint8_t m_order[limits::kMaxModelLinks] = {};  // depth-first preorder, root first
+  std::uint8_t m_depth[limits::kMaxModelLinks] = {};  // joints between the root and the link
   std::uint8_t m_dofJoint[limits::kMaxModelDof] = {};  // model joint -> spec joint
   std::uint8_t m_dofLink[limits::kMaxModelDof] = {};   // model joint -> its child link
   Eigen::Matrix3d m_originR[limits::kMaxModelRotatedOrigins];

@@ -42,9 +42,8 @@ Status evaluate(const WholeBodyInput& in, const WholeBodySettings& s, const Eige
     r.solePositionError_m[i] = ws.legResult.positionError_m;
     r.soleOrientationError_rad[i] = ws.legResult.orientationError_rad;
   }
-  NAMO_TRY(in.model.forwardKinematics(r.q, ws.poses));
   CenterOfMass com;
-  NAMO_TRY(in.model.centerOfMass(ws.poses, in.loads, com));
+  NAMO_TRY(in.model.centerOfMass(r.q, in.loads, com));
   r.com_world_m = r.T_world_pelvis.apply(com.p_root_m);
   r.totalMass_kg = com.mass_kg;
   ++r.iterations;

@@ -50,7 +50,6 @@ struct WholeBodySettings {
 };
 
 struct WholeBodyWorkspace {
-  LinkPoses poses;
   LegIkWorkspace leg;
   LegIkResult legResult;
 };

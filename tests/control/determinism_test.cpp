@@ -24,7 +24,7 @@ using common::Status;
 
 // Golden values; update only for an intended change of control numerics.
 constexpr std::uint64_t kGoldenHash = 0x428e177f1d426900ULL;
-constexpr std::uint64_t kModelGoldenHash = 0x588b5757408e3f2cULL;
+constexpr std::uint64_t kModelGoldenHash = 0xaee18478401f0ec8ULL;
 
 void addPose(common::Hash64* h, const Pose3& T) {
   for (int r = 0; r < 3; ++r) {

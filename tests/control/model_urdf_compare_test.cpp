@@ -119,8 +119,10 @@ TEST(ModelUrdfCompare, LinkPosesAndComMatchKdlOnRandomPostures) {
     }
     LinkPoses poses;
     ASSERT_EQ(m.forwardKinematics(q, poses), Status::kOk);
-    CenterOfMass com;
+    CenterOfMass com, com2;
     ASSERT_EQ(m.centerOfMass(poses, PointLoads{}, com), Status::kOk);
+    ASSERT_EQ(m.centerOfMass(q, PointLoads{}, com2), Status::kOk);
+    EXPECT_EQ(com.p_root_m, com2.p_root_m);
     KDL::Vector moment = KDL::Vector::Zero();
     double mass = 0.0;
     for (std::size_t k = 0; k < m.linkCount(); ++k) {

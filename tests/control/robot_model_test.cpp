@@ -60,6 +60,10 @@ TEST(RobotModel, Jvrc1HasItsUrdfJointsInUrdfOrder) {
   EXPECT_EQ(m.findJoint("NOPE").status(), Status::kNotFound);
   EXPECT_EQ(m.findJoint(nullptr).status(), Status::kInvalidArgument);
   EXPECT_STREQ(m.linkName(m.rootLink()), "base_link");
+  std::size_t deepest = 0;
+  for (std::size_t k = 0; k < m.linkCount(); ++k) deepest = std::max(deepest, m.linkDepth(k));
+  EXPECT_EQ(deepest, 13u);  // a finger tip (limits::kMaxModelDepth)
+  EXPECT_EQ(m.linkDepth(m.findLink("PELVIS_S").value()), 1u);
   ASSERT_TRUE(m.findLink("r_wrist").ok());
   EXPECT_STREQ(m.linkName(m.findLink("r_wrist").value()), "r_wrist");
   EXPECT_EQ(m.findLink("nope").status(), Status::kNotFound);
@@ -168,6 +172,11 @@ TEST(RobotModel, CenterOfMassWeighsLinksAndLoads) {
   const Eigen::Vector3d pl = poses.T_root_link[lw].apply(Eigen::Vector3d(0.0, 0.0, -0.1));
   EXPECT_NEAR(c1.mass_kg, 77.4, 1e-12);
   EXPECT_LT((c1.p_root_m - (62.4 * c0.p_root_m + 7.5 * pr + 7.5 * pl) / 77.4).norm(), 1e-12);
+  // The stack-only COM straight from q gives the same bits.
+  CenterOfMass c2;
+  ASSERT_EQ(m.centerOfMass(ModelJointVector::Zero(), loads, c2), Status::kOk);
+  EXPECT_EQ(c2.p_root_m, c1.p_root_m);
+  EXPECT_EQ(c2.mass_kg, c1.mass_kg);
   // Bad loads.
   PointLoads bad;
   ASSERT_EQ(bad.pushBack({m.linkCount(), 1.0, Eigen::Vector3d::Zero()}), Status::kOk);
@@ -176,6 +185,10 @@ TEST(RobotModel, CenterOfMassWeighsLinksAndLoads) {
   EXPECT_EQ(m.centerOfMass(poses, bad, c1), Status::kInvalidArgument);
   bad[0] = {rw, 1.0, Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0)};
   EXPECT_EQ(m.centerOfMass(poses, bad, c1), Status::kInvalidArgument);
+  EXPECT_EQ(m.centerOfMass(ModelJointVector::Zero(), bad, c1), Status::kInvalidArgument);
+  ModelJointVector nan = ModelJointVector::Zero();
+  nan(5) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(m.centerOfMass(nan, loads, c1), Status::kInvalidArgument);
 }
 
 TEST(RobotModel, LimitsHelpersAndBadPostures) {
@@ -292,6 +305,7 @@ TEST(RobotModel, ForwardKinematicsAndComAllocateNothing) {
   ::namo::test::AllocationCounter counter;
   EXPECT_EQ(m.forwardKinematics(q, poses), Status::kOk);
   EXPECT_EQ(m.centerOfMass(poses, none, c), Status::kOk);
+  EXPECT_EQ(m.centerOfMass(q, none, c), Status::kOk);
   EXPECT_EQ(m.buildChain("PELVIS_S", "r_ankle", mc), Status::kOk);
   EXPECT_EQ(counter.count(), 0u);
 }
