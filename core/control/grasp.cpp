@@ -118,7 +118,7 @@ Status GraspSequence::tick(const GraspInput& input, GraspCommand& command) {
   m_phaseTime_s += input.dt_s;
   switch (m_phase) {
     case GraspPhase::kMoveToPreshape: {
-      m_spline.evaluate(m_phaseTime_s, &m_q);
+      m_spline.evaluate(m_phaseTime_s, m_q);
       Pose3 T;
       m_arm->forwardUnchecked(m_q, T);
       m_hand = T.p;

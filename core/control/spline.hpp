@@ -83,13 +83,13 @@ class CubicSpline {
   [[nodiscard]] double startTime() const { return m_t[0]; }
   [[nodiscard]] double endTime() const { return m_count >= 2 ? m_t[m_count - 1] : m_t[0]; }
 
-  // Position (and optionally velocity, acceleration) at t, clamped to the
-  // knot range: before the start the first knot, after the end the last
-  // (with zero velocity and acceleration outside). Requires valid().
-  void evaluate(double t_s, Point* y, Point* dy = nullptr, Point* ddy = nullptr) const {
+  // Position (and, when not null, velocity and acceleration) at t, clamped
+  // to the knot range: before the start the first knot, after the end the
+  // last (with zero velocity and acceleration outside). Requires valid().
+  void evaluate(double t_s, Point& y, Point* dy = nullptr, Point* ddy = nullptr) const {
     if (!(t_s > m_t[0]) || !(t_s < m_t[m_count - 1])) {
       const std::size_t k = (t_s > m_t[0]) ? m_count - 1 : 0;
-      *y = m_y[k];
+      y = m_y[k];
       if (dy != nullptr) dy->setZero();
       if (ddy != nullptr) ddy->setZero();
       return;
@@ -101,7 +101,7 @@ class CubicSpline {
     const double b = t_s - m_t[i];
     const Point ci = m_y[i] / h - m_m[i] * (h / 6.0);
     const Point cj = m_y[i + 1] / h - m_m[i + 1] * (h / 6.0);
-    *y = m_m[i] * (a * a * a / (6.0 * h)) + m_m[i + 1] * (b * b * b / (6.0 * h)) + ci * a + cj * b;
+    y = m_m[i] * (a * a * a / (6.0 * h)) + m_m[i + 1] * (b * b * b / (6.0 * h)) + ci * a + cj * b;
     if (dy != nullptr) *dy = m_m[i + 1] * (b * b / (2.0 * h)) - m_m[i] * (a * a / (2.0 * h)) + cj - ci;
     if (ddy != nullptr) *ddy = m_m[i] * (a / h) + m_m[i + 1] * (b / h);
   }

@@ -87,7 +87,7 @@ TEST(ControlDeterminism, HashOfFixedScenarioMatchesGolden) {
   ASSERT_EQ(sp.build(t, y, 3, PositionSpline::Point::Zero(), PositionSpline::Point::Zero()), Status::kOk);
   for (double s = 0.0; s <= 2.0; s += 0.05) {
     PositionSpline::Point p, v, a;
-    sp.evaluate(s, &p, &v, &a);
+    sp.evaluate(s, p, &v, &a);
     for (int i = 0; i < 3; ++i) {
       h.add(p(i));
       h.add(v(i));

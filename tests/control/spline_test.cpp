@@ -16,15 +16,15 @@ TEST(Spline, RestToRestIsTheSmoothstepCubic) {
   for (double t = 1.0; t <= 3.0; t += 0.125) {
     const double u = (t - 1.0) / 2.0;
     Eigen::Vector3d y, dy;
-    s.evaluate(t, &y, &dy);
+    s.evaluate(t, y, &dy);
     EXPECT_LT((y - (a + (b - a) * (3 * u * u - 2 * u * u * u))).norm(), 1e-14) << t;
     EXPECT_LT((dy - (b - a) * (6 * u - 6 * u * u) / 2.0).norm(), 1e-13) << t;
   }
   Eigen::Vector3d y, dy;
-  s.evaluate(0.0, &y, &dy);
+  s.evaluate(0.0, y, &dy);
   EXPECT_EQ(y, a);
   EXPECT_EQ(dy.norm(), 0.0);
-  s.evaluate(10.0, &y);
+  s.evaluate(10.0, y);
   EXPECT_EQ(y, b);
 }
 
@@ -41,22 +41,22 @@ TEST(Spline, InterpolatesKnotsWithContinuousDerivatives) {
   ASSERT_EQ(s.build(t, y, 5, v0, v1), Status::kOk);
   for (int i = 0; i < 5; ++i) {
     S1::Point p;
-    s.evaluate(t[i], &p);
+    s.evaluate(t[i], p);
     EXPECT_NEAR(p(0), v[i], 1e-14);
   }
   const double e = 1e-7;
   for (int i = 1; i < 4; ++i) {
     S1::Point pa, pb, da, db, aa, ab;
-    s.evaluate(t[i] - e, &pa, &da, &aa);
-    s.evaluate(t[i] + e, &pb, &db, &ab);
+    s.evaluate(t[i] - e, pa, &da, &aa);
+    s.evaluate(t[i] + e, pb, &db, &ab);
     EXPECT_NEAR(da(0), db(0), 1e-5);
     EXPECT_NEAR(aa(0), ab(0), 1e-5);
   }
   // End velocities as requested.
   S1::Point p, d;
-  s.evaluate(1e-9, &p, &d);
+  s.evaluate(1e-9, p, &d);
   EXPECT_NEAR(d(0), 0.5, 1e-6);
-  s.evaluate(3.0 - 1e-9, &p, &d);
+  s.evaluate(3.0 - 1e-9, p, &d);
   EXPECT_NEAR(d(0), -1.0, 1e-6);
 }
 
@@ -79,7 +79,7 @@ TEST(Spline, ReproducesACubicExactly) {
   ASSERT_EQ(s.build(t, y, 6, v0, v1), Status::kOk);
   for (double x = 0.0; x <= t[5]; x += 0.01) {
     S1::Point p;
-    s.evaluate(x, &p);
+    s.evaluate(x, p);
     EXPECT_NEAR(p(0), f(x), 1e-12) << x;
   }
 }
@@ -108,7 +108,7 @@ TEST(Spline, NoHeapAllocation) {
   ::namo::test::AllocationCounter counter;
   EXPECT_EQ(s.buildRestToRest(0.0, JointSpline::Point::Zero(), 1.0, JointSpline::Point::Ones()), Status::kOk);
   JointSpline::Point y;
-  s.evaluate(0.3, &y);
+  s.evaluate(0.3, y);
   EXPECT_EQ(counter.count(), 0u);
 }
 
