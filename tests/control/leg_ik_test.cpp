@@ -10,7 +10,7 @@
 #include <limits>
 #include <random>
 
-#include "core/control/generated/jvrc1_model.hpp"
+#include "tests/control/jvrc1_robot.hpp"
 #include "tests/control/model_spec_copy.hpp"
 #include "tests/control/test_chains.hpp"
 #include "tests/support/alloc_counter.hpp"
@@ -21,14 +21,10 @@ namespace {
 using common::Side;
 using common::Status;
 
-struct Legs {
-  RobotModel model;
-  LegModel legs;
-  Legs() {
-    EXPECT_EQ(RobotModel::build(generated::kJvrc1Model, model), Status::kOk);
-    EXPECT_EQ(LegModel::build(model, "PELVIS_S", kJvrc1LegJoints, legs), Status::kOk);
-  }
-  const Chain& chain(Side s) const { return legs.chain(s).chain; }
+// The JVRC-1 model and its legs; chain(side) is the leg chain.
+struct Legs : test::Jvrc1Robot {
+  Legs() { EXPECT_TRUE(ok); }
+  const Chain& chain(Side s) const { return legChain(s); }
 };
 
 TEST(LegIk, TenThousandRandomReachableTargetsRoundTrip) {

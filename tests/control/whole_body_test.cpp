@@ -12,7 +12,7 @@
 #include <random>
 
 #include "core/common/dmath.hpp"
-#include "core/control/generated/jvrc1_model.hpp"
+#include "tests/control/jvrc1_robot.hpp"
 #include "tests/control/test_chains.hpp"
 #include "tests/support/alloc_counter.hpp"
 
@@ -22,67 +22,9 @@ namespace {
 using common::Side;
 using common::Status;
 
-struct Robot {
-  RobotModel model;
-  LegModel legs;
-  Robot() {
-    EXPECT_EQ(RobotModel::build(generated::kJvrc1Model, model), Status::kOk);
-    EXPECT_EQ(LegModel::build(model, "PELVIS_S", kJvrc1LegJoints, legs), Status::kOk);
-  }
-  void set(ModelJointVector& q, const char* joint, double value) const {
-    q(static_cast<Eigen::Index>(model.findJoint(joint).value())) = value;
-  }
-  // The executive's ready posture: arms forward, elbows bent, hands in front.
-  ModelJointVector ready() const {
-    ModelJointVector q = ModelJointVector::Zero();
-    set(q, "R_SHOULDER_P", -0.6);
-    set(q, "R_SHOULDER_R", -0.15);
-    set(q, "R_ELBOW_P", -1.2);
-    set(q, "L_SHOULDER_P", -0.6);
-    set(q, "L_SHOULDER_R", 0.15);
-    set(q, "L_ELBOW_P", -1.2);
-    return q;
-  }
-  // Half of a 15 kg object in each hand, 0.1 m below the wrist.
-  PointLoads carried() const {
-    PointLoads loads;
-    for (const char* wrist : {"r_wrist", "l_wrist"}) {
-      EXPECT_EQ(loads.pushBack({model.findLink(wrist).value(), 7.5, Eigen::Vector3d(0.0, 0.0, -0.1)}), Status::kOk);
-    }
-    return loads;
-  }
-};
-
-Pose3 flatPose(double x, double y, double yaw) {
-  Pose3 T;
-  T.R = rotationAboutAxis(Eigen::Vector3d::UnitZ(), yaw);
-  T.p = Eigen::Vector3d(x, y, 0.0);
-  return T;
-}
-
-// A random walking-like instant: feet 0.09-0.105 m either side of the
-// mid-line, one up to 0.1 m ahead and the other as far behind (0.2 m steps
-// in double support), feet turned up to 0.05 rad, the pelvis
-// maxPelvisHeight_m - 0.07 .. maxPelvisHeight_m high, and the COM target
-// within 2 cm of the feet's midpoint along the walk and 5 cm across (where
-// preview control keeps it at 0.8 s per step).
-WholeBodyInput walkingInstant(const Robot& r, std::mt19937_64& rng, double maxPelvisHeight_m) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double yaw = common::kPi * u(rng);
-  const double x = 2.0 * u(rng), y = 2.0 * u(rng);  // two declarators: drawn in order
-  const Pose3 T_world_mid = flatPose(x, y, yaw);
-  const double stagger = 0.1 * u(rng);
-  const double wl = 0.0975 + 0.0075 * u(rng), wr = 0.0975 + 0.0075 * u(rng);
-  WholeBodyInput in{r.model, r.legs};
-  in.T_world_sole[common::index(Side::kLeft)] = T_world_mid * flatPose(stagger, wl, 0.05 * u(rng));
-  in.T_world_sole[common::index(Side::kRight)] = T_world_mid * flatPose(-stagger, -wr, 0.05 * u(rng));
-  in.pelvisYaw_rad = yaw;
-  in.pelvisHeight_m = maxPelvisHeight_m - 0.035 + 0.035 * u(rng);
-  const double dx = 0.02 * u(rng), dy = 0.05 * u(rng);
-  in.com_world_m = T_world_mid.apply(Eigen::Vector3d(dx, dy, 0.0)).head<2>();
-  in.q = r.ready();
-  return in;
-}
+using Robot = test::Jvrc1Robot;
+using test::flatPose;
+using test::walkingInstant;
 
 // Independent check of an answer: FK of the joints from the pelvis puts the
 // soles where asked and the COM where reported.
@@ -103,6 +45,7 @@ void checkAnswer(const Robot& r, const WholeBodyInput& in, const WholeBodyResult
 
 TEST(WholeBody, ComFollowsTheTargetOnWalkingLikeInputs) {
   const Robot r;
+  ASSERT_TRUE(r.ok);
   WholeBodySettings settings;
   WholeBodyWorkspace ws;
   WholeBodyResult res, next;
@@ -123,13 +66,7 @@ TEST(WholeBody, ComFollowsTheTargetOnWalkingLikeInputs) {
       worstCom = std::max(worstCom, res.comError_m);
       cold += res.iterations;
       coldMax = std::max(coldMax, res.iterations);
-      // The next 5 ms tick: the COM target 1 mm on; warm start from this
-      // pelvis moved as far as the target.
-      const Eigen::Vector2d move = 0.001 * Eigen::Vector2d(common::dcos(in.pelvisYaw_rad), common::dsin(in.pelvisYaw_rad));
-      in.com_world_m += move;
-      in.q = res.q;
-      in.usePelvisGuess = true;
-      in.pelvisGuess_world_m = res.T_world_pelvis.p.head<2>() + move;
+      test::nextTick(in, res);
       ok += solveWholeBody(in, settings, ws, next) == Status::kOk ? 1 : 0;
       checkAnswer(r, in, next, worstSole);
       warm += next.iterations;

@@ -23,6 +23,7 @@
 #include "core/control/ik.hpp"
 #include "core/control/leg_ik.hpp"
 #include "core/control/whole_body.hpp"
+#include "tests/control/jvrc1_robot.hpp"
 
 namespace {
 
@@ -163,15 +164,7 @@ void BM_FixedHandsWalkingTick(benchmark::State& state) {
 BENCHMARK(BM_FixedHandsWalkingTick)->Unit(benchmark::kMicrosecond);
 
 // The JVRC-1 model and its legs, built once for the model benchmarks.
-struct Jvrc1 {
-  RobotModel model;
-  LegModel legs;
-  bool ok = false;
-  Jvrc1() {
-    ok = RobotModel::build(generated::kJvrc1Model, model) == namo::common::Status::kOk &&
-         LegModel::build(model, "PELVIS_S", kJvrc1LegJoints, legs) == namo::common::Status::kOk;
-  }
-};
+using Jvrc1 = namo::control::test::Jvrc1Robot;
 const Jvrc1& jvrc1() {
   static const Jvrc1 j;
   return j;
@@ -231,42 +224,10 @@ BENCHMARK(BM_WholeBodyFkAndCom)->Unit(benchmark::kMicrosecond);
 // Walking-like whole-body instants (as in tests/control/whole_body_test.cpp).
 std::vector<WholeBodyInput> wholeBodyCases(const Jvrc1& j, bool loaded, std::size_t n) {
   std::mt19937_64 rng(loaded ? 31 : 30);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  auto flat = [](double x, double y, double yaw) {
-    Pose3 T;
-    T.R = rotationAboutAxis(Eigen::Vector3d::UnitZ(), yaw);
-    T.p = Eigen::Vector3d(x, y, 0.0);
-    return T;
-  };
-  auto set = [&](WholeBodyInput& in, const char* joint, double v) {
-    in.q(static_cast<Eigen::Index>(j.model.findJoint(joint).value())) = v;
-  };
   std::vector<WholeBodyInput> cases;
   for (std::size_t k = 0; k < n; ++k) {
-    WholeBodyInput in{j.model, j.legs};
-    const double yaw = namo::common::kPi * u(rng), stagger = 0.1 * u(rng);
-    const double x = 2.0 * u(rng), y = 2.0 * u(rng);  // two declarators: drawn in order
-    const Pose3 mid = flat(x, y, yaw);
-    const double wl = 0.0975 + 0.0075 * u(rng), yawL = 0.05 * u(rng);
-    const double wr = 0.0975 + 0.0075 * u(rng), yawR = 0.05 * u(rng);
-    in.T_world_sole[0] = mid * flat(stagger, wl, yawL);
-    in.T_world_sole[1] = mid * flat(-stagger, -wr, yawR);
-    in.pelvisYaw_rad = yaw;
-    in.pelvisHeight_m = (loaded ? 0.745 : 0.785) + 0.035 * u(rng);
-    const double dx = 0.02 * u(rng), dy = 0.05 * u(rng);
-    in.com_world_m = mid.apply(Eigen::Vector3d(dx, dy, 0.0)).head<2>();
-    set(in, "R_SHOULDER_P", -0.6);
-    set(in, "R_SHOULDER_R", -0.15);
-    set(in, "R_ELBOW_P", -1.2);
-    set(in, "L_SHOULDER_P", -0.6);
-    set(in, "L_SHOULDER_R", 0.15);
-    set(in, "L_ELBOW_P", -1.2);
-    if (loaded) {
-      for (const char* wrist : {"r_wrist", "l_wrist"}) {
-        (void)in.loads.pushBack({j.model.findLink(wrist).value(), 7.5, Eigen::Vector3d(0.0, 0.0, -0.1)});
-      }
-    }
-    cases.push_back(in);
+    cases.push_back(namo::control::test::walkingInstant(j, rng, loaded ? 0.78 : 0.82));
+    if (loaded) cases.back().loads = j.carried();
   }
   return cases;
 }
@@ -285,12 +246,7 @@ void runWholeBody(benchmark::State& state, bool loaded, bool warm) {
     // Each case becomes the tick after its cold answer.
     for (WholeBodyInput& in : cases) {
       (void)solveWholeBody(in, settings, ws, r);
-      const Eigen::Vector2d move =
-          0.001 * Eigen::Vector2d(namo::common::dcos(in.pelvisYaw_rad), namo::common::dsin(in.pelvisYaw_rad));
-      in.com_world_m += move;
-      in.q = r.q;
-      in.usePelvisGuess = true;
-      in.pelvisGuess_world_m = r.T_world_pelvis.p.head<2>() + move;
+      namo::control::test::nextTick(in, r);
     }
   }
   std::size_t k = 0;
