@@ -176,15 +176,15 @@ Status LegModel::buildLeg(const RobotModel& model, const char* pelvisLink, const
 Status LegModel::build(const RobotModel& model, const char* pelvisLink,
                        const LegJointNames (&names)[common::kSideCount], LegModel& out) {
   if (pelvisLink == nullptr) return Status::kInvalidArgument;
+  const common::Result<std::size_t> pelvis = model.findLink(pelvisLink);
+  if (!pelvis.ok()) return pelvis.status();
   // The pelvis frame must be the model's root frame (leg IK and the
-  // whole-body COM then share it).
-  ModelChain toPelvis;
-  NAMO_TRY(model.buildChain(model.linkName(model.rootLink()), pelvisLink, toPelvis));
-  Pose3 T_root_pelvis;
-  NAMO_TRY(toPelvis.chain.forward(JointVector::Zero(), T_root_pelvis));
-  if (toPelvis.chain.dof() != 0 || T_root_pelvis.p != Eigen::Vector3d::Zero() ||
-      T_root_pelvis.R != Eigen::Matrix3d::Identity()) {
-    return Status::kInvalidArgument;
+  // whole-body COM then share it): only fixed identity joints above it.
+  for (std::size_t k = pelvis.value(); k != model.rootLink(); k = model.parentLink(k)) {
+    const JointSpec& j = model.parentJoint(k);
+    for (int c = 0; c < 3; ++c) {
+      if (j.type != JointType::kFixed || j.xyz_m[c] != 0.0 || j.rpy_rad[c] != 0.0) return Status::kInvalidArgument;
+    }
   }
   for (Side side : {Side::kLeft, Side::kRight}) {
     NAMO_TRY(buildLeg(model, pelvisLink, names[common::index(side)], side, out.m_legs[common::index(side)]));

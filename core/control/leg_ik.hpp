@@ -49,7 +49,8 @@ class LegModel {
   // revolute with axes +y, +x, +z, +y, +x, +y and origins without rotation;
   // the hip axes and the ankle axes may miss each other by at most 1e-6 m.
   // kNotFound for an unknown link or joint, kInvalidArgument for another
-  // structure. The model must outlive the LegModel.
+  // structure (then `out` is not to be used). The model must outlive the
+  // LegModel.
   [[nodiscard]] static common::Status build(const RobotModel& model, const char* pelvisLink,
                                             const LegJointNames (&names)[common::kSideCount], LegModel& out);
 

@@ -353,7 +353,7 @@ Status RobotModel::buildChain(const char* baseLink, const char* tipLink, ModelCh
     --nDown;
   }
   if (nUp + nDown > limits::kMaxChainSegments) return Status::kCapacityExceeded;
-  ModelChain m;
+  std::size_t modelJoint[limits::kMaxChainDof] = {};
   ChainSpec spec;
   spec.name = linkName(tip.value());
   spec.baseLink = linkName(base.value());
@@ -373,10 +373,12 @@ Status RobotModel::buildChain(const char* baseLink, const char* tipLink, ModelCh
     }
     if (l.dof == kNone) continue;
     if (dof >= limits::kMaxChainDof) return Status::kCapacityExceeded;
-    m.modelJoint[dof++] = l.dof;
+    modelJoint[dof++] = l.dof;
   }
-  NAMO_TRY(Chain::build(spec, m.chain));
-  out = m;
+  // Chain::build writes out.chain only on success (and holds the largest
+  // temporary, so none is added here).
+  NAMO_TRY(Chain::build(spec, out.chain));
+  for (std::size_t i = 0; i < limits::kMaxChainDof; ++i) out.modelJoint[i] = modelJoint[i];
   return Status::kOk;
 }
 

@@ -117,6 +117,9 @@ class RobotModel {
   [[nodiscard]] std::size_t rootLink() const { return m_root; }
   // Joints between the root and link k (the root: 0).
   [[nodiscard]] std::size_t linkDepth(std::size_t k) const { return m_depth[k]; }
+  // The link above k and the URDF joint between them (k must not be the root).
+  [[nodiscard]] std::size_t parentLink(std::size_t k) const { return m_links[k].parent; }
+  [[nodiscard]] const JointSpec& parentJoint(std::size_t k) const { return m_spec->joints[m_links[k].joint]; }
   [[nodiscard]] double linkMass_kg(std::size_t k) const { return m_spec->links[k].mass_kg; }
   [[nodiscard]] double totalMass_kg() const { return m_totalMass_kg; }
 

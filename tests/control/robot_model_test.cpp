@@ -63,7 +63,10 @@ TEST(RobotModel, Jvrc1HasItsUrdfJointsInUrdfOrder) {
   std::size_t deepest = 0;
   for (std::size_t k = 0; k < m.linkCount(); ++k) deepest = std::max(deepest, m.linkDepth(k));
   EXPECT_EQ(deepest, 13u);  // a finger tip (limits::kMaxModelDepth)
-  EXPECT_EQ(m.linkDepth(m.findLink("PELVIS_S").value()), 1u);
+  const std::size_t pelvis = m.findLink("PELVIS_S").value();
+  EXPECT_EQ(m.linkDepth(pelvis), 1u);
+  EXPECT_EQ(m.parentLink(pelvis), m.rootLink());
+  EXPECT_STREQ(m.parentJoint(pelvis).name, "waist");
   ASSERT_TRUE(m.findLink("r_wrist").ok());
   EXPECT_STREQ(m.linkName(m.findLink("r_wrist").value()), "r_wrist");
   EXPECT_EQ(m.findLink("nope").status(), Status::kNotFound);
