@@ -88,7 +88,7 @@ class LegModel {
 struct LegIkInput {
   const LegModel& legs;
   common::Side side = common::Side::kLeft;
-  Pose3 T_pelvis_sole;     // desired sole frame in the pelvis frame
+  Pose3 T_pelvis_sole = {};  // desired sole frame in the pelvis frame
   bool useSeed = false;    // else settings.nominal_rad
   JointVector seed = JointVector::Zero();  // leg joints 0..5: picks the nearest exact solution
 };
