@@ -49,7 +49,8 @@ class LegModel {
   // revolute with axes +y, +x, +z, +y, +x, +y and origins without rotation;
   // the hip axes and the ankle axes may miss each other by at most 1e-6 m.
   // kNotFound for an unknown link or joint, kInvalidArgument for another
-  // structure. The model must outlive the LegModel.
+  // structure (then `out` is not to be used). The model must outlive the
+  // LegModel.
   [[nodiscard]] static common::Status build(const RobotModel& model, const char* pelvisLink,
                                             const LegJointNames (&names)[common::kSideCount], LegModel& out);
 
@@ -87,7 +88,7 @@ class LegModel {
 struct LegIkInput {
   const LegModel& legs;
   common::Side side = common::Side::kLeft;
-  Pose3 T_pelvis_sole;     // desired sole frame in the pelvis frame
+  Pose3 T_pelvis_sole = {};  // desired sole frame in the pelvis frame
   bool useSeed = false;    // else settings.nominal_rad
   JointVector seed = JointVector::Zero();  // leg joints 0..5: picks the nearest exact solution
 };
