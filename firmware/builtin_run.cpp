@@ -19,9 +19,12 @@ void hashPose(const geometry::Pose2& p, common::Hash64* h) {
   h->add(p.yaw);
 }
 
-void hashPlan(const planner::Plan& plan, common::Hash64* h) {
-  h->addU64(static_cast<std::uint64_t>(plan.status));
-  h->addU64(static_cast<std::uint64_t>(plan.error));
+// outcome: planNamo's Status (the kPlanEnd event's), hashed as the plan
+// files record it: solved 0 / no_plan 1 / error 2, then the error's code.
+void hashPlan(const planner::Plan& plan, Status outcome, common::Hash64* h) {
+  const bool error = outcome != Status::kOk && outcome != Status::kNoSolution;
+  h->addU64(outcome == Status::kOk ? 0U : (error ? 2U : 1U));
+  h->addU64(error ? static_cast<std::uint64_t>(outcome) : 0U);
   h->addU64(plan.steps.size());
   for (const planner::PlanStep& s : plan.steps) {
     h->addU64(static_cast<std::uint64_t>(s.type));
@@ -46,7 +49,7 @@ class RunSink final : public exec::EventSink {
   RunSink(const BuiltinRunMemory& memory, common::Hash64& hash, exec::EventSink* next)
       : m_memory(memory), m_hash(hash), m_next(next) {}
   void onEvent(const exec::Event& e) override {
-    if (e.type == exec::EventType::kPlanEnd) hashPlan(m_memory.workspace.plan, &m_hash);
+    if (e.type == exec::EventType::kPlanEnd) hashPlan(m_memory.workspace.plan, e.status, &m_hash);
     if (e.type == exec::EventType::kNavEnd) {
       const locomotion::NavResult& r = m_memory.workspace.navResult;
       if (r.nodes > maxNavNodes) maxNavNodes = r.nodes;

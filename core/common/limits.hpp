@@ -20,10 +20,14 @@ inline constexpr bool kEmbedded = false;
 #endif
 
 // --- world -----------------------------------------------------------------
-// Scenes in the suite have up to 30 movable objects in 100 m^2 plus walls;
-// 48 leaves room for static walls and clutter. Embedded: one room, 16
-// objects walls included (the paper's scenes have 6 and 9).
-inline constexpr std::size_t kMaxObjects = kEmbedded ? 16 : 48;
+// Objects of one scene, wall pieces included: a building floor of 400 m^2
+// with a few hundred movables, or namosim's willow_garage and citi_lab
+// scenes, whose outline walls cut into several hundred convex pieces. Each
+// object costs about 1.1 KiB in a Scene (id, 64-vertex footprint) and as
+// much in the planner's NamoFixedState, so a Scene is about 1.1 MiB: keep
+// Scenes in static or caller-owned storage, never on the stack. Embedded:
+// one room, 16 objects walls included (the paper's scenes have 6 and 9).
+inline constexpr std::size_t kMaxObjects = kEmbedded ? 16 : 1024;
 // Object footprints are given as polygons; real furniture outlines and
 // namosim scenes need a few dozen points at most. Embedded: 16 (tables,
 // chairs and walls are boxes or hulls of a few corners).
@@ -67,9 +71,11 @@ inline constexpr std::size_t kMaxMarkersPerObject = 8;
 // TRC recordings in the repo have 41 markers; 256 covers 48 objects of 5.
 // Embedded: 17 tracked bodies of up to 8 markers plus 24 spurious.
 inline constexpr std::size_t kMaxMarkersPerFrame = kEmbedded ? 160 : 256;
-// Objects with a marker template that one labelling pass handles: every
-// object of the largest scene plus the robot.
-inline constexpr std::size_t kMaxTrackedObjects = kMaxObjects + 1;
+// Objects with a marker template that one labelling pass handles: the 48
+// objects of the largest tracked scene plus the robot (kept apart from
+// kMaxObjects, which counts every wall piece of a building; embedded: every
+// object plus the robot).
+inline constexpr std::size_t kMaxTrackedObjects = kEmbedded ? kMaxObjects + 1 : 49;
 // Marker pairs closer than the largest template diameter that the labeller
 // keeps per frame. 48 objects of 8 markers give 48 * 28 = 1344 pairs inside
 // objects; 8192 leaves room for clutter and spurious reflections (the
@@ -86,35 +92,42 @@ inline constexpr std::size_t kMaxLabelCandidates = 16;
 inline constexpr std::size_t kMaxLabelTies = 4;
 
 // --- search / planner ------------------------------------------------------
-// A plan moves at most 16 objects (the paper's scenes move 1 or 2; the
-// suite's largest a handful): 16 manipulations, 17 navigations. Embedded:
-// 8 manipulations, four times what the paper's scenes need.
-inline constexpr std::size_t kMaxPlanSteps = kEmbedded ? 17 : 33;
-// All poses of a plan, shared by its steps. Paths are simplified polylines
-// (a few dozen vertices each); 1024 poses are 24 KiB. Embedded: 256 for
-// at most 17 steps.
-inline constexpr std::size_t kMaxPlanPoses = kEmbedded ? 256 : 1024;
-// Occupancy-grid presets (cells). 25 m^2 at 5 cm is 10,000 cells; 102 x 102
-// leaves a row and column of rounding on each side of a 5 m x 5 m room.
+// A plan moves at most 32 objects (the paper's scenes move 1 or 2, the
+// generated buildings up to 16): 32 manipulations, 33 navigations, 80 B a
+// step. Embedded: 8 manipulations, four times what the paper's scenes need.
+inline constexpr std::size_t kMaxPlanSteps = kEmbedded ? 17 : 65;
+// All poses of a plan, shared by its steps (24 B each): simplified
+// polylines of a few dozen vertices, more across a building; 4096 poses are
+// 96 KiB. Embedded: 256 (6 KiB) for at most 17 steps in one room.
+inline constexpr std::size_t kMaxPlanPoses = kEmbedded ? 256 : 4096;
+// Occupancy-grid presets (cells; a NamoWorkspace costs 34 B a cell, see
+// core/planner/namo_planner.hpp). 25 m^2 at 5 cm is 10,000 cells; 102 x 102
+// leaves a row and column of rounding on each side of a 5 m x 5 m room
+// (354 KiB).
 inline constexpr std::size_t kGridCells25 = 102 * 102;
-// At least 100 m^2 at 5 cm (10 m x 10 m = 40,000 cells), same rounding.
+// At least 100 m^2 at 5 cm (10 m x 10 m = 40,000 cells), same rounding
+// (1.3 MiB).
 inline constexpr std::size_t kGridCells100 = 202 * 202;
+// At least 400 m^2 at 5 cm (20 m x 20 m = 160,000 cells), same rounding
+// (5.3 MiB): a building floor without coarsening.
+inline constexpr std::size_t kGridCells400 = 404 * 404;
 // Free-space components are labelled with 16 bits; more components than
 // this in one grid only happens on pathological input and is refused.
 inline constexpr std::size_t kMaxComponents = 65535;
 // NAMO-PLAN recursion: one level per manipulation, as many as a plan holds.
 inline constexpr std::size_t kMaxPlanDepth = (kMaxPlanSteps - 1) / 2;
-// (object, component) pairs the heuristic avoids at one level: every object
-// against a few components each; 128 is above what the suite ever needs.
-// Embedded: 16 objects against 4 components each.
-inline constexpr std::size_t kMaxAvoidEntries = kEmbedded ? 64 : 128;
-// Grasps of one object: contacts every 0.2 m along the hull times up to three
-// headings; a 6 m perimeter object gives 90. 512 covers long movable walls.
-// Embedded: 128, a table of up to 8 m perimeter.
+// (object, component) pairs the heuristic avoids at one level (8 B each): in
+// a building every movable against a few components; 1024 a level (8 KiB,
+// 264 KiB for all levels). Embedded: 16 objects against 4 components each.
+inline constexpr std::size_t kMaxAvoidEntries = kEmbedded ? 64 : 1024;
+// Grasps of one object (96 B each): contacts every 0.2 m along the hull
+// times up to three headings; a 6 m perimeter object gives 90. 512 covers
+// long movable walls. Embedded: 128, a table of up to 8 m perimeter.
 inline constexpr std::size_t kMaxGrasps = kEmbedded ? 128 : 512;
 // Cells of the heuristic path between leaving Acc(r) and entering C_j: the
-// crossing of one obstacle region (a few metres at 5 cm). Only a hint for
-// ordering placements, so a longer crossing is truncated, never refused.
+// crossing of one obstacle region (a few metres at 5 cm; 4 B a cell, one
+// list per level). Only a hint for ordering placements, so a longer crossing
+// is truncated, never refused.
 inline constexpr std::size_t kMaxCrossingCells = 256;
 
 // --- locomotion ------------------------------------------------------------

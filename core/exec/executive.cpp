@@ -302,8 +302,7 @@ bool Executive::replan() {
   ++m_result.plans;
   m_result.planExpansions += m_ws->plan.stats.expansions;
   m_havePlan = false;
-  Status reported = s;
-  if (s == Status::kOk && m_ws->plan.status == planner::PlanStatus::kNoPlan) reported = Status::kNoSolution;
+  const Status reported = s;
   emit(EventType::kPlanEnd, reported, static_cast<double>(m_ws->plan.steps.size()),
        static_cast<double>(m_ws->plan.stats.expansions));
   if (reported != Status::kOk) {

@@ -1,164 +1,183 @@
 #include "core/planner/heuristic.hpp"
 
-#include "core/search/components.hpp"
-
 namespace namo::planner {
 
 using common::Status;
-using search::CellMask;
+using search::CellWord;
+using search::SearchMemory;
 
 namespace {
 
-int lowestBit(CellMask m) {
-  for (int i = 0; i < 63; ++i) {
-    if ((m >> i) & 1U) return i;
-  }
-  return -1;
+constexpr std::uint16_t kNoObject = 0xFFFF;
+
+// Movable regions entered by a step between cells with these words (see
+// the file comment of heuristic.hpp).
+std::int32_t regionsEntered(CellWord from, CellWord to) {
+  const auto kTo = static_cast<std::int32_t>((to & search::kCoverMask) >> search::kCoverShift);
+  const auto kFrom = static_cast<std::int32_t>((from & search::kCoverMask) >> search::kCoverShift);
+  if (kTo > kFrom) return kTo - kFrom;
+  if (kTo == kFrom && kTo > 0 && (to & search::kTagMask) != (from & search::kTagMask)) return 1;
+  return 0;
 }
 
-int popCount(CellMask m) {
-  int n = 0;
-  while (m != 0) {
-    m &= m - 1;
-    ++n;
+struct Layered {
+  const HeuristicQuery& q;
+  PlannerContext& ctx;
+  HeuristicResult& r;
+  const search::OccupancyGridBase& grid;
+  SearchMemory& m;
+  search::OpenList open;
+  std::int32_t weight = 0;  // cost units per region entered
+
+  [[nodiscard]] std::int32_t estimate(std::int32_t cell) const {
+    return search::octileCost(grid.spec(), cell, q.goalCell);
   }
-  return n;
+  [[nodiscard]] bool avoided(std::int32_t object, std::int32_t component) const {
+    for (const AvoidEntry& e : *q.avoid) {
+      if (e.object != object) continue;
+      const std::int32_t c = e.cell < 0 ? kGoalComponent : ctx.buffers.labels[e.cell];
+      if (c == component) return true;
+    }
+    return false;
+  }
+  [[nodiscard]] std::uint16_t first(std::int32_t cell) const { return ctx.buffers.firstObject[cell]; }
+  [[nodiscard]] static std::int32_t objectOf(std::uint16_t f) { return f == kNoObject ? -1 : f; }
+  // The state that reached `state`, or -1 at the start.
+  [[nodiscard]] std::int32_t parent(std::int32_t state) const {
+    const std::uint32_t code = SearchMemory::moveOf(m.word(state));
+    if (code == 0) return -1;
+    const search::Move& mv = search::kingMoves()[(code - 1) % 8];
+    const std::int32_t cell = state / 2 - (mv.dy * grid.spec().width + mv.dx);
+    return 2 * cell + static_cast<std::int32_t>((code - 1) / 8);
+  }
+  Status relax(std::int32_t to, std::int32_t g, std::uint32_t code, bool* improved);
+  Status expand(std::int32_t state, std::int32_t g);
+  void readCrossing(std::int32_t from);
+  bool finishAtGoal(std::int32_t state, std::int32_t g);
+};
+
+Status Layered::relax(std::int32_t to, std::int32_t g, std::uint32_t code, bool* improved) {
+  *improved = false;
+  if (g >= search::kInfiniteCost) return Status::kOk;
+  const std::uint32_t w = m.word(to);
+  if (SearchMemory::closed(w) || g >= SearchMemory::costOf(w)) return Status::kOk;
+  const std::int32_t h = estimate(to / 2);
+  if (h < 0) return Status::kOk;  // the statics cut it off from the goal
+  m.setWord(to, SearchMemory::pack(g, code));
+  *improved = true;
+  return open.push({g + h, g, to});
 }
 
-bool avoided(const AvoidList& avoid, std::int32_t object, std::int32_t component) {
-  for (const AvoidEntry& e : avoid) {
-    if (e.object == object && e.component == component) return true;
+Status Layered::expand(std::int32_t state, std::int32_t g) {
+  const search::GridSpec& s = grid.spec();
+  const std::int32_t c = state / 2;
+  const std::int32_t stage = state % 2;
+  const CellWord wc = grid.word(c);
+  const std::int32_t cx = c % s.width;
+  const std::int32_t cy = c / s.width;
+  const search::Move* moves = search::kingMoves();
+  for (std::int32_t k = 0; k < 8; ++k) {
+    const std::int32_t x = cx + moves[k].dx;
+    const std::int32_t y = cy + moves[k].dy;
+    if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
+    const std::int32_t nb = y * s.width + x;
+    const CellWord wn = grid.word(nb);
+    if ((wn & search::kStaticCell) != 0) continue;
+    const std::int32_t ng = g + moves[k].cost + weight * regionsEntered(wc, wn);
+    const auto code = static_cast<std::uint32_t>(1 + k + 8 * stage);
+    bool improved = false;
+    if (stage == 1) {
+      NAMO_TRY(relax(2 * nb + 1, ng, code, &improved));
+    } else if (wn == 0) {
+      const std::uint16_t label = ctx.buffers.labels[nb];
+      if (label == q.accLabel) {
+        NAMO_TRY(relax(2 * nb, ng, code, &improved));
+        if (improved) ctx.buffers.firstObject[nb] = kNoObject;
+      } else if (wc != 0 && !avoided(objectOf(first(c)), label)) {
+        NAMO_TRY(relax(2 * nb + 1, ng, code, &improved));
+      }
+    } else {
+      const std::int32_t entering = wc == 0 ? lowestCover(ctx, nb) : objectOf(first(c));
+      NAMO_TRY(relax(2 * nb, ng, code, &improved));
+      if (improved) ctx.buffers.firstObject[nb] = entering < 0 ? kNoObject : static_cast<std::uint16_t>(entering);
+    }
   }
-  return false;
+  return Status::kOk;
+}
+
+// The obstacle cells of the path back from `from` until it leaves them.
+void Layered::readCrossing(std::int32_t from) {
+  for (std::int32_t u = from; u >= 0 && !grid.isFree(u / 2); u = parent(u)) {
+    if (r.crossing.pushBack(u / 2) != Status::kOk) break;
+    const std::int32_t p = parent(u);
+    r.exitCell = p >= 0 ? p / 2 : -1;
+  }
+}
+
+// At the goal cell: fills the result and returns true when the path ends
+// here (otherwise the goal is avoided through this first obstacle).
+bool Layered::finishAtGoal(std::int32_t state, std::int32_t g) {
+  const std::int32_t c = state / 2;
+  if (state % 2 == 1) {
+    // Walk back to the last stage-0 state: the crossing ends there.
+    std::int32_t child = state;
+    std::int32_t t = parent(state);
+    while (t >= 0 && t % 2 == 1) {
+      child = t;
+      t = parent(t);
+    }
+    if (t < 0) return false;  // cannot happen: stage 1 starts from stage 0
+    r.cost = g;
+    r.entryCell = child / 2;
+    r.component = ctx.buffers.labels[child / 2];
+    r.object = objectOf(first(t / 2));
+    readCrossing(t);
+    return true;
+  }
+  if (grid.isFree(c)) {
+    r.direct = true;
+    r.cost = g;
+    return true;
+  }
+  if (avoided(objectOf(first(c)), kGoalComponent)) return false;
+  r.cost = g;
+  r.entryCell = c;
+  r.component = kGoalComponent;
+  r.object = objectOf(first(c));
+  readCrossing(state);
+  return true;
 }
 
 }  // namespace
 
-Status findFirstObstacle(PlannerContext& ctx, std::int32_t startCell, std::int32_t goalCell,
-                         std::uint16_t accLabel, const AvoidList& avoid, HeuristicResult* result) {
-  result->found = false;
-  result->direct = false;
-  result->object = -1;
-  result->component = kGoalComponent;
-  result->entryCell = -1;
-  result->exitCell = -1;
-  result->crossing.clear();
+Status findFirstObstacle(const HeuristicQuery& q, const NamoSettings& settings, PlannerContext& ctx,
+                         HeuristicResult& result) {
+  result = HeuristicResult{};
   const search::OccupancyGridBase& grid = *ctx.grid;
   const search::GridSpec& s = grid.spec();
   const std::int32_t n = s.cellCount();
-  search::SearchArrays& a = ctx.buffers.states;
-  if (a.capacity < 2 * static_cast<std::size_t>(n)) return Status::kCapacityExceeded;
-  if (startCell < 0 || startCell >= n || goalCell < 0 || goalCell >= n) return Status::kInvalidArgument;
-  const CellMask hard = ctx.staticMask;
-  if ((grid.mask(startCell) & hard) != 0 || (grid.mask(goalCell) & hard) != 0) return Status::kOk;
-  const std::uint16_t* labels = ctx.buffers.labels;
-  std::uint8_t* first = ctx.buffers.firstObject;
-  const double weightCells = ctx.settings->obstacleWeight / s.resolution;
-  const std::int32_t weight =
-      weightCells > 1e6 ? 1000000 * search::kStraightCost
-                        : static_cast<std::int32_t>(weightCells * search::kStraightCost + 0.5);
-
-  for (std::int32_t i = 0; i < 2 * n; ++i) {
-    a.g[i] = search::kInfiniteCost;
-    a.pos[i] = -1;
+  if (q.startCell < 0 || q.startCell >= n || q.goalCell < 0 || q.goalCell >= n || q.avoid == nullptr) {
+    return Status::kInvalidArgument;
   }
-  search::StateHeap heap(a);
-  const std::int32_t s0 = 2 * startCell;
-  a.g[s0] = 0;
-  a.f[s0] = search::octileCost(s, startCell, goalCell);
-  a.parent[s0] = -1;
-  first[startCell] = 0xff;
-  heap.pushOrDecrease(s0);
-  const std::int32_t w = s.width;
-  const std::int32_t h = s.height;
-
-  auto relax = [&](std::int32_t from, std::int32_t to, std::int32_t cost) {
-    const std::int32_t ng = a.g[from] + cost;
-    if (ng >= a.g[to] || a.pos[to] == -2) return false;
-    a.g[to] = ng;
-    a.f[to] = ng + search::octileCost(s, to / 2, goalCell);
-    a.parent[to] = from;
-    heap.pushOrDecrease(to);
-    return true;
-  };
-
-  while (!heap.empty()) {
-    const std::int32_t st = heap.pop();
+  SearchMemory& m = ctx.buffers.memory;
+  NAMO_TRY(m.begin(2 * static_cast<std::size_t>(n)));
+  if (grid.isStatic(q.startCell) || grid.isStatic(q.goalCell)) return Status::kNoSolution;
+  Layered l{q, ctx, result, grid, m, search::OpenList(m)};
+  const double weightCells = settings.obstacleWeight / s.resolution;
+  l.weight = static_cast<std::int32_t>(weightCells * search::kStraightCost + 0.5);
+  const std::int32_t h0 = l.estimate(q.startCell);
+  if (h0 < 0) return Status::kNoSolution;
+  m.setWord(2 * q.startCell, SearchMemory::pack(0, 0));
+  ctx.buffers.firstObject[q.startCell] = kNoObject;
+  NAMO_TRY(l.open.push({h0, 0, 2 * q.startCell}));
+  search::OpenList::Entry top;
+  while (l.open.popLive(&top)) {
     if (!ctx.budget.spend()) return Status::kBudgetExhausted;
-    const std::int32_t c = st / 2;
-    const std::int32_t stage = st % 2;
-    const CellMask mc = grid.mask(c);
-    if (c == goalCell) {
-      if (stage == 1) {
-        // Walk back to the last stage-0 state: the crossing ends there.
-        std::int32_t child = st;
-        std::int32_t t = a.parent[st];
-        while (t >= 0 && t % 2 == 1) {
-          child = t;
-          t = a.parent[t];
-        }
-        if (t < 0) return Status::kInternal;
-        result->found = true;
-        result->cost = a.g[st];
-        result->entryCell = child / 2;
-        result->component = labels[child / 2];
-        result->object = first[t / 2];
-        for (std::int32_t u = t; u >= 0 && grid.mask(u / 2) != 0; u = a.parent[u]) {
-          if (result->crossing.pushBack(u / 2) != Status::kOk) break;
-          result->exitCell = a.parent[u] >= 0 ? a.parent[u] / 2 : -1;
-        }
-        return Status::kOk;
-      }
-      if (mc == 0) {
-        result->found = true;
-        result->direct = true;
-        result->cost = a.g[st];
-        return Status::kOk;
-      }
-      if (!avoided(avoid, first[c], kGoalComponent)) {
-        result->found = true;
-        result->cost = a.g[st];
-        result->entryCell = c;
-        result->component = kGoalComponent;
-        result->object = first[c];
-        for (std::int32_t u = st; u >= 0 && grid.mask(u / 2) != 0; u = a.parent[u]) {
-          if (result->crossing.pushBack(u / 2) != Status::kOk) break;
-          result->exitCell = a.parent[u] >= 0 ? a.parent[u] / 2 : -1;
-        }
-        return Status::kOk;
-      }
-    }
-    const std::int32_t cx = c % w;
-    const std::int32_t cy = c / w;
-    for (std::int32_t dy = -1; dy <= 1; ++dy) {
-      const std::int32_t y = cy + dy;
-      if (y < 0 || y >= h) continue;
-      for (std::int32_t dx = -1; dx <= 1; ++dx) {
-        const std::int32_t x = cx + dx;
-        if ((dx == 0 && dy == 0) || x < 0 || x >= w) continue;
-        const std::int32_t nb = y * w + x;
-        const CellMask mn = grid.mask(nb);
-        if ((mn & hard) != 0) continue;
-        const std::int32_t step = (dx != 0 && dy != 0) ? search::kDiagonalCost : search::kStraightCost;
-        const std::int32_t cost = step + weight * popCount(mn & ~mc);
-        if (stage == 1) {
-          relax(st, 2 * nb + 1, cost);
-          continue;
-        }
-        if (mn == 0) {
-          if (labels[nb] == accLabel) {
-            if (relax(st, 2 * nb, cost)) first[nb] = 0xff;
-          } else if (mc != 0 && !avoided(avoid, first[c], labels[nb])) {
-            relax(st, 2 * nb + 1, cost);
-          }
-          continue;
-        }
-        const std::uint8_t label = mc == 0 ? static_cast<std::uint8_t>(lowestBit(mn)) : first[c];
-        if (relax(st, 2 * nb, cost)) first[nb] = label;
-      }
-    }
+    if (top.state / 2 == q.goalCell && l.finishAtGoal(top.state, top.g)) return Status::kOk;
+    m.setWord(top.state, m.word(top.state) | SearchMemory::kClosedBit);
+    NAMO_TRY(l.expand(top.state, top.g));
   }
-  return Status::kOk;
+  return Status::kNoSolution;
 }
 
 }  // namespace namo::planner

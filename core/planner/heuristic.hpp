@@ -11,6 +11,13 @@
 // Stage-0 obstacle cells carry the first obstacle of their best path, so a
 // cell reached more cheaply through another first obstacle hides that one
 // (a documented approximation of the exact pair-constrained search).
+//
+// Regions entered: a step into a cell covered by k movable regions from a
+// cell covered by j counts max(k - j, 0), or 1 when k == j and the covering
+// sets differ (the grid keeps counts and an XOR of indices, not the sets):
+// exact whenever one set contains the other or at most one region covers
+// each cell, a lower bound otherwise. The estimate is the octile distance
+// to the goal.
 #pragma once
 
 #include <cstdint>
@@ -18,23 +25,32 @@
 #include "core/common/fixed_vector.hpp"
 #include "core/common/limits.hpp"
 #include "core/common/status.hpp"
+#include "core/planner/namo_settings.hpp"
 #include "core/planner/planner_context.hpp"
 
 namespace namo::planner {
 
 inline constexpr std::int32_t kGoalComponent = -1;
 
+// An avoided pair (O, C). C is named by one of its cells, not its label:
+// labels are renumbered as objects move, cells stay put.
 struct AvoidEntry {
   std::int32_t object = -1;
-  std::int32_t component = kGoalComponent;  // free-space label, or kGoalComponent
+  std::int32_t cell = -1;  // a cell of C, or -1 for kGoalComponent
 };
 using AvoidList = common::FixedVector<AvoidEntry, limits::kMaxAvoidEntries>;
 
+struct HeuristicQuery {
+  std::int32_t startCell = -1;    // the robot's free cell
+  std::int32_t goalCell = -1;     // the cell goalDistance was computed for
+  std::uint16_t accLabel = 0;     // label of startCell
+  const AvoidList* avoid = nullptr;
+};
+
 struct HeuristicResult {
-  bool found = false;        // a path to the goal exists at all
-  bool direct = false;       // it crosses no obstacle (goal in Acc(r))
+  bool direct = false;       // the path crosses no obstacle (goal in Acc(r))
   std::int32_t object = -1;  // O_i
-  std::int32_t component = kGoalComponent;  // C_j
+  std::int32_t component = kGoalComponent;  // C_j's label, or kGoalComponent
   std::int32_t entryCell = -1;  // first cell of C_j (the goal cell for kGoalComponent)
   std::int32_t exitCell = -1;   // last Acc(r) cell before O_i
   std::int32_t cost = 0;        // cost units (search::kStraightCost per cell)
@@ -42,10 +58,11 @@ struct HeuristicResult {
   common::FixedVector<std::int32_t, limits::kMaxCrossingCells> crossing;
 };
 
-// labels must be the current free-space labelling; accLabel that of the
-// robot's cell. kBudgetExhausted / kCapacityExceeded as the grid searches.
-[[nodiscard]] common::Status findFirstObstacle(PlannerContext& ctx, std::int32_t startCell,
-                                               std::int32_t goalCell, std::uint16_t accLabel,
-                                               const AvoidList& avoid, HeuristicResult* result);
+// kOk with result filled; kNoSolution when no path outside the AvoidList
+// reaches the goal; kBudgetExhausted / kCapacityExceeded as the grid
+// searches; kInvalidArgument for cells outside the grid. The context's
+// labels must be current.
+[[nodiscard]] common::Status findFirstObstacle(const HeuristicQuery& query, const NamoSettings& settings,
+                                               PlannerContext& context, HeuristicResult& result);
 
 }  // namespace namo::planner

@@ -31,6 +31,7 @@ double contactZ(const WorldObject& o, double handHeight) {
 
 struct GraspBuilder {
   PlannerContext& ctx;
+  const NamoSettings& set;
   ManipWorkspace& ws;
   std::int32_t object;
   std::uint16_t accLabel;
@@ -39,9 +40,9 @@ struct GraspBuilder {
   // Moves the torso back from `front` (along -heading) until it keeps
   // cellInflate from the object; false when that needs more than maxBack.
   bool standoff(Vec2 front, Vec2 heading, double maxBack, Vec2* torso) const {
-    const double need = ctx.cellInflate();
+    const double need = ctx.cellInflate;
     const search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
-    for (double s = need; s <= maxBack + 1e-12; s += ctx.settings->standoffStep) {
+    for (double s = need; s <= maxBack + 1e-12; s += set.standoffStep) {
       const Vec2 p = front - heading * s;
       if (search::distanceToConvex(ref, p) >= need) {
         *torso = p;
@@ -52,13 +53,15 @@ struct GraspBuilder {
   }
 
   Status add(const Grasp& g) {
-    if (!pointClear(ctx, g.torso, object, ctx.pathNeed())) return Status::kOk;
+    if (!pointClear(ctx, g.torso, object, ctx.pathNeed)) return Status::kOk;
     const double reach = ctx.scene->robot.reach;
     for (std::uint8_t i = 0; i < g.contactCount; ++i) {
       const Vec2 c{g.contacts[i].x, g.contacts[i].y};
       if (norm(c - g.torso) > reach) return Status::kOk;
     }
-    const std::int32_t cell = attachPoint(ctx, g.torso, accLabel, 0, nullptr);
+    // The object is out of the grid during the search: its cells are free
+    // but unlabelled, so they never count as Acc(r).
+    const std::int32_t cell = attachPoint(ctx, g.torso, accLabel);
     if (cell < 0) return Status::kOk;
     if (count >= limits::kMaxGrasps) return Status::kCapacityExceeded;
     ws.grasps[count] = g;
@@ -66,18 +69,80 @@ struct GraspBuilder {
     ++count;
     return Status::kOk;
   }
+
+  // Small objects: contacts every contactSpacing along edge a-b, each
+  // with every facing heading of the 8.
+  Status addSmall(Vec2 a, Vec2 e, double len, Vec2 inward) {
+    const WorldObject& obj = ctx.objects[object];
+    double kf = std::ceil(len / set.contactSpacing);
+    if (kf < 1.0) kf = 1.0;
+    const auto k = static_cast<std::int32_t>(kf);
+    for (std::int32_t t = 0; t < k; ++t) {
+      const Vec2 c = a + e * ((t + 0.5) / k);
+      for (int d = 0; d < 8; ++d) {
+        if (dot(kDirs[d], inward) < 0.5) continue;
+        Grasp g;
+        if (!standoff(c, kDirs[d], ctx.scene->robot.reach, &g.torso)) continue;
+        g.yaw = dirYaw(d);
+        g.heading = kDirs[d];
+        g.contactCount = 1;
+        g.contacts[0] = Contact{c.x, c.y, contactZ(obj, set.handHeight)};
+        NAMO_TRY(add(g));
+      }
+    }
+    return Status::kOk;
+  }
+
+  // Large objects: two hands on edge a-b centred on the centroid's foot.
+  Status addLarge(Vec2 a, Vec2 eh, double len, Vec2 inward) {
+    const WorldObject& obj = ctx.objects[object];
+    const double half = 0.5 * set.handSeparation;
+    const Vec2 centroid = obj.centroid + ctx.offset[object];
+    const double t = dot(centroid - a, eh);
+    if (t - half < 0.02 || t + half > len - 0.02) return Status::kOk;
+    const double reach = ctx.scene->robot.reach;
+    const double maxBack = reach * reach - half * half;
+    if (!(maxBack > 0.0)) return Status::kOk;
+    Grasp g;
+    if (!standoff(a + eh * t, inward, std::sqrt(maxBack), &g.torso)) return Status::kOk;
+    g.yaw = common::datan2(inward.y, inward.x);
+    g.heading = inward;
+    g.contactCount = 2;
+    const Vec2 c1 = a + eh * (t - half);
+    const Vec2 c2 = a + eh * (t + half);
+    const double z = contactZ(obj, set.handHeight);
+    g.contacts[0] = Contact{c1.x, c1.y, z};
+    g.contacts[1] = Contact{c2.x, c2.y, z};
+    return add(g);
+  }
+
+  Status buildAll() {
+    const WorldObject& obj = ctx.objects[object];
+    const Vec2 offset = ctx.offset[object];
+    const std::size_t n = obj.hull.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 a = obj.hull[i] + offset;
+      const Vec2 e = obj.hull[(i + 1) % n] + offset - a;
+      const double len = norm(e);
+      if (!(len > 1e-9)) continue;
+      const Vec2 eh = e * (1.0 / len);
+      const Vec2 inward{-eh.y, eh.x};
+      NAMO_TRY(obj.objectClass == ObjectClass::kSmall ? addSmall(a, e, len, inward) : addLarge(a, eh, len, inward));
+    }
+    return Status::kOk;
+  }
 };
 
 // Exact check of moving the object and the torso by dir * [d0, d1].
-bool motionClear(const PlannerContext& ctx, std::int32_t object, Vec2 torso, Vec2 dir, double d0,
+bool motionClear(const PlannerContext& ctx, double clearance, std::int32_t object, Vec2 torso, Vec2 dir, double d0,
                  double d1) {
-  const double clr = ctx.settings->objectClearance;
   const search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
   common::FixedVector<Vec2, search::kMaxHullPoints> swept;
   if (search::sweptHull(ref, dir * d0, dir * d1, swept) != Status::kOk) return false;
   const geometry::Box2& b = ctx.scene->bounds;
   for (const Vec2& v : swept) {
-    if (v.x - b.min.x < clr || b.max.x - v.x < clr || v.y - b.min.y < clr || b.max.y - v.y < clr) {
+    if (v.x - b.min.x < clearance || b.max.x - v.x < clearance || v.y - b.min.y < clearance ||
+        b.max.y - v.y < clearance) {
       return false;
     }
   }
@@ -85,18 +150,17 @@ bool motionClear(const PlannerContext& ctx, std::int32_t object, Vec2 torso, Vec
   const search::Aabb sweptBox = search::aabbOf(sweptRef);
   for (std::size_t j = 0; j < ctx.objectCount; ++j) {
     if (static_cast<std::int32_t>(j) == object) continue;
-    const search::Aabb box{ctx.objects[j].box.min + ctx.offset[j], ctx.objects[j].box.max + ctx.offset[j]};
-    if (!search::aabbOverlap(sweptBox, box, clr)) continue;
-    if (search::convexGap(sweptRef, ctx.ref(j)) < clr) return false;
+    if (!search::aabbOverlap(sweptBox, ctx.box(j), clearance)) continue;
+    if (search::convexGap(sweptRef, ctx.ref(j)) < clearance) return false;
   }
-  return segmentClear(ctx, torso + dir * d0, torso + dir * d1, object, ctx.pathNeed());
+  return segmentClear(ctx, torso + dir * d0, torso + dir * d1, object, ctx.pathNeed);
 }
 
 bool coversCrossing(const PlannerContext& ctx, std::int32_t object, Vec2 delta, const ManipTarget& t) {
   search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
   ref.offset = ref.offset + delta;
   const search::Aabb box = search::aabbOf(ref);
-  const double inflate = ctx.cellInflate();
+  const double inflate = ctx.cellInflate;
   const search::GridSpec& s = ctx.grid->spec();
   for (std::size_t i = 0; i < t.crossingCount; ++i) {
     const Vec2 c = s.centre(t.crossing[i]);
@@ -111,197 +175,171 @@ bool coversCrossing(const PlannerContext& ctx, std::int32_t object, Vec2 delta, 
 
 // Connectivity of q.start and q.goal (or its region): a short A* dive first
 // (open space: a few times the straight-line cells), then the bidirectional
-// flood, which refutes at the cost of the smaller side.
-Status connectedFast(PlannerContext& ctx, search::FreePathQuery q, bool* connected) {
+// flood, which refutes at the cost of the smaller side. kOk when connected,
+// kNoSolution when not.
+Status connectedFast(PlannerContext& ctx, search::FreePathQuery q) {
   const search::GridSpec& s = ctx.grid->spec();
   q.expansionLimit = 4 * (search::octileCost(s, q.start, q.goal) / search::kStraightCost) + 64;
   search::FreePathResult r;
-  NAMO_TRY(search::findFreePath(*ctx.grid, q, ctx.buffers.states, ctx.budget, nullptr, 0, &r));
-  if (!r.truncated) {
-    *connected = r.found;
-    return Status::kOk;
-  }
-  return search::cellsConnected(*ctx.grid, q, ctx.buffers.marks, ctx.buffers.queue, ctx.budget, connected);
+  const Status dive = search::findFreePath(q, *ctx.grid, ctx.buffers.memory, ctx.budget, false, r);
+  if (dive != Status::kNoSolution || !r.truncated) return dive;
+  return search::cellsConnected(q, *ctx.grid, ctx.buffers.memory, ctx.budget);
 }
 
 // With the object moved by delta: does the torso's end pose join a free cell
-// connected to the target cell?
+// connected to the target cell? kOk yes, kNoSolution no.
 Status placementConnects(PlannerContext& ctx, std::int32_t object, Vec2 delta, Vec2 endTorso,
-                         const ManipTarget& target, bool* ok) {
-  const std::int32_t targetCell = target.targetCell;
-  *ok = false;
+                         const ManipTarget& target) {
   const auto o = static_cast<std::size_t>(object);
   const Vec2 saved = ctx.offset[o];
   ctx.offset[o] = saved + delta;
-  search::ExtraObstacle extra;
-  extra.poly = ctx.ref(o);
-  extra.inflate = ctx.cellInflate();
-  extra.range = search::cellRange(ctx.grid->spec(), search::aabbOf(extra.poly), extra.inflate);
-  const search::CellMask ignore = (search::CellMask{1} << object) | target.alsoIgnore;
-  Status status = Status::kOk;
-  if (target.targetLabel != 0 || !extra.covers(ctx.grid->spec(), targetCell)) {
-    const std::int32_t endCell = attachPoint(ctx, endTorso, 0, ignore, &extra);
+  addToGrid(ctx, o);
+  Status status = Status::kNoSolution;
+  if (target.targetLabel != 0 || ctx.grid->isFree(target.targetCell)) {
+    const std::int32_t endCell = attachPoint(ctx, endTorso, 0);
     if (endCell >= 0) {
       search::FreePathQuery q;
       q.start = endCell;
-      q.goal = targetCell;
-      q.ignore = ignore;
-      q.extra = &extra;
+      q.goal = target.targetCell;
       q.labels = ctx.buffers.labels;  // labels of the world before the move
       q.goalLabel = target.targetLabel;
-      bool connected = false;
-      status = connectedFast(ctx, q, &connected);
-      *ok = status == Status::kOk && connected;
+      status = connectedFast(ctx, q);
     }
   }
+  removeFromGrid(ctx, o);
   ctx.offset[o] = saved;
   return status;
 }
 
-}  // namespace
-
-Status manipSearch(PlannerContext& ctx, ManipWorkspace& ws, std::int32_t robotCell,
-                   const ManipTarget& target, bool* found, Manipulation* out) {
-  *found = false;
-  const std::int32_t object = target.object;
-  if (object < 0 || static_cast<std::size_t>(object) >= ctx.objectCount) return Status::kInvalidArgument;
-  const WorldObject& obj = ctx.objects[object];
-  if (!obj.movable) return Status::kOk;
-  const search::CellMask bit = search::CellMask{1} << object;
-
-  // No placement helps unless the target is reachable with the object gone.
-  {
-    search::FreePathQuery q;
-    q.start = robotCell;
-    q.goal = target.targetCell;
-    q.ignore = bit | target.alsoIgnore;
-    bool connected = false;
-    NAMO_TRY(connectedFast(ctx, q, &connected));
-    if (!connected) return Status::kOk;
-  }
-
-  const NamoSettings& set = *ctx.settings;
-  GraspBuilder builder{ctx, ws, object, ctx.buffers.labels[robotCell]};
-  const Vec2 offset = ctx.offset[object];
-  const std::size_t n = obj.hull.size();
-  const double reach = ctx.scene->robot.reach;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = obj.hull[i] + offset;
-    const Vec2 b = obj.hull[(i + 1) % n] + offset;
-    const Vec2 e = b - a;
-    const double len = norm(e);
-    if (!(len > 1e-9)) continue;
-    const Vec2 eh = e * (1.0 / len);
-    const Vec2 inward{-eh.y, eh.x};
-    if (obj.objectClass == ObjectClass::kSmall) {
-      double kf = std::ceil(len / set.contactSpacing);
-      if (kf < 1.0) kf = 1.0;
-      const auto k = static_cast<std::int32_t>(kf);
-      for (std::int32_t t = 0; t < k; ++t) {
-        const Vec2 c = a + e * ((t + 0.5) / k);
-        for (int d = 0; d < 8; ++d) {
-          if (dot(kDirs[d], inward) < 0.5) continue;
-          Grasp g;
-          if (!builder.standoff(c, kDirs[d], reach, &g.torso)) continue;
-          g.yaw = dirYaw(d);
-          g.heading = kDirs[d];
-          g.contactCount = 1;
-          g.contacts[0] = Contact{c.x, c.y, contactZ(obj, set.handHeight)};
-          NAMO_TRY(builder.add(g));
-        }
-      }
-    } else {
-      const double half = 0.5 * set.handSeparation;
-      const Vec2 centroid = obj.centroid + offset;
-      const double t = dot(centroid - a, eh);
-      if (t - half < 0.02 || t + half > len - 0.02) continue;
-      const Vec2 foot = a + eh * t;
-      const double maxBack = reach * reach - half * half;
-      if (!(maxBack > 0.0)) continue;
-      Grasp g;
-      if (!builder.standoff(foot, inward, std::sqrt(maxBack), &g.torso)) continue;
-      g.yaw = common::datan2(inward.y, inward.x);
-      g.heading = inward;
-      g.contactCount = 2;
-      const Vec2 c1 = a + eh * (t - half);
-      const Vec2 c2 = a + eh * (t + half);
-      const double z = contactZ(obj, set.handHeight);
-      g.contacts[0] = Contact{c1.x, c1.y, z};
-      g.contacts[1] = Contact{c2.x, c2.y, z};
-      NAMO_TRY(builder.add(g));
-    }
-  }
-  const std::size_t pairs = 2 * builder.count;
-  if (pairs == 0) return Status::kOk;
-  for (std::size_t p = 0; p < pairs; ++p) {
-    ws.reachedStep[p] = 0;
-    const Grasp& g = ws.grasps[p / 2];
-    const Vec2 dir = p % 2 == 0 ? g.heading : -g.heading;
-    for (std::size_t e = 0; e < target.excludedCount; ++e) {
-      if (dot(dir, target.excludedDirections[e]) > 0.9999) ws.reachedStep[p] = -1;  // never alive
-    }
-  }
-  const double stepsF = std::floor(set.maxManipDistance / set.manipStep + 1e-9);
-  const std::int32_t steps = stepsF > 30000.0 ? 30000 : static_cast<std::int32_t>(stepsF);
-  double mass = obj.mass;
-  if (mass < 1.0) mass = 1.0;
-
-  auto finish = [&](std::size_t p, std::int32_t k, std::int32_t tried) {
-    const Grasp& g = ws.grasps[p / 2];
-    const Vec2 dir = p % 2 == 0 ? g.heading : -g.heading;
-    out->object = object;
-    out->grasp = g;
-    out->delta = dir * (k * set.manipStep);
-    out->work = k * set.manipStep * mass;
-    out->placementsTried = tried;
-    *found = true;
-  };
-
+struct Placements {
+  PlannerContext& ctx;
+  const NamoSettings& set;
+  const ManipTarget& target;
+  ManipWorkspace& ws;
+  std::size_t pairs = 0;     // (grasp, push or pull)
+  std::int32_t steps = 0;    // manipStep increments up to maxManipDistance
+  double mass = 1.0;
   std::int32_t tried = 0;
-  // Pass 1: placements clear of the crossing, in order of work.
+
+  [[nodiscard]] Vec2 dir(std::size_t p) const {
+    const Grasp& g = ws.grasps[p / 2];
+    return p % 2 == 0 ? g.heading : -g.heading;
+  }
+  void init(std::size_t grasps) {
+    pairs = 2 * grasps;
+    for (std::size_t p = 0; p < pairs; ++p) {
+      ws.reachedStep[p] = 0;
+      for (std::size_t e = 0; e < target.excludedCount; ++e) {
+        if (dot(dir(p), target.excludedDirections[e]) > 0.9999) ws.reachedStep[p] = -1;  // never alive
+      }
+    }
+    const double stepsF = std::floor(set.maxManipDistance / set.manipStep + 1e-9);
+    steps = stepsF > 30000.0 ? 30000 : static_cast<std::int32_t>(stepsF);
+    mass = ctx.objects[target.object].mass < 1.0 ? 1.0 : ctx.objects[target.object].mass;
+  }
+  void finish(std::size_t p, std::int32_t k, Manipulation& out) const {
+    out.object = target.object;
+    out.grasp = ws.grasps[p / 2];
+    out.delta = dir(p) * (k * set.manipStep);
+    out.work = k * set.manipStep * mass;
+    out.placementsTried = tried;
+  }
+  // Tries placement (p, k): kOk when it opens the way.
+  Status test(std::size_t p, std::int32_t k) {
+    ++tried;
+    const Vec2 delta = dir(p) * (k * set.manipStep);
+    return placementConnects(ctx, target.object, delta, ws.grasps[p / 2].torso + delta, target);
+  }
+  Status firstPass(Manipulation& out);
+  Status secondPass(Manipulation& out);
+};
+
+// Placements clear of the crossing, in order of work; each step of each
+// pair's motion is checked exactly before the next.
+Status Placements::firstPass(Manipulation& out) {
   for (std::int32_t k = 1; k <= steps; ++k) {
     bool any = false;
     for (std::size_t p = 0; p < pairs; ++p) {
       if (ws.reachedStep[p] != k - 1) continue;
-      const Grasp& g = ws.grasps[p / 2];
-      const Vec2 dir = p % 2 == 0 ? g.heading : -g.heading;
       if (!ctx.budget.spend()) return Status::kBudgetExhausted;
-      if (!motionClear(ctx, object, g.torso, dir, (k - 1) * set.manipStep, k * set.manipStep)) continue;
+      if (!motionClear(ctx, set.objectClearance, target.object, ws.grasps[p / 2].torso, dir(p),
+                       (k - 1) * set.manipStep, k * set.manipStep)) {
+        continue;
+      }
       ws.reachedStep[p] = static_cast<std::int16_t>(k);
       any = true;
-      const Vec2 delta = dir * (k * set.manipStep);
-      if (coversCrossing(ctx, object, delta, target)) continue;
-      ++tried;
-      bool ok = false;
-      NAMO_TRY(placementConnects(ctx, object, delta, g.torso + delta, target, &ok));
-      if (ok) {
-        finish(p, k, tried);
+      if (coversCrossing(ctx, target.object, dir(p) * (k * set.manipStep), target)) continue;
+      const Status s = test(p, k);
+      if (s == Status::kOk) {
+        finish(p, k, out);
         return Status::kOk;
       }
+      if (s != Status::kNoSolution) return s;
     }
     if (!any) break;
   }
-  // Pass 2: the placements that still cover the crossing.
+  return Status::kNoSolution;
+}
+
+// The placements that still cover the crossing (they rarely open the way).
+Status Placements::secondPass(Manipulation& out) {
   for (std::int32_t k = 1; k <= steps; ++k) {
     bool any = false;
     for (std::size_t p = 0; p < pairs; ++p) {
       if (ws.reachedStep[p] < k) continue;
       any = true;
-      const Grasp& g = ws.grasps[p / 2];
-      const Vec2 dir = p % 2 == 0 ? g.heading : -g.heading;
-      const Vec2 delta = dir * (k * set.manipStep);
-      if (!coversCrossing(ctx, object, delta, target)) continue;
-      ++tried;
-      bool ok = false;
-      NAMO_TRY(placementConnects(ctx, object, delta, g.torso + delta, target, &ok));
-      if (ok) {
-        finish(p, k, tried);
+      if (!coversCrossing(ctx, target.object, dir(p) * (k * set.manipStep), target)) continue;
+      const Status s = test(p, k);
+      if (s == Status::kOk) {
+        finish(p, k, out);
         return Status::kOk;
       }
+      if (s != Status::kNoSolution) return s;
     }
     if (!any) break;
   }
-  return Status::kOk;
+  return Status::kNoSolution;
+}
+
+// MANIP-SEARCH with the object (and alsoIgnore) out of the grid.
+Status searchOutOfGrid(const ManipTarget& t, const NamoSettings& set, PlannerContext& ctx, Manipulation& out) {
+  // No placement helps unless the target is reachable with the object gone.
+  search::FreePathQuery q;
+  q.start = t.robotCell;
+  q.goal = t.targetCell;
+  NAMO_TRY(connectedFast(ctx, q));
+  GraspBuilder builder{ctx, set, *ctx.manip, t.object, ctx.buffers.labels[t.robotCell]};
+  NAMO_TRY(builder.buildAll());
+  if (builder.count == 0) return Status::kNoSolution;
+  Placements pl{ctx, set, t, *ctx.manip};
+  pl.init(builder.count);
+  const Status first = pl.firstPass(out);
+  if (first != Status::kNoSolution) return first;
+  return pl.secondPass(out);
+}
+
+}  // namespace
+
+Status manipSearch(const ManipTarget& t, const NamoSettings& set, PlannerContext& ctx, Manipulation& out) {
+  out = Manipulation{};
+  const std::int32_t n = ctx.grid->spec().cellCount();
+  if (t.object < 0 || static_cast<std::size_t>(t.object) >= ctx.objectCount || t.robotCell < 0 ||
+      t.robotCell >= n || t.targetCell < 0 || t.targetCell >= n || ctx.manip == nullptr) {
+    return Status::kInvalidArgument;
+  }
+  if (!ctx.objects[t.object].movable) return Status::kNoSolution;
+  for (std::size_t i = 0; i < t.alsoIgnoreCount; ++i) {
+    const std::int32_t o = t.alsoIgnore[i];
+    if (o < 0 || static_cast<std::size_t>(o) >= ctx.objectCount || o == t.object || !ctx.objects[o].movable) {
+      return Status::kInvalidArgument;
+    }
+  }
+  removeFromGrid(ctx, static_cast<std::size_t>(t.object));
+  for (std::size_t i = 0; i < t.alsoIgnoreCount; ++i) removeFromGrid(ctx, static_cast<std::size_t>(t.alsoIgnore[i]));
+  const Status s = searchOutOfGrid(t, set, ctx, out);
+  for (std::size_t i = t.alsoIgnoreCount; i-- > 0;) addToGrid(ctx, static_cast<std::size_t>(t.alsoIgnore[i]));
+  addToGrid(ctx, static_cast<std::size_t>(t.object));
+  return s;
 }
 
 }  // namespace namo::planner

@@ -51,6 +51,7 @@ struct Grasp {
 };
 
 struct ManipTarget {
+  std::int32_t robotCell = -1;        // the robot's free cell (in Acc(r))
   std::int32_t object = -1;
   std::int32_t targetCell = -1;       // a cell of C_j, or the goal cell
   std::uint16_t targetLabel = 0;      // C_j's label (0 when the target is the goal)
@@ -60,8 +61,9 @@ struct ManipTarget {
   // with O_i (no free cell between them): treated as absent in the
   // connectivity tests, so that O_i is moved out of its share of the way and
   // the next level moves them (NAMO-PLAN uses this when the strict test,
-  // alsoIgnore = 0, finds nothing).
-  search::CellMask alsoIgnore = 0;
+  // with none, finds nothing).
+  const std::int32_t* alsoIgnore = nullptr;
+  std::size_t alsoIgnoreCount = 0;
   // Motion directions (unit vectors) already tried for this pair: skipped.
   const Vec2* excludedDirections = nullptr;
   std::size_t excludedCount = 0;
@@ -81,10 +83,11 @@ struct ManipWorkspace {
   std::int16_t reachedStep[2 * limits::kMaxGrasps];  // largest clear step per (grasp, direction)
 };
 
-// found is false when no placement works (a normal outcome). Errors:
-// kBudgetExhausted, kCapacityExceeded (more grasps than kMaxGrasps).
-[[nodiscard]] common::Status manipSearch(PlannerContext& ctx, ManipWorkspace& ws,
-                                         std::int32_t robotCell, const ManipTarget& target,
-                                         bool* found, Manipulation* out);
+// kOk with the least-work manipulation in out; kNoSolution when no
+// placement works (a normal outcome, also for a static object). Errors:
+// kBudgetExhausted, kCapacityExceeded (more grasps than kMaxGrasps),
+// kInvalidArgument. The grid is the same before and after the call.
+[[nodiscard]] common::Status manipSearch(const ManipTarget& target, const NamoSettings& settings,
+                                         PlannerContext& context, Manipulation& out);
 
 }  // namespace namo::planner

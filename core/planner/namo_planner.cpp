@@ -11,34 +11,30 @@ namespace namo::planner {
 using common::Status;
 using geometry::Pose2;
 
-Status prepareWorld(const Scene& scene, const NamoSettings& settings, NamoWorkspaceBase& ws,
-                    PlannerContext* ctx) {
-  NamoFixedState& fx = ws.fixed();
-  *ctx = PlannerContext{};
-  ctx->scene = &scene;
-  ctx->settings = &settings;
-  ctx->grid = &ws.grid();
-  ctx->buffers = ws.buffers();
-  ctx->objects = fx.objects;
-  ctx->offset = fx.offset;
+namespace {
+
+bool robotAndGoalValid(const Scene& scene) {
   const RobotSpec& r = scene.robot;
-  if (!std::isfinite(r.radius) || !(r.radius > 0.0) || !std::isfinite(r.reach) || !(r.reach > 0.0) ||
-      !std::isfinite(r.start.x) || !std::isfinite(r.start.y) || !std::isfinite(r.start.yaw) ||
-      !isFinite(scene.goal) || !std::isfinite(scene.goalTolerance) ||
-      !(scene.goalTolerance >= 0.0) || (scene.goalHasYaw && !std::isfinite(scene.goalYaw))) {
-    return Status::kInvalidArgument;
-  }
-  if (!(settings.manipStep > 0.0) || !std::isfinite(settings.maxManipDistance) ||
-      !(settings.contactSpacing > 0.0) || !(settings.standoffStep > 0.0) || !(settings.cellMargin >= 0.0) ||
-      !(settings.pathSlack >= 0.0) || !(settings.pathSlack < r.radius) || settings.maxDepth < 0 ||
-      static_cast<std::size_t>(settings.maxDepth) > limits::kMaxPlanDepth || settings.maxExpansions < 0 ||
-      !std::isfinite(settings.obstacleWeight) || !(settings.obstacleWeight >= 0.0)) {
-    return Status::kInvalidArgument;
-  }
-  const std::size_t count = scene.objects.size();
-  if (count > search::kMaxMaskObjects) return Status::kCapacityExceeded;
-  ctx->objectCount = count;
-  for (std::size_t i = 0; i < count; ++i) {
+  return std::isfinite(r.radius) && r.radius > 0.0 && std::isfinite(r.reach) && r.reach > 0.0 &&
+         std::isfinite(r.start.x) && std::isfinite(r.start.y) && std::isfinite(r.start.yaw) && isFinite(scene.goal) &&
+         std::isfinite(scene.goalTolerance) && scene.goalTolerance >= 0.0 &&
+         (!scene.goalHasYaw || std::isfinite(scene.goalYaw));
+}
+
+// Entering an obstacle costs at most 100 m of path: costs stay well inside
+// the searches' 26 bits.
+constexpr double kMaxObstacleWeight = 100.0;  // [m]
+
+bool settingsValid(const NamoSettings& s, double radius) {
+  return s.manipStep > 0.0 && std::isfinite(s.maxManipDistance) && s.contactSpacing > 0.0 && s.standoffStep > 0.0 &&
+         s.cellMargin >= 0.0 && s.pathSlack >= 0.0 && s.pathSlack < radius && s.maxDepth >= 0 &&
+         static_cast<std::size_t>(s.maxDepth) <= limits::kMaxPlanDepth && s.maxExpansions >= 0 &&
+         std::isfinite(s.obstacleWeight) && s.obstacleWeight >= 0.0 && s.obstacleWeight <= kMaxObstacleWeight &&
+         std::isfinite(s.cellMargin) && std::isfinite(s.pathSlack) && std::isfinite(s.objectClearance);
+}
+
+Status setUpObjects(const Scene& scene, NamoFixedState& fx) {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& so = scene.objects[i];
     WorldObject& wo = fx.objects[i];
     NAMO_TRY(search::convexHull(so.footprint.data(), so.footprint.size(), wo.hull));
@@ -51,21 +47,42 @@ Status prepareWorld(const Scene& scene, const NamoSettings& settings, NamoWorksp
     wo.zMax = so.zMax;
     fx.offset[i] = Vec2{0.0, 0.0};
   }
+  return Status::kOk;
+}
+
+}  // namespace
+
+Status prepareWorld(const Scene& scene, const NamoSettings& settings, NamoWorkspaceBase& ws, PlannerContext* ctx) {
+  NamoFixedState& fx = ws.fixed();
+  *ctx = PlannerContext{};
+  ctx->scene = &scene;
+  ctx->manip = &fx.manip;
+  ctx->grid = &ws.grid();
+  ctx->buffers = ws.buffers();
+  ctx->buffers.memory.reset();  // the context's copy starts counting searches afresh
+  ctx->objects = fx.objects;
+  ctx->offset = fx.offset;
+  if (!robotAndGoalValid(scene) || !settingsValid(settings, scene.robot.radius)) return Status::kInvalidArgument;
+  ctx->cellInflate = scene.robot.radius + settings.cellMargin;
+  ctx->pathNeed = scene.robot.radius - settings.pathSlack;
+  ctx->attachCells = settings.attachCells;
+  ctx->objectCount = scene.objects.size();
+  NAMO_TRY(setUpObjects(scene, fx));
   search::GridSpec spec;
-  const std::size_t capacity = ctx->buffers.cells < ctx->grid->capacity() ? ctx->buffers.cells
-                                                                           : ctx->grid->capacity();
+  const std::size_t capacity = ctx->buffers.cells < ctx->grid->capacity() ? ctx->buffers.cells : ctx->grid->capacity();
   NAMO_TRY(search::makeGridSpec(scene.bounds, settings.resolution, capacity, &spec));
   NAMO_TRY(ctx->grid->reset(spec));
-  ctx->grid->rasterizeBounds(scene.bounds, ctx->cellInflate());
-  ctx->staticMask = search::kBoundsMask;
-  for (std::size_t i = 0; i < count; ++i) {
-    ctx->grid->rasterizeConvex(ctx->ref(i), ctx->cellInflate(), static_cast<int>(i), true);
-    if (!fx.objects[i].movable) ctx->staticMask |= search::CellMask{1} << i;
+  ctx->grid->rasterizeBounds(scene.bounds, ctx->cellInflate);
+  for (std::size_t i = 0; i < ctx->objectCount; ++i) {
+    if (fx.objects[i].movable) {
+      addToGrid(*ctx, i);
+    } else {
+      ctx->grid->addStatic(ctx->ref(i), ctx->cellInflate);
+    }
   }
   ctx->budget.used = 0;
   ctx->budget.limit = settings.maxExpansions;
-  return search::labelFreeComponents(*ctx->grid, 0, ctx->buffers.labels, ctx->buffers.queue,
-                                     &ctx->componentCount);
+  return relabelAll(*ctx);
 }
 
 namespace {
@@ -76,25 +93,21 @@ class Planner {
       : m_scene(scene), m_set(settings), m_ws(ws), m_fx(ws.fixed()), m_plan(plan) {}
 
   Status setUp();
-  Status solveLevel(std::int32_t depth, Pose2 robot, bool* solved);
+  // kOk when the plan from here is complete, kNoSolution when this branch
+  // fails, or an error.
+  Status solveLevel(std::int32_t depth, Pose2 robot);
   [[nodiscard]] std::int64_t expansions() const { return m_ctx.budget.used; }
-  [[nodiscard]] bool depthLimited() const { return m_ctx.depthLimited; }
 
  private:
-  Status relabel() {
-    return search::labelFreeComponents(*m_ctx.grid, 0, m_ctx.buffers.labels, m_ctx.buffers.queue,
-                                       &m_ctx.componentCount);
-  }
-  void moveObject(std::int32_t o, Vec2 newOffset) {
-    const auto i = static_cast<std::size_t>(o);
-    m_ctx.grid->rasterizeConvex(m_ctx.ref(i), m_ctx.cellInflate(), o, false);
-    m_ctx.offset[i] = newOffset;
-    m_ctx.grid->rasterizeConvex(m_ctx.ref(i), m_ctx.cellInflate(), o, true);
-  }
-  Status appendNavigate(Pose2 from, std::int32_t fromCell, std::int32_t toCell, Vec2 to,
-                        bool toHasYaw, double toYaw);
+  Status moveObject(std::int32_t o, Vec2 newOffset);
+  Status tryPair(std::int32_t depth, Pose2 robot, std::int32_t robotCell, const HeuristicResult& h);
+  Status descend(std::int32_t depth, Pose2 robot, std::int32_t robotCell, const Manipulation& m);
+  void collectCrossedWith(const HeuristicResult& h);
+  Status appendNavigate(Pose2 from, std::int32_t fromCell, std::int32_t toCell, Vec2 to, bool toHasYaw,
+                        double toYaw);
   Status appendManipulate(const Manipulation& m);
   [[nodiscard]] std::int32_t goalSearchCell() const;
+  [[nodiscard]] std::int32_t nearestCellNearGoal(bool freeInAcc, std::uint16_t acc) const;
   [[nodiscard]] bool goalAttach(std::uint16_t acc, std::int32_t* cell, Vec2* end) const;
 
   const Scene& m_scene;
@@ -103,50 +116,36 @@ class Planner {
   NamoFixedState& m_fx;
   Plan& m_plan;
   PlannerContext m_ctx;
+  std::int32_t m_searchGoal = -1;  // the heuristic's goal cell (static only, fixed per plan)
 };
 
-Status Planner::setUp() { return prepareWorld(m_scene, m_set, m_ws, &m_ctx); }
-
-std::int32_t Planner::goalSearchCell() const {
-  const search::GridSpec& s = m_ctx.grid->spec();
-  const std::int32_t c = s.cellOf(m_scene.goal);
-  if (c >= 0 && (m_ctx.grid->mask(c) & m_ctx.staticMask) == 0) return c;
-  // The goal's own cell is blocked for good: any cell within the tolerance.
-  const double tol = m_scene.goalTolerance;
-  const std::int32_t r = static_cast<std::int32_t>(std::ceil(tol / s.resolution)) + 1;
-  const std::int32_t gx = static_cast<std::int32_t>(std::floor((m_scene.goal.x - s.origin.x) / s.resolution));
-  const std::int32_t gy = static_cast<std::int32_t>(std::floor((m_scene.goal.y - s.origin.y) / s.resolution));
-  std::int32_t best = -1;
-  double bestD = 1e300;
-  for (std::int32_t y = gy - r; y <= gy + r; ++y) {
-    for (std::int32_t x = gx - r; x <= gx + r; ++x) {
-      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
-      const std::int32_t cell = y * s.width + x;
-      if ((m_ctx.grid->mask(cell) & m_ctx.staticMask) != 0) continue;
-      const double d = norm(s.centre(cell) - m_scene.goal);
-      if (d <= tol && d < bestD) {
-        bestD = d;
-        best = cell;
-      }
-    }
-  }
-  return best;
+Status Planner::setUp() {
+  NAMO_TRY(prepareWorld(m_scene, m_set, m_ws, &m_ctx));
+  m_searchGoal = goalSearchCell();
+  return Status::kOk;
 }
 
-bool Planner::goalAttach(std::uint16_t acc, std::int32_t* cell, Vec2* end) const {
-  const Vec2 goal = m_scene.goal;
-  if (pointClear(m_ctx, goal, -1, m_ctx.pathNeed())) {
-    const std::int32_t c = attachPoint(m_ctx, goal, acc, 0, nullptr);
-    if (c >= 0) {
-      *cell = c;
-      *end = goal;
-      return true;
-    }
-  }
-  // Goal point itself too close to something: end on a free cell centre
-  // within the tolerance.
+Status Planner::moveObject(std::int32_t o, Vec2 newOffset) {
+  const auto i = static_cast<std::size_t>(o);
+  search::CellRange r = regionCells(m_ctx, i);
+  removeFromGrid(m_ctx, i);
+  m_ctx.offset[i] = newOffset;
+  addToGrid(m_ctx, i);
+  const search::CellRange b = regionCells(m_ctx, i);
+  if (b.i0 < r.i0) r.i0 = b.i0;
+  if (b.j0 < r.j0) r.j0 = b.j0;
+  if (b.i1 > r.i1) r.i1 = b.i1;
+  if (b.j1 > r.j1) r.j1 = b.j1;
+  return relabelAround(m_ctx, r);
+}
+
+// The cell nearest the goal within the tolerance that is not static
+// (freeInAcc false) or free and in Acc(r) (true); ties by cell index; -1.
+std::int32_t Planner::nearestCellNearGoal(bool freeInAcc, std::uint16_t acc) const {
   const search::GridSpec& s = m_ctx.grid->spec();
+  const Vec2 goal = m_scene.goal;
   const double tol = m_scene.goalTolerance;
+  const double within = freeInAcc ? tol - 1e-6 : tol;
   const std::int32_t r = static_cast<std::int32_t>(std::ceil(tol / s.resolution)) + 1;
   const std::int32_t gx = static_cast<std::int32_t>(std::floor((goal.x - s.origin.x) / s.resolution));
   const std::int32_t gy = static_cast<std::int32_t>(std::floor((goal.y - s.origin.y) / s.resolution));
@@ -156,57 +155,78 @@ bool Planner::goalAttach(std::uint16_t acc, std::int32_t* cell, Vec2* end) const
     for (std::int32_t x = gx - r; x <= gx + r; ++x) {
       if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
       const std::int32_t c = y * s.width + x;
-      if (!m_ctx.grid->isFree(c) || m_ctx.buffers.labels[c] != acc) continue;
+      const bool ok = freeInAcc ? (m_ctx.grid->isFree(c) && m_ctx.buffers.labels[c] == acc)
+                                : !m_ctx.grid->isStatic(c);
+      if (!ok) continue;
       const double d = norm(s.centre(c) - goal);
-      if (d <= tol - 1e-6 && d < bestD) {
+      if (d <= within && d < bestD) {
         bestD = d;
         best = c;
       }
     }
   }
+  return best;
+}
+
+std::int32_t Planner::goalSearchCell() const {
+  const std::int32_t c = m_ctx.grid->spec().cellOf(m_scene.goal);
+  if (c >= 0 && !m_ctx.grid->isStatic(c)) return c;
+  // The goal's own cell is blocked for good: any cell within the tolerance.
+  return nearestCellNearGoal(false, 0);
+}
+
+bool Planner::goalAttach(std::uint16_t acc, std::int32_t* cell, Vec2* end) const {
+  const Vec2 goal = m_scene.goal;
+  if (pointClear(m_ctx, goal, -1, m_ctx.pathNeed)) {
+    const std::int32_t c = attachPoint(m_ctx, goal, acc);
+    if (c >= 0) {
+      *cell = c;
+      *end = goal;
+      return true;
+    }
+  }
+  // Goal point itself too close to something: end on a free cell centre
+  // within the tolerance.
+  const std::int32_t best = nearestCellNearGoal(true, acc);
   if (best < 0) return false;
   *cell = best;
-  *end = s.centre(best);
+  *end = m_ctx.grid->spec().centre(best);
   return true;
 }
 
-Status Planner::appendNavigate(Pose2 from, std::int32_t fromCell, std::int32_t toCell, Vec2 to,
-                               bool toHasYaw, double toYaw) {
+Status Planner::appendNavigate(Pose2 from, std::int32_t fromCell, std::int32_t toCell, Vec2 to, bool toHasYaw,
+                               double toYaw) {
   search::FreePathQuery q;
   q.start = fromCell;
   q.goal = toCell;
   search::FreePathResult res;
-  NAMO_TRY(search::findFreePath(*m_ctx.grid, q, m_ctx.buffers.states, m_ctx.budget, m_ctx.buffers.path,
-                                m_ctx.buffers.cells, &res));
-  if (!res.found) return Status::kInternal;  // both ends were attached to one component
+  const Status found = search::findFreePath(q, *m_ctx.grid, m_ctx.buffers.memory, m_ctx.budget, true, res);
+  if (found == Status::kNoSolution) return Status::kInternal;  // both ends were attached to one component
+  NAMO_TRY(found);
   const search::GridSpec& s = m_ctx.grid->spec();
-  const std::int32_t* cells = m_ctx.buffers.path;
   const auto last = static_cast<std::int32_t>(res.pathLength) + 1;
   auto point = [&](std::int32_t k) {
     if (k == 0) return from.position();
     if (k == last) return to;
-    return s.centre(cells[k - 1]);
+    return s.centre(res.path[k - 1]);
   };
   PlanStep step;
   step.type = StepType::kNavigate;
   step.firstPose = static_cast<std::uint32_t>(m_plan.poses.size());
   NAMO_TRY(m_plan.poses.pushBack(from));
-  const double need = m_ctx.pathNeed();
   double yaw = from.yaw;
   std::int32_t i = 0;
   while (i < last) {
     // Greedy string pulling: extend the segment while it stays exactly clear.
     std::int32_t best = i + 1;
     for (std::int32_t j = i + 2; j <= last; ++j) {
-      if (!segmentClear(m_ctx, point(i), point(j), -1, need)) break;
+      if (!segmentClear(m_ctx, point(i), point(j), -1, m_ctx.pathNeed)) break;
       best = j;
     }
-    const Vec2 a = point(i);
-    const Vec2 b = point(best);
-    const Vec2 d = b - a;
+    const Vec2 d = point(best) - point(i);
     if (dot(d, d) > 1e-18) yaw = common::datan2(d.y, d.x);
     const double poseYaw = (best == last && toHasYaw) ? toYaw : yaw;
-    NAMO_TRY(m_plan.poses.pushBack(Pose2{b.x, b.y, poseYaw}));
+    NAMO_TRY(m_plan.poses.pushBack(Pose2{point(best).x, point(best).y, poseYaw}));
     i = best;
   }
   step.poseCount = static_cast<std::uint32_t>(m_plan.poses.size()) - step.firstPose;
@@ -229,84 +249,114 @@ Status Planner::appendManipulate(const Manipulation& m) {
   return m_plan.steps.pushBack(step);
 }
 
-Status Planner::solveLevel(std::int32_t depth, Pose2 robot, bool* solved) {
-  *solved = false;
-  NAMO_TRY(relabel());
-  const std::int32_t robotCell = attachPoint(m_ctx, robot.position(), 0, 0, nullptr);
-  if (robotCell < 0) return Status::kOk;
-  const std::uint16_t acc = m_ctx.buffers.labels[robotCell];
+// The movable objects other than O_i whose regions cover the crossing.
+void Planner::collectCrossedWith(const HeuristicResult& h) {
+  common::FixedVector<std::int32_t, limits::kMaxObjects>& out = m_fx.crossedWith;
+  out.clear();
+  auto add = [&](std::int32_t o) {
+    if (o == h.object || !m_ctx.objects[o].movable) return;
+    for (std::int32_t e : out) {
+      if (e == o) return;
+    }
+    (void)out.pushBack(o);  // at most objectCount entries
+  };
+  const search::GridSpec& s = m_ctx.grid->spec();
+  for (std::int32_t c : h.crossing) {
+    const std::int32_t sole = m_ctx.grid->soleMovable(c);
+    if (sole >= 0) {
+      add(sole);
+      continue;
+    }
+    if (m_ctx.grid->movableCount(c) == 0) continue;
+    const Vec2 p = s.centre(c);
+    for (std::size_t i = 0; i < m_ctx.objectCount; ++i) {
+      if (!search::aabbOverlap({p, p}, m_ctx.box(i), m_ctx.cellInflate)) continue;
+      if (search::coversCell(s, m_ctx.ref(i), m_ctx.cellInflate, c)) add(static_cast<std::int32_t>(i));
+    }
+  }
+}
+
+Status Planner::descend(std::int32_t depth, Pose2 robot, std::int32_t robotCell, const Manipulation& m) {
+  const std::size_t stepMark = m_plan.steps.size();
+  const std::size_t poseMark = m_plan.poses.size();
+  NAMO_TRY(appendNavigate(robot, robotCell, m.grasp.attachCell, m.grasp.torso, true, m.grasp.yaw));
+  NAMO_TRY(appendManipulate(m));
+  const Vec2 old = m_ctx.offset[m.object];
+  NAMO_TRY(moveObject(m.object, old + m.delta));
+  const Vec2 end = m.grasp.torso + m.delta;
+  const Status sub = solveLevel(depth + 1, Pose2{end.x, end.y, m.grasp.yaw});
+  if (sub != Status::kNoSolution) return sub;
+  NAMO_TRY(moveObject(m.object, old));
+  NAMO_TRY(m_plan.steps.resize(stepMark));
+  NAMO_TRY(m_plan.poses.resize(poseMark));
+  return Status::kNoSolution;
+}
+
+// Up to placementsPerPair placements of (O_i, C_j), each in a direction not
+// tried before, each followed by the search below it.
+Status Planner::tryPair(std::int32_t depth, Pose2 robot, std::int32_t robotCell, const HeuristicResult& h) {
+  std::int32_t alternatives = m_set.placementsPerPair;
+  if (alternatives < 1) alternatives = 1;
+  if (alternatives > kMaxPlacementsPerPair) alternatives = kMaxPlacementsPerPair;
+  Vec2 tried[kMaxPlacementsPerPair];
+  std::size_t triedCount = 0;
+  for (std::int32_t alt = 0; alt < alternatives; ++alt) {
+    ManipTarget target;
+    target.robotCell = robotCell;
+    target.object = h.object;
+    target.targetCell = h.entryCell;
+    // Labels may have been renumbered by the tries before: C_j by its cell.
+    target.targetLabel = h.component == kGoalComponent ? 0 : m_ctx.buffers.labels[h.entryCell];
+    target.crossing = h.crossing.data();
+    target.crossingCount = h.crossing.size();
+    target.excludedDirections = tried;
+    target.excludedCount = triedCount;
+    Manipulation m;
+    Status s = manipSearch(target, m_set, m_ctx, m);
+    if (s == Status::kNoSolution) {
+      // The crossing may run through several objects with no free cell
+      // between them: then O_i alone never connects C_j. Move it out of
+      // its share of the way, the others counted as absent.
+      collectCrossedWith(h);
+      if (m_fx.crossedWith.empty()) return Status::kNoSolution;
+      target.alsoIgnore = m_fx.crossedWith.data();
+      target.alsoIgnoreCount = m_fx.crossedWith.size();
+      s = manipSearch(target, m_set, m_ctx, m);
+    }
+    NAMO_TRY(s);  // kNoSolution ends the pair too
+    const Status sub = descend(depth, robot, robotCell, m);
+    if (sub != Status::kNoSolution) return sub;
+    tried[triedCount++] = m.delta * (1.0 / norm(m.delta));
+  }
+  return Status::kNoSolution;
+}
+
+Status Planner::solveLevel(std::int32_t depth, Pose2 robot) {
+  const std::int32_t robotCell = attachPoint(m_ctx, robot.position(), 0);
+  if (robotCell < 0) return Status::kNoSolution;
   {
     std::int32_t goalCell = -1;
     Vec2 goalEnd;
-    if (goalAttach(acc, &goalCell, &goalEnd)) {
-      NAMO_TRY(appendNavigate(robot, robotCell, goalCell, goalEnd, m_scene.goalHasYaw, m_scene.goalYaw));
-      *solved = true;
-      return Status::kOk;
+    if (goalAttach(m_ctx.buffers.labels[robotCell], &goalCell, &goalEnd)) {
+      return appendNavigate(robot, robotCell, goalCell, goalEnd, m_scene.goalHasYaw, m_scene.goalYaw);
     }
   }
   if (depth >= m_set.maxDepth) {
     m_ctx.depthLimited = true;
-    return Status::kOk;
+    return Status::kNoSolution;
   }
-  const std::int32_t searchGoal = goalSearchCell();
-  if (searchGoal < 0) return Status::kOk;
+  if (m_searchGoal < 0) return Status::kNoSolution;
   AvoidList& avoid = m_fx.avoid[depth];
   avoid.clear();
-  std::int32_t alternatives = m_set.placementsPerPair;
-  if (alternatives < 1) alternatives = 1;
-  if (alternatives > kMaxPlacementsPerPair) alternatives = kMaxPlacementsPerPair;
   for (;;) {
     // Per level: the recursion below overwrites the other levels' answers.
     HeuristicResult& h = m_fx.heuristic[depth];
-    NAMO_TRY(findFirstObstacle(m_ctx, robotCell, searchGoal, acc, avoid, &h));
-    if (!h.found || h.direct || h.object < 0) return Status::kOk;
-    const AvoidEntry entry{h.object, h.component};
-    Vec2 tried[kMaxPlacementsPerPair];
-    std::size_t triedCount = 0;
-    for (std::int32_t alt = 0; alt < alternatives; ++alt) {
-      ManipTarget target;
-      target.object = h.object;
-      target.targetCell = h.entryCell;
-      target.targetLabel = h.component == kGoalComponent ? 0 : static_cast<std::uint16_t>(h.component);
-      target.crossing = h.crossing.data();
-      target.crossingCount = h.crossing.size();
-      target.excludedDirections = tried;
-      target.excludedCount = triedCount;
-      Manipulation m;
-      bool found = false;
-      NAMO_TRY(manipSearch(m_ctx, m_fx.manip, robotCell, target, &found, &m));
-      if (!found) {
-        // The crossing may run through several objects with no free cell
-        // between them: then O_i alone never connects C_j. Move it out of
-        // its share of the way, the others counted as absent.
-        search::CellMask others = 0;
-        for (std::int32_t c : h.crossing) others |= m_ctx.grid->mask(c);
-        others &= ~m_ctx.staticMask & ~(search::CellMask{1} << h.object);
-        if (others == 0) break;
-        target.alsoIgnore = others;
-        NAMO_TRY(manipSearch(m_ctx, m_fx.manip, robotCell, target, &found, &m));
-        if (!found) break;
-      }
-      const std::size_t stepMark = m_plan.steps.size();
-      const std::size_t poseMark = m_plan.poses.size();
-      NAMO_TRY(appendNavigate(robot, robotCell, m.grasp.attachCell, m.grasp.torso, true, m.grasp.yaw));
-      NAMO_TRY(appendManipulate(m));
-      const Vec2 old = m_ctx.offset[m.object];
-      moveObject(m.object, old + m.delta);
-      const Vec2 end = m.grasp.torso + m.delta;
-      bool sub = false;
-      NAMO_TRY(solveLevel(depth + 1, Pose2{end.x, end.y, m.grasp.yaw}, &sub));
-      if (sub) {
-        *solved = true;
-        return Status::kOk;
-      }
-      moveObject(m.object, old);
-      NAMO_TRY(m_plan.steps.resize(stepMark));
-      NAMO_TRY(m_plan.poses.resize(poseMark));
-      NAMO_TRY(relabel());
-      tried[triedCount++] = m.delta * (1.0 / norm(m.delta));
-    }
-    NAMO_TRY(avoid.pushBack(entry));
+    const HeuristicQuery q{robotCell, m_searchGoal, m_ctx.buffers.labels[robotCell], &avoid};
+    NAMO_TRY(findFirstObstacle(q, m_set, m_ctx, h));  // kNoSolution: no pair left
+    if (h.direct || h.object < 0) return Status::kNoSolution;
+    const Status s = tryPair(depth, robot, robotCell, h);
+    if (s != Status::kNoSolution) return s;
+    NAMO_TRY(avoid.pushBack({h.object, h.component == kGoalComponent ? -1 : h.entryCell}));
   }
 }
 
@@ -324,31 +374,18 @@ double resolutionToFit(const geometry::Box2& bounds, double resolution, std::siz
 }
 
 Status planNamo(const Scene& scene, const NamoSettings& settings, NamoWorkspaceBase& workspace, Plan& plan) {
-  plan.status = PlanStatus::kError;
-  plan.error = Status::kOk;
   plan.steps.clear();
   plan.poses.clear();
   plan.stats = PlanStats{};
   Planner planner(scene, settings, workspace, plan);
   Status status = planner.setUp();
-  bool solved = false;
-  if (status == Status::kOk) {
-    status = planner.solveLevel(0, scene.robot.start, &solved);
-  }
+  if (status == Status::kOk) status = planner.solveLevel(0, scene.robot.start);
   plan.stats.expansions = planner.expansions();
   if (status != Status::kOk) {
-    plan.status = PlanStatus::kError;
-    plan.error = status;
-    plan.steps.clear();
-    plan.poses.clear();
-    return status;
-  }
-  if (!solved) {
     plan.steps.clear();
     plan.poses.clear();
   }
-  plan.status = solved ? PlanStatus::kSolved : PlanStatus::kNoPlan;
-  return Status::kOk;
+  return status;
 }
 
 }  // namespace namo::planner

@@ -14,8 +14,8 @@
 //
 // Settings: NamoSettings. Workspace: NamoWorkspace<kCells> (the grid
 // capacity is a template parameter; the algorithm runs on the capacity-free
-// NamoWorkspaceBase). Result: the Plan (status solved / no_plan, or error
-// with kBudgetExhausted, kCapacityExceeded, kInvalidArgument, kDegenerate).
+// NamoWorkspaceBase). Result: the Plan; the returned Status says what it
+// holds (kOk solved, kNoSolution no plan, or an error).
 // Never allocates; every loop is bounded by the grid, the capacities, the
 // depth limit and the expansion budget.
 #pragma once
@@ -41,6 +41,9 @@ struct NamoFixedState {
   Vec2 offset[limits::kMaxObjects];
   AvoidList avoid[limits::kMaxPlanDepth + 1];
   HeuristicResult heuristic[limits::kMaxPlanDepth + 1];  // P's answer per level
+  // Objects the heuristic path crosses together with O_i (MANIP-SEARCH's
+  // alsoIgnore), rebuilt for each try.
+  common::FixedVector<std::int32_t, limits::kMaxObjects> crossedWith;
   ManipWorkspace manip;
 };
 
@@ -65,50 +68,57 @@ class NamoWorkspaceBase {
   NamoFixedState m_fixed;
 };
 
-template <std::size_t kCells>
+// kCells grid cells; per cell 4 B of grid, 2 B each of component label,
+// first obstacle and goal distance, and two search states of 4 B (plus a
+// 2 B stamp each when kStamps: searches then never clear their states, which
+// the host's large grids need; small grids clear instead and save 4 B a
+// cell). kHeapEntries open-list entries of 12 B; at least a third of kCells,
+// since the heap's storage is also the floods' queue (one slot a cell).
+// Results do not depend on kStamps, nor on kHeapEntries while it suffices
+// (kCapacityExceeded otherwise).
+template <std::size_t kCells, std::size_t kHeapEntries = kCells, bool kStamps = true>
 class NamoWorkspace : public NamoWorkspaceBase {
+  static_assert(kCells > 0 && kCells <= 0x3FFFFFFF, "cells are 31-bit state ids / 2");
+  static_assert(3 * kHeapEntries >= kCells, "the heap's storage doubles as a one-slot-a-cell queue");
+
  public:
   static constexpr std::size_t kCellCapacity = kCells;
+  static constexpr std::size_t kHeapCapacity = kHeapEntries;
   NamoWorkspace() : NamoWorkspaceBase(m_grid, makeBuffers()) {}
 
  private:
   CellBuffers makeBuffers() {
     CellBuffers b;
     b.labels = m_labels;
-    b.queue = m_queue;
-    b.path = m_path;
     b.firstObject = m_first;
-    b.marks = m_marks;
+    b.goalDistance = m_goalDistance;
     b.cells = kCells;
-    b.states.g = m_g;
-    b.states.f = m_f;
-    b.states.parent = m_parent;
-    b.states.heap = m_heap;
-    b.states.pos = m_pos;
-    b.states.capacity = 2 * kCells;
+    b.memory.words = m_words;
+    b.memory.stamps = kStamps ? m_stamps : nullptr;
+    b.memory.stateCapacity = 2 * kCells;
+    b.memory.heap = m_heap;
+    b.memory.heapCapacity = kHeapEntries;
     return b;
   }
   search::OccupancyGrid<kCells> m_grid;
   std::uint16_t m_labels[kCells] = {};
-  std::int32_t m_queue[kCells] = {};
-  std::int32_t m_path[kCells] = {};
-  std::uint8_t m_first[kCells] = {};
-  std::uint8_t m_marks[kCells] = {};
-  std::int32_t m_g[2 * kCells] = {};
-  std::int32_t m_f[2 * kCells] = {};
-  std::int32_t m_parent[2 * kCells] = {};
-  std::int32_t m_heap[2 * kCells] = {};
-  std::int32_t m_pos[2 * kCells] = {};
+  std::uint16_t m_first[kCells] = {};
+  std::uint16_t m_goalDistance[kCells] = {};
+  std::uint32_t m_words[2 * kCells] = {};
+  std::uint16_t m_stamps[kStamps ? 2 * kCells : 1] = {};
+  std::int32_t m_heap[3 * kHeapEntries] = {};
 };
 
-// 25 m^2 and 100 m^2 at 5 cm (limits::kGridCells25, kGridCells100).
+// 25 m^2, 100 m^2 and 400 m^2 at 5 cm (limits::kGridCells25, 100, 400).
 using NamoWorkspace25 = NamoWorkspace<limits::kGridCells25>;
 using NamoWorkspace100 = NamoWorkspace<limits::kGridCells100>;
+using NamoWorkspace400 = NamoWorkspace<limits::kGridCells400>;
 
 // Sets up the planner's world for scene in workspace (hulls, grid, free
 // components) without planning: what planNamo does first, exposed for the
 // tests and tools that exercise P or MANIP-SEARCH on their own. ctx points
-// into workspace and scene, which must outlive it.
+// into workspace and scene, which must outlive it. goalDistance is left
+// unset (planNamo computes it for its goal cell).
 [[nodiscard]] common::Status prepareWorld(const Scene& scene, const NamoSettings& settings,
                                           NamoWorkspaceBase& workspace, PlannerContext* ctx);
 
@@ -117,10 +127,11 @@ using NamoWorkspace100 = NamoWorkspace<limits::kGridCells100>;
 // than their workspace preset instead of refusing them.
 [[nodiscard]] double resolutionToFit(const geometry::Box2& bounds, double resolution, std::size_t cells);
 
-// Plans for scene into plan (cleared first). The return value is kOk when
-// plan holds an answer (solved or no_plan); otherwise it is the error that
-// plan.error also holds (plan.status == kError). plan.stats.expansions is
-// filled; plan.stats.planTimeUs is left to the caller, who owns the clock.
+// Plans for scene into plan (cleared first): kOk with the plan's steps,
+// kNoSolution when the search finished without a plan (no steps), or the
+// error (kBudgetExhausted, kCapacityExceeded, kInvalidArgument, kDegenerate;
+// no steps). plan.stats.expansions is filled either way;
+// plan.stats.planTimeUs is left to the caller, who owns the clock.
 [[nodiscard]] common::Status planNamo(const Scene& scene, const NamoSettings& settings,
                                       NamoWorkspaceBase& workspace, Plan& plan);
 

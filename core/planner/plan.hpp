@@ -1,6 +1,9 @@
 // The planner's output: alternating navigate and manipulate steps
 // (../shared/spec/scene-plan.md). Poses of all steps share one pool so the
-// plan's size does not scale with steps x longest path.
+// plan's size does not scale with steps x longest path. Whether there is a
+// plan at all is planNamo's returned Status (kOk solved, kNoSolution none,
+// else the error), never a field here; a plan file records it as its
+// "status" (port/host/plan_io.hpp).
 #pragma once
 
 #include <cstdint>
@@ -11,12 +14,6 @@
 #include "core/geometry/vec2.hpp"
 
 namespace namo::planner {
-
-enum class PlanStatus : std::uint8_t {
-  kSolved = 0,
-  kNoPlan = 1,  // the search finished: no plan in the action space
-  kError = 2,   // see Plan::error (e.g. kBudgetExhausted, kCapacityExceeded)
-};
 
 enum class StepType : std::uint8_t { kNavigate = 0, kManipulate = 1 };
 
@@ -42,8 +39,6 @@ struct PlanStats {
 };
 
 struct Plan {
-  PlanStatus status = PlanStatus::kError;
-  common::Status error = common::Status::kOk;  // when status == kError
   common::FixedVector<PlanStep, limits::kMaxPlanSteps> steps;
   common::FixedVector<geometry::Pose2, limits::kMaxPlanPoses> poses;  // T_world_torso
   PlanStats stats;

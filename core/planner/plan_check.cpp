@@ -212,7 +212,6 @@ struct Checker {
   }
 
   bool run() {
-    if (plan.status != PlanStatus::kSolved) return true;
     const auto n = static_cast<std::int32_t>(scene.objects.size());
     for (std::int32_t i = 0; i < n; ++i) {
       const auto& fp = scene.objects[static_cast<std::size_t>(i)].footprint;

@@ -97,9 +97,9 @@ struct PlanCheckWorkspace {
   common::FixedVector<geometry::Vec2, 2 * limits::kMaxFootprintVertices + 2> clipB;
 };
 
-// The first broken rule, in namo_check.py's order, or a valid result. Plans
-// whose status is not kSolved are valid (nothing to check). The scene must
-// have passed checkScene (its footprints have hulls).
+// The first broken rule, in namo_check.py's order, or a valid result, for a
+// plan that claims to solve the scene (a plan without steps is kNoSteps).
+// The scene must have passed checkScene (its footprints have hulls).
 [[nodiscard]] PlanCheckResult checkPlan(const Scene& scene, const Plan& plan, PlanCheckWorkspace& workspace,
                                         const PlanCheckSettings& settings = {});
 

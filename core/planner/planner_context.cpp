@@ -2,11 +2,11 @@
 
 #include <cmath>
 
+#include "core/search/components.hpp"
+
 namespace namo::planner {
 
 namespace {
-
-search::Aabb shifted(const search::Aabb& b, Vec2 d) { return {b.min + d, b.max + d}; }
 
 bool insideBounds(const PlannerContext& ctx, Vec2 p, double need) {
   const geometry::Box2& b = ctx.scene->bounds;
@@ -21,7 +21,7 @@ bool pointClear(const PlannerContext& ctx, Vec2 p, int skip, double need) {
   const search::Aabb pb{p, p};
   for (std::size_t i = 0; i < ctx.objectCount; ++i) {
     if (static_cast<int>(i) == skip) continue;
-    if (!search::aabbOverlap(pb, shifted(ctx.objects[i].box, ctx.offset[i]), need)) continue;
+    if (!search::aabbOverlap(pb, ctx.box(i), need)) continue;
     if (search::distanceToConvex(ctx.ref(i), p) < need) return false;
   }
   return true;
@@ -34,19 +34,18 @@ bool segmentClear(const PlannerContext& ctx, Vec2 a, Vec2 b, int skip, double ne
                         {a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y}};
   for (std::size_t i = 0; i < ctx.objectCount; ++i) {
     if (static_cast<int>(i) == skip) continue;
-    if (!search::aabbOverlap(sb, shifted(ctx.objects[i].box, ctx.offset[i]), need)) continue;
+    if (!search::aabbOverlap(sb, ctx.box(i), need)) continue;
     if (search::segmentDistanceToConvex(ctx.ref(i), a, b) < need) return false;
   }
   return true;
 }
 
-std::int32_t attachPoint(const PlannerContext& ctx, Vec2 p, std::uint16_t requiredLabel,
-                         search::CellMask ignore, const search::ExtraObstacle* extra) {
+std::int32_t attachPoint(const PlannerContext& ctx, Vec2 p, std::uint16_t requiredLabel) {
   constexpr std::int32_t kMaxRadius = 7;
   constexpr std::int32_t kMaxCandidates = (2 * kMaxRadius + 1) * (2 * kMaxRadius + 1);
   const search::GridSpec& s = ctx.grid->spec();
   if (!isFinite(p)) return -1;
-  std::int32_t radius = ctx.settings->attachCells;
+  std::int32_t radius = ctx.attachCells;
   if (radius < 0) radius = 0;
   if (radius > kMaxRadius) radius = kMaxRadius;
   const double fx = std::floor((p.x - s.origin.x) / s.resolution);
@@ -64,8 +63,7 @@ std::int32_t attachPoint(const PlannerContext& ctx, Vec2 p, std::uint16_t requir
     for (std::int32_t x = cx - radius; x <= cx + radius; ++x) {
       if (x < 0 || x >= s.width) continue;
       const std::int32_t c = y * s.width + x;
-      if (!ctx.grid->isFree(c, ignore)) continue;
-      if (extra != nullptr && extra->covers(s, c)) continue;
+      if (!ctx.grid->isFree(c)) continue;
       if (requiredLabel != 0 && ctx.buffers.labels[c] != requiredLabel) continue;
       const Vec2 d = s.centre(c) - p;
       const double d2 = dot(d, d);
@@ -81,9 +79,49 @@ std::int32_t attachPoint(const PlannerContext& ctx, Vec2 p, std::uint16_t requir
     }
   }
   for (std::int32_t k = 0; k < count; ++k) {
-    if (segmentClear(ctx, p, s.centre(cells[k]), -1, ctx.pathNeed())) return cells[k];
+    if (segmentClear(ctx, p, s.centre(cells[k]), -1, ctx.pathNeed)) return cells[k];
   }
   return -1;
+}
+
+void addToGrid(PlannerContext& ctx, std::size_t i) {
+  ctx.grid->addMovable(ctx.ref(i), ctx.cellInflate, static_cast<std::int32_t>(i));
+}
+
+void removeFromGrid(PlannerContext& ctx, std::size_t i) {
+  ctx.grid->removeMovable(ctx.ref(i), ctx.cellInflate, static_cast<std::int32_t>(i));
+}
+
+search::CellRange regionCells(const PlannerContext& ctx, std::size_t i) {
+  const double grow = ctx.cellInflate + ctx.grid->spec().resolution;
+  return search::cellRange(ctx.grid->spec(), ctx.box(i), grow);
+}
+
+std::int32_t lowestCover(const PlannerContext& ctx, std::int32_t cell) {
+  const std::int32_t sole = ctx.grid->soleMovable(cell);
+  if (sole >= 0 || ctx.grid->movableCount(cell) == 0) return sole;
+  const search::GridSpec& s = ctx.grid->spec();
+  const Vec2 c = s.centre(cell);
+  const search::Aabb pb{c, c};
+  for (std::size_t i = 0; i < ctx.objectCount; ++i) {
+    if (!ctx.objects[i].movable || !search::aabbOverlap(pb, ctx.box(i), ctx.cellInflate)) continue;
+    if (search::coversCell(s, ctx.ref(i), ctx.cellInflate, cell)) return static_cast<std::int32_t>(i);
+  }
+  return -1;
+}
+
+common::Status relabelAround(PlannerContext& ctx, const search::CellRange& range) {
+  const common::Status s =
+      search::relabelRegion(*ctx.grid, range, ctx.buffers.memory, ctx.buffers.labels, &ctx.nextLabel);
+  if (s != common::Status::kCapacityExceeded) return s;
+  return relabelAll(ctx);
+}
+
+common::Status relabelAll(PlannerContext& ctx) {
+  std::uint16_t count = 0;
+  NAMO_TRY(search::labelFreeComponents(*ctx.grid, ctx.buffers.memory, ctx.buffers.labels, &count));
+  ctx.nextLabel = static_cast<std::uint32_t>(count) + 1;
+  return common::Status::kOk;
 }
 
 }  // namespace namo::planner

@@ -34,34 +34,36 @@ struct WorldObject {
 
 // Cell-indexed buffers (capacity-free pointers into the workspace).
 struct CellBuffers {
-  std::uint16_t* labels = nullptr;       // free-space component per cell
-  std::int32_t* queue = nullptr;         // BFS queue
-  std::int32_t* path = nullptr;          // grid path of the last search
-  std::uint8_t* firstObject = nullptr;   // heuristic: first obstacle entered (stage 0)
-  std::uint8_t* marks = nullptr;         // connectivity floods: side of each cell
-  std::size_t cells = 0;                 // capacity of each array above
-  search::SearchArrays states;           // 2 states per cell (layered heuristic)
+  std::uint16_t* labels = nullptr;        // free-space component per cell
+  std::uint16_t* firstObject = nullptr;   // heuristic: first obstacle entered (stage 0)
+  std::uint16_t* goalDistance = nullptr;  // static distance field to the goal (the heuristic's estimate)
+  std::size_t cells = 0;                  // capacity of each array above
+  search::SearchMemory memory;            // 2 states per cell (layered heuristic)
 };
+
+struct ManipWorkspace;
 
 struct PlannerContext {
   const Scene* scene = nullptr;
-  const NamoSettings* settings = nullptr;
+  ManipWorkspace* manip = nullptr;  // MANIP-SEARCH's grasps
   search::OccupancyGridBase* grid = nullptr;
   CellBuffers buffers;
   std::size_t objectCount = 0;
   WorldObject* objects = nullptr;  // [objectCount]
   Vec2* offset = nullptr;          // [objectCount], current translation
-  search::CellMask staticMask = 0; // bounds and static objects
-  std::uint16_t componentCount = 0;
+  std::uint32_t nextLabel = 1;     // next fresh component label (labels are identities only)
   search::Budget budget;
   bool depthLimited = false;       // some branch stopped at maxDepth
+  double cellInflate = 0.0;        // radius + cellMargin: C-space growth of the grid [m]
+  double pathNeed = 0.0;           // radius - pathSlack: exact clearance of paths [m]
+  std::int32_t attachCells = 0;    // NamoSettings::attachCells
 
   [[nodiscard]] search::ConvexRef ref(std::size_t i) const {
     return {objects[i].hull.data(), objects[i].hull.size(), offset[i]};
   }
-  [[nodiscard]] double radius() const { return scene->robot.radius; }
-  [[nodiscard]] double cellInflate() const { return scene->robot.radius + settings->cellMargin; }
-  [[nodiscard]] double pathNeed() const { return scene->robot.radius - settings->pathSlack; }
+  [[nodiscard]] search::Aabb box(std::size_t i) const {
+    return {objects[i].box.min + offset[i], objects[i].box.max + offset[i]};
+  }
 };
 
 // Exact clearance tests against the current world (objects at their
@@ -69,11 +71,27 @@ struct PlannerContext {
 [[nodiscard]] bool pointClear(const PlannerContext& ctx, Vec2 p, int skip, double need);
 [[nodiscard]] bool segmentClear(const PlannerContext& ctx, Vec2 a, Vec2 b, int skip, double need);
 
-// A free cell near p (within settings.attachCells) whose centre p reaches
-// by an exactly clear segment, nearest first (ties by cell index); -1 when
-// none. requiredLabel != 0 restricts to that component; ignore and extra
-// modify which cells are free (see search::FreePathQuery).
-[[nodiscard]] std::int32_t attachPoint(const PlannerContext& ctx, Vec2 p, std::uint16_t requiredLabel,
-                                       search::CellMask ignore, const search::ExtraObstacle* extra);
+// A free cell near p (within attachCells) whose centre p reaches by an
+// exactly clear segment, nearest first (ties by cell index); -1 when none.
+// requiredLabel != 0 restricts to that component.
+[[nodiscard]] std::int32_t attachPoint(const PlannerContext& ctx, Vec2 p, std::uint16_t requiredLabel);
+
+// Adds (removes) movable object i's C-space region at its current offset
+// to (from) the grid; labels are left as they are.
+void addToGrid(PlannerContext& ctx, std::size_t i);
+void removeFromGrid(PlannerContext& ctx, std::size_t i);
+
+// Cells whose free state may change when object i's region is added or
+// removed at its current offset, grown by one cell (their neighbours).
+[[nodiscard]] search::CellRange regionCells(const PlannerContext& ctx, std::size_t i);
+
+// The lowest-index movable object whose region covers the cell, or -1.
+[[nodiscard]] std::int32_t lowestCover(const PlannerContext& ctx, std::int32_t cell);
+
+// Relabels the free components that meet `range` after the grid changed
+// inside it (cells outside keep their labels); falls back to a full
+// relabelling when the label space runs out.
+[[nodiscard]] common::Status relabelAround(PlannerContext& ctx, const search::CellRange& range);
+[[nodiscard]] common::Status relabelAll(PlannerContext& ctx);
 
 }  // namespace namo::planner

@@ -6,41 +6,71 @@ namespace namo::search {
 
 using common::Status;
 
-Status labelFreeComponents(const OccupancyGridBase& grid, CellMask ignore, std::uint16_t* labels,
-                           std::int32_t* queue, std::uint16_t* componentCount) {
+namespace {
+
+// Gives `label` to every free cell 8-connected to seed whose label is below
+// firstFresh (stale) or none.
+void floodRelabel(const OccupancyGridBase& grid, std::int32_t seed, std::uint16_t label, std::uint32_t firstFresh,
+                  std::uint16_t* labels, std::int32_t* queue) {
   const GridSpec& s = grid.spec();
-  const std::int32_t n = s.cellCount();
-  const std::int32_t w = s.width;
-  const std::int32_t h = s.height;
+  const Move* moves = kingMoves();
+  std::int32_t head = 0;
+  std::int32_t tail = 0;
+  queue[tail++] = seed;
+  labels[seed] = label;
+  while (head < tail) {
+    const std::int32_t c = queue[head++];
+    const std::int32_t cx = c % s.width;
+    const std::int32_t cy = c / s.width;
+    for (std::int32_t k = 0; k < 8; ++k) {
+      const std::int32_t x = cx + moves[k].dx;
+      const std::int32_t y = cy + moves[k].dy;
+      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
+      const std::int32_t nb = y * s.width + x;
+      if ((labels[nb] != kNoComponent && labels[nb] >= firstFresh) || !grid.isFree(nb)) continue;
+      labels[nb] = label;
+      queue[tail++] = nb;
+    }
+  }
+}
+
+}  // namespace
+
+Status labelFreeComponents(const OccupancyGridBase& grid, SearchMemory& memory, std::uint16_t* labels,
+                           std::uint16_t* componentCount) {
+  const std::int32_t n = grid.spec().cellCount();
+  if (memory.scratchSlots() < static_cast<std::size_t>(n)) return Status::kCapacityExceeded;
   for (std::int32_t i = 0; i < n; ++i) labels[i] = kNoComponent;
   std::uint32_t next = 1;
   for (std::int32_t seed = 0; seed < n; ++seed) {
-    if (labels[seed] != kNoComponent || !grid.isFree(seed, ignore)) continue;
+    if (labels[seed] != kNoComponent || !grid.isFree(seed)) continue;
     if (next > limits::kMaxComponents) return Status::kCapacityExceeded;
-    const auto label = static_cast<std::uint16_t>(next++);
-    std::int32_t head = 0;
-    std::int32_t tail = 0;
-    queue[tail++] = seed;
-    labels[seed] = label;
-    while (head < tail) {
-      const std::int32_t c = queue[head++];
-      const std::int32_t cx = c % w;
-      const std::int32_t cy = c / w;
-      for (std::int32_t dy = -1; dy <= 1; ++dy) {
-        const std::int32_t y = cy + dy;
-        if (y < 0 || y >= h) continue;
-        for (std::int32_t dx = -1; dx <= 1; ++dx) {
-          const std::int32_t x = cx + dx;
-          if ((dx == 0 && dy == 0) || x < 0 || x >= w) continue;
-          const std::int32_t nb = y * w + x;
-          if (labels[nb] != kNoComponent || !grid.isFree(nb, ignore)) continue;
-          labels[nb] = label;
-          queue[tail++] = nb;
-        }
-      }
-    }
+    floodRelabel(grid, seed, static_cast<std::uint16_t>(next++), 1, labels, memory.heap);
   }
   *componentCount = static_cast<std::uint16_t>(next - 1);
+  return Status::kOk;
+}
+
+Status relabelRegion(const OccupancyGridBase& grid, const CellRange& range, SearchMemory& memory,
+                     std::uint16_t* labels, std::uint32_t* nextLabel) {
+  const GridSpec& s = grid.spec();
+  if (memory.scratchSlots() < static_cast<std::size_t>(s.cellCount())) return Status::kCapacityExceeded;
+  const std::uint32_t firstFresh = *nextLabel;
+  for (std::int32_t j = range.j0; j <= range.j1; ++j) {
+    for (std::int32_t i = range.i0; i <= range.i1; ++i) {
+      const std::int32_t c = j * s.width + i;
+      if (!grid.isFree(c)) labels[c] = kNoComponent;
+    }
+  }
+  for (std::int32_t j = range.j0; j <= range.j1; ++j) {
+    for (std::int32_t i = range.i0; i <= range.i1; ++i) {
+      const std::int32_t c = j * s.width + i;
+      if (!grid.isFree(c) || (labels[c] != kNoComponent && labels[c] >= firstFresh)) continue;
+      if (*nextLabel > limits::kMaxComponents) return Status::kCapacityExceeded;
+      // The flood treats every label below firstFresh as unvisited.
+      floodRelabel(grid, c, static_cast<std::uint16_t>((*nextLabel)++), firstFresh, labels, memory.heap);
+    }
+  }
   return Status::kOk;
 }
 

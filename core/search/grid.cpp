@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/common/assert.hpp"
+
 namespace namo::search {
 
 using common::Status;
@@ -37,7 +39,7 @@ Status OccupancyGridBase::reset(const GridSpec& spec) {
   }
   m_spec = spec;
   const std::int32_t n = spec.cellCount();
-  for (std::int32_t i = 0; i < n; ++i) m_mask[i] = 0;
+  for (std::int32_t i = 0; i < n; ++i) m_cells[i] = 0;
   return Status::kOk;
 }
 
@@ -61,30 +63,52 @@ CellRange cellRange(const GridSpec& spec, const Aabb& box, double inflate) {
   return r;
 }
 
-void OccupancyGridBase::rasterizeConvex(const ConvexRef& poly, double inflate, int bit, bool set) {
+bool coversCell(const GridSpec& spec, const ConvexRef& poly, double inflate, std::int32_t cell) {
+  return distanceToConvex(poly, spec.centre(cell)) <= inflate;
+}
+
+// Row by row: the inflated convex set meets each row in one interval, found
+// by scanning in from both ends.
+template <class F>
+void OccupancyGridBase::forEachRun(const ConvexRef& poly, double inflate, F&& f) {
   const CellRange r = cellRange(m_spec, aabbOf(poly), inflate);
-  const CellMask b = CellMask{1} << bit;
   const double res = m_spec.resolution;
   for (std::int32_t j = r.j0; j <= r.j1; ++j) {
     const double y = m_spec.origin.y + (j + 0.5) * res;
     std::int32_t lo = r.i0;
     for (; lo <= r.i1; ++lo) {
-      const Vec2 p{m_spec.origin.x + (lo + 0.5) * res, y};
-      if (distanceToConvex(poly, p) <= inflate) break;
+      if (distanceToConvex(poly, {m_spec.origin.x + (lo + 0.5) * res, y}) <= inflate) break;
     }
     if (lo > r.i1) continue;
     std::int32_t hi = r.i1;
     for (; hi > lo; --hi) {
-      const Vec2 p{m_spec.origin.x + (hi + 0.5) * res, y};
-      if (distanceToConvex(poly, p) <= inflate) break;
+      if (distanceToConvex(poly, {m_spec.origin.x + (hi + 0.5) * res, y}) <= inflate) break;
     }
-    CellMask* row = m_mask + static_cast<std::size_t>(j) * static_cast<std::size_t>(m_spec.width);
-    if (set) {
-      for (std::int32_t i = lo; i <= hi; ++i) row[i] |= b;
-    } else {
-      for (std::int32_t i = lo; i <= hi; ++i) row[i] &= ~b;
-    }
+    f(m_cells + static_cast<std::size_t>(j) * static_cast<std::size_t>(m_spec.width), lo, hi);
   }
+}
+
+void OccupancyGridBase::addMovable(const ConvexRef& poly, double inflate, std::int32_t object) {
+  const auto tag = static_cast<CellWord>(object + 1) & kTagMask;
+  forEachRun(poly, inflate, [tag](CellWord* row, std::int32_t lo, std::int32_t hi) {
+    for (std::int32_t i = lo; i <= hi; ++i) row[i] = (row[i] + kCoverOne) ^ tag;
+  });
+}
+
+void OccupancyGridBase::removeMovable(const ConvexRef& poly, double inflate, std::int32_t object) {
+  const auto tag = static_cast<CellWord>(object + 1) & kTagMask;
+  forEachRun(poly, inflate, [tag](CellWord* row, std::int32_t lo, std::int32_t hi) {
+    for (std::int32_t i = lo; i <= hi; ++i) {
+      NAMO_ASSERT((row[i] & kCoverMask) != 0);
+      row[i] = (row[i] - kCoverOne) ^ tag;
+    }
+  });
+}
+
+void OccupancyGridBase::addStatic(const ConvexRef& poly, double inflate) {
+  forEachRun(poly, inflate, [](CellWord* row, std::int32_t lo, std::int32_t hi) {
+    for (std::int32_t i = lo; i <= hi; ++i) row[i] |= kStaticCell;
+  });
 }
 
 void OccupancyGridBase::rasterizeBounds(const geometry::Box2& bounds, double inflate) {
@@ -92,10 +116,10 @@ void OccupancyGridBase::rasterizeBounds(const geometry::Box2& bounds, double inf
   for (std::int32_t j = 0; j < m_spec.height; ++j) {
     const double y = m_spec.origin.y + (j + 0.5) * res;
     const bool rowOut = (y - bounds.min.y) < inflate || (bounds.max.y - y) < inflate;
-    CellMask* row = m_mask + static_cast<std::size_t>(j) * static_cast<std::size_t>(m_spec.width);
+    CellWord* row = m_cells + static_cast<std::size_t>(j) * static_cast<std::size_t>(m_spec.width);
     for (std::int32_t i = 0; i < m_spec.width; ++i) {
       const double x = m_spec.origin.x + (i + 0.5) * res;
-      if (rowOut || (x - bounds.min.x) < inflate || (bounds.max.x - x) < inflate) row[i] |= kBoundsMask;
+      if (rowOut || (x - bounds.min.x) < inflate || (bounds.max.x - x) < inflate) row[i] |= kStaticCell;
     }
   }
 }

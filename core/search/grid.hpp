@@ -1,8 +1,12 @@
-// Occupancy grid over the scene bounds. Each cell holds a bit mask of the
-// C-space obstacles that cover its centre: bit i for object i (its convex
-// hull grown by the robot radius plus a margin), kBoundsBit for cells whose
-// centre is too close to the bounds. A cell is free when its mask is 0
-// (optionally ignoring some bits). World frame [m]; cell (ix, iy) covers
+// Occupancy grid over the scene bounds. Each cell records which C-space
+// obstacles cover its centre (an object's convex hull grown by the robot
+// radius plus a margin, or the strip along the bounds), in one 32-bit word:
+// whether a static one does, how many movable ones do, and the XOR of
+// (index + 1) of those movable objects, which names the object when only
+// one covers the cell. A cell is free when nothing covers it. Moving an
+// object is removing its region and adding it at the new place (the same
+// cells, exactly); asking "free without object O" is removing O for the
+// time of the question. World frame [m]; cell (ix, iy) covers
 // [origin + ix * resolution, origin + (ix + 1) * resolution) in x (same in y)
 // and has index iy * width + ix.
 #pragma once
@@ -10,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/common/limits.hpp"
 #include "core/common/status.hpp"
 #include "core/geometry/polygon.hpp"
 #include "core/geometry/vec2.hpp"
@@ -17,11 +22,14 @@
 
 namespace namo::search {
 
-using CellMask = std::uint64_t;
-inline constexpr int kBoundsBit = 63;
-inline constexpr CellMask kBoundsMask = CellMask{1} << kBoundsBit;
-// Objects map to bits 0..62.
-inline constexpr std::size_t kMaxMaskObjects = 63;
+using CellWord = std::uint32_t;
+inline constexpr CellWord kStaticCell = CellWord{1} << 31;  // a static object or the bounds
+inline constexpr int kCoverShift = 16;
+inline constexpr CellWord kCoverOne = CellWord{1} << kCoverShift;  // one more movable region
+inline constexpr CellWord kCoverMask = CellWord{0x7FFF} << kCoverShift;
+inline constexpr CellWord kTagMask = 0xFFFF;  // XOR of (index + 1) of the movable regions
+// The count field holds every object at once, and index + 1 fits the tag.
+static_assert(limits::kMaxObjects < 0x7FFF && limits::kMaxObjects < 0xFFFF, "cell word fields");
 
 struct GridSpec {
   Vec2 origin;               // world [m], lower-left corner of cell 0
@@ -55,26 +63,40 @@ class OccupancyGridBase {
 
   [[nodiscard]] const GridSpec& spec() const { return m_spec; }
   [[nodiscard]] std::size_t capacity() const { return m_capacity; }
-  [[nodiscard]] CellMask mask(std::int32_t cell) const { return m_mask[cell]; }
-  [[nodiscard]] bool isFree(std::int32_t cell, CellMask ignore = 0) const {
-    return (m_mask[cell] & ~ignore) == 0;
+  [[nodiscard]] CellWord word(std::int32_t cell) const { return m_cells[cell]; }
+  [[nodiscard]] bool isFree(std::int32_t cell) const { return m_cells[cell] == 0; }
+  [[nodiscard]] bool isStatic(std::int32_t cell) const { return (m_cells[cell] & kStaticCell) != 0; }
+  [[nodiscard]] std::int32_t movableCount(std::int32_t cell) const {
+    return static_cast<std::int32_t>((m_cells[cell] & kCoverMask) >> kCoverShift);
   }
-  [[nodiscard]] const CellMask* data() const { return m_mask; }
+  // The object whose region alone covers the cell (no static one, no other
+  // movable one), or -1.
+  [[nodiscard]] std::int32_t soleMovable(std::int32_t cell) const {
+    const CellWord w = m_cells[cell];
+    return (w & ~kTagMask) == kCoverOne ? static_cast<std::int32_t>(w & kTagMask) - 1 : -1;
+  }
 
-  // Sets (or clears) bit in every cell whose centre is within inflate [m] of
-  // the convex polygon. Row by row: the inflated convex set meets each row
-  // in one interval, found by scanning in from both ends.
-  void rasterizeConvex(const ConvexRef& poly, double inflate, int bit, bool set);
-  // Sets kBoundsBit where the centre is closer than inflate [m] to the
+  // Adds (removes) the region of movable object `object` (its convex polygon
+  // grown by inflate [m]: the cells whose centre lies within inflate of it).
+  // Callers keep each object in the grid at most once; removing a region
+  // that was not added is a caller bug (caught by the assert hook).
+  void addMovable(const ConvexRef& poly, double inflate, std::int32_t object);
+  void removeMovable(const ConvexRef& poly, double inflate, std::int32_t object);
+  // Marks the region of a static object (never removed).
+  void addStatic(const ConvexRef& poly, double inflate);
+  // Marks static the cells whose centre is closer than inflate [m] to the
   // boundary of bounds (or outside).
   void rasterizeBounds(const geometry::Box2& bounds, double inflate);
 
  protected:
-  OccupancyGridBase(CellMask* storage, std::size_t capacity) : m_mask(storage), m_capacity(capacity) {}
+  OccupancyGridBase(CellWord* storage, std::size_t capacity) : m_cells(storage), m_capacity(capacity) {}
   ~OccupancyGridBase() = default;
 
  private:
-  CellMask* m_mask;
+  // Calls f(row pointer, first, last) for each row's run of covered cells.
+  template <class F>
+  void forEachRun(const ConvexRef& poly, double inflate, F&& f);
+  CellWord* m_cells;
   std::size_t m_capacity;
   GridSpec m_spec;
 };
@@ -86,7 +108,7 @@ class OccupancyGrid : public OccupancyGridBase {
   OccupancyGrid() : OccupancyGridBase(m_storage, N) {}
 
  private:
-  CellMask m_storage[N] = {};
+  CellWord m_storage[N] = {};
 };
 
 // Range of cells [i0, i1] x [j0, j1] (inclusive) whose centres may lie within
@@ -95,5 +117,9 @@ struct CellRange {
   std::int32_t i0 = 0, i1 = -1, j0 = 0, j1 = -1;
 };
 [[nodiscard]] CellRange cellRange(const GridSpec& spec, const Aabb& box, double inflate);
+
+// Whether the cell's centre lies within inflate [m] of the polygon: the
+// test every rasterisation above uses.
+[[nodiscard]] bool coversCell(const GridSpec& spec, const ConvexRef& poly, double inflate, std::int32_t cell);
 
 }  // namespace namo::search

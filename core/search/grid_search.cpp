@@ -14,222 +14,313 @@ std::int32_t octileCost(const GridSpec& spec, std::int32_t a, std::int32_t b) {
   return kDiagonalCost * lo + kStraightCost * (hi - lo);
 }
 
-void StateHeap::up(std::size_t i) {
-  const std::int32_t s = m_a.heap[i];
-  while (i > 0) {
-    const std::size_t p = (i - 1) / 2;
-    if (!before(s, m_a.heap[p])) break;
-    m_a.heap[i] = m_a.heap[p];
-    m_a.pos[m_a.heap[i]] = static_cast<std::int32_t>(i);
-    i = p;
-  }
-  m_a.heap[i] = s;
-  m_a.pos[s] = static_cast<std::int32_t>(i);
+const Move* kingMoves() {
+  static constexpr Move kMoves[8] = {
+      {-1, -1, kDiagonalCost}, {0, -1, kStraightCost}, {1, -1, kDiagonalCost}, {-1, 0, kStraightCost},
+      {1, 0, kStraightCost},   {-1, 1, kDiagonalCost}, {0, 1, kStraightCost},  {1, 1, kDiagonalCost}};
+  return kMoves;
 }
 
-void StateHeap::down(std::size_t i) {
-  const std::int32_t s = m_a.heap[i];
+void SearchMemory::reset() {
+  epoch = 0;
+  if (stamps == nullptr) return;
+  for (std::size_t i = 0; i < stateCapacity; ++i) stamps[i] = 0;
+}
+
+Status SearchMemory::begin(std::size_t states) {
+  if (states > stateCapacity || words == nullptr || heap == nullptr || heapCapacity == 0) {
+    return Status::kCapacityExceeded;
+  }
+  if (stamps == nullptr) {
+    for (std::size_t i = 0; i < states; ++i) words[i] = kUnvisited;
+    return Status::kOk;
+  }
+  ++epoch;
+  if (epoch == 0) {  // wrapped: old stamps could alias the new epoch
+    for (std::size_t i = 0; i < stateCapacity; ++i) stamps[i] = 0;
+    epoch = 1;
+  }
+  return Status::kOk;
+}
+
+namespace {
+
+// (f, g, state) order: lower f, then higher g, then lower state.
+bool before(const OpenList::Entry& a, const OpenList::Entry& b) {
+  if (a.f != b.f) return a.f < b.f;
+  if (a.g != b.g) return a.g > b.g;
+  return a.state < b.state;
+}
+
+}  // namespace
+
+void OpenList::up(std::size_t i) {
+  const Entry e = at(i);
+  while (i > 0) {
+    const std::size_t p = (i - 1) / 2;
+    const Entry pe = at(p);
+    if (!before(e, pe)) break;
+    put(i, pe);
+    i = p;
+  }
+  put(i, e);
+}
+
+void OpenList::down(std::size_t i) {
+  const Entry e = at(i);
   for (;;) {
     const std::size_t l = 2 * i + 1;
     if (l >= m_size) break;
     std::size_t c = l;
-    if (l + 1 < m_size && before(m_a.heap[l + 1], m_a.heap[l])) c = l + 1;
-    if (!before(m_a.heap[c], s)) break;
-    m_a.heap[i] = m_a.heap[c];
-    m_a.pos[m_a.heap[i]] = static_cast<std::int32_t>(i);
+    if (l + 1 < m_size && before(at(l + 1), at(l))) c = l + 1;
+    const Entry ce = at(c);
+    if (!before(ce, e)) break;
+    put(i, ce);
     i = c;
   }
-  m_a.heap[i] = s;
-  m_a.pos[s] = static_cast<std::int32_t>(i);
+  put(i, e);
 }
 
-void StateHeap::pushOrDecrease(std::int32_t state) {
-  const std::int32_t p = m_a.pos[state];
-  if (p >= 0) {
-    up(static_cast<std::size_t>(p));
-    return;
+void OpenList::compact() {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < m_size; ++i) {
+    const Entry e = at(i);
+    if (live(e)) put(kept++, e);
   }
-  m_a.heap[m_size] = state;
-  m_a.pos[state] = static_cast<std::int32_t>(m_size);
-  ++m_size;
+  m_size = kept;
+  for (std::size_t i = m_size / 2; i-- > 0;) down(i);
+}
+
+Status OpenList::push(const Entry& e) {
+  if (m_size == m_m.heapCapacity) {
+    compact();
+    if (m_size == m_m.heapCapacity) return Status::kCapacityExceeded;
+  }
+  put(m_size++, e);
   up(m_size - 1);
+  return Status::kOk;
 }
 
-std::int32_t StateHeap::pop() {
-  const std::int32_t top = m_a.heap[0];
-  --m_size;
-  if (m_size > 0) {
-    m_a.heap[0] = m_a.heap[m_size];
-    m_a.pos[m_a.heap[0]] = 0;
-    down(0);
+bool OpenList::popLive(Entry* e) {
+  while (m_size > 0) {
+    *e = at(0);
+    --m_size;
+    if (m_size > 0) {
+      put(0, at(m_size));
+      down(0);
+    }
+    if (live(*e)) return true;
   }
-  m_a.pos[top] = -2;
-  return top;
+  return false;
 }
 
-bool ExtraObstacle::covers(const GridSpec& spec, std::int32_t cell) const {
-  const std::int32_t ix = cell % spec.width;
-  const std::int32_t iy = cell / spec.width;
-  if (ix < range.i0 || ix > range.i1 || iy < range.j0 || iy > range.j1) return false;
-  return distanceToConvex(poly, spec.centre(cell)) <= inflate;
+namespace {
+
+// Writes the path start .. last into the heap storage (the search is over),
+// following the move codes back from last.
+Status writePath(const OccupancyGridBase& grid, SearchMemory& m, std::int32_t last, FreePathResult& r) {
+  const std::int32_t w = grid.spec().width;
+  const Move* moves = kingMoves();
+  std::size_t len = 1;
+  for (std::int32_t c = last; SearchMemory::moveOf(m.word(c)) != 0; ++len) {
+    const Move& mv = moves[SearchMemory::moveOf(m.word(c)) - 1];
+    c -= mv.dy * w + mv.dx;
+  }
+  if (len > m.scratchSlots()) return Status::kCapacityExceeded;
+  std::int32_t* out = m.heap;
+  std::size_t k = len;
+  for (std::int32_t c = last;; ) {
+    out[--k] = c;
+    const std::uint32_t code = SearchMemory::moveOf(m.word(c));
+    if (code == 0) break;
+    const Move& mv = moves[code - 1];
+    c -= mv.dy * w + mv.dx;
+  }
+  r.path = out;
+  r.pathLength = len;
+  return Status::kOk;
 }
 
-Status findFreePath(const OccupancyGridBase& grid, const FreePathQuery& q, SearchArrays& a,
-                    Budget& budget, std::int32_t* path, std::size_t pathCapacity,
-                    FreePathResult* result) {
-  *result = FreePathResult{};
+}  // namespace
+
+Status findFreePath(const FreePathQuery& q, const OccupancyGridBase& grid, SearchMemory& m, Budget& budget,
+                    bool wantPath, FreePathResult& result) {
+  result = FreePathResult{};
   const GridSpec& s = grid.spec();
   const std::int32_t n = s.cellCount();
-  if (a.capacity < static_cast<std::size_t>(n)) return Status::kCapacityExceeded;
   if (q.start < 0 || q.start >= n || q.goal < 0 || q.goal >= n) return Status::kInvalidArgument;
-  auto blocked = [&](std::int32_t c) {
-    return !grid.isFree(c, q.ignore) || (q.extra != nullptr && q.extra->covers(s, c));
-  };
+  NAMO_TRY(m.begin(static_cast<std::size_t>(n)));
   const bool region = q.labels != nullptr && q.goalLabel != 0;
-  if (blocked(q.start) || (!region && blocked(q.goal))) return Status::kOk;
-  for (std::int32_t i = 0; i < n; ++i) {
-    a.g[i] = kInfiniteCost;
-    a.pos[i] = -1;
-  }
-  StateHeap heap(a);
-  a.g[q.start] = 0;
-  a.f[q.start] = octileCost(s, q.start, q.goal);
-  a.parent[q.start] = -1;
-  heap.pushOrDecrease(q.start);
+  if (!grid.isFree(q.start) || (!region && !grid.isFree(q.goal))) return Status::kNoSolution;
+  OpenList open(m);
+  m.setWord(q.start, SearchMemory::pack(0, 0));
+  NAMO_TRY(open.push({octileCost(s, q.start, q.goal), 0, q.start}));
   const std::int32_t w = s.width;
   const std::int32_t h = s.height;
+  const Move* moves = kingMoves();
   std::int32_t expanded = 0;
-  while (!heap.empty()) {
+  OpenList::Entry top;
+  while (open.popLive(&top)) {
     if (q.expansionLimit > 0 && expanded++ >= q.expansionLimit) {
-      result->truncated = true;
-      return Status::kOk;
+      result.truncated = true;
+      return Status::kNoSolution;
     }
-    const std::int32_t c = heap.pop();
+    const std::int32_t c = top.state;
     if (!budget.spend()) return Status::kBudgetExhausted;
     if (c == q.goal || (region && q.labels[c] == q.goalLabel)) {
-      result->found = true;
-      result->reached = c;
-      result->cost = a.g[c];
-      if (path != nullptr) {
-        std::size_t len = 0;
-        for (std::int32_t t = c; t >= 0; t = a.parent[t]) ++len;
-        if (len > pathCapacity) return Status::kCapacityExceeded;
-        std::size_t k = len;
-        for (std::int32_t t = c; t >= 0; t = a.parent[t]) path[--k] = t;
-        result->pathLength = len;
-      }
-      return Status::kOk;
+      result.reached = c;
+      result.cost = top.g;
+      return wantPath ? writePath(grid, m, c, result) : Status::kOk;
     }
+    m.setWord(c, m.word(c) | SearchMemory::kClosedBit);
     const std::int32_t cx = c % w;
     const std::int32_t cy = c / w;
-    for (std::int32_t dy = -1; dy <= 1; ++dy) {
-      const std::int32_t y = cy + dy;
-      if (y < 0 || y >= h) continue;
-      for (std::int32_t dx = -1; dx <= 1; ++dx) {
-        const std::int32_t x = cx + dx;
-        if ((dx == 0 && dy == 0) || x < 0 || x >= w) continue;
-        const std::int32_t nb = y * w + x;
-        if (a.pos[nb] == -2) continue;
-        const std::int32_t ng = a.g[c] + ((dx != 0 && dy != 0) ? kDiagonalCost : kStraightCost);
-        if (ng >= a.g[nb]) continue;
-        if (blocked(nb)) continue;
-        a.g[nb] = ng;
-        a.f[nb] = ng + octileCost(s, nb, q.goal);
-        a.parent[nb] = c;
-        heap.pushOrDecrease(nb);
-      }
+    for (std::uint32_t k = 0; k < 8; ++k) {
+      const Move& mv = moves[k];
+      const std::int32_t x = cx + mv.dx;
+      const std::int32_t y = cy + mv.dy;
+      if (x < 0 || y < 0 || x >= w || y >= h) continue;
+      const std::int32_t nb = y * w + x;
+      const std::uint32_t wn = m.word(nb);
+      const std::int32_t ng = top.g + mv.cost;
+      if (SearchMemory::closed(wn) || ng >= SearchMemory::costOf(wn)) continue;
+      if (!grid.isFree(nb)) continue;
+      m.setWord(nb, SearchMemory::pack(ng, k + 1));
+      NAMO_TRY(open.push({ng + octileCost(s, nb, q.goal), ng, nb}));
     }
   }
-  return Status::kOk;
+  return Status::kNoSolution;
 }
 
 }  // namespace namo::search
 
 namespace namo::search {
 
-Status cellsConnected(const OccupancyGridBase& grid, const FreePathQuery& q, std::uint8_t* marks,
-                      std::int32_t* queue, Budget& budget, bool* connected) {
-  *connected = false;
+namespace {
+
+// A flood's state per cell, kept in the memory's words: 0 unseen, 1 / 2
+// reached from the start / goal side, 3 blocked (never tested again).
+std::uint32_t markOf(const SearchMemory& m, std::int32_t c) {
+  const std::uint32_t w = m.word(c);
+  return w == SearchMemory::kUnvisited ? 0U : w;
+}
+
+// The cell the goal side starts from: the goal, or (when a region is given
+// and the goal cell is covered) the region's lowest free cell; -1 none.
+std::int32_t goalSeed(const FreePathQuery& q, const OccupancyGridBase& grid) {
+  if (grid.isFree(q.goal)) return q.goal;
+  if (q.labels == nullptr || q.goalLabel == 0) return -1;
+  const std::int32_t n = grid.spec().cellCount();
+  for (std::int32_t c = 0; c < n; ++c) {
+    if (q.labels[c] == q.goalLabel && grid.isFree(c)) return c;
+  }
+  return -1;
+}
+
+struct Flood {
+  const FreePathQuery& q;
+  const OccupancyGridBase& grid;
+  SearchMemory& m;
+  std::int32_t* queue;  // side 1 grows queue[0..), side 2 queue[..n)
+  std::int32_t head[3] = {0, 0, 0};
+  std::int32_t tail[3] = {0, 0, 0};
+
+  [[nodiscard]] bool inGoal(std::int32_t c) const {
+    return c == q.goal || (q.labels != nullptr && q.goalLabel != 0 && q.labels[c] == q.goalLabel);
+  }
+  void seed(std::int32_t side, std::int32_t c) {
+    m.setWord(c, static_cast<std::uint32_t>(side));
+    if (side == 1) {
+      queue[tail[1]++] = c;
+    } else {
+      queue[tail[2]--] = c;
+    }
+  }
+  // Expands one cell of `side`: kOk when the sides meet, kNoSolution
+  // otherwise (the caller tests whether the side ran dry).
+  Status expand(std::int32_t side) {
+    const std::int32_t c = side == 1 ? queue[head[1]++] : queue[head[2]--];
+    const GridSpec& s = grid.spec();
+    const std::int32_t cx = c % s.width;
+    const std::int32_t cy = c / s.width;
+    const Move* moves = kingMoves();
+    for (std::int32_t k = 0; k < 8; ++k) {
+      const std::int32_t x = cx + moves[k].dx;
+      const std::int32_t y = cy + moves[k].dy;
+      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
+      const std::int32_t nb = y * s.width + x;
+      const std::uint32_t mark = markOf(m, nb);
+      if (mark == static_cast<std::uint32_t>(side) || mark == 3) continue;
+      if (mark != 0) return Status::kOk;  // the other side's cell: they meet
+      if (!grid.isFree(nb)) {
+        m.setWord(nb, 3);
+        continue;
+      }
+      if (side == 1 && inGoal(nb)) return Status::kOk;
+      seed(side, nb);
+    }
+    return Status::kNoSolution;
+  }
+  [[nodiscard]] bool dry(std::int32_t side) const {
+    return side == 1 ? head[1] >= tail[1] : head[2] <= tail[2];
+  }
+};
+
+}  // namespace
+
+Status cellsConnected(const FreePathQuery& q, const OccupancyGridBase& grid, SearchMemory& m, Budget& budget) {
+  const std::int32_t n = grid.spec().cellCount();
+  if (q.start < 0 || q.start >= n || q.goal < 0 || q.goal >= n) return Status::kInvalidArgument;
+  if (m.scratchSlots() < static_cast<std::size_t>(n)) return Status::kCapacityExceeded;
+  NAMO_TRY(m.begin(static_cast<std::size_t>(n)));
+  if (!grid.isFree(q.start)) return Status::kNoSolution;
+  const std::int32_t seedB = goalSeed(q, grid);
+  if (seedB < 0) return Status::kNoSolution;
+  Flood f{q, grid, m, m.heap};
+  if (f.inGoal(q.start) || q.start == seedB) return Status::kOk;
+  f.head[2] = f.tail[2] = n - 1;
+  f.seed(1, q.start);
+  f.seed(2, seedB);
+  while (!f.dry(1) && !f.dry(2)) {
+    for (std::int32_t side = 1; side <= 2; ++side) {
+      if (!budget.spend()) return Status::kBudgetExhausted;
+      if (f.expand(side) == Status::kOk) return Status::kOk;
+      if (f.dry(side)) return Status::kNoSolution;
+    }
+  }
+  return Status::kNoSolution;
+}
+
+Status staticDistanceField(std::int32_t goal, const OccupancyGridBase& grid, SearchMemory& m, Budget& budget,
+                           std::uint16_t* field) {
   const GridSpec& s = grid.spec();
   const std::int32_t n = s.cellCount();
-  if (q.start < 0 || q.start >= n || q.goal < 0 || q.goal >= n) return Status::kInvalidArgument;
-  auto blocked = [&](std::int32_t c) {
-    return !grid.isFree(c, q.ignore) || (q.extra != nullptr && q.extra->covers(s, c));
-  };
-  const bool region = q.labels != nullptr && q.goalLabel != 0;
-  auto inGoal = [&](std::int32_t c) { return c == q.goal || (region && q.labels[c] == q.goalLabel); };
-  if (blocked(q.start)) return Status::kOk;
-  std::int32_t seedB = q.goal;
-  if (blocked(seedB)) {
-    if (!region) return Status::kOk;
-    // The region's named cell is covered: seed from its lowest free cell.
-    seedB = -1;
-    for (std::int32_t c = 0; c < n; ++c) {
-      if (q.labels[c] == q.goalLabel && !blocked(c)) {
-        seedB = c;
-        break;
-      }
-    }
-    if (seedB < 0) return Status::kOk;
-  }
-  if (inGoal(q.start) || q.start == seedB) {
-    *connected = true;
-    return Status::kOk;
-  }
-  for (std::int32_t i = 0; i < n; ++i) marks[i] = 0;
-  // Side 1 grows queue[0..) from the start, side 2 queue[..n) from the goal.
-  std::int32_t headA = 0;
-  std::int32_t tailA = 0;
-  std::int32_t headB = n - 1;
-  std::int32_t tailB = n - 1;
-  queue[tailA++] = q.start;
-  marks[q.start] = 1;
-  queue[tailB--] = seedB;
-  marks[seedB] = 2;
-  const std::int32_t w = s.width;
-  const std::int32_t h = s.height;
-  while (headA < tailA && headB > tailB) {
-    for (int side = 1; side <= 2; ++side) {
-      std::int32_t c;
-      if (side == 1) {
-        c = queue[headA++];
-      } else {
-        c = queue[headB--];
-      }
-      if (!budget.spend()) return Status::kBudgetExhausted;
-      const std::int32_t cx = c % w;
-      const std::int32_t cy = c / w;
-      for (std::int32_t dy = -1; dy <= 1; ++dy) {
-        const std::int32_t y = cy + dy;
-        if (y < 0 || y >= h) continue;
-        for (std::int32_t dx = -1; dx <= 1; ++dx) {
-          const std::int32_t x = cx + dx;
-          if ((dx == 0 && dy == 0) || x < 0 || x >= w) continue;
-          const std::int32_t nb = y * w + x;
-          const std::uint8_t m = marks[nb];
-          if (m == side || m == 3) continue;
-          if (m != 0) {  // the other side's cell: they meet
-            *connected = true;
-            return Status::kOk;
-          }
-          if (blocked(nb)) {
-            marks[nb] = 3;  // never test it again
-            continue;
-          }
-          if (side == 1 && inGoal(nb)) {
-            *connected = true;
-            return Status::kOk;
-          }
-          marks[nb] = static_cast<std::uint8_t>(side);
-          if (side == 1) {
-            queue[tailA++] = nb;
-          } else {
-            queue[tailB--] = nb;
-          }
-        }
-      }
-      if (side == 1 && headA >= tailA) return Status::kOk;
-      if (side == 2 && headB <= tailB) return Status::kOk;
+  if (goal < 0 || goal >= n) return Status::kInvalidArgument;
+  for (std::int32_t c = 0; c < n; ++c) field[c] = kFieldCut;
+  if (grid.isStatic(goal)) return Status::kOk;
+  NAMO_TRY(m.begin(static_cast<std::size_t>(n)));
+  OpenList open(m);
+  m.setWord(goal, SearchMemory::pack(0, 0));
+  NAMO_TRY(open.push({0, 0, goal}));
+  const Move* moves = kingMoves();
+  OpenList::Entry top;
+  while (open.popLive(&top)) {
+    if (!budget.spend()) return Status::kBudgetExhausted;
+    const std::int32_t c = top.state;
+    field[c] = top.g < kFieldFar ? static_cast<std::uint16_t>(top.g) : kFieldFar;
+    m.setWord(c, m.word(c) | SearchMemory::kClosedBit);
+    const std::int32_t cx = c % s.width;
+    const std::int32_t cy = c / s.width;
+    for (std::int32_t k = 0; k < 8; ++k) {
+      const std::int32_t x = cx + moves[k].dx;
+      const std::int32_t y = cy + moves[k].dy;
+      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
+      const std::int32_t nb = y * s.width + x;
+      const std::uint32_t wn = m.word(nb);
+      const std::int32_t ng = top.g + moves[k].cost;
+      if (SearchMemory::closed(wn) || ng >= SearchMemory::costOf(wn) || grid.isStatic(nb)) continue;
+      m.setWord(nb, SearchMemory::pack(ng, 0));
+      NAMO_TRY(open.push({ng, ng, nb}));
     }
   }
   return Status::kOk;

@@ -13,17 +13,13 @@ namespace namo::port::host {
 
 using nlohmann::json;
 using planner::Plan;
-using planner::PlanStatus;
 using planner::PlanStep;
 using planner::Scene;
 using planner::StepType;
 
-const char* toString(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kSolved: return "solved";
-    case PlanStatus::kNoPlan: return "no_plan";
-    case PlanStatus::kError: return "error";
-  }
+const char* outcomeName(common::Status outcome) {
+  if (outcome == common::Status::kOk) return "solved";
+  if (outcome == common::Status::kNoSolution) return "no_plan";
   return "error";
 }
 
@@ -83,16 +79,13 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
   if (st == j.end() || !st->is_string()) fail("status: expected \"solved\", \"no_plan\" or \"error\"");
   const std::string status = st->get<std::string>();
   if (status == "solved") {
-    plan.status = PlanStatus::kSolved;
+    info.outcome = common::Status::kOk;
   } else if (status == "no_plan") {
-    plan.status = PlanStatus::kNoPlan;
-  } else if (status == "error") {
-    plan.status = PlanStatus::kError;
-  } else {
+    info.outcome = common::Status::kNoSolution;
+  } else if (status != "error") {
     fail("status: unknown status \"" + status + "\"");
   }
-  plan.error = common::Status::kOk;
-  if (plan.status == PlanStatus::kError) {
+  if (status == "error") {
     auto e = j.find("error");
     if (e == j.end() || !e->is_object()) fail("error: a plan with status error needs {\"code\", \"message\"}");
     auto code = e->find("code");
@@ -101,7 +94,11 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
     if (msg == e->end() || !msg->is_string()) fail("error.message: expected a string");
     info.errorCode = code->get<std::string>();
     info.errorMessage = msg->get<std::string>();
-    plan.error = statusFromCode(info.errorCode);
+    info.outcome = statusFromCode(info.errorCode);
+    // An error is never "solved" or "no_plan", whatever its code says.
+    if (info.outcome == common::Status::kOk || info.outcome == common::Status::kNoSolution) {
+      info.outcome = common::Status::kInternal;
+    }
   }
 
   if (auto s = j.find("stats"); s != j.end()) {
@@ -116,7 +113,7 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
 
   auto steps = j.find("steps");
   if (steps == j.end()) {
-    if (plan.status == PlanStatus::kSolved) fail("steps: required field is missing");
+    if (info.outcome == common::Status::kOk) fail("steps: required field is missing");
     return;
   }
   if (!steps->is_array()) fail("steps: expected an array, got " + typeName(*steps));
@@ -186,18 +183,19 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
 
 }  // namespace
 
-std::string planToJson(const Scene& scene, const Plan& plan, std::string_view errorMessage) {
+std::string planToJson(const Scene& scene, const Plan& plan, common::Status outcome, std::string_view errorMessage) {
   std::ostringstream os;
   os << "{\n  \"namo_plan\": 1,\n";
   os << "  \"scene\": " << json(std::string(scene.name.text)).dump() << ",\n";
-  os << "  \"status\": \"" << toString(plan.status) << "\",\n";
-  if (plan.status == PlanStatus::kError) {
-    const std::string code = common::toString(plan.error);
+  const bool isError = outcome != common::Status::kOk && outcome != common::Status::kNoSolution;
+  os << "  \"status\": \"" << outcomeName(outcome) << "\",\n";
+  if (isError) {
+    const std::string code = common::toString(outcome);
     const std::string message = errorMessage.empty() ? code : std::string(errorMessage);
     os << "  \"error\": { \"code\": " << json(code).dump() << ", \"message\": " << json(message).dump() << " },\n";
   }
   os << "  \"steps\": [";
-  const bool writeSteps = plan.status != PlanStatus::kError;
+  const bool writeSteps = !isError;
   for (std::size_t i = 0; writeSteps && i < plan.steps.size(); ++i) {
     const PlanStep& s = plan.steps[i];
     os << (i == 0 ? "\n" : ",\n");
@@ -228,9 +226,9 @@ std::string planToJson(const Scene& scene, const Plan& plan, std::string_view er
   return os.str();
 }
 
-bool savePlanFile(const std::string& path, const Scene& scene, const Plan& plan, std::string& error,
-                  std::string_view errorMessage) {
-  return json_util::writeFile(path, planToJson(scene, plan, errorMessage), error);
+bool savePlanFile(const std::string& path, const Scene& scene, const Plan& plan, common::Status outcome,
+                  std::string& error, std::string_view errorMessage) {
+  return json_util::writeFile(path, planToJson(scene, plan, outcome, errorMessage), error);
 }
 
 bool parsePlan(std::string_view text, const Scene& scene, Plan& plan, std::string& error, PlanReadInfo* infoOut,
@@ -274,7 +272,6 @@ std::string describePlanCheck(const Scene& scene, const Plan& plan, const planne
     return scene.objects[static_cast<std::size_t>(i)].id.text;
   };
   if (r.valid()) {
-    if (plan.status != PlanStatus::kSolved) return std::string("ok: status ") + toString(plan.status);
     std::snprintf(buf, sizeof buf, "ok: %d steps, %d objects moved", r.steps, r.moved);
     return buf;
   }
@@ -359,6 +356,10 @@ PlanFileCheck checkPlanFiles(const std::string& scenePath, const std::string& pl
     } else {
       out = {2, "unreadable", "unreadable input: " + error};
     }
+    return out;
+  }
+  if (info.outcome != common::Status::kOk) {
+    out = {0, "ok", std::string("ok: status ") + outcomeName(info.outcome)};
     return out;
   }
   auto ws = std::make_unique<planner::PlanCheckWorkspace>();

@@ -19,18 +19,22 @@ enum class PlanReadError { kNone, kUnreadable, kFormat };
 
 struct PlanReadInfo {
   PlanReadError kind = PlanReadError::kNone;
+  // The file's "status": kOk solved, kNoSolution no_plan, else the error
+  // code (kInternal for a code this build does not know).
+  common::Status outcome = common::Status::kOk;
   std::string sceneName;       // "scene" field
   std::string errorCode;       // status "error": error.code as written
   std::string errorMessage;    // status "error": error.message
   std::string unknownObject;   // first manipulate step naming an object the scene lacks
 };
 
-// Plan to JSON. `errorMessage` fills error.message when status is error
-// (default: the status code's name).
+// Plan to JSON. `outcome` is what planNamo returned: kOk writes status
+// solved, kNoSolution no_plan, anything else error with that code (and no
+// steps); `errorMessage` fills error.message (default: the code's name).
 [[nodiscard]] std::string planToJson(const planner::Scene& scene, const planner::Plan& plan,
-                                     std::string_view errorMessage = "");
+                                     common::Status outcome, std::string_view errorMessage = "");
 [[nodiscard]] bool savePlanFile(const std::string& path, const planner::Scene& scene,
-                                const planner::Plan& plan, std::string& error,
+                                const planner::Plan& plan, common::Status outcome, std::string& error,
                                 std::string_view errorMessage = "");
 
 // JSON text to `plan`. A manipulate step naming an unknown object gets
@@ -57,7 +61,8 @@ struct PlanFileCheck {
 };
 [[nodiscard]] PlanFileCheck checkPlanFiles(const std::string& scenePath, const std::string& planPath);
 
-// "solved", "no_plan", "error".
-[[nodiscard]] const char* toString(planner::PlanStatus status);
+// A plan file's status for planNamo's outcome: "solved" (kOk), "no_plan"
+// (kNoSolution), "error" (anything else).
+[[nodiscard]] const char* outcomeName(common::Status outcome);
 
 }  // namespace namo::port::host

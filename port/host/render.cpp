@@ -180,7 +180,7 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const Re
   }
 
   // Plan: paths, contacts, final object positions and displacements.
-  if (plan && plan->status == planner::PlanStatus::kSolved) {
+  if (plan && o.planOutcome == common::Status::kOk) {
     for (const planner::PlanStep& st : plan->steps) {
       if (st.firstPose + st.poseCount > plan->poses.size() || st.poseCount == 0) continue;
       const Pose2* path = plan->poses.data() + st.firstPose;
@@ -262,8 +262,8 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const Re
   if (o.title) {
     std::string t = s.name.text;
     if (plan) {
-      t += std::string("  -  plan: ") + toString(plan->status);
-      if (plan->status == planner::PlanStatus::kSolved) {
+      t += std::string("  -  plan: ") + outcomeName(o.planOutcome);
+      if (o.planOutcome == common::Status::kOk) {
         std::size_t manips = 0;
         for (const auto& st : plan->steps) manips += st.type == planner::StepType::kManipulate ? 1 : 0;
         t += ", " + std::to_string(plan->steps.size()) + " steps, " + std::to_string(manips) + " manipulations";

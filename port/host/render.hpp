@@ -17,6 +17,9 @@ struct RenderOptions {
   bool cspace = true;        // dashed robot-radius outlines
   bool labels = true;        // object ids
   bool title = true;         // scene name and plan status
+  // The plan's outcome (plan files: PlanReadInfo::outcome): only a solved
+  // plan's steps are drawn.
+  common::Status planOutcome = common::Status::kOk;
 };
 
 // `plan` may be null. Returns false with `error` on an unknown extension or

@@ -34,13 +34,13 @@ common::Status runPlanner(const planner::Scene& scene, const planner::NamoSettin
   const double w = std::ceil((scene.bounds.max.x - scene.bounds.min.x) / settings.resolution);
   const double h = std::ceil((scene.bounds.max.y - scene.bounds.min.y) / settings.resolution);
   std::unique_ptr<planner::NamoWorkspace25> small;
-  std::unique_ptr<planner::NamoWorkspace100> large;
+  std::unique_ptr<planner::NamoWorkspace400> large;
   planner::NamoWorkspaceBase* ws = nullptr;
   if (w * h <= static_cast<double>(limits::kGridCells25)) {
     small = std::make_unique<planner::NamoWorkspace25>();
     ws = small.get();
   } else {
-    large = std::make_unique<planner::NamoWorkspace100>();
+    large = std::make_unique<planner::NamoWorkspace400>();
     ws = large.get();
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -75,14 +75,14 @@ void registerCommand_plan(CLI::App& app) {
     planner::NamoSettings settings;
     settings.resolution = args->resolution;
     if (!args->resolutionGiven) {
-      // A scene larger than the biggest preset (100 m^2 at 5 cm) is planned
+      // A scene larger than the biggest preset (400 m^2 at 5 cm) is planned
       // on a coarser grid rather than refused: the smallest resolution, in
       // 5 mm steps, whose grid fits.
-      const double res = planner::resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells100);
+      const double res = planner::resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells400);
       if (res != settings.resolution) {
         if (!args->quiet) {
           std::fprintf(stderr, "%s: more than %zu cells at %.3f m: planning at %.3f m\n", args->scene.c_str(),
-                       limits::kGridCells100, settings.resolution, res);
+                       limits::kGridCells400, settings.resolution, res);
         }
         settings.resolution = res;
       }
@@ -105,24 +105,24 @@ void registerCommand_plan(CLI::App& app) {
                 "grasps, plan poses or avoid list)";
     }
     if (args->output.empty()) {
-      std::fputs(port::host::planToJson(*scene, *plan, message).c_str(), stdout);
-    } else if (!port::host::savePlanFile(args->output, *scene, *plan, error, message)) {
+      std::fputs(port::host::planToJson(*scene, *plan, status, message).c_str(), stdout);
+    } else if (!port::host::savePlanFile(args->output, *scene, *plan, status, error, message)) {
       std::fprintf(stderr, "cannot write plan: %s\n", error.c_str());
       setExitCode(kExitFailure);
       return;
     }
     if (!args->quiet) {
       std::fprintf(stderr, "%s: %s, %zu steps, %lld expansions, %lld us\n", scene->name.text,
-                   port::host::toString(plan->status), plan->steps.size(),
+                   port::host::outcomeName(status), plan->steps.size(),
                    static_cast<long long>(plan->stats.expansions),
                    static_cast<long long>(plan->stats.planTimeUs));
     }
-    switch (plan->status) {
-      case planner::PlanStatus::kSolved: setExitCode(kExitOk); break;
-      case planner::PlanStatus::kNoPlan: setExitCode(kExitNoPlan); break;
-      case planner::PlanStatus::kError:
-        setExitCode(plan->error == common::Status::kBudgetExhausted ? kExitBudget : kExitFailure);
-        break;
+    if (status == common::Status::kOk) {
+      setExitCode(kExitOk);
+    } else if (status == common::Status::kNoSolution) {
+      setExitCode(kExitNoPlan);
+    } else {
+      setExitCode(status == common::Status::kBudgetExhausted ? kExitBudget : kExitFailure);
     }
   });
 }

@@ -37,9 +37,10 @@ void registerCommand_render(CLI::App& app) {
       return;
     }
     std::unique_ptr<planner::Plan> plan;
+    port::host::PlanReadInfo info;
     if (!args->plan.empty()) {
       plan = std::make_unique<planner::Plan>();
-      if (!port::host::loadPlanFile(args->plan, *scene, *plan, error)) {
+      if (!port::host::loadPlanFile(args->plan, *scene, *plan, error, &info)) {
         std::fprintf(stderr, "namo render: %s\n", error.c_str());
         setExitCode(kExitBadInput);
         return;
@@ -49,6 +50,7 @@ void registerCommand_render(CLI::App& app) {
     options.pixelsPerMetre = args->scale;
     options.cspace = !args->noCspace;
     options.labels = !args->noLabels;
+    options.planOutcome = info.outcome;
     if (!port::host::renderToFile(*scene, plan.get(), args->out, error, options)) {
       std::fprintf(stderr, "namo render: %s\n", error.c_str());
       setExitCode(kExitBadInput);

@@ -235,13 +235,14 @@ void registerCommand_walk(CLI::App& app) {
       return;
     }
     auto plan = std::make_unique<planner::Plan>();
-    if (!port::host::loadPlanFile(args->plan, *scene, *plan, error)) {
+    port::host::PlanReadInfo planInfo;
+    if (!port::host::loadPlanFile(args->plan, *scene, *plan, error, &planInfo)) {
       std::printf("unreadable input: %s\n", error.c_str());
       setExitCode(kExitBadInput);
       return;
     }
-    if (plan->status != planner::PlanStatus::kSolved) {
-      std::printf("plan is not solved (%s): nothing to walk\n", port::host::toString(plan->status));
+    if (planInfo.outcome != common::Status::kOk) {
+      std::printf("plan is not solved (%s): nothing to walk\n", port::host::outcomeName(planInfo.outcome));
       setExitCode(kExitFailure);
       return;
     }
@@ -269,7 +270,6 @@ void registerCommand_walk(CLI::App& app) {
 
     // The plan rewritten with lattice navigation paths.
     auto latticePlan = std::make_unique<planner::Plan>();
-    latticePlan->status = planner::PlanStatus::kSolved;
     latticePlan->stats = plan->stats;
 
     std::vector<Segment> segs;
@@ -458,7 +458,7 @@ void registerCommand_walk(CLI::App& app) {
     if (!segs.empty()) writePlot(dir + "walk.png", segs, footSettings.footOffset);
     if (exit == kExitOk) {
       std::string err;
-      if (!port::host::savePlanFile(dir + "lattice.plan.json", *scene, *latticePlan, err)) {
+      if (!port::host::savePlanFile(dir + "lattice.plan.json", *scene, *latticePlan, common::Status::kOk, err)) {
         std::printf("lattice plan: %s\n", err.c_str());
       }
       auto cws = std::make_unique<planner::PlanCheckWorkspace>();

@@ -585,7 +585,12 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
 
   const exec::ExecResult& r = m->executive.result();
   std::string planError;
-  (void)port::host::savePlanFile(dir + "plan.json", m->ws.planScene, m->executive.plan(), planError);
+  // The last plan's outcome is its kPlanEnd event's status.
+  Status planOutcome = Status::kNoSolution;
+  for (const exec::Event& e : recorder.events) {
+    if (e.type == exec::EventType::kPlanEnd) planOutcome = e.status;
+  }
+  (void)port::host::savePlanFile(dir + "plan.json", m->ws.planScene, m->executive.plan(), planOutcome, planError);
   writeTrajectoryCsv(dir + "trajectory.csv", tap.rows);
   writeTruthCsv(dir + "truth.csv", tap.rows);
   writeEventsCsv(dir + "events.csv", recorder.events, m->scene);

@@ -57,7 +57,6 @@ locomotion::NavQuery roomQuery() {
 }
 
 void expectSamePlan(const planner::Plan& a, const planner::Plan& b) {
-  EXPECT_EQ(a.status, b.status);
   ASSERT_EQ(a.steps.size(), b.steps.size());
   ASSERT_EQ(a.poses.size(), b.poses.size());
   for (std::size_t i = 0; i < a.steps.size(); ++i) {
@@ -105,7 +104,6 @@ TEST(PlanningMemory, EachPlannerGivesTheSameBitsAfterTheOtherUsedTheStorage) {
   const locomotion::NavSettings navSettings;
 
   ASSERT_EQ(planner::planNamo(g_scene, namoSettings(), g_separate.namo(), g_planSeparate), Status::kOk);
-  ASSERT_EQ(g_planSeparate.status, planner::PlanStatus::kSolved);
   ASSERT_GE(g_planSeparate.steps.size(), 3u);  // walk, move the chair, walk
   locomotion::planNavigation(g_obstacles, roomQuery(), navSettings, &g_separate.nav(), &g_navSeparate);
   ASSERT_EQ(g_navSeparate.status, Status::kOk);

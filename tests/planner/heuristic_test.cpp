@@ -19,6 +19,12 @@ struct World {
   std::unique_ptr<HeuristicResult> result = std::make_unique<HeuristicResult>();
   NamoSettings settings;
   PlannerContext ctx;
+
+  // P towards `goal` (its distance field computed here, as planNamo does).
+  Status find(std::int32_t start, std::int32_t goal, std::uint16_t acc, const AvoidList& avoid) {
+    NAMO_TRY(search::staticDistanceField(goal, *ctx.grid, ctx.buffers.memory, ctx.budget, ctx.buffers.goalDistance));
+    return findFirstObstacle({start, goal, acc, &avoid}, settings, ctx, *result);
+  }
 };
 
 TEST(Heuristic, Figure1PathCrossesTheChairIntoTheOtherRoom) {
@@ -32,24 +38,22 @@ TEST(Heuristic, Figure1PathCrossesTheChairIntoTheOtherRoom) {
   ASSERT_NE(acc, 0);
   EXPECT_NE(w.ctx.buffers.labels[goal], acc);
   AvoidList avoid;
-  ASSERT_EQ(findFirstObstacle(w.ctx, start, goal, acc, avoid, w.result.get()), Status::kOk);
-  ASSERT_TRUE(w.result->found);
+  ASSERT_EQ(w.find(start, goal, acc, avoid), Status::kOk);
   EXPECT_FALSE(w.result->direct);
   EXPECT_EQ(w.result->object, 2);  // the chair
   EXPECT_EQ(w.result->component, w.ctx.buffers.labels[goal]);
   EXPECT_GT(s.centre(w.result->entryCell).x, 2.6);
   EXPECT_LT(s.centre(w.result->exitCell).x, 2.4);
   EXPECT_FALSE(w.result->crossing.empty());
-  for (std::int32_t c : w.result->crossing) EXPECT_NE(w.ctx.grid->mask(c) & (1U << 2), 0U);
+  for (std::int32_t c : w.result->crossing) EXPECT_EQ(lowestCover(w.ctx, c), 2);
   // Cost: the straight cells plus one obstacle entered.
   const std::int32_t weight = static_cast<std::int32_t>(w.settings.obstacleWeight / s.resolution *
                                                         search::kStraightCost + 0.5);
   EXPECT_GE(w.result->cost, search::octileCost(s, start, goal) + weight);
 
   // With (chair, other room) avoided there is no other way.
-  ASSERT_EQ(avoid.pushBack({2, w.result->component}), Status::kOk);
-  ASSERT_EQ(findFirstObstacle(w.ctx, start, goal, acc, avoid, w.result.get()), Status::kOk);
-  EXPECT_FALSE(w.result->found);
+  ASSERT_EQ(avoid.pushBack({2, w.result->entryCell}), Status::kOk);
+  EXPECT_EQ(w.find(start, goal, acc, avoid), Status::kNoSolution);
 }
 
 TEST(Heuristic, SecondDoorwayIsTheAlternativeOnceTheFirstIsAvoided) {
@@ -66,12 +70,10 @@ TEST(Heuristic, SecondDoorwayIsTheAlternativeOnceTheFirstIsAvoided) {
   const std::int32_t goal = s.cellOf(w.scene->goal);
   const std::uint16_t acc = w.ctx.buffers.labels[start];
   AvoidList avoid;
-  ASSERT_EQ(findFirstObstacle(w.ctx, start, goal, acc, avoid, w.result.get()), Status::kOk);
-  ASSERT_TRUE(w.result->found);
+  ASSERT_EQ(w.find(start, goal, acc, avoid), Status::kOk);
   EXPECT_EQ(w.result->object, 2);  // the chair's doorway is on the straight line
-  ASSERT_EQ(avoid.pushBack({2, w.result->component}), Status::kOk);
-  ASSERT_EQ(findFirstObstacle(w.ctx, start, goal, acc, avoid, w.result.get()), Status::kOk);
-  ASSERT_TRUE(w.result->found);
+  ASSERT_EQ(avoid.pushBack({2, w.result->entryCell}), Status::kOk);
+  ASSERT_EQ(w.find(start, goal, acc, avoid), Status::kOk);
   EXPECT_EQ(w.result->object, 4);  // the box in the second doorway
 }
 
@@ -84,9 +86,7 @@ TEST(Heuristic, GoalInsideAnObstacleRegionIsTheGoalComponent) {
   const std::int32_t start = s.cellOf({0.8, 2.5});
   const std::int32_t goal = s.cellOf(w.scene->goal);
   AvoidList avoid;
-  ASSERT_EQ(findFirstObstacle(w.ctx, start, goal, w.ctx.buffers.labels[start], avoid, w.result.get()),
-            Status::kOk);
-  ASSERT_TRUE(w.result->found);
+  ASSERT_EQ(w.find(start, goal, w.ctx.buffers.labels[start], avoid), Status::kOk);
   EXPECT_EQ(w.result->object, 2);
   EXPECT_EQ(w.result->component, kGoalComponent);
   EXPECT_EQ(w.result->entryCell, goal);

@@ -26,11 +26,14 @@ struct World {
     NAMO_TRY(prepareWorld(*scene, settings, *ws, &ctx));
     const search::GridSpec& s = ctx.grid->spec();
     start = s.cellOf(scene->robot.start.position());
+    const std::int32_t goal = s.cellOf(scene->goal);
+    NAMO_TRY(search::staticDistanceField(goal, *ctx.grid, ctx.buffers.memory, ctx.budget, ctx.buffers.goalDistance));
     AvoidList avoid;
-    return findFirstObstacle(ctx, start, s.cellOf(scene->goal), ctx.buffers.labels[start], avoid, h.get());
+    return findFirstObstacle({start, goal, ctx.buffers.labels[start], &avoid}, settings, ctx, *h);
   }
   ManipTarget target() const {
     ManipTarget t;
+    t.robotCell = start;
     t.object = h->object;
     t.targetCell = h->entryCell;
     t.targetLabel = static_cast<std::uint16_t>(h->component);
@@ -46,9 +49,7 @@ TEST(ManipSearch, ChairIsPushedThroughTheDoorwayJustFarEnough) {
   ASSERT_EQ(w.heuristic(), Status::kOk);
   ASSERT_EQ(w.h->object, 2);
   Manipulation m;
-  bool found = false;
-  ASSERT_EQ(manipSearch(w.ctx, w.ws->fixed().manip, w.start, w.target(), &found, &m), Status::kOk);
-  ASSERT_TRUE(found);
+  ASSERT_EQ(manipSearch(w.target(), w.settings, w.ctx, m), Status::kOk);
   EXPECT_EQ(m.object, 2);
   EXPECT_EQ(m.grasp.contactCount, 1);
   // Small object: heading a multiple of 45 degrees, motion along it.
@@ -75,9 +76,7 @@ TEST(ManipSearch, TableIsPulledWithTwoHandsOnItsCentroidLine) {
   ASSERT_EQ(w.heuristic(), Status::kOk);
   ASSERT_EQ(w.h->object, 2);
   Manipulation m;
-  bool found = false;
-  ASSERT_EQ(manipSearch(w.ctx, w.ws->fixed().manip, w.start, w.target(), &found, &m), Status::kOk);
-  ASSERT_TRUE(found);
+  ASSERT_EQ(manipSearch(w.target(), w.settings, w.ctx, m), Status::kOk);
   ASSERT_EQ(m.grasp.contactCount, 2);
   const Vec2 c1{m.grasp.contacts[0].x, m.grasp.contacts[0].y};
   const Vec2 c2{m.grasp.contacts[1].x, m.grasp.contacts[1].y};
@@ -97,19 +96,17 @@ TEST(ManipSearch, StaticOrBoxedInObjectsGiveNothing) {
   // Boxed in: walls right against the chair on both sides of the doorway.
   test::addBox(*w.scene, "block_w", 1.6, 2.0, 2.2, 3.0, false);
   test::addBox(*w.scene, "block_e", 2.8, 2.0, 3.4, 3.0, false);
-  ASSERT_EQ(w.heuristic(), Status::kOk);
+  ASSERT_EQ(w.heuristic(), Status::kNoSolution);
   // The chair cannot move at all, and the walls behind it are static: P
   // has no path, and MANIP-SEARCH on the chair finds nothing.
   ManipTarget t;
+  t.robotCell = w.start;
   t.object = 2;
   t.targetCell = w.ctx.grid->spec().cellOf(w.scene->goal);
   Manipulation m;
-  bool found = true;
-  ASSERT_EQ(manipSearch(w.ctx, w.ws->fixed().manip, w.start, t, &found, &m), Status::kOk);
-  EXPECT_FALSE(found);
+  EXPECT_EQ(manipSearch(t, w.settings, w.ctx, m), Status::kNoSolution);
   t.object = 0;  // a static wall
-  ASSERT_EQ(manipSearch(w.ctx, w.ws->fixed().manip, w.start, t, &found, &m), Status::kOk);
-  EXPECT_FALSE(found);
+  EXPECT_EQ(manipSearch(t, w.settings, w.ctx, m), Status::kNoSolution);
 }
 
 }  // namespace

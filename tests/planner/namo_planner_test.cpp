@@ -26,10 +26,13 @@ struct Fixture {
   std::unique_ptr<Scene> scene = std::make_unique<Scene>();
 };
 
-std::uint64_t hashPlan(const Plan& p) {
+// outcome: planNamo's Status, hashed as plan files record it (solved 0,
+// no_plan 1, error 2, then the error's code).
+std::uint64_t hashPlan(const Plan& p, Status outcome) {
   common::Hash64 h;
-  h.addU64(static_cast<std::uint64_t>(p.status));
-  h.addU64(static_cast<std::uint64_t>(p.error));
+  const bool error = outcome != Status::kOk && outcome != Status::kNoSolution;
+  h.addU64(outcome == Status::kOk ? 0U : (error ? 2U : 1U));
+  h.addU64(error ? static_cast<std::uint64_t>(outcome) : 0U);
   h.addU64(p.steps.size());
   for (const PlanStep& s : p.steps) {
     h.addU64(static_cast<std::uint64_t>(s.type));
@@ -69,7 +72,6 @@ TEST(NamoPlanner, Figure1PushesTheChairOutOfTheDoorway) {
   Fixture f;
   test::figure1(*f.scene);
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
-  ASSERT_EQ(f.plan->status, PlanStatus::kSolved);
   EXPECT_EQ(manipulations(*f.plan), 1);
   EXPECT_EQ(f.plan->steps.size(), 3U);
   EXPECT_EQ(f.plan->steps[1].object, 2);
@@ -81,7 +83,6 @@ TEST(NamoPlanner, Figure4MovesTableWithTwoHandsThenChair) {
   Fixture f;
   test::figure4(*f.scene);
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
-  ASSERT_EQ(f.plan->status, PlanStatus::kSolved);
   bool movedTable = false;
   bool movedChair = false;
   for (const PlanStep& s : f.plan->steps) {
@@ -105,7 +106,6 @@ TEST(NamoPlanner, FreeGoalNeedsNoManipulation) {
   test::figure1(*f.scene);
   f.scene->goal = {1.5, 4.0};
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
-  ASSERT_EQ(f.plan->status, PlanStatus::kSolved);
   EXPECT_EQ(f.plan->steps.size(), 1U);
   expectValid(f);
 }
@@ -113,16 +113,14 @@ TEST(NamoPlanner, FreeGoalNeedsNoManipulation) {
 TEST(NamoPlanner, StaticChairMeansNoPlan) {
   Fixture f;
   test::sealedRoom(*f.scene);
-  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
-  EXPECT_EQ(f.plan->status, PlanStatus::kNoPlan);
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kNoSolution);
   EXPECT_TRUE(f.plan->steps.empty());
 }
 
 TEST(NamoPlanner, GoalInsideStaticPillarMeansNoPlan) {
   Fixture f;
   test::goalInPillar(*f.scene);
-  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
-  EXPECT_EQ(f.plan->status, PlanStatus::kNoPlan);
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kNoSolution);
 }
 
 TEST(NamoPlanner, DepthZeroCannotMoveAnything) {
@@ -130,8 +128,7 @@ TEST(NamoPlanner, DepthZeroCannotMoveAnything) {
   test::figure1(*f.scene);
   NamoSettings s;
   s.maxDepth = 0;
-  ASSERT_EQ(planNamo(*f.scene, s, *f.ws, *f.plan), Status::kOk);
-  EXPECT_EQ(f.plan->status, PlanStatus::kNoPlan);
+  ASSERT_EQ(planNamo(*f.scene, s, *f.ws, *f.plan), Status::kNoSolution);
 }
 
 TEST(NamoPlanner, BudgetExhaustionIsItsOwnStatus) {
@@ -140,8 +137,6 @@ TEST(NamoPlanner, BudgetExhaustionIsItsOwnStatus) {
   NamoSettings s;
   s.maxExpansions = 50;
   EXPECT_EQ(planNamo(*f.scene, s, *f.ws, *f.plan), Status::kBudgetExhausted);
-  EXPECT_EQ(f.plan->status, PlanStatus::kError);
-  EXPECT_EQ(f.plan->error, Status::kBudgetExhausted);
   EXPECT_TRUE(f.plan->steps.empty());
   EXPECT_GT(f.plan->stats.expansions, 50);
 }
@@ -151,7 +146,7 @@ TEST(NamoPlanner, BadInputIsRefused) {
   test::figure1(*f.scene);
   f.scene->robot.radius = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kInvalidArgument);
-  EXPECT_EQ(f.plan->status, PlanStatus::kError);
+  EXPECT_TRUE(f.plan->steps.empty());
   test::figure1(*f.scene);
   f.scene->objects[2].footprint.clear();
   (void)f.scene->objects[2].footprint.pushBack({2.3, 2.3});
@@ -165,7 +160,6 @@ TEST(NamoPlanner, GridTooLargeForWorkspaceIsCapacityExceeded) {
   test::figure1(*f.scene);
   f.scene->bounds.max = {12.0, 12.0};
   EXPECT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kCapacityExceeded);
-  EXPECT_EQ(f.plan->error, Status::kCapacityExceeded);
 }
 
 TEST(NamoPlanner, PlanningAllocatesNothing) {
@@ -180,7 +174,6 @@ TEST(NamoPlanner, PlanningAllocatesNothing) {
     EXPECT_EQ(s, Status::kOk);
   }
   EXPECT_EQ(count, 0U);
-  EXPECT_EQ(f.plan->status, PlanStatus::kSolved);
 }
 
 TEST(NamoPlanner, SameSceneSamePlan) {
@@ -192,7 +185,7 @@ TEST(NamoPlanner, SameSceneSamePlan) {
   ASSERT_EQ(planNamo(*b.scene, NamoSettings{}, *b.ws, *b.plan), Status::kOk);
   // A reused workspace gives the same plan as a fresh one.
   ASSERT_EQ(planNamo(*a.scene, NamoSettings{}, *a.ws, *a.plan), Status::kOk);
-  EXPECT_EQ(hashPlan(*a.plan), hashPlan(*b.plan));
+  EXPECT_EQ(hashPlan(*a.plan, Status::kOk), hashPlan(*b.plan, Status::kOk));
 }
 
 // Golden hashes: the same bits on x86-64, aarch64 and Cortex-M7.
@@ -200,25 +193,26 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
   struct Case {
     const char* name;
     void (*build)(Scene&);
+    Status outcome;
     std::uint64_t golden;
   };
   const Case cases[] = {
-      {"figure1", test::figure1, 0x465593b782ec59cfULL},
-      {"figure4", test::figure4, 0x0c982ad98bfa7eecULL},
-      {"sealed", test::sealedRoom, 0x485254a172b50ae2ULL},
+      {"figure1", test::figure1, Status::kOk, 0x465593b782ec59cfULL},
+      {"figure4", test::figure4, Status::kOk, 0x0c982ad98bfa7eecULL},
+      {"sealed", test::sealedRoom, Status::kNoSolution, 0x485254a172b50ae2ULL},
   };
   for (const Case& c : cases) {
     Fixture f;
     c.build(*f.scene);
-    ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk) << c.name;
-    const std::uint64_t h = hashPlan(*f.plan);
+    ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), c.outcome) << c.name;
+    const std::uint64_t h = hashPlan(*f.plan, c.outcome);
     std::printf("%s plan hash 0x%016" PRIx64 "\n", c.name, h);
     EXPECT_EQ(h, c.golden) << c.name;
   }
   Fixture f;
   test::clutterScene(*f.scene, 10, 5.0, 7);
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
-  const std::uint64_t h = hashPlan(*f.plan);
+  const std::uint64_t h = hashPlan(*f.plan, Status::kOk);
   std::printf("clutter10 seed 7 plan hash 0x%016" PRIx64 "\n", h);
   EXPECT_EQ(h, 0x1ba465d755e8f375ULL);
 }
@@ -232,8 +226,9 @@ TEST(NamoPlanner, RandomClutterPlansAreValid) {
   for (int i = 0; i < 12; ++i) {
     Fixture f;
     test::clutterScene(*f.scene, 2 + i % 10, 5.0, seed + i);
-    ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk) << "scene " << i;
-    if (f.plan->status == PlanStatus::kSolved) {
+    const Status s = planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan);
+    ASSERT_TRUE(s == Status::kOk || s == Status::kNoSolution) << "scene " << i << ": " << common::toString(s);
+    if (s == Status::kOk) {
       ++solved;
       expectValid(f);
     }

@@ -66,29 +66,30 @@ TEST(PlannerSuite, EverySceneGetsItsExpectedAnswerAndGoldenPlan) {
     settings.resolution = resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells100);
     const common::Status status = planNamo(*scene, settings, *ws, *plan);
     // Only running out of the work budget may end a plan in error here.
-    EXPECT_TRUE(status == common::Status::kOk || status == common::Status::kBudgetExhausted)
+    EXPECT_TRUE(status == common::Status::kOk || status == common::Status::kNoSolution ||
+                status == common::Status::kBudgetExhausted)
         << common::toString(status);
     const std::string name = fs::path(file).filename().string();
     const bool unsolvable = name.rfind("unsolvable_", 0) == 0;
     const bool generated = name.rfind("gen", 0) == 0;
     if (unsolvable) {
-      EXPECT_EQ(plan->status, PlanStatus::kNoPlan);
+      EXPECT_EQ(status, common::Status::kNoSolution);
     } else if (!generated) {
-      EXPECT_EQ(plan->status, PlanStatus::kSolved);
+      EXPECT_EQ(status, common::Status::kOk);
     }
-    if (plan->status == PlanStatus::kSolved) {
+    if (status == common::Status::kOk) {
       const PlanCheckResult r = checkPlan(*scene, *plan, *check);
       EXPECT_TRUE(r.valid()) << port::host::describePlanCheck(*scene, *plan, r);
       ++solved;
-    } else if (plan->status == PlanStatus::kNoPlan) {
+    } else if (status == common::Status::kNoSolution) {
       ++noPlan;
     } else {
       ++errors;
-      std::printf("%s: error %s after %lld expansions\n", name.c_str(), common::toString(plan->error),
+      std::printf("%s: error %s after %lld expansions\n", name.c_str(), common::toString(status),
                   static_cast<long long>(plan->stats.expansions));
     }
     plan->stats.planTimeUs = 0;
-    const std::string json = port::host::planToJson(*scene, *plan);
+    const std::string json = port::host::planToJson(*scene, *plan, status);
     const std::string golden =
         "tests/planner/golden/" + name.substr(0, name.size() - 11) + ".plan.json";
     if (update) {

@@ -57,7 +57,6 @@ class PlanBuilder {
  public:
   explicit PlanBuilder(Plan& p) : m_plan(p) {
     m_plan = Plan{};
-    m_plan.status = PlanStatus::kSolved;
   }
   PlanBuilder& nav(std::initializer_list<Pose2> path) { return step(StepType::kNavigate, -1, {}, path); }
   PlanBuilder& man(std::int32_t object, std::initializer_list<Contact> contacts, std::initializer_list<Pose2> path) {
@@ -115,12 +114,7 @@ TEST_F(PlanCheck, CheckingAllocatesNothing) {
   EXPECT_TRUE(r.valid());
 }
 
-TEST_F(PlanCheck, NoPlanAndErrorAnswersHaveNothingToCheck) {
-  plan->status = PlanStatus::kNoPlan;
-  EXPECT_TRUE(check().valid());
-  plan->status = PlanStatus::kError;
-  EXPECT_TRUE(check().valid());
-  plan->status = PlanStatus::kSolved;  // solved without steps
+TEST_F(PlanCheck, APlanWithoutStepsSolvesNothing) {
   EXPECT_EQ(check().violation, PlanViolation::kNoSteps);
   EXPECT_EQ(check().rule(), PlanRule::kFormat);
 }

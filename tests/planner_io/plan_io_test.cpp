@@ -14,7 +14,6 @@ namespace namo::port::host {
 namespace {
 
 using planner::Plan;
-using planner::PlanStatus;
 using planner::Scene;
 using planner::StepType;
 
@@ -33,7 +32,7 @@ TEST_F(PlanIo, ReadsEveryFieldOfASolvedPlan) {
   PlanReadInfo info;
   ASSERT_TRUE(loadPlanFile("tests/planner_io/plans/figure1_valid.plan.json", *scene, *plan, error, &info)) << error;
   EXPECT_EQ(info.sceneName, "figure1_chair");
-  EXPECT_EQ(plan->status, PlanStatus::kSolved);
+  EXPECT_EQ(info.outcome, common::Status::kOk);
   ASSERT_EQ(plan->steps.size(), 5u);
   EXPECT_EQ(plan->steps[0].type, StepType::kNavigate);
   EXPECT_EQ(plan->steps[1].type, StepType::kManipulate);
@@ -52,11 +51,13 @@ TEST_F(PlanIo, WriteThenReadGivesTheSamePlan) {
   std::string error;
   for (const char* f : {"figure1_valid", "figure1_no_plan", "figure1_error", "figure1_rule5_two_contacts_small"}) {
     SCOPED_TRACE(f);
-    ASSERT_TRUE(loadPlanFile(std::string("tests/planner_io/plans/") + f + ".plan.json", *scene, *plan, error)) << error;
-    const std::string text = planToJson(*scene, *plan);
-    ASSERT_TRUE(parsePlan(text, *scene, *again, error)) << error << "\n" << text;
-    EXPECT_EQ(again->status, plan->status);
-    EXPECT_EQ(again->error, plan->error);
+    PlanReadInfo info;
+    ASSERT_TRUE(loadPlanFile(std::string("tests/planner_io/plans/") + f + ".plan.json", *scene, *plan, error, &info))
+        << error;
+    const std::string text = planToJson(*scene, *plan, info.outcome);
+    PlanReadInfo infoAgain;
+    ASSERT_TRUE(parsePlan(text, *scene, *again, error, &infoAgain)) << error << "\n" << text;
+    EXPECT_EQ(infoAgain.outcome, info.outcome);
     ASSERT_EQ(again->steps.size(), plan->steps.size());
     for (std::size_t i = 0; i < plan->steps.size(); ++i) {
       const auto& a = plan->steps[i];
@@ -80,7 +81,7 @@ TEST_F(PlanIo, WriteThenReadGivesTheSamePlan) {
     }
     EXPECT_EQ(again->stats.planTimeUs, plan->stats.planTimeUs);
     EXPECT_EQ(again->stats.expansions, plan->stats.expansions);
-    EXPECT_EQ(planToJson(*scene, *again), text);  // stable output
+    EXPECT_EQ(planToJson(*scene, *again, infoAgain.outcome), text);  // stable output
   }
 }
 
@@ -88,11 +89,10 @@ TEST_F(PlanIo, ErrorPlansCarryCodeAndMessage) {
   std::string error;
   PlanReadInfo info;
   ASSERT_TRUE(loadPlanFile("tests/planner_io/plans/figure1_error.plan.json", *scene, *plan, error, &info)) << error;
-  EXPECT_EQ(plan->status, PlanStatus::kError);
-  EXPECT_EQ(plan->error, common::Status::kBudgetExhausted);
+  EXPECT_EQ(info.outcome, common::Status::kBudgetExhausted);
   EXPECT_EQ(info.errorCode, "budget_exhausted");
   EXPECT_EQ(info.errorMessage, "expansion budget of 100000 used up");
-  const std::string text = planToJson(*scene, *plan, info.errorMessage);
+  const std::string text = planToJson(*scene, *plan, info.outcome, info.errorMessage);
   EXPECT_NE(text.find("\"error\": { \"code\": \"budget_exhausted\", \"message\": \"expansion budget of 100000 used up\" }"),
             std::string::npos)
       << text;

@@ -44,7 +44,7 @@ const BadCase kBad[] = {
     {"bad_height", "objects[0].height: zmin > zmax"},
     {"negative_radius", "robot.radius: must be positive"},
     {"top_level_array", "expected a JSON object at the top level, got an array"},
-    {"too_many_objects", "objects: 49 objects exceed the capacity of 48 (limits::kMaxObjects)"},
+    {"too_many_objects", "objects: 1025 objects exceed the capacity of 1024 (limits::kMaxObjects)"},
     {"too_many_vertices", "objects[0].footprint: 65 points exceed the capacity of 64"},
 };
 

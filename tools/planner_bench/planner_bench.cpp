@@ -17,15 +17,16 @@ template <class Ws>
 void runScene(benchmark::State& state, const planner::Scene& scene, const planner::NamoSettings& settings) {
   auto ws = std::make_unique<Ws>();
   auto plan = std::make_unique<planner::Plan>();
+  common::Status s = common::Status::kInternal;
   for (auto _ : state) {
-    const common::Status s = planner::planNamo(scene, settings, *ws, *plan);
+    s = planner::planNamo(scene, settings, *ws, *plan);
     benchmark::DoNotOptimize(s);
   }
   int manip = 0;
   for (const planner::PlanStep& st : plan->steps) manip += st.type == planner::StepType::kManipulate ? 1 : 0;
   state.counters["expansions"] = static_cast<double>(plan->stats.expansions);
   state.counters["manipulations"] = manip;
-  state.counters["solved"] = plan->status == planner::PlanStatus::kSolved ? 1 : 0;
+  state.counters["solved"] = s == common::Status::kOk ? 1 : 0;
   state.counters["objects"] = static_cast<double>(scene.objects.size());
 }
 
