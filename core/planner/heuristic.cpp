@@ -30,7 +30,11 @@ struct Layered {
   std::int32_t weight = 0;  // cost units per region entered
 
   [[nodiscard]] std::int32_t estimate(std::int32_t cell) const {
-    return search::octileCost(grid.spec(), cell, q.goalCell);
+    const std::uint16_t f = ctx.buffers.goalDistance[cell];
+    if (f == search::kFieldCut) return -1;
+    if (f != search::kFieldFar) return f;
+    const std::int32_t o = search::octileCost(grid.spec(), cell, q.goalCell);
+    return o > search::kFieldFar ? o : search::kFieldFar;
   }
   [[nodiscard]] bool avoided(std::int32_t object, std::int32_t component) const {
     for (const AvoidEntry& e : *q.avoid) {

@@ -16,8 +16,11 @@
 // cell covered by j counts max(k - j, 0), or 1 when k == j and the covering
 // sets differ (the grid keeps counts and an XOR of indices, not the sets):
 // exact whenever one set contains the other or at most one region covers
-// each cell, a lower bound otherwise. The estimate is the octile distance
-// to the goal.
+// each cell, a lower bound otherwise. The estimate is the static distance
+// field to the goal (CellBuffers::goalDistance: every path costs at least
+// its length, and static cells are never entered), computed once per plan:
+// in a building the octile distance ignores the walls and the search floods
+// the rooms behind them; the field leads it along the corridors.
 #pragma once
 
 #include <cstdint>

@@ -122,7 +122,11 @@ class Planner {
 Status Planner::setUp() {
   NAMO_TRY(prepareWorld(m_scene, m_set, m_ws, &m_ctx));
   m_searchGoal = goalSearchCell();
-  return Status::kOk;
+  if (m_searchGoal < 0) return Status::kOk;
+  // Computed once: it depends on the statics and the goal only, and every
+  // level's heuristic search reuses it.
+  return search::staticDistanceField(m_searchGoal, *m_ctx.grid, m_ctx.buffers.memory, m_ctx.budget,
+                                     m_ctx.buffers.goalDistance);
 }
 
 Status Planner::moveObject(std::int32_t o, Vec2 newOffset) {

@@ -197,8 +197,8 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
     std::uint64_t golden;
   };
   const Case cases[] = {
-      {"figure1", test::figure1, Status::kOk, 0x465593b782ec59cfULL},
-      {"figure4", test::figure4, Status::kOk, 0x0c982ad98bfa7eecULL},
+      {"figure1", test::figure1, Status::kOk, 0x6ac0e6c45d35a09bULL},
+      {"figure4", test::figure4, Status::kOk, 0xc21f862ba52f28beULL},
       {"sealed", test::sealedRoom, Status::kNoSolution, 0x485254a172b50ae2ULL},
   };
   for (const Case& c : cases) {
@@ -214,7 +214,7 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
   const std::uint64_t h = hashPlan(*f.plan, Status::kOk);
   std::printf("clutter10 seed 7 plan hash 0x%016" PRIx64 "\n", h);
-  EXPECT_EQ(h, 0x1ba465d755e8f375ULL);
+  EXPECT_EQ(h, 0x2fd91428edaf69caULL);
 }
 
 // Seeded property test: whatever the clutter, a solved plan is valid and
