@@ -35,7 +35,7 @@
 namespace namo::firmware {
 
 // The hash every target must produce for the built-in run.
-inline constexpr std::uint64_t kBuiltinRunHash = 0xb94fd4c5a7c39334ULL;
+inline constexpr std::uint64_t kBuiltinRunHash = 0x3f37c85b6813649cULL;
 
 inline constexpr std::uint64_t kBuiltinRunSeed = 1;            // `namo sim`'s default seed
 inline constexpr std::int64_t kBuiltinMaxTicks = 200 * 300;     // 300 s at 200 Hz, then "timeout"

@@ -30,11 +30,11 @@ struct Layered {
   std::int32_t weight = 0;  // cost units per region entered
 
   [[nodiscard]] std::int32_t estimate(std::int32_t cell) const {
-    const std::uint16_t f = ctx.buffers.goalDistance[cell];
-    if (f == search::kFieldCut) return -1;
-    if (f != search::kFieldFar) return f;
-    const std::int32_t o = search::octileCost(grid.spec(), cell, q.goalCell);
-    return o > search::kFieldFar ? o : search::kFieldFar;
+    const std::int32_t length = ctx.buffers.goalDistance[cell];
+    const std::uint8_t k = ctx.buffers.crossings[cell];
+    if (length == search::kFieldCut || k == search::kCrossingsCut) return -1;
+    const std::int64_t h = length + static_cast<std::int64_t>(weight) * k;
+    return h < search::kInfiniteCost ? static_cast<std::int32_t>(h) : search::kInfiniteCost;
   }
   [[nodiscard]] bool avoided(std::int32_t object, std::int32_t component) const {
     for (const AvoidEntry& e : *q.avoid) {
@@ -87,7 +87,8 @@ Status Layered::expand(std::int32_t state, std::int32_t g) {
     const std::int32_t nb = y * s.width + x;
     const CellWord wn = grid.word(nb);
     if ((wn & search::kStaticCell) != 0) continue;
-    const std::int32_t ng = g + moves[k].cost + weight * regionsEntered(wc, wn);
+    const std::int64_t cost = g + moves[k].cost + static_cast<std::int64_t>(weight) * regionsEntered(wc, wn);
+    const auto ng = static_cast<std::int32_t>(cost < search::kInfiniteCost ? cost : search::kInfiniteCost);
     const auto code = static_cast<std::uint32_t>(1 + k + 8 * stage);
     bool improved = false;
     if (stage == 1) {

@@ -18,9 +18,13 @@
 // exact whenever one set contains the other or at most one region covers
 // each cell, a lower bound otherwise. The estimate is the static distance
 // field to the goal (CellBuffers::goalDistance: every path costs at least
-// its length, and static cells are never entered), computed once per plan:
-// in a building the octile distance ignores the walls and the search floods
-// the rooms behind them; the field leads it along the corridors.
+// its length, and static cells are never entered), computed once per plan,
+// plus obstacleWeight times the fewest regions a path from the cell must
+// still enter (CellBuffers::crossings, recomputed when the world changed):
+// in a building the octile distance ignores the walls, and the length alone
+// leaves every blocked doorway ahead as slack in which the search floods the
+// floor; with both the search follows the cheapest path closely. Both parts
+// are consistent, so is their sum.
 #pragma once
 
 #include <cstdint>

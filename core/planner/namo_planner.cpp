@@ -117,6 +117,8 @@ class Planner {
   Plan& m_plan;
   PlannerContext m_ctx;
   std::int32_t m_searchGoal = -1;  // the heuristic's goal cell (static only, fixed per plan)
+  std::uint32_t m_world = 0;       // counts moves: the world the crossings were computed for
+  std::uint32_t m_crossingsWorld = ~0U;
 };
 
 Status Planner::setUp() {
@@ -130,6 +132,7 @@ Status Planner::setUp() {
 }
 
 Status Planner::moveObject(std::int32_t o, Vec2 newOffset) {
+  ++m_world;
   const auto i = static_cast<std::size_t>(o);
   search::CellRange r = regionCells(m_ctx, i);
   removeFromGrid(m_ctx, i);
@@ -203,6 +206,7 @@ Status Planner::appendNavigate(Pose2 from, std::int32_t fromCell, std::int32_t t
   search::FreePathQuery q;
   q.start = fromCell;
   q.goal = toCell;
+  q.potential = m_searchGoal >= 0 ? m_ctx.buffers.goalDistance : nullptr;
   search::FreePathResult res;
   const Status found = search::findFreePath(q, *m_ctx.grid, m_ctx.buffers.memory, m_ctx.budget, true, res);
   if (found == Status::kNoSolution) return Status::kInternal;  // both ends were attached to one component
@@ -355,6 +359,11 @@ Status Planner::solveLevel(std::int32_t depth, Pose2 robot) {
   for (;;) {
     // Per level: the recursion below overwrites the other levels' answers.
     HeuristicResult& h = m_fx.heuristic[depth];
+    if (m_crossingsWorld != m_world) {
+      NAMO_TRY(search::crossingField(m_searchGoal, *m_ctx.grid, m_ctx.buffers.memory, m_ctx.budget,
+                                     m_ctx.buffers.crossings));
+      m_crossingsWorld = m_world;
+    }
     const HeuristicQuery q{robotCell, m_searchGoal, m_ctx.buffers.labels[robotCell], &avoid};
     NAMO_TRY(findFirstObstacle(q, m_set, m_ctx, h));  // kNoSolution: no pair left
     if (h.direct || h.object < 0) return Status::kNoSolution;

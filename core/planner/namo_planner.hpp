@@ -68,18 +68,18 @@ class NamoWorkspaceBase {
   NamoFixedState m_fixed;
 };
 
-// kCells grid cells; per cell 4 B of grid, 2 B each of component label,
-// first obstacle and goal distance, and two search states of 4 B (plus a
-// 2 B stamp each when kStamps: searches then never clear their states, which
-// the host's large grids need; small grids clear instead and save 4 B a
-// cell). kHeapEntries open-list entries of 12 B; at least a third of kCells,
-// since the heap's storage is also the floods' queue (one slot a cell).
-// Results do not depend on kStamps, nor on kHeapEntries while it suffices
-// (kCapacityExceeded otherwise).
+// kCells grid cells; per cell 4 B of grid, 2 B each of component label and
+// first obstacle, 4 B of goal distance, 1 B of crossings, and two search
+// states of 4 B (plus a 2 B stamp each when kStamps: searches then never
+// clear their states, which the host's large grids need; small grids clear
+// instead and save 4 B a cell): 21 B a cell, 25 with stamps. kHeapEntries
+// open-list entries of 12 B (their storage also holds the last grid path,
+// 4 B a cell of it). Results do not depend on kStamps, nor on kHeapEntries
+// while it suffices (kCapacityExceeded otherwise).
 template <std::size_t kCells, std::size_t kHeapEntries = kCells, bool kStamps = true>
 class NamoWorkspace : public NamoWorkspaceBase {
   static_assert(kCells > 0 && kCells <= 0x3FFFFFFF, "cells are 31-bit state ids / 2");
-  static_assert(3 * kHeapEntries >= kCells, "the heap's storage doubles as a one-slot-a-cell queue");
+  static_assert(kHeapEntries > 0, "an open list needs room");
 
  public:
   static constexpr std::size_t kCellCapacity = kCells;
@@ -92,6 +92,7 @@ class NamoWorkspace : public NamoWorkspaceBase {
     b.labels = m_labels;
     b.firstObject = m_first;
     b.goalDistance = m_goalDistance;
+    b.crossings = m_crossings;
     b.cells = kCells;
     b.memory.words = m_words;
     b.memory.stamps = kStamps ? m_stamps : nullptr;
@@ -103,7 +104,8 @@ class NamoWorkspace : public NamoWorkspaceBase {
   search::OccupancyGrid<kCells> m_grid;
   std::uint16_t m_labels[kCells] = {};
   std::uint16_t m_first[kCells] = {};
-  std::uint16_t m_goalDistance[kCells] = {};
+  std::int32_t m_goalDistance[kCells] = {};
+  std::uint8_t m_crossings[kCells] = {};
   std::uint32_t m_words[2 * kCells] = {};
   std::uint16_t m_stamps[kStamps ? 2 * kCells : 1] = {};
   std::int32_t m_heap[3 * kHeapEntries] = {};
@@ -117,8 +119,8 @@ using NamoWorkspace400 = NamoWorkspace<limits::kGridCells400>;
 // Sets up the planner's world for scene in workspace (hulls, grid, free
 // components) without planning: what planNamo does first, exposed for the
 // tests and tools that exercise P or MANIP-SEARCH on their own. ctx points
-// into workspace and scene, which must outlive it. goalDistance is left
-// unset (planNamo computes it for its goal cell).
+// into workspace and scene, which must outlive it. goalDistance and
+// crossings are left unset (planNamo computes them for its goal cell).
 [[nodiscard]] common::Status prepareWorld(const Scene& scene, const NamoSettings& settings,
                                           NamoWorkspaceBase& workspace, PlannerContext* ctx);
 

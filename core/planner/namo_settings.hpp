@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "core/common/limits.hpp"
+
 namespace namo::planner {
 
 inline constexpr std::int32_t kMaxPlacementsPerPair = 8;
@@ -41,7 +43,9 @@ struct NamoSettings {
   double maxManipDistance = 3.0; // [m] longest push or pull
 
   // --- NAMO-PLAN ---
-  std::int32_t maxDepth = 8;           // manipulations per plan (<= kMaxPlanDepth)
+  // Manipulations per plan (<= kMaxPlanDepth): 16, what the generated
+  // buildings need, or all the embedded profile's plans hold (8).
+  std::int32_t maxDepth = limits::kMaxPlanDepth < 16 ? static_cast<std::int32_t>(limits::kMaxPlanDepth) : 16;
   // Placements of one (O_i, C_j) pair tried when the search below the
   // previous one fails, each in a motion direction not tried before.
   std::int32_t placementsPerPair = 3;  // 1 .. kMaxPlacementsPerPair

@@ -36,7 +36,8 @@ struct WorldObject {
 struct CellBuffers {
   std::uint16_t* labels = nullptr;        // free-space component per cell
   std::uint16_t* firstObject = nullptr;   // heuristic: first obstacle entered (stage 0)
-  std::uint16_t* goalDistance = nullptr;  // static distance field to the goal (the heuristic's estimate)
+  std::int32_t* goalDistance = nullptr;   // static distance field to the goal (the heuristic's estimate)
+  std::uint8_t* crossings = nullptr;      // regions a path to the goal must enter (the estimate's other part)
   std::size_t cells = 0;                  // capacity of each array above
   search::SearchMemory memory;            // 2 states per cell (layered heuristic)
 };

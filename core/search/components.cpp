@@ -39,13 +39,14 @@ void floodRelabel(const OccupancyGridBase& grid, std::int32_t seed, std::uint16_
 Status labelFreeComponents(const OccupancyGridBase& grid, SearchMemory& memory, std::uint16_t* labels,
                            std::uint16_t* componentCount) {
   const std::int32_t n = grid.spec().cellCount();
-  if (memory.scratchSlots() < static_cast<std::size_t>(n)) return Status::kCapacityExceeded;
+  NAMO_TRY(memory.begin(static_cast<std::size_t>(n)));
+  auto* queue = reinterpret_cast<std::int32_t*>(memory.words);
   for (std::int32_t i = 0; i < n; ++i) labels[i] = kNoComponent;
   std::uint32_t next = 1;
   for (std::int32_t seed = 0; seed < n; ++seed) {
     if (labels[seed] != kNoComponent || !grid.isFree(seed)) continue;
     if (next > limits::kMaxComponents) return Status::kCapacityExceeded;
-    floodRelabel(grid, seed, static_cast<std::uint16_t>(next++), 1, labels, memory.heap);
+    floodRelabel(grid, seed, static_cast<std::uint16_t>(next++), 1, labels, queue);
   }
   *componentCount = static_cast<std::uint16_t>(next - 1);
   return Status::kOk;
@@ -54,7 +55,8 @@ Status labelFreeComponents(const OccupancyGridBase& grid, SearchMemory& memory, 
 Status relabelRegion(const OccupancyGridBase& grid, const CellRange& range, SearchMemory& memory,
                      std::uint16_t* labels, std::uint32_t* nextLabel) {
   const GridSpec& s = grid.spec();
-  if (memory.scratchSlots() < static_cast<std::size_t>(s.cellCount())) return Status::kCapacityExceeded;
+  NAMO_TRY(memory.begin(static_cast<std::size_t>(s.cellCount())));
+  auto* queue = reinterpret_cast<std::int32_t*>(memory.words);
   const std::uint32_t firstFresh = *nextLabel;
   for (std::int32_t j = range.j0; j <= range.j1; ++j) {
     for (std::int32_t i = range.i0; i <= range.i1; ++i) {
@@ -68,7 +70,7 @@ Status relabelRegion(const OccupancyGridBase& grid, const CellRange& range, Sear
       if (!grid.isFree(c) || (labels[c] != kNoComponent && labels[c] >= firstFresh)) continue;
       if (*nextLabel > limits::kMaxComponents) return Status::kCapacityExceeded;
       // The flood treats every label below firstFresh as unvisited.
-      floodRelabel(grid, c, static_cast<std::uint16_t>((*nextLabel)++), firstFresh, labels, memory.heap);
+      floodRelabel(grid, c, static_cast<std::uint16_t>((*nextLabel)++), firstFresh, labels, queue);
     }
   }
   return Status::kOk;

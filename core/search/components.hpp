@@ -15,7 +15,8 @@ inline constexpr std::uint16_t kNoComponent = 0;  // label of blocked cells
 // Labels every cell: kNoComponent when covered, otherwise 1.. in order of
 // the lowest cell index of each component (so the labelling is
 // deterministic). labels holds cellCount() entries; the flood's queue is
-// the memory's heap storage (cellCount() slots, else kCapacityExceeded).
+// the memory's words (cellCount() of them, else kCapacityExceeded; no search
+// is valid after this).
 // kCapacityExceeded also when there are more than kMaxComponents components.
 [[nodiscard]] common::Status labelFreeComponents(const OccupancyGridBase& grid, SearchMemory& memory,
                                                  std::uint16_t* labels, std::uint16_t* componentCount);

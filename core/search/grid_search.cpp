@@ -153,8 +153,15 @@ Status findFreePath(const FreePathQuery& q, const OccupancyGridBase& grid, Searc
   const bool region = q.labels != nullptr && q.goalLabel != 0;
   if (!grid.isFree(q.start) || (!region && !grid.isFree(q.goal))) return Status::kNoSolution;
   OpenList open(m);
+  // The estimate: octile, or the potential difference when it says more.
+  auto estimate = [&](std::int32_t c) {
+    const std::int32_t o = octileCost(s, c, q.goal);
+    if (q.potential == nullptr || q.potential[c] < 0 || q.potential[q.goal] < 0) return o;
+    const std::int32_t p = q.potential[c] - q.potential[q.goal];
+    return p > o ? p : o;
+  };
   m.setWord(q.start, SearchMemory::pack(0, 0));
-  NAMO_TRY(open.push({octileCost(s, q.start, q.goal), 0, q.start}));
+  NAMO_TRY(open.push({estimate(q.start), 0, q.start}));
   const std::int32_t w = s.width;
   const std::int32_t h = s.height;
   const Move* moves = kingMoves();
@@ -186,7 +193,7 @@ Status findFreePath(const FreePathQuery& q, const OccupancyGridBase& grid, Searc
       if (SearchMemory::closed(wn) || ng >= SearchMemory::costOf(wn)) continue;
       if (!grid.isFree(nb)) continue;
       m.setWord(nb, SearchMemory::pack(ng, k + 1));
-      NAMO_TRY(open.push({ng + octileCost(s, nb, q.goal), ng, nb}));
+      NAMO_TRY(open.push({ng + estimate(nb), ng, nb}));
     }
   }
   return Status::kNoSolution;
@@ -271,12 +278,12 @@ struct Flood {
 Status cellsConnected(const FreePathQuery& q, const OccupancyGridBase& grid, SearchMemory& m, Budget& budget) {
   const std::int32_t n = grid.spec().cellCount();
   if (q.start < 0 || q.start >= n || q.goal < 0 || q.goal >= n) return Status::kInvalidArgument;
-  if (m.scratchSlots() < static_cast<std::size_t>(n)) return Status::kCapacityExceeded;
-  NAMO_TRY(m.begin(static_cast<std::size_t>(n)));
+  NAMO_TRY(m.begin(2 * static_cast<std::size_t>(n)));
   if (!grid.isFree(q.start)) return Status::kNoSolution;
   const std::int32_t seedB = goalSeed(q, grid);
   if (seedB < 0) return Status::kNoSolution;
-  Flood f{q, grid, m, m.heap};
+  // Marks in the first n words, the queue in the next n.
+  Flood f{q, grid, m, reinterpret_cast<std::int32_t*>(m.words + n)};
   if (f.inGoal(q.start) || q.start == seedB) return Status::kOk;
   f.head[2] = f.tail[2] = n - 1;
   f.seed(1, q.start);
@@ -292,7 +299,7 @@ Status cellsConnected(const FreePathQuery& q, const OccupancyGridBase& grid, Sea
 }
 
 Status staticDistanceField(std::int32_t goal, const OccupancyGridBase& grid, SearchMemory& m, Budget& budget,
-                           std::uint16_t* field) {
+                           std::int32_t* field) {
   const GridSpec& s = grid.spec();
   const std::int32_t n = s.cellCount();
   if (goal < 0 || goal >= n) return Status::kInvalidArgument;
@@ -307,7 +314,7 @@ Status staticDistanceField(std::int32_t goal, const OccupancyGridBase& grid, Sea
   while (open.popLive(&top)) {
     if (!budget.spend()) return Status::kBudgetExhausted;
     const std::int32_t c = top.state;
-    field[c] = top.g < kFieldFar ? static_cast<std::uint16_t>(top.g) : kFieldFar;
+    field[c] = top.g;
     m.setWord(c, m.word(c) | SearchMemory::kClosedBit);
     const std::int32_t cx = c % s.width;
     const std::int32_t cy = c / s.width;
@@ -321,6 +328,71 @@ Status staticDistanceField(std::int32_t goal, const OccupancyGridBase& grid, Sea
       if (SearchMemory::closed(wn) || ng >= SearchMemory::costOf(wn) || grid.isStatic(nb)) continue;
       m.setWord(nb, SearchMemory::pack(ng, 0));
       NAMO_TRY(open.push({ng, ng, nb}));
+    }
+  }
+  return Status::kOk;
+}
+
+}  // namespace namo::search
+
+namespace namo::search {
+
+namespace {
+
+// Whether stepping from a cell with word `from` into one with word `to`
+// enters a movable region (the heuristic planner's count, at most 1).
+bool entersRegion(CellWord from, CellWord to) {
+  const CellWord kTo = to & kCoverMask;
+  const CellWord kFrom = from & kCoverMask;
+  return kTo > kFrom || (kTo == kFrom && kTo != 0 && (to & kTagMask) != (from & kTagMask));
+}
+
+}  // namespace
+
+Status crossingField(std::int32_t goal, const OccupancyGridBase& grid, SearchMemory& m, Budget& budget,
+                     std::uint8_t* out) {
+  const GridSpec& s = grid.spec();
+  const std::int32_t n = s.cellCount();
+  if (goal < 0 || goal >= n) return Status::kInvalidArgument;
+  const std::size_t ring = 2 * static_cast<std::size_t>(n);
+  NAMO_TRY(m.begin(ring));  // the ring overwrites the words: no search is valid after this
+  for (std::int32_t c = 0; c < n; ++c) out[c] = kCrossingsCut;
+  if (grid.isStatic(goal)) return Status::kOk;
+  std::uint32_t* q = m.words;
+  std::size_t head = 0;  // ring [head, head + size)
+  std::size_t size = 0;
+  out[goal] = 0;
+  q[size++] = static_cast<std::uint32_t>(goal);
+  const Move* moves = kingMoves();
+  while (size > 0) {
+    const auto b = static_cast<std::int32_t>(q[head]);
+    head = head + 1 == ring ? 0 : head + 1;
+    --size;
+    if (!budget.spend()) return Status::kBudgetExhausted;
+    const CellWord wb = grid.word(b);
+    const std::int32_t bx = b % s.width;
+    const std::int32_t by = b / s.width;
+    for (std::int32_t k = 0; k < 8; ++k) {
+      const std::int32_t x = bx + moves[k].dx;
+      const std::int32_t y = by + moves[k].dy;
+      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
+      const std::int32_t a = y * s.width + x;
+      const CellWord wa = grid.word(a);
+      if ((wa & kStaticCell) != 0) continue;
+      const bool enters = entersRegion(wa, wb);  // a path goes from a into b
+      int d = out[b] + (enters ? 1 : 0);
+      if (d > 254) d = 254;
+      if (d >= out[a]) continue;
+      out[a] = static_cast<std::uint8_t>(d);
+      if (size == ring) return Status::kCapacityExceeded;
+      if (enters) {
+        const std::size_t back = head + size;
+        q[back >= ring ? back - ring : back] = static_cast<std::uint32_t>(a);
+      } else {
+        head = head == 0 ? ring - 1 : head - 1;
+        q[head] = static_cast<std::uint32_t>(a);
+      }
+      ++size;
     }
   }
   return Status::kOk;

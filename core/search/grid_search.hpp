@@ -16,8 +16,9 @@
 // (an improved state is pushed again; the stale entry is skipped when it
 // comes out), so the pop order is the same as an indexed heap's; when the
 // heap fills, stale entries are dropped before it refuses with
-// kCapacityExceeded. The heap's storage also holds the floods' queues and
-// the path of the last findFreePath.
+// kCapacityExceeded. The heap's storage also holds the path of the last
+// findFreePath; the breadth-first floods (components, connectivity,
+// crossings) keep their queues in the words (two per cell).
 #pragma once
 
 #include <cstddef>
@@ -68,7 +69,7 @@ struct SearchMemory {
     words[s] = w;
     if (stamps != nullptr) stamps[s] = epoch;
   }
-  // int32 slots of the heap's storage, for queues and paths.
+  // int32 slots of the heap's storage, for paths.
   [[nodiscard]] std::size_t scratchSlots() const { return 3 * heapCapacity; }
 
   // Word layout: bits 0..25 g, 26..30 the move code (0: none), 31 closed.
@@ -141,6 +142,12 @@ struct FreePathQuery {
   // findFreePath stops after this many expansions (0: no limit) and reports
   // truncated: a cheap first try before a full connectivity flood.
   std::int32_t expansionLimit = 0;
+  // Optional: a distance field (staticDistanceField, any target). Then
+  // potential[c] - potential[goal] is a lower bound of the distance from c to
+  // goal too (the triangle inequality), and findFreePath's estimate is the
+  // larger of it and the octile distance: across a building it leads the
+  // search along the corridors. Cells with a negative potential use octile.
+  const std::int32_t* potential = nullptr;
 };
 
 struct FreePathResult {
@@ -166,17 +173,27 @@ struct FreePathResult {
 // joined by free cells? Bidirectional breadth-first flood, one cell from each
 // side in turn: it stops when the sides meet or either runs dry, so refuting
 // costs the smaller side, not the whole grid. kOk when connected,
-// kNoSolution when not; budget and capacities as findFreePath.
+// kNoSolution when not; budget as findFreePath; the memory must hold two
+// states a cell (marks, then the queue).
 [[nodiscard]] common::Status cellsConnected(const FreePathQuery& query, const OccupancyGridBase& grid,
                                             SearchMemory& memory, Budget& budget);
 
 // Distance field to `goal` through cells no static obstacle covers (the
-// movable ones count as free), in cost units, saturated at kFieldFar;
-// kFieldCut where the statics cut the cell off from the goal. A lower bound
-// of every path cost on the grid: the heuristic planner's estimate.
-inline constexpr std::uint16_t kFieldCut = 0xFFFF;
-inline constexpr std::uint16_t kFieldFar = 0xFFFE;
+// movable ones count as free), in cost units; kFieldCut where the statics
+// cut the cell off from the goal. A lower bound of every path cost on the
+// grid: the heuristic planner's estimate.
+inline constexpr std::int32_t kFieldCut = -1;
 [[nodiscard]] common::Status staticDistanceField(std::int32_t goal, const OccupancyGridBase& grid,
-                                                 SearchMemory& memory, Budget& budget, std::uint16_t* field);
+                                                 SearchMemory& memory, Budget& budget, std::int32_t* field);
+
+// Fewest movable regions a path from each cell to `goal` must enter
+// (entering several at one step counts once; static cells are walls),
+// saturated at 254; kCrossingsCut where the statics cut the cell off. A
+// 0-1 breadth-first search from the goal, its ring in the memory's words.
+// A lower bound, with consistent steps, of what the heuristic planner pays
+// for obstacles: its estimate adds it to the distance field.
+inline constexpr std::uint8_t kCrossingsCut = 0xFF;
+[[nodiscard]] common::Status crossingField(std::int32_t goal, const OccupancyGridBase& grid, SearchMemory& memory,
+                                           Budget& budget, std::uint8_t* crossings);
 
 }  // namespace namo::search

@@ -17,7 +17,7 @@ using common::Status;
 
 // Hash of the executive's events and commands on the compiled-in Figure 1
 // scene with seed 7 (drift and noise on). The same on every target.
-constexpr std::uint64_t kGoldenFigure1Hash = 0x4cb5a0d8cc1281c9ull;  // same on x86-64 and aarch64
+constexpr std::uint64_t kGoldenFigure1Hash = 0xc25d55b1be29e29full;  // same on x86-64 and aarch64
 
 class CountingSink final : public EventSink {
  public:

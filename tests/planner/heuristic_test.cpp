@@ -23,6 +23,7 @@ struct World {
   // P towards `goal` (its distance field computed here, as planNamo does).
   Status find(std::int32_t start, std::int32_t goal, std::uint16_t acc, const AvoidList& avoid) {
     NAMO_TRY(search::staticDistanceField(goal, *ctx.grid, ctx.buffers.memory, ctx.budget, ctx.buffers.goalDistance));
+    NAMO_TRY(search::crossingField(goal, *ctx.grid, ctx.buffers.memory, ctx.budget, ctx.buffers.crossings));
     return findFirstObstacle({start, goal, acc, &avoid}, settings, ctx, *result);
   }
 };

@@ -28,6 +28,7 @@ struct World {
     start = s.cellOf(scene->robot.start.position());
     const std::int32_t goal = s.cellOf(scene->goal);
     NAMO_TRY(search::staticDistanceField(goal, *ctx.grid, ctx.buffers.memory, ctx.budget, ctx.buffers.goalDistance));
+    NAMO_TRY(search::crossingField(goal, *ctx.grid, ctx.buffers.memory, ctx.budget, ctx.buffers.crossings));
     AvoidList avoid;
     return findFirstObstacle({start, goal, ctx.buffers.labels[start], &avoid}, settings, ctx, *h);
   }

@@ -197,9 +197,9 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
     std::uint64_t golden;
   };
   const Case cases[] = {
-      {"figure1", test::figure1, Status::kOk, 0x6ac0e6c45d35a09bULL},
-      {"figure4", test::figure4, Status::kOk, 0xc21f862ba52f28beULL},
-      {"sealed", test::sealedRoom, Status::kNoSolution, 0x485254a172b50ae2ULL},
+      {"figure1", test::figure1, Status::kOk, 0x4c039abde2bc0554ULL},
+      {"figure4", test::figure4, Status::kOk, 0x796a3e1392424099ULL},
+      {"sealed", test::sealedRoom, Status::kNoSolution, 0x0f0897ee5b002018ULL},
   };
   for (const Case& c : cases) {
     Fixture f;
@@ -214,7 +214,7 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
   const std::uint64_t h = hashPlan(*f.plan, Status::kOk);
   std::printf("clutter10 seed 7 plan hash 0x%016" PRIx64 "\n", h);
-  EXPECT_EQ(h, 0x2fd91428edaf69caULL);
+  EXPECT_EQ(h, 0xe55e72330f79fefcULL);
 }
 
 // Seeded property test: whatever the clutter, a solved plan is valid and

@@ -19,7 +19,7 @@ struct Room {
   std::uint16_t full[kCells];
   std::uint32_t words[kCells];
   std::int32_t heap[3 * kCells];
-  SearchMemory memory{words, nullptr, kCells, heap, kCells};
+  SearchMemory memory{words, nullptr, kCells, heap, kCells};  // one state a cell
   GridSpec spec;
   Poly wall;
   Room() {

@@ -16,11 +16,11 @@ constexpr std::size_t kCells = 4096;
 
 struct Buffers {
   std::unique_ptr<OccupancyGrid<kCells>> grid = std::make_unique<OccupancyGrid<kCells>>();
-  std::uint32_t words[kCells];
-  std::uint16_t stamps[kCells] = {};
+  std::uint32_t words[2 * kCells];  // floods keep marks and queue here
+  std::uint16_t stamps[2 * kCells] = {};
   std::int32_t heap[3 * kCells];
-  std::uint16_t field[kCells];
-  SearchMemory memory{words, stamps, kCells, heap, kCells};
+  std::int32_t field[kCells];
+  SearchMemory memory{words, stamps, 2 * kCells, heap, kCells};
   GridSpec spec;
   Buffers() {
     EXPECT_EQ(makeGridSpec({{0, 0}, {3.2, 3.2}}, 0.05, kCells, &spec), common::Status::kOk);

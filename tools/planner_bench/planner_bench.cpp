@@ -1,86 +1,122 @@
-// Benchmarks of planNamo on scenes built in code (tests/planner/test_scenes.hpp).
-// Prints the planner's fixed state size first, then per scene the time and
-// counters: expansions, manipulations, solved (1) or not (0).
+// Benchmarks of planNamo: the paper's Figures 1 and 4 and clutter in one
+// room (tests/planner/test_scenes.hpp), and building floors of rooms and
+// corridors (tools/scene_gen/building.hpp) against floor area and number of
+// movables. Each line: CPU time and counters: expansions, manipulations,
+// solved (1) or not (0), objects (walls included), cells of the grid, the
+// resolution it was planned at [mm] (coarser when the floor exceeds the
+// 400 m^2 preset), and the memory the plan used [KiB]: the grid's share of
+// the workspace (NamoWorkspace400's bytes a cell times the cells) plus the
+// part that does not scale with the grid. tools/planner_bench/plot_scaling.py
+// turns the JSON output into the scaling plot.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "core/planner/namo_planner.hpp"
 #include "tests/planner/test_scenes.hpp"
+#include "tools/scene_gen/building.hpp"
 
 namespace {
 
 using namespace namo;
 
-template <class Ws>
-void runScene(benchmark::State& state, const planner::Scene& scene, const planner::NamoSettings& settings) {
-  auto ws = std::make_unique<Ws>();
+// Bytes of NamoWorkspace400 per grid cell (everything but the fixed state).
+constexpr double kBytesPerCell =
+    static_cast<double>(sizeof(planner::NamoWorkspace400) - sizeof(planner::NamoFixedState)) / limits::kGridCells400;
+
+planner::NamoWorkspace400& workspace() {
+  static auto ws = std::make_unique<planner::NamoWorkspace400>();
+  return *ws;
+}
+
+void runScene(benchmark::State& state, const planner::Scene& scene, planner::NamoSettings settings) {
+  settings.resolution = planner::resolutionToFit(scene.bounds, settings.resolution, limits::kGridCells400);
   auto plan = std::make_unique<planner::Plan>();
   common::Status s = common::Status::kInternal;
   for (auto _ : state) {
-    s = planner::planNamo(scene, settings, *ws, *plan);
+    s = planner::planNamo(scene, settings, workspace(), *plan);
     benchmark::DoNotOptimize(s);
   }
   int manip = 0;
   for (const planner::PlanStep& st : plan->steps) manip += st.type == planner::StepType::kManipulate ? 1 : 0;
+  const double cells = std::ceil((scene.bounds.max.x - scene.bounds.min.x) / settings.resolution) *
+                       std::ceil((scene.bounds.max.y - scene.bounds.min.y) / settings.resolution);
   state.counters["expansions"] = static_cast<double>(plan->stats.expansions);
   state.counters["manipulations"] = manip;
   state.counters["solved"] = s == common::Status::kOk ? 1 : 0;
   state.counters["objects"] = static_cast<double>(scene.objects.size());
+  state.counters["cells"] = cells;
+  state.counters["resolution_mm"] = settings.resolution * 1000.0;
+  state.counters["memory_KiB"] = (cells * kBytesPerCell + sizeof(planner::NamoFixedState)) / 1024.0;
 }
 
 void BM_Figure1(benchmark::State& state) {
-  planner::Scene scene;
-  test::figure1(scene);
-  runScene<planner::NamoWorkspace25>(state, scene, {});
+  auto scene = std::make_unique<planner::Scene>();
+  test::figure1(*scene);
+  runScene(state, *scene, {});
 }
 BENCHMARK(BM_Figure1)->Unit(benchmark::kMicrosecond);
 
 void BM_Figure4(benchmark::State& state) {
-  planner::Scene scene;
-  test::figure4(scene);
-  runScene<planner::NamoWorkspace25>(state, scene, {});
+  auto scene = std::make_unique<planner::Scene>();
+  test::figure4(*scene);
+  runScene(state, *scene, {});
 }
 BENCHMARK(BM_Figure4)->Unit(benchmark::kMicrosecond);
 
 // Movable objects in a 5 m x 5 m room (25 m^2), seeded layouts.
 void BM_Objects25m2(benchmark::State& state) {
-  planner::Scene scene;
-  test::clutterScene(scene, static_cast<int>(state.range(0)), 5.0, static_cast<std::uint64_t>(state.range(1)));
-  runScene<planner::NamoWorkspace25>(state, scene, {});
+  auto scene = std::make_unique<planner::Scene>();
+  test::clutterScene(*scene, static_cast<int>(state.range(0)), 5.0, static_cast<std::uint64_t>(state.range(1)));
+  runScene(state, *scene, {});
 }
 BENCHMARK(BM_Objects25m2)
     ->ArgsProduct({{1, 5, 10, 20, 30}, {1, 2, 3}})
     ->ArgNames({"movable", "seed"})
     ->Unit(benchmark::kMicrosecond);
 
-// Ten movable objects, room side 5, 7, 10 m at 5 cm.
-void BM_GridSide(benchmark::State& state) {
-  planner::Scene scene;
-  test::clutterScene(scene, 10, static_cast<double>(state.range(0)), 1);
-  runScene<planner::NamoWorkspace100>(state, scene, {});
+// A building floor: area [m^2], movables, blocked doorways, seed.
+void BM_Building(benchmark::State& state) {
+  auto scene = std::make_unique<planner::Scene>();
+  const tools::BuildingSpec spec{static_cast<double>(state.range(0)), static_cast<int>(state.range(1)),
+                                 static_cast<int>(state.range(2)), static_cast<std::uint64_t>(state.range(3))};
+  std::string why;
+  if (!tools::generateBuilding(spec, *scene, why)) {
+    state.SkipWithError(why.c_str());
+    return;
+  }
+  runScene(state, *scene, {});
 }
-BENCHMARK(BM_GridSide)->Arg(5)->Arg(7)->Arg(10)->ArgName("side_m")->Unit(benchmark::kMicrosecond);
 
-// Figure 1 at resolutions 10, 5 and 2.5 cm (cells x 4 each halving).
-void BM_Resolution(benchmark::State& state) {
-  planner::Scene scene;
-  test::figure1(scene);
-  planner::NamoSettings s;
-  s.resolution = static_cast<double>(state.range(0)) / 1000.0;
-  runScene<planner::NamoWorkspace100>(state, scene, s);
+// The targets: 100 movables on 400 m^2 needing 1 to 16 moved, 10 movables
+// on 25 m^2 (two doorways there, so 1 or 2 moved).
+void targets(benchmark::internal::Benchmark* b) {
+  for (int seed = 1; seed <= 8; ++seed) b->Args({400, 100, 1 + (seed - 1) * 15 / 7, seed});
+  for (int seed = 1; seed <= 8; ++seed) b->Args({25, 10, 1 + seed % 2, seed});
 }
-BENCHMARK(BM_Resolution)->Arg(100)->Arg(50)->Arg(25)->ArgName("res_mm")->Unit(benchmark::kMicrosecond);
+// The sweeps: area at 10 movables, movables at 400 m^2; 2 blocked doorways.
+void sweeps(benchmark::internal::Benchmark* b) {
+  for (int area : {25, 100, 400, 1600}) {
+    for (int seed = 1; seed <= 3; ++seed) b->Args({area, 10, 2, seed});
+  }
+  for (int movables : {10, 30, 100, 300}) {
+    for (int seed = 1; seed <= 3; ++seed) b->Args({400, movables, 2, seed});
+  }
+}
+BENCHMARK(BM_Building)->Apply(targets)->ArgNames({"area", "movables", "blocked", "seed"})->Unit(benchmark::kMillisecond)
+    ->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Building)->Name("BM_BuildingSweep")->Apply(sweeps)->ArgNames({"area", "movables", "blocked", "seed"})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::printf("planner state: NamoWorkspace25 %zu bytes (%.1f KiB, %zu cells), NamoWorkspace100 %zu bytes "
-              "(%.1f KiB, %zu cells), Plan %zu bytes\n",
-              sizeof(planner::NamoWorkspace25), sizeof(planner::NamoWorkspace25) / 1024.0,
-              limits::kGridCells25, sizeof(planner::NamoWorkspace100),
-              sizeof(planner::NamoWorkspace100) / 1024.0, limits::kGridCells100, sizeof(planner::Plan));
+  std::printf("planner workspace: NamoWorkspace400 %zu bytes (%.1f MiB, %zu cells, %.1f B a cell), fixed state %zu "
+              "bytes, Plan %zu bytes, Scene %zu bytes\n",
+              sizeof(planner::NamoWorkspace400), sizeof(planner::NamoWorkspace400) / 1048576.0, limits::kGridCells400,
+              kBytesPerCell, sizeof(planner::NamoFixedState), sizeof(planner::Plan), sizeof(planner::Scene));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

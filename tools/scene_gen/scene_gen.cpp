@@ -8,6 +8,8 @@
 // from <random>'s distributions, whose output is implementation-defined.
 //
 //   scene_gen --seed 7 --count 20 --area 25 --max-objects 10 --out data/scenes
+//   scene_gen --building --area 400 --max-objects 100 --blockers 6 --seed 3 --out DIR
+// (a building floor: tools/scene_gen/building.hpp).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +23,8 @@
 #include "core/planner/scene.hpp"
 #include "core/planner/scene_check.hpp"
 #include "port/host/scene_io.hpp"
+#include "tools/scene_gen/building.hpp"
+#include "tools/scene_gen/rng.hpp"
 
 namespace {
 
@@ -29,23 +33,7 @@ using namo::planner::ObjectClass;
 using namo::planner::Scene;
 using namo::planner::SceneObject;
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : m_state(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (m_state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
-  }
-  int integer(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1)); }
-
- private:
-  std::uint64_t m_state;
-};
+using namo::tools::Rng;
 
 // Millimetre grid: readable files, exact round trips.
 double mm(double v) { return std::round(v * 1000.0) / 1000.0; }
@@ -237,7 +225,26 @@ int main(int argc, char** argv) {
   app.add_option("--max-objects", maxObjects, "most movable objects");
   app.add_option("--out", out, "output folder");
   app.add_option("--prefix", prefix, "scene name prefix");
+  bool building = false;
+  int blockers = 4;
+  app.add_flag("--building", building, "one building floor of --area m^2 with --max-objects movables");
+  app.add_option("--blockers", blockers, "building: doorways blocked along the way");
   CLI11_PARSE(app, argc, argv);
+  if (building) {
+    auto scene = std::make_unique<Scene>();
+    std::string why;
+    if (!namo::tools::generateBuilding({area, maxObjects, blockers, seed}, *scene, why)) {
+      std::fprintf(stderr, "scene_gen: %s\n", why.c_str());
+      return 2;
+    }
+    const std::string path = out + "/" + scene->name.text + ".scene.json";
+    if (!namo::port::host::saveSceneFile(path, *scene, why)) {
+      std::fprintf(stderr, "scene_gen: %s\n", why.c_str());
+      return 1;
+    }
+    std::printf("%s: %zu objects\n", path.c_str(), scene->objects.size());
+    return 0;
+  }
   if (count < 1 || area < 4.0 || minObjects < 1 || maxObjects < minObjects ||
       maxObjects > static_cast<int>(namo::limits::kMaxObjects) - 8) {
     std::fprintf(stderr, "scene_gen: bad arguments\n");
