@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/hull.hpp"
 #include "core/planner/scene_check.hpp"
 #include "port/host/scene_io.hpp"
 
@@ -92,55 +93,6 @@ class Scanner {
   const char* m_s;
   std::size_t m_i = 0;
 };
-
-Affine parseTransform(const char* text) {
-  Affine t;
-  if (!text) return t;
-  std::string s = text;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && (std::isspace(static_cast<unsigned char>(s[i])) || s[i] == ',')) ++i;
-    if (i >= s.size()) break;
-    const std::size_t open = s.find('(', i);
-    const std::size_t close = s.find(')', open == std::string::npos ? i : open);
-    if (open == std::string::npos || close == std::string::npos) throw ImportError("malformed transform '" + s + "'");
-    std::string fn = s.substr(i, open - i);
-    fn.erase(std::remove_if(fn.begin(), fn.end(), [](char ch) { return std::isspace(static_cast<unsigned char>(ch)); }),
-             fn.end());
-    const std::string argsText = s.substr(open + 1, close - open - 1);
-    Scanner sc(argsText.c_str());
-    std::vector<double> v;
-    while (sc.atNumber()) v.push_back(sc.number());
-    Affine m;
-    if (fn == "matrix" && v.size() == 6) {
-      m = {v[0], v[1], v[2], v[3], v[4], v[5]};
-    } else if (fn == "translate" && (v.size() == 1 || v.size() == 2)) {
-      m.e = v[0];
-      m.f = v.size() == 2 ? v[1] : 0.0;
-    } else if (fn == "scale" && (v.size() == 1 || v.size() == 2)) {
-      m.a = v[0];
-      m.d = v.size() == 2 ? v[1] : v[0];
-    } else if (fn == "rotate" && (v.size() == 1 || v.size() == 3)) {
-      const double r = v[0] * kPi / 180.0;
-      Affine rot{std::cos(r), std::sin(r), -std::sin(r), std::cos(r), 0, 0};
-      if (v.size() == 3) {
-        const Affine to{1, 0, 0, 1, v[1], v[2]};
-        const Affine back{1, 0, 0, 1, -v[1], -v[2]};
-        rot = to * rot * back;
-      }
-      m = rot;
-    } else if (fn == "skewX" && v.size() == 1) {
-      m.c = std::tan(v[0] * kPi / 180.0);
-    } else if (fn == "skewY" && v.size() == 1) {
-      m.b = std::tan(v[0] * kPi / 180.0);
-    } else {
-      throw ImportError("unsupported transform '" + fn + "(" + argsText + ")'");
-    }
-    t = t * m;
-    i = close + 1;
-  }
-  return t;
-}
 
 // --- path data -------------------------------------------------------------------
 
@@ -372,6 +324,58 @@ Ring cleaned(Ring p) {
   return q;
 }
 
+// Ramer-Douglas-Peucker on the open chain p[first..last]: keeps the
+// points farther than tol [m] from the chord.
+void simplifyChain(const Ring& p, std::size_t first, std::size_t last, double tol, std::vector<bool>& keep) {
+  if (last <= first + 1) return;
+  double worst = -1.0;
+  std::size_t at = first;
+  for (std::size_t i = first + 1; i < last; ++i) {
+    const Vec2 a = p[first], b = p[last], q = p[i];
+    const Vec2 ab = b - a;
+    const double len2 = geometry::dot(ab, ab);
+    double t = len2 > 0 ? geometry::dot(q - a, ab) / len2 : 0.0;
+    t = std::max(0.0, std::min(1.0, t));
+    const double d = geometry::norm(q - (a + ab * t));
+    if (d > worst) {
+      worst = d;
+      at = i;
+    }
+  }
+  if (worst <= tol) return;
+  keep[at] = true;
+  simplifyChain(p, first, at, tol, keep);
+  simplifyChain(p, at, last, tol, keep);
+}
+
+// A closed ring with the points within tol of their neighbours' chords
+// dropped (split at its two farthest-apart points, each half simplified).
+Ring simplified(const Ring& p, double tol) {
+  if (p.size() < 8) return p;
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (geometry::norm(p[i] - p[0]) > geometry::norm(p[far] - p[0])) far = i;
+  }
+  Ring rot(p.begin() + static_cast<long>(far), p.end());
+  rot.insert(rot.end(), p.begin(), p.begin() + static_cast<long>(far));
+  std::size_t mid = 0;
+  for (std::size_t i = 1; i < rot.size(); ++i) {
+    if (geometry::norm(rot[i] - rot[0]) > geometry::norm(rot[mid] - rot[0])) mid = i;
+  }
+  std::vector<bool> keep(rot.size(), false);
+  keep[0] = keep[mid] = true;
+  Ring closed = rot;
+  closed.push_back(rot[0]);
+  std::vector<bool> keepClosed(closed.size(), false);
+  simplifyChain(closed, 0, mid, tol, keepClosed);
+  simplifyChain(closed, mid, closed.size() - 1, tol, keepClosed);
+  Ring out;
+  for (std::size_t i = 0; i < rot.size(); ++i) {
+    if (keep[i] || keepClosed[i]) out.push_back(rot[i]);
+  }
+  return out.size() >= 3 ? out : p;
+}
+
 bool convex(const Ring& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec2 a = p[i], b = p[(i + 1) % p.size()], c = p[(i + 2) % p.size()];
@@ -490,35 +494,71 @@ double overlapArea(const Ring& a, const Ring& b) {
 }
 
 struct Shape {
-  std::string id;
+  std::string id;           // as written (may hold any bytes: see safeId)
   std::string type;
+  std::string group;        // id of the nearest enclosing <g>, if any
+  std::string tag;          // element name
   std::vector<Ring> rings;  // metres, world frame
   bool curved = false;
+  bool transformed = false;  // it or a group around it has a transform (ignored, as namosim does)
 };
 
-void collect(const tinyxml2::XMLElement* e, const Affine& parent, const Affine& toWorld, std::vector<Shape>& shapes) {
+// An id fit for a scene: printable ASCII (anything else becomes '_'), at
+// most kMaxIdLength - 1 bytes.
+std::string safeId(const std::string& raw) {
+  std::string out;
+  for (char ch : raw) {
+    if (out.size() + 1 >= limits::kMaxIdLength) break;
+    const auto u = static_cast<unsigned char>(ch);
+    out += (u > 0x20 && u < 0x7f && ch != '"' && ch != '\\') ? ch : '_';
+  }
+  return out;
+}
+
+// An id for a message: printable, at most 40 bytes, quoted.
+std::string quoted(const std::string& raw) {
+  std::string out;
+  for (char ch : raw) {
+    if (out.size() >= 40) {
+      out += "...";
+      break;
+    }
+    const auto u = static_cast<unsigned char>(ch);
+    out += (u >= 0x20 && u < 0x7f) ? ch : '?';
+  }
+  return "'" + out + "'";
+}
+
+// Shapes in document order. namosim reads each path's own coordinates and
+// never applies a transform attribute (its SVG cleaner strips them), so
+// neither does this: a shape lands where namosim puts it, and the ones with
+// a transform are noted.
+void collect(const tinyxml2::XMLElement* e, bool transformed, const std::string& group, const Affine& toWorld,
+             std::vector<Shape>& shapes) {
   for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
     const std::string tag = localName(c->Name());
     if (tag == "defs" || tag == "metadata" || tag == "namedview" || tag == "namo_config" || tag == "clipPath" ||
         tag == "mask" || tag == "symbol") {
       continue;
     }
-    const Affine t = parent * parseTransform(c->Attribute("transform"));
+    const bool t = transformed || c->Attribute("transform") != nullptr;
     if (tag == "g" || tag == "svg" || tag == "a") {
-      collect(c, t, toWorld, shapes);
+      collect(c, t, c->Attribute("id") ? c->Attribute("id") : group, toWorld, shapes);
       continue;
     }
     PathResult pr = shapeOf(c, tag);
-    if (pr.rings.empty()) continue;
     Shape s;
     s.id = c->Attribute("id") ? c->Attribute("id") : "";
     s.type = c->Attribute("type") ? c->Attribute("type") : "";
+    s.group = group;
+    s.tag = tag;
     s.curved = pr.curved;
+    s.transformed = t;
     for (Ring& ring : pr.rings) {
-      for (Vec2& p : ring) p = toWorld.apply(t.apply(p));
+      for (Vec2& p : ring) p = toWorld.apply(p);
       s.rings.push_back(ring);
     }
-    shapes.push_back(s);
+    if (!s.rings.empty() || !s.type.empty()) shapes.push_back(s);
   }
 }
 
@@ -550,33 +590,315 @@ void centreAndRadius(const Shape& s, Vec2* centre, double* radius) {
   } else {
     *centre = {cx / (3 * a), cy / (3 * a)};
   }
-  // Radius of the disc with the outline's area.
-  *radius = std::sqrt(std::fabs(a) / 2 / kPi);
+  // The circumscribed radius: the disc around the centre that holds the
+  // whole shape (the robot's cylinder must enclose it).
+  double r = 0.0;
+  for (const Vec2& p : all) r = std::max(r, geometry::norm(p - *centre));
+  *radius = r;
+}
+
+// Heading [rad, world frame] of an orientation path: from its first point to
+// its second, as namosim reads it.
+bool orientationOf(const Shape& s, double* yaw) {
+  for (const Ring& r : s.rings) {
+    if (r.size() < 2) continue;
+    const Vec2 d = r[1] - r[0];
+    if (!(geometry::norm(d) > 1e-12)) continue;
+    *yaw = std::atan2(d.y, d.x);
+    return true;
+  }
+  return false;
 }
 
 void addObject(planner::Scene& scene, const std::string& id, bool movable, planner::ObjectClass cls, const Ring& ring) {
   planner::SceneObject o;
-  std::string name = id.substr(0, limits::kMaxIdLength - 1);
-  (void)setName(o.id, name);
+  (void)setName(o.id, safeId(id));
   o.movable = movable;
   o.objectClass = cls;
   o.zMax = movable ? 0.8 : 2.0;
-  if (ring.size() > limits::kMaxFootprintVertices) throw ImportError("'" + id + "' has too many vertices");
+  if (ring.size() > limits::kMaxFootprintVertices) {
+    throw ImportError(quoted(id) + " has " + std::to_string(ring.size()) + " vertices, more than " +
+                      std::to_string(limits::kMaxFootprintVertices) + " (limits::kMaxFootprintVertices)");
+  }
   for (const Vec2& p : ring) {
     (void)o.footprint.pushBack({std::round(p.x * 1e6) / 1e6, std::round(p.y * 1e6) / 1e6});
   }
   if (scene.objects.pushBack(o) != common::Status::kOk) {
-    throw ImportError("more than " + std::to_string(limits::kMaxObjects) + " objects (limits::kMaxObjects)");
+    throw ImportError("more than " + std::to_string(limits::kMaxObjects) + " objects (limits::kMaxObjects) at " +
+                      quoted(id));
   }
 }
 
 std::string uniqueId(const planner::Scene& scene, std::string id) {
+  id = safeId(id);
   if (id.empty()) id = "object";
-  id = id.substr(0, limits::kMaxIdLength - 5);
+  if (findObject(scene, id) < 0) return id;
+  id = id.substr(0, limits::kMaxIdLength - 7);
   if (findObject(scene, id) < 0) return id;
   for (int k = 1;; ++k) {
-    const std::string c = id + "_" + std::to_string(k);
+    const std::string c = id + "_" + std::to_string(k);  // k < 100000: fits
+
     if (findObject(scene, c) < 0) return c;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+struct Agent {
+  std::string id;
+  std::string goal;
+};
+
+std::vector<Agent> agentsOf(const tinyxml2::XMLElement* root, std::vector<std::string>& notes) {
+  std::vector<Agent> agents;
+  const tinyxml2::XMLElement* cfg = findByName(root, "namo_config");
+  if (cfg == nullptr) {
+    notes.push_back("no namo_config: robot and goal taken from ids robot_0 and goal_0");
+    return {{"robot_0", "goal_0"}};
+  }
+  for (const tinyxml2::XMLElement* a = cfg->FirstChildElement(); a; a = a->NextSiblingElement()) {
+    if (localName(a->Name()) != "agent") continue;
+    Agent ag{a->Attribute("agent_id") ? a->Attribute("agent_id") : "robot_0", "goal_0"};
+    if (const tinyxml2::XMLElement* g = findByName(a, "goal")) {
+      if (g->Attribute("goal_id")) ag.goal = g->Attribute("goal_id");
+    }
+    agents.push_back(ag);
+  }
+  if (agents.empty()) throw ImportError("namo_config has no <agent>");
+  return agents;
+}
+
+// The shape and the orientation of an entity (robot or goal): a path with
+// its id, or the paths typed "shape" and "orientation" in a group with it.
+struct Entity {
+  const Shape* shape = nullptr;
+  bool hasYaw = false;
+  double yaw = 0.0;
+};
+
+Entity entityOf(const std::vector<Shape>& shapes, const std::string& id) {
+  Entity e;
+  for (const Shape& s : shapes) {
+    if (s.rings.empty()) continue;
+    if (s.id == id || (s.group == id && s.type == "shape")) {
+      if (e.shape == nullptr) e.shape = &s;
+    } else if (s.group == id && s.type == "orientation" && !e.hasYaw) {
+      e.hasYaw = orientationOf(s, &e.yaw);
+    }
+  }
+  return e;
+}
+
+bool belongsTo(const Shape& s, const std::vector<Agent>& agents) {
+  for (const Agent& a : agents) {
+    if (s.id == a.id || s.id == a.goal || s.group == a.id || s.group == a.goal) return true;
+  }
+  return false;
+}
+
+double round6(double v) { return std::round(v * 1e6) / 1e6; }
+
+struct Parts {
+  std::vector<std::pair<std::string, Ring>> walls;
+  std::vector<std::pair<std::string, Ring>> movables;
+};
+
+bool selfIntersecting(const Ring& r) {
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j + 1 == n) continue;  // neighbours through the closing edge
+      const Vec2 a = r[i], b = r[(i + 1) % n], c = r[j], d = r[(j + 1) % n];
+      const double d1 = geometry::cross(b - a, c - a), d2 = geometry::cross(b - a, d - a);
+      const double d3 = geometry::cross(d - c, a - c), d4 = geometry::cross(d - c, b - c);
+      if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0) return true;
+    }
+  }
+  return false;
+}
+
+Ring hullOf(const Ring& r) {
+  geometry::Polygon hull;
+  std::vector<Vec2> pts(r.begin(), r.end());
+  if (pts.size() > limits::kMaxSmallHullInput) pts.resize(limits::kMaxSmallHullInput);
+  if (geometry::convexHull(pts.data(), pts.size(), hull) != common::Status::kOk) return {};
+  return Ring(hull.begin(), hull.end());
+}
+
+// Walls and movables of the shapes (the agents' own excepted), every shape
+// that is left out named with the reason.
+void splitShapes(const std::vector<Shape>& shapes, const std::vector<Agent>& agents, const geometry::Box2& map,
+                 Parts& parts, std::vector<std::string>& notes) {
+  for (const Shape& s : shapes) {
+    if (belongsTo(s, agents)) continue;
+    const std::string name = quoted(s.id.empty() ? "<" + s.tag + ">" : s.id);
+    if (s.type != "wall" && s.type != "movable") {
+      if (!s.type.empty() || !s.rings.empty()) notes.push_back("left out " + name + ": type '" + safeId(s.type) + "' is neither wall nor movable");
+      continue;
+    }
+    if (s.transformed) notes.push_back(name + ": transform ignored, as namosim does (the shape stays where its path data puts it)");
+    if (s.tag != "path") notes.push_back(name + ": a <" + s.tag + ">, which namosim does not read (only <path>); imported anyway");
+    if (s.curved) notes.push_back(name + ": curves sampled as a polyline");
+    int piece = 0;
+    bool any = false;
+    for (const Ring& raw : s.rings) {
+      Ring ring = cleaned(raw);
+      const bool crossed = ring.size() >= 4 && selfIntersecting(ring);
+      if (crossed && s.type == "movable") ring = hullOf(ring);
+      if (ring.size() < 3 || area(ring) < 1e-6) continue;
+      Vec2 lo = ring[0], hi = ring[0];
+      for (const Vec2& p : ring) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+      }
+      if (!(lo.x < map.max.x && hi.x > map.min.x && lo.y < map.max.y && hi.y > map.min.y)) {
+        notes.push_back("dropped " + name + ": wholly outside the map");
+        any = true;
+        continue;
+      }
+      any = true;
+      const std::string id = s.rings.size() > 1 ? s.id + "_" + std::to_string(piece++) : s.id;
+      if (s.type == "movable") {
+        if (crossed) notes.push_back(name + ": self-intersecting outline, its convex hull is used");
+        else if (!convex(ring)) notes.push_back(name + ": non-convex movable object, its convex hull is used");
+        parts.movables.push_back({id, ring});
+        continue;
+      }
+      if (selfIntersecting(ring)) throw ImportError("wall " + name + " has a self-intersecting outline");
+      // Sampled curves leave many reflex corners: within 1 cm (a fifth of a
+      // map cell) of the outline is as good and cuts into far fewer pieces.
+      const Ring outline = cleaned(simplified(ring, 0.01));
+      if (outline.size() < ring.size()) {
+        notes.push_back(name + ": outline simplified within 1 cm (" + std::to_string(ring.size()) + " -> " +
+                        std::to_string(outline.size()) + " corners)");
+      }
+      const std::vector<Ring> cut = convexPieces(selfIntersecting(outline) ? ring : outline);
+      if (cut.size() > 1) notes.push_back(name + ": non-convex wall cut into " + std::to_string(cut.size()) + " convex pieces");
+      for (std::size_t p = 0; p < cut.size(); ++p) parts.walls.push_back({cut.size() > 1 ? id + "_" + std::to_string(p) : id, cut[p]});
+    }
+    if (!any) notes.push_back("dropped " + name + ": its path encloses no area");
+  }
+}
+
+// Walls trimmed against the ones kept before them, so none overlap.
+std::vector<std::pair<std::string, Ring>> trimWalls(const std::vector<std::pair<std::string, Ring>>& walls,
+                                                    std::vector<std::string>& notes) {
+  std::vector<std::pair<std::string, Ring>> kept;
+  for (const auto& [id, ring] : walls) {
+    std::vector<Ring> pieces{ring};
+    for (const auto& [otherId, other] : kept) {
+      std::vector<Ring> next;
+      for (const Ring& p : pieces) {
+        if (overlapArea(p, other) > 1e-7) {
+          notes.push_back(quoted(id) + " overlaps " + quoted(otherId) + ": trimmed");
+          for (Ring& q : subtract(p, other)) next.push_back(q);
+        } else {
+          next.push_back(p);
+        }
+      }
+      pieces = next;
+    }
+    for (std::size_t p = 0; p < pieces.size(); ++p) kept.push_back({pieces.size() > 1 ? id + "_" + std::to_string(p) : id, pieces[p]});
+  }
+  return kept;
+}
+
+void placeRobotAndGoal(const std::vector<Shape>& shapes, const Agent& agent, planner::Scene& scene,
+                       std::vector<std::string>& notes) {
+  const Entity robot = entityOf(shapes, agent.id);
+  if (robot.shape == nullptr) throw ImportError("no robot shape with id " + quoted(agent.id));
+  const Entity goal = entityOf(shapes, agent.goal);
+  if (goal.shape == nullptr) throw ImportError("no goal shape with id " + quoted(agent.goal));
+  Vec2 c;
+  double r = 0;
+  centreAndRadius(*robot.shape, &c, &r);
+  scene.robot.start = {round6(c.x), round6(c.y), robot.hasYaw ? round6(robot.yaw) : 0.0};
+  scene.robot.radius = std::ceil(r * 1e4) / 1e4;  // rounded up: it must still enclose the shape
+  centreAndRadius(*goal.shape, &c, &r);
+  scene.goal = {round6(c.x), round6(c.y)};
+  // namosim's goal is a pose; without an orientation path its yaw is 0.
+  scene.goalHasYaw = true;
+  scene.goalYaw = goal.hasYaw ? round6(goal.yaw) : 0.0;
+  if (!goal.hasYaw) notes.push_back("goal " + quoted(agent.goal) + " has no orientation path: heading 0, as namosim takes it");
+  notes.push_back("robot radius " + std::to_string(scene.robot.radius) + " m: the circumscribed radius of " +
+                  quoted(agent.id) + "'s shape (namosim adds a collision margin of one map cell on top)");
+}
+
+// The other agents stay in the scene as static obstacles.
+void addOtherRobots(const std::vector<Shape>& shapes, const std::vector<Agent>& agents, const Agent& chosen,
+                    planner::Scene& scene, std::vector<std::string>& notes) {
+  for (const Agent& a : agents) {
+    if (a.id == chosen.id) continue;
+    const Entity e = entityOf(shapes, a.id);
+    if (e.shape == nullptr) {
+      notes.push_back("robot " + quoted(a.id) + " has no shape: left out");
+      continue;
+    }
+    Ring all;
+    for (const Ring& r : e.shape->rings) all.insert(all.end(), r.begin(), r.end());
+    Ring ring = cleaned(all);
+    if (ring.size() > limits::kMaxFootprintVertices) {
+      Ring thin;
+      for (std::size_t i = 0; i < ring.size(); i += (ring.size() + limits::kMaxFootprintVertices - 1) / limits::kMaxFootprintVertices) thin.push_back(ring[i]);
+      ring = thin;
+    }
+    addObject(scene, uniqueId(scene, a.id), false, planner::ObjectClass::kSmall, ring);
+    notes.push_back("robot " + quoted(a.id) + " kept as a static obstacle");
+  }
+}
+
+void importInto(const std::string& svgPath, const NamosimImportOptions& options, planner::Scene& scene,
+                std::vector<std::string>& notes) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(svgPath.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw ImportError(std::string("not readable as XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : "?"));
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root || localName(root->Name()) != "svg") throw ImportError("the root element is not <svg>");
+  double vb[4] = {0, 0, attr(root, "width", 0), attr(root, "height", 0)};
+  if (const char* v = root->Attribute("viewBox")) {
+    Scanner sc(v);
+    for (double& x : vb) x = sc.number();
+  }
+  if (!(vb[2] > 0 && vb[3] > 0) || !(vb[2] < 1e6 && vb[3] < 1e6)) throw ImportError("no usable viewBox or width/height");
+  const double k = options.metresPerUnit;
+  // SVG user units (y down) to world metres (y up, origin lower left).
+  const Affine toWorld{k, 0, 0, -k, -vb[0] * k, (vb[1] + vb[3]) * k};
+  const std::vector<Agent> agents = agentsOf(root, notes);
+  const Agent* chosen = &agents.front();
+  if (!options.robot.empty()) {
+    chosen = nullptr;
+    for (const Agent& a : agents) chosen = a.id == options.robot ? &a : chosen;
+    if (chosen == nullptr) throw ImportError("no agent " + quoted(options.robot) + " in namo_config");
+  } else if (agents.size() > 1) {
+    notes.push_back(std::to_string(agents.size()) + " robots: importing the first, " + quoted(chosen->id) +
+                    " (pick another with --robot ID)");
+  }
+  std::vector<Shape> shapes;
+  collect(root, false, "", toWorld, shapes);
+  std::string name = options.name;
+  if (name.empty()) {
+    name = std::filesystem::path(svgPath).filename().string();
+    if (name.size() > 4 && name.substr(name.size() - 4) == ".svg") name = name.substr(0, name.size() - 4);
+  }
+  (void)setName(scene.name, safeId(name).empty() ? "namosim" : safeId(name));
+  scene.bounds = {{0.0, 0.0}, {vb[2] * k, vb[3] * k}};
+  scene.goalTolerance = options.goalTolerance;
+  placeRobotAndGoal(shapes, *chosen, scene, notes);
+  scene.robot.reach = options.reach > 0 ? options.reach : std::max(0.8, scene.robot.radius + 0.5);
+  Parts parts;
+  splitShapes(shapes, agents, scene.bounds, parts, notes);
+  for (const auto& [id, ring] : trimWalls(parts.walls, notes)) addObject(scene, uniqueId(scene, id), false, planner::ObjectClass::kSmall, ring);
+  addOtherRobots(shapes, agents, *chosen, scene, notes);
+  for (const auto& [id, ring] : parts.movables) {
+    double longest = 0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      for (std::size_t j = i + 1; j < ring.size(); ++j) longest = std::max(longest, geometry::norm(ring[i] - ring[j]));
+    }
+    const bool large = options.largeAbove > 0 && longest > options.largeAbove;
+    addObject(scene, uniqueId(scene, id), true, large ? planner::ObjectClass::kLarge : planner::ObjectClass::kSmall, ring);
   }
 }
 
@@ -588,140 +910,18 @@ bool importNamosim(const std::string& svgPath, planner::Scene& scene, std::strin
   std::vector<std::string>& notes = notesOut ? *notesOut : localNotes;
   scene = planner::Scene{};
   try {
-    tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(svgPath.c_str()) != tinyxml2::XML_SUCCESS) {
-      throw ImportError(std::string("not readable as XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : "?"));
-    }
-    const tinyxml2::XMLElement* root = doc.RootElement();
-    if (!root || localName(root->Name()) != "svg") throw ImportError("the root element is not <svg>");
-    double vb[4] = {0, 0, attr(root, "width", 0), attr(root, "height", 0)};
-    if (const char* v = root->Attribute("viewBox")) {
-      Scanner sc(v);
-      for (double& x : vb) x = sc.number();
-    }
-    if (!(vb[2] > 0 && vb[3] > 0)) throw ImportError("no usable viewBox or width/height");
-    const double k = options.metresPerUnit;
-    // SVG user units (y down) to world metres (y up, origin lower left).
-    const Affine toWorld{k, 0, 0, -k, -vb[0] * k, (vb[1] + vb[3]) * k};
-
-    std::string robotId = "robot_0";
-    std::string goalId = "goal_0";
-    if (const tinyxml2::XMLElement* cfg = findByName(root, "namo_config")) {
-      if (const tinyxml2::XMLElement* agent = findByName(cfg, "agent")) {
-        if (agent->Attribute("agent_id")) robotId = agent->Attribute("agent_id");
-        if (const tinyxml2::XMLElement* g = findByName(agent, "goal")) {
-          if (g->Attribute("goal_id")) goalId = g->Attribute("goal_id");
-        }
-        if (findByName(agent, "agent")) notes.push_back("several agents: only the first is imported");
-      }
-    } else {
-      notes.push_back("no namo_config: robot and goal taken from ids robot_0 and goal_0");
-    }
-
-    std::vector<Shape> shapes;
-    collect(root, Affine{}, toWorld, shapes);
-
-    std::string name = options.name;
-    if (name.empty()) {
-      name = std::filesystem::path(svgPath).filename().string();
-      if (name.size() > 4 && name.substr(name.size() - 4) == ".svg") name = name.substr(0, name.size() - 4);
-    }
-    name = name.substr(0, limits::kMaxIdLength - 1);
-    (void)setName(scene.name, name);
-    scene.bounds = {{0.0, 0.0}, {vb[2] * k, vb[3] * k}};
-    scene.goalTolerance = options.goalTolerance;
-
-    bool haveRobot = false;
-    bool haveGoal = false;
-    std::vector<std::pair<std::string, Ring>> walls;
-    std::vector<std::pair<std::string, Ring>> movables;
-    for (const Shape& s : shapes) {
-      if (s.id == robotId) {
-        Vec2 c;
-        double r = 0;
-        centreAndRadius(s, &c, &r);
-        scene.robot.start = {std::round(c.x * 1e6) / 1e6, std::round(c.y * 1e6) / 1e6, 0.0};
-        scene.robot.radius = std::round(r * 1e4) / 1e4;
-        haveRobot = true;
-        continue;
-      }
-      if (s.id == goalId) {
-        Vec2 c;
-        double r = 0;
-        centreAndRadius(s, &c, &r);
-        scene.goal = {std::round(c.x * 1e6) / 1e6, std::round(c.y * 1e6) / 1e6};
-        haveGoal = true;
-        continue;
-      }
-      if (s.type != "wall" && s.type != "movable") {
-        notes.push_back("ignored element '" + s.id + "' (type '" + s.type + "')");
-        continue;
-      }
-      if (s.curved) notes.push_back("'" + s.id + "': curves sampled as a polyline");
-      int piece = 0;
-      for (const Ring& raw : s.rings) {
-        Ring ring = cleaned(raw);
-        if (ring.size() < 3 || area(ring) < 1e-6) continue;
-        const std::string id = s.rings.size() > 1 ? s.id + "_" + std::to_string(piece++) : s.id;
-        if (s.type == "movable") {
-          if (!convex(ring)) notes.push_back("'" + s.id + "': non-convex movable object, its hull is used");
-          movables.push_back({id, ring});
-        } else {
-          const std::vector<Ring> parts = convexPieces(ring);
-          if (parts.size() > 1) {
-            notes.push_back("'" + s.id + "': non-convex wall cut into " + std::to_string(parts.size()) + " convex pieces");
-          }
-          for (std::size_t p = 0; p < parts.size(); ++p) {
-            walls.push_back({parts.size() > 1 ? id + "_" + std::to_string(p) : id, parts[p]});
-          }
-        }
-      }
-    }
-    if (!haveRobot) throw ImportError("no robot shape with id '" + robotId + "'");
-    if (!haveGoal) throw ImportError("no goal shape with id '" + goalId + "'");
-    scene.robot.reach = options.reach > 0 ? options.reach : std::max(0.8, scene.robot.radius + 0.5);
-
-    // Walls: trim each against the ones kept before it, so none overlap.
-    std::vector<std::pair<std::string, Ring>> kept;
-    for (const auto& [id, ring] : walls) {
-      std::vector<Ring> pieces{ring};
-      for (const auto& [otherId, other] : kept) {
-        std::vector<Ring> next;
-        for (const Ring& p : pieces) {
-          if (overlapArea(p, other) > 1e-7) {
-            notes.push_back("'" + id + "' overlaps '" + otherId + "': trimmed");
-            for (Ring& q : subtract(p, other)) next.push_back(q);
-          } else {
-            next.push_back(p);
-          }
-        }
-        pieces = next;
-      }
-      for (std::size_t p = 0; p < pieces.size(); ++p) {
-        kept.push_back({pieces.size() > 1 ? id + "_" + std::to_string(p) : id, pieces[p]});
-      }
-    }
-    for (const auto& [id, ring] : kept) addObject(scene, uniqueId(scene, id), false, planner::ObjectClass::kSmall, ring);
-    for (const auto& [id, ring] : movables) {
-      double longest = 0;
-      for (std::size_t i = 0; i < ring.size(); ++i) {
-        for (std::size_t j = i + 1; j < ring.size(); ++j) longest = std::max(longest, geometry::norm(ring[i] - ring[j]));
-      }
-      const bool large = options.largeAbove > 0 && longest > options.largeAbove;
-      addObject(scene, uniqueId(scene, id), true, large ? planner::ObjectClass::kLarge : planner::ObjectClass::kSmall,
-                ring);
-    }
+    importInto(svgPath, options, scene, notes);
   } catch (const ImportError& e) {
-    error = svgPath + ": " + e.what();
+    error = std::string(e.what()) + " (" + svgPath + ")";
     return false;
   } catch (const std::exception& e) {
-    error = svgPath + ": unexpected error: " + e.what();
+    error = std::string("unexpected error: ") + e.what() + " (" + svgPath + ")";
     return false;
   }
   auto ws = std::make_unique<planner::SceneCheckWorkspace>();
   const planner::SceneIssue issue = planner::checkScene(scene, *ws);
   if (!issue.ok()) {
-    error = svgPath + ": imported scene is invalid: " + describeSceneIssue(scene, issue);
+    error = "imported scene is invalid: " + describeSceneIssue(scene, issue) + " (" + svgPath + ")";
     return false;
   }
   return true;

@@ -5,11 +5,20 @@
 //   - <path type="wall"> is a static obstacle, <path type="movable"> a movable
 //     one; element ids become object ids;
 //   - <namo_config><agent agent_id="robot_0"><goal goal_id="goal_0"/> names the
-//     robot and goal shapes (circles drawn as arcs, Bezier curves or a
-//     16-gon): the robot's start is the robot shape's centre and its radius
-//     the shape's; the goal is the goal shape's centre;
-//   - transforms (translate, matrix, rotate, scale, skew) on elements and
-//     their groups; namespace prefixes (svg:path) are ignored.
+//     robot and goal shapes (a path with that id, or the paths typed "shape"
+//     and "orientation" in a group with it; circles drawn as arcs, Bezier
+//     curves or a 16-gon): the robot's start is the shape's centre, its
+//     heading the orientation path's, and its radius the shape's
+//     circumscribed radius (namosim adds a margin of one map cell on top);
+//     the goal is a pose: the goal shape's centre, heading 0 unless an
+//     orientation path gives one, as namosim reads it;
+//   - several agents: the first (or options.robot) is the robot, the others
+//     stay as static obstacles;
+//   - transform attributes are ignored, as namosim ignores them (each shape
+//     stays where its path data puts it; noted); namespace prefixes
+//     (svg:path) are ignored.
+// Ids are made printable and cut to kMaxIdLength - 1 bytes. Every shape
+// left out is named in a note with the reason.
 // Non-convex walls (a U-shaped room) are cut into convex pieces, and wall
 // pieces that overlap earlier ones are trimmed, so the scene passes
 // validation. Host only (tinyxml2).
@@ -30,6 +39,7 @@ struct NamosimImportOptions {
   // side are "large" (two hands); 0: every movable object is small.
   double largeAbove = 0.0;
   std::string name;             // scene name; empty: the file's base name
+  std::string robot;            // agent id to import; empty: the first (the others become static obstacles)
 };
 
 // Returns false with `error` on unreadable SVG, a missing robot or goal, too

@@ -24,6 +24,8 @@ void registerCommand_import_namosim(CLI::App& app) {
   cmd->add_option("svg", args->svg, "namosim scene (*.svg)")->required();
   cmd->add_option("-o,--output", args->out, "scene file to write (default: stdout)");
   cmd->add_option("--name", args->options.name, "scene name (default: the file's base name)");
+  cmd->add_option("--robot", args->options.robot,
+                  "agent id to import (default: the first; the other robots stay as static obstacles)");
   cmd->add_option("--reach", args->options.reach, "robot reach [m] (default: max(0.8, radius + 0.5))");
   cmd->add_option("--large-above", args->options.largeAbove,
                   "movable objects longer than this [m] are large (two hands); default: all small");
@@ -34,7 +36,7 @@ void registerCommand_import_namosim(CLI::App& app) {
     std::string error;
     std::vector<std::string> notes;
     if (!port::host::importNamosim(args->svg, *scene, error, args->options, &notes)) {
-      std::fprintf(stderr, "namo import-namosim: %s\n", error.c_str());
+      std::fprintf(stderr, "namo import-namosim: error: %s\n", error.c_str());
       setExitCode(kExitBadInput);
       return;
     }
