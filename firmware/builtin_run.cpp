@@ -49,6 +49,7 @@ class RunSink final : public exec::EventSink {
   RunSink(const BuiltinRunMemory& memory, common::Hash64& hash, exec::EventSink* next)
       : m_memory(memory), m_hash(hash), m_next(next) {}
   void onEvent(const exec::Event& e) override {
+    count(e.type);
     if (e.type == exec::EventType::kPlanEnd) hashPlan(m_memory.workspace.plan, e.status, &m_hash);
     if (e.type == exec::EventType::kNavEnd) {
       const locomotion::NavResult& r = m_memory.workspace.navResult;
@@ -59,8 +60,29 @@ class RunSink final : public exec::EventSink {
   }
   std::size_t maxNavNodes = 0;
   std::size_t maxNavOpen = 0;
+  std::uint64_t planCount = 0;
+  std::uint64_t planCountMax = 0;
+  std::uint64_t navCount = 0;
+  std::uint64_t navCountMax = 0;
+  std::int32_t navQueries = 0;
 
  private:
+  // The counter's reading between each begin and end event.
+  void count(exec::EventType type) {
+    if (m_memory.counter == nullptr) return;
+    const std::uint64_t now = m_memory.counter();
+    if (type == exec::EventType::kPlanBegin || type == exec::EventType::kNavBegin) m_begin = now;
+    if (type == exec::EventType::kPlanEnd) {
+      planCount += now - m_begin;
+      if (now - m_begin > planCountMax) planCountMax = now - m_begin;
+    }
+    if (type == exec::EventType::kNavEnd) {
+      navCount += now - m_begin;
+      if (now - m_begin > navCountMax) navCountMax = now - m_begin;
+      ++navQueries;
+    }
+  }
+  std::uint64_t m_begin = 0;
   const BuiltinRunMemory& m_memory;
   common::Hash64& m_hash;
   exec::EventSink* m_next;
@@ -124,6 +146,11 @@ Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, Built
   out.collisions = memory.plant.collisions();
   out.maxNavNodes = events.maxNavNodes;
   out.maxNavOpen = events.maxNavOpen;
+  out.planCount = events.planCount;
+  out.planCountMax = events.planCountMax;
+  out.navCount = events.navCount;
+  out.navCountMax = events.navCountMax;
+  out.navQueries = events.navQueries;
   out.execHash = memory.executive.hash();
 
   hash.addU64(out.execHash);

@@ -35,22 +35,25 @@
 namespace namo::firmware {
 
 // The hash every target must produce for the built-in run.
-inline constexpr std::uint64_t kBuiltinRunHash = 0x3f37c85b6813649cULL;
+inline constexpr std::uint64_t kBuiltinRunHash = 0xb059ad6d0244a6e4ULL;
 
 inline constexpr std::uint64_t kBuiltinRunSeed = 1;            // `namo sim`'s default seed
 inline constexpr std::int64_t kBuiltinMaxTicks = 200 * 300;     // 300 s at 200 Hz, then "timeout"
 inline constexpr std::int64_t kBuiltinTorsoSampleTicks = 20;    // true torso hashed every 0.1 s
 // Where the run's settings differ from `namo sim`'s (5 cm for both): the
-// NAMO planner's grid and the lattice's heuristic grid at 10 cm, a quarter
-// of the cells. At 5 cm the NAMO workspace alone (600 KiB) would exceed the
-// board's 512 KiB; the lattice itself keeps its 5 cm duplicate squares,
-// which reaching a 5 cm goal tolerance needs.
-inline constexpr double kBuiltinPlannerResolution = 0.1;  // [m]
+// lattice's heuristic grid at 10 cm, a quarter of the cells (the lattice's
+// search memory is the larger of the two workspaces, see planning_memory).
+// The NAMO planner plans at 5 cm like `namo sim` (its workspace, 255 KiB, is
+// smaller than the lattice's); the lattice itself keeps its 5 cm duplicate
+// squares, which reaching a 5 cm goal tolerance needs.
+inline constexpr double kBuiltinPlannerResolution = 0.05;  // [m]
 inline constexpr double kBuiltinNavGridCell = 0.1;        // [m]
 
 // The workspaces sized for the built-in scene (core/common/limits.hpp,
 // section "embedded image", says why each capacity suffices).
-using EmbeddedNamoWorkspace = planner::NamoWorkspace<limits::kEmbeddedNamoGridCells>;
+// No stamps: each search clears its states (10,000 cells: cheap), 4 B a cell saved.
+using EmbeddedNamoWorkspace =
+    planner::NamoWorkspace<limits::kEmbeddedNamoGridCells, limits::kEmbeddedNamoHeapEntries, false>;
 // The lattice replays node positions instead of keeping them (16 B a node).
 using EmbeddedNavWorkspace =
     locomotion::NavWorkspaceN<limits::kEmbeddedNavNodes, limits::kEmbeddedNavHashSlots, limits::kEmbeddedNavOpen,
@@ -62,6 +65,12 @@ struct LoopStorage {
   alignas(MainLoop) unsigned char bytes[sizeof(MainLoop)];
 };
 
+// A free-running counter the image may provide (the Cortex-M7 image: its
+// SysTick, which under qemu-system-arm -icount counts executed
+// instructions): the run reads it around each planning call. nullptr: not
+// measured.
+using WorkCounter = std::uint64_t (*)();
+
 // Caller-owned memory of the run (static storage on the firmware). The
 // executive's workspace refers to the NAMO and lattice workspaces.
 struct BuiltinRunMemory {
@@ -71,6 +80,7 @@ struct BuiltinRunMemory {
   SimPlant& plant;
   exec::TrackingTemplates& templates;
   planner::Scene& scene;
+  WorkCounter counter = nullptr;
 };
 
 // Everything in one object, for images that instantiate it statically.
@@ -84,7 +94,9 @@ struct BuiltinRunStorage {
   exec::TrackingTemplates templates;
   planner::Scene scene;
   LoopStorage loop;
-  BuiltinRunMemory memory() { return {loop, workspace, executive, plant, templates, scene}; }
+  BuiltinRunMemory memory(WorkCounter counter = nullptr) {
+    return {loop, workspace, executive, plant, templates, scene, counter};
+  }
 };
 // The images share one storage between the two planners (the larger of the
 // two, not their sum).
@@ -104,6 +116,14 @@ struct BuiltinRunResult {
   SimCollisions collisions;
   std::size_t maxNavNodes = 0;          // largest lattice search (nodes created) of the run
   std::size_t maxNavOpen = 0;           // most lattice open-list entries at once
+  // With BuiltinRunMemory::counter: its counts over the NAMO planning calls
+  // (all, the largest) and over the lattice queries (one a walk, retries
+  // with less clearance included).
+  std::uint64_t planCount = 0;
+  std::uint64_t planCountMax = 0;
+  std::uint64_t navCount = 0;
+  std::uint64_t navCountMax = 0;
+  std::int32_t navQueries = 0;
   std::uint64_t execHash = 0;           // the executive's hash (events and commands)
   std::uint64_t hash = 0;               // the run's hash (see the file comment)
 };

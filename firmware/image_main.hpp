@@ -14,12 +14,19 @@
 namespace namo::firmware {
 
 // storage: the image's static instance; log: where the run's events go
-// (nullptr: only the result lines).
-inline int runImage(EmbeddedBuiltinRunStorage& storage, port::LogSink* log) {
+// (nullptr: only the result lines); counter: see WorkCounter (its counts
+// are printed, in counter units, when given).
+inline int runImage(EmbeddedBuiltinRunStorage& storage, port::LogSink* log, WorkCounter counter = nullptr) {
   const std::uint64_t selfTest = selfTestHash();
   std::printf("selftest hash=0x%016" PRIx64 " expected=0x%016" PRIx64 "\n", selfTest, kSelfTestHash);
   BuiltinRunResult r;
-  const common::Status setup = runBuiltinScene(storage.memory(), log, &r);
+  const common::Status setup = runBuiltinScene(storage.memory(counter), log, &r);
+  if (counter != nullptr) {
+    std::printf("work counts: NAMO planning %" PRIu64 " (%d plans, largest %" PRIu64 "), lattice %" PRIu64
+                " over %d walks (largest %" PRIu64 ")\n",
+                r.planCount, static_cast<int>(r.plans), r.planCountMax, r.navCount, static_cast<int>(r.navQueries),
+                r.navCountMax);
+  }
   std::printf("builtin goal=%s status=%s phase=%s replans=%d time=%.3f s ticks=%" PRId64
               " collisions=%" PRId64 "/%" PRId64 " hash=0x%016" PRIx64 " expected=0x%016" PRIx64 "\n",
               r.goalReached ? "reached" : "missed", common::toString(setup != common::Status::kOk ? setup : r.status),

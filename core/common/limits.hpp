@@ -185,10 +185,14 @@ inline constexpr std::size_t kMaxSplineKnots = 32;
 // room). Only the templated workspaces take them (NamoWorkspace<kCells>,
 // NavWorkspaceN<...>); results equal the host's as long as they suffice,
 // which tests/firmware/builtin_run_test.cpp checks against the host sizes.
-// NAMO occupancy grid: 5 m x 5 m at the built-in run's 10 cm is exactly
-// 50 x 50 cells (makeGridSpec refuses a grid that does not fit:
-// kCapacityExceeded; the executive would coarsen the cell instead).
-inline constexpr std::size_t kEmbeddedNamoGridCells = 50 * 50;
+// NAMO occupancy grid: 5 m x 5 m at the built-in run's 5 cm is exactly
+// 100 x 100 cells, 21 B each without stamps (210 KiB; makeGridSpec refuses a
+// grid that does not fit: kCapacityExceeded; the executive would coarsen the
+// cell instead).
+inline constexpr std::size_t kEmbeddedNamoGridCells = 100 * 100;
+// NAMO open-list entries (12 B): the heuristic's and the grid paths' open
+// lists stay below a thousand in one room; 1536 (18 KiB) leaves half again.
+inline constexpr std::size_t kEmbeddedNamoHeapEntries = 1536;
 // Lattice heuristic grid: the same room at the run's 10 cm; fewer cells
 // would coarsen the grid further and change the paths the robot walks.
 inline constexpr std::size_t kEmbeddedNavHeuristicCells = 50 * 50;

@@ -2,7 +2,11 @@
 // (firmware/image_main.hpp), output over semihosting, exit status 0 on
 // success. Also reports the stack's high-water mark (the planner's deepest
 // calls need far more stack than the loop; the budget is mps2_an500.ld's
-// STACK_SIZE).
+// STACK_SIZE), and the work of the planning calls counted by SysTick at the
+// processor clock: under `qemu-system-arm -icount shift=0` one instruction
+// is one virtual nanosecond and the MPS2's 25 MHz clock ticks every 40 of
+// them, so instructions = 40 x the ticks printed (README, "Planning cost on
+// the Cortex-M7").
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -12,7 +16,34 @@
 extern "C" std::uint32_t __stack_bottom;  // mps2_an500.ld
 extern "C" std::uint32_t __stack_top;
 
+extern "C" {
+volatile std::uint32_t g_sysTickWraps = 0;
+void SysTick_Handler() { g_sysTickWraps = g_sysTickWraps + 1; }
+}
+
 namespace {
+
+constexpr std::uint32_t kSysTickReload = 0xFFFFFFu;
+volatile std::uint32_t* const kSystCsr = reinterpret_cast<volatile std::uint32_t*>(0xE000E010u);
+volatile std::uint32_t* const kSystRvr = reinterpret_cast<volatile std::uint32_t*>(0xE000E014u);
+volatile std::uint32_t* const kSystCvr = reinterpret_cast<volatile std::uint32_t*>(0xE000E018u);
+
+void startSysTick() {
+  *kSystRvr = kSysTickReload;
+  *kSystCvr = 0;
+  *kSystCsr = 7u;  // enable, interrupt on wrap, processor clock
+}
+
+// SysTick ticks since startSysTick (24-bit down-counter plus counted wraps).
+std::uint64_t sysTicks() {
+  std::uint32_t wraps = 0;
+  std::uint32_t value = 0;
+  do {
+    wraps = g_sysTickWraps;
+    value = *kSystCvr;
+  } while (wraps != g_sysTickWraps);
+  return static_cast<std::uint64_t>(wraps) * (kSysTickReload + 1ULL) + (kSysTickReload - value);
+}
 
 // Static instances: the firmware owns no heap. Sizes: the map file
 // (build/<dir>/bin/namo_firmware.map) and tools/size_report.sh; the linker
@@ -40,7 +71,8 @@ std::size_t stackUsed() {
 
 extern "C" int main() {
   paintStack();
-  const int status = namo::firmware::runImage(g_storage, nullptr);
+  startSysTick();
+  const int status = namo::firmware::runImage(g_storage, nullptr, sysTicks);
   const std::size_t stackSize = static_cast<std::size_t>(reinterpret_cast<const char*>(&__stack_top) -
                                                          reinterpret_cast<const char*>(&__stack_bottom));
   std::printf("stack used=%zu of %zu bytes\n", stackUsed(), stackSize);

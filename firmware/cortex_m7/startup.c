@@ -12,6 +12,7 @@ int main(void);
 
 void Reset_Handler(void);
 void Default_Handler(void);
+void SysTick_Handler(void);
 
 __attribute__((noreturn)) void Default_Handler(void) {
   /* An unexpected exception or fault: report failure to the host. */
@@ -31,7 +32,7 @@ __attribute__((section(".isr_vector"), used)) void (*const g_vectors[16])(void) 
     Default_Handler, /* DebugMon */
     0,
     Default_Handler, /* PendSV */
-    Default_Handler, /* SysTick */
+    SysTick_Handler, /* SysTick: counts wraps for the work counter (main.cpp) */
 };
 
 __attribute__((noreturn)) void Reset_Handler(void) {
