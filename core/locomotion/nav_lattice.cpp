@@ -78,10 +78,6 @@ int turnedBin(int bin, int turnBins) {
   return b;
 }
 
-bool finitePose(const Pose2& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
-}
-
 struct Search {
   const NavObstacles& obstacles;
   const NavQuery& query;
@@ -117,6 +113,14 @@ struct Search {
     return d > 1 ? static_cast<double>(d - 1) * gridCell : 0.0;
   }
   void buildGrid();
+  bool sizeGrid();
+  void markFreeCells(double need);
+  void markObstacleCells(double need);
+  void floodFromGoal();
+  Status start(std::int32_t* hStart);
+  Status expand(std::int32_t index, double nx, double ny, bool* capacity);
+  Status run(std::size_t* expansions, std::size_t* openPeak, std::int32_t* goalNode);
+  Status reconstruct(std::int32_t goalNode, NavResult* result) const;
 
   [[nodiscard]] std::int64_t cellOf(double v, double origin) const {
     return static_cast<std::int64_t>(std::floor((v - origin) / settings.cellSize));
@@ -202,13 +206,14 @@ struct Search {
   }
 };
 
-void Search::buildGrid() {
+// Cell size and counts that fit the workspace's grid; false without a grid.
+bool Search::sizeGrid() {
   grid = false;
-  if (!settings.gridHeuristic || !obstacles.hasBounds) return;
+  if (!settings.gridHeuristic || !obstacles.hasBounds) return false;
   const geometry::Box2& b = obstacles.bounds_world;
   const double w = b.max.x - b.min.x;
   const double h = b.max.y - b.min.y;
-  if (!(w > 0.0) || !(h > 0.0) || !std::isfinite(w) || !std::isfinite(h)) return;
+  if (!(w > 0.0) || !(h > 0.0) || !std::isfinite(w) || !std::isfinite(h)) return false;
   double cell = settings.gridCellSize;
   for (;;) {
     gridNx = static_cast<std::int64_t>(std::ceil(w / cell));
@@ -218,21 +223,28 @@ void Search::buildGrid() {
   }
   gridCell = cell;
   gridOrigin = b.min;
+  return true;
+}
+
+// -2 (free, not reached yet) where the centre is inside the bounds by need, else -1.
+void Search::markFreeCells(double need) {
+  const geometry::Box2& b = obstacles.bounds_world;
   std::int32_t* const dist = ws.gridDistance();
-  std::int32_t* const queue = ws.gridQueue();
-  const std::int64_t n = gridNx * gridNy;
-  // Free when the centre's clearance reaches clearance - half the diagonal:
-  // then every cell that holds a clear point is free.
-  const double need = clearance - cell * 0.70710678118654757;
   for (std::int64_t j = 0; j < gridNy; ++j) {
-    const double cy = gridOrigin.y + (static_cast<double>(j) + 0.5) * cell;
+    const double cy = gridOrigin.y + (static_cast<double>(j) + 0.5) * gridCell;
     for (std::int64_t i = 0; i < gridNx; ++i) {
-      const double cx = gridOrigin.x + (static_cast<double>(i) + 0.5) * cell;
+      const double cx = gridOrigin.x + (static_cast<double>(i) + 0.5) * gridCell;
       const bool inside = cx - b.min.x >= need && b.max.x - cx >= need && cy - b.min.y >= need &&
                           b.max.y - cy >= need;
       dist[j * gridNx + i] = inside ? -2 : -1;  // -2: free, not reached yet
     }
   }
+}
+
+// -1 where the centre is closer than need to an obstacle.
+void Search::markObstacleCells(double need) {
+  std::int32_t* const dist = ws.gridDistance();
+  const double cell = gridCell;
   for (const ConvexObstacle& o : obstacles.obstacles) {
     const std::int64_t i0 = static_cast<std::int64_t>(std::floor((o.box_world.min.x - need - gridOrigin.x) / cell));
     const std::int64_t i1 = static_cast<std::int64_t>(std::floor((o.box_world.max.x + need - gridOrigin.x) / cell));
@@ -248,21 +260,28 @@ void Search::buildGrid() {
       }
     }
   }
-  // Goal cells: free cells whose centre is within tolerance + half diagonal
-  // of the goal (every cell holding a goal-region point).
+}
+
+// Goal cells (free cells whose centre is within tolerance + half diagonal
+// of the goal: every cell holding a goal-region point) at 0, then a
+// breadth-first search with king moves in a fixed neighbour order; cells
+// it does not reach are cut off (-1).
+void Search::floodFromGoal() {
+  std::int32_t* const dist = ws.gridDistance();
+  std::int32_t* const queue = ws.gridQueue();
+  const std::int64_t n = gridNx * gridNy;
   std::size_t head = 0;
   std::size_t tail = 0;
-  const double reach = query.goalTolerance + cell * 0.70710678118654757;
+  const double reach = query.goalTolerance + gridCell * 0.70710678118654757;
   for (std::int64_t c = 0; c < n; ++c) {
     if (dist[c] != -2) continue;
-    const Vec2 p{gridOrigin.x + (static_cast<double>(c % gridNx) + 0.5) * cell,
-                 gridOrigin.y + (static_cast<double>(c / gridNx) + 0.5) * cell};
+    const Vec2 p{gridOrigin.x + (static_cast<double>(c % gridNx) + 0.5) * gridCell,
+                 gridOrigin.y + (static_cast<double>(c / gridNx) + 0.5) * gridCell};
     if (geometry::norm(p - query.goal_world) <= reach) {
       dist[c] = 0;
       queue[tail++] = static_cast<std::int32_t>(c);
     }
   }
-  // Breadth-first search, king moves, in a fixed neighbour order.
   while (head < tail) {
     const std::int32_t c = queue[head++];
     const std::int64_t ci = c % gridNx;
@@ -284,7 +303,179 @@ void Search::buildGrid() {
   for (std::int64_t c = 0; c < n; ++c) {
     if (dist[c] == -2) dist[c] = -1;  // cut off from the goal
   }
+}
+
+void Search::buildGrid() {
+  if (!sizeGrid()) return;
+  // Free when the centre's clearance reaches clearance - half the diagonal:
+  // then every cell that holds a clear point is free.
+  const double need = clearance - gridCell * 0.70710678118654757;
+  markFreeCells(need);
+  markObstacleCells(need);
+  floodFromGoal();
   grid = true;
+}
+
+bool inputValid(const NavQuery& query, const NavSettings& settings) {
+  // The cost floors keep 1000 units per metre, which the heuristic needs;
+  // coordinates beyond 10 km would overflow the 21-bit cell fields.
+  return std::isfinite(query.start_world.x) && std::isfinite(query.start_world.y) &&
+         std::isfinite(query.start_world.yaw) && geometry::isFinite(query.goal_world) &&
+         std::isfinite(query.goalTolerance) && query.goalTolerance >= 0.0 && std::isfinite(query.robotRadius) &&
+         query.robotRadius >= 0.0 &&
+         (!query.goalHasYaw || (std::isfinite(query.goalYaw) && std::isfinite(query.yawTolerance))) &&
+         std::isfinite(settings.cellSize) && settings.cellSize > 0.0 && std::isfinite(settings.gridCellSize) &&
+         settings.gridCellSize > 0.0 && std::isfinite(settings.clearanceMargin) &&
+         std::isfinite(settings.heuristicWeight) && settings.heuristicWeight >= 1.0 && settings.turnCost >= 0 &&
+         settings.rotateCost > 0 && settings.forwardCost >= 200 && settings.backwardCost >= 100 &&
+         std::fabs(query.start_world.x) <= 1e4 && std::fabs(query.start_world.y) <= 1e4 &&
+         std::fabs(query.goal_world.x) <= 1e4 && std::fabs(query.goal_world.y) <= 1e4;
+}
+
+// Clearance, trig tables, hash slots, heuristic grid and the root node.
+// kCollision when the start is not clear, kNoSolution when the grid cuts
+// it off from the goal.
+Status Search::start(std::int32_t* hStart) {
+  clearance = query.robotRadius - 0.01 + settings.clearanceMargin;
+  const Vec2 s0 = query.start_world.position();
+  if (!segmentClear(obstacles, s0, s0, clearance)) return Status::kCollision;
+  for (int b = 0; b < kYawBins; ++b) {
+    common::dsincos(common::wrapAngle(query.start_world.yaw + b * kYawBinRad), &ws.sinTable()[b], &ws.cosTable()[b]);
+  }
+  for (std::size_t i = 0; i < ws.slotCapacity(); ++i) slots[i] = kEmptySlot;
+  ws.open().clear();
+  buildGrid();
+  *hStart = heuristic(s0.x, s0.y, 0);
+  if (*hStart < 0) return Status::kNoSolution;  // no free-space route to the goal
+  NavWorkspaceBase::Node& root = nodes[0];
+  root = NavWorkspaceBase::Node{};
+  if (ws.positions() != nullptr) ws.positions()[0] = s0;
+  root.key = keyOf(s0.x, s0.y, 0);
+  std::size_t slot = 0;
+  (void)probe(root.key, &slot);
+  slots[slot] = 0;
+  nodeCount = 1;
+  return ws.open().push({*hStart, 0, 0});
+}
+
+std::int32_t actionCost(const NavSettings& settings, const NavAction& a) {
+  const int turn = a.turnBins < 0 ? -a.turnBins : a.turnBins;
+  switch (a.kind) {
+    case NavActionKind::kBackward: return settings.backwardCost;
+    case NavActionKind::kRotate: return settings.rotateCost + settings.turnCost * turn;
+    case NavActionKind::kForward: return settings.forwardCost + settings.turnCost * turn;
+  }
+  return settings.backwardCost;
+}
+
+// The 41 successors of node `index` at (nx, ny). *capacity when the nodes,
+// slots or open list ran out.
+Status Search::expand(std::int32_t index, double nx, double ny, bool* capacity) {
+  const NavWorkspaceBase::Node n = nodes[index];
+  const std::uint16_t depth = static_cast<std::uint16_t>(n.depth + 1);
+  for (std::size_t ai = 0; ai < kNavActionCount; ++ai) {
+    const NavAction a = navAction(ai);
+    double x = nx;
+    double y = ny;
+    advance(a.kind, n.yawBin, &x, &y);
+    const int b = turnedBin(n.yawBin, a.turnBins);
+    const std::int32_t g = n.g + actionCost(settings, a);
+    const std::uint64_t key = keyOf(x, y, b);
+    std::size_t slot = 0;
+    if (!probe(key, &slot)) {
+      *capacity = true;
+      return Status::kOk;
+    }
+    std::int32_t idx = slots[slot];
+    if (idx != kEmptySlot && (nodes[idx].closed != 0 || nodes[idx].g <= g)) continue;
+    if (a.kind != NavActionKind::kRotate && !segmentClear(obstacles, Vec2{nx, ny}, Vec2{x, y}, clearance)) continue;
+    const std::int32_t h = heuristic(x, y, b);
+    if (h < 0) continue;  // cut off from the goal
+    if (idx == kEmptySlot) {
+      if (nodeCount >= ws.nodeCapacity()) {
+        *capacity = true;
+        return Status::kOk;
+      }
+      idx = static_cast<std::int32_t>(nodeCount++);
+      slots[slot] = idx;
+    }
+    NavWorkspaceBase::Node& m = nodes[idx];
+    if (ws.positions() != nullptr) ws.positions()[idx] = Vec2{x, y};
+    m.depth = depth;
+    m.key = key;
+    m.g = g;
+    m.parent = index;
+    m.yawBin = static_cast<std::int16_t>(b);
+    m.action = static_cast<std::uint8_t>(ai);
+    m.closed = 0;
+    if (ws.open().push({g + h, g, idx}) != Status::kOk) {
+      *capacity = true;
+      return Status::kOk;
+    }
+  }
+  return Status::kOk;
+}
+
+// Best-first until a goal node comes out: kOk with *goalNode, kNoSolution,
+// kBudgetExhausted or kCapacityExceeded.
+Status Search::run(std::size_t* expansions, std::size_t* openPeak, std::int32_t* goalNode) {
+  NavWorkspaceBase::OpenList& open = ws.open();
+  *openPeak = open.size();
+  NavWorkspaceBase::OpenEntry top;
+  while (open.pop(&top) == Status::kOk) {
+    NavWorkspaceBase::Node& n = nodes[top.node];
+    if (n.closed != 0 || top.g != n.g) continue;  // stale entry
+    double nx = 0.0;
+    double ny = 0.0;
+    positionOf(top.node, &nx, &ny);
+    if (isGoal(n, nx, ny)) {
+      *goalNode = top.node;
+      return Status::kOk;
+    }
+    if (*expansions >= settings.expansionBudget) return Status::kBudgetExhausted;
+    n.closed = 1;
+    ++*expansions;
+    // A path holds at most kMaxNavPathPoses poses: deeper nodes could never
+    // be returned, so none is made.
+    if (static_cast<std::size_t>(n.depth) + 2 > limits::kMaxNavPathPoses) continue;
+    bool capacity = false;
+    NAMO_TRY(expand(top.node, nx, ny, &capacity));
+    if (open.size() > *openPeak) *openPeak = open.size();
+    if (capacity) return Status::kCapacityExceeded;
+  }
+  return Status::kNoSolution;
+}
+
+// The path to goalNode: yaws from the nodes, positions replayed from the
+// start with the search's own arithmetic (as positionOf does).
+Status Search::reconstruct(std::int32_t goalNode, NavResult* result) const {
+  std::size_t count = 0;
+  for (std::int32_t i = goalNode; i >= 0; i = nodes[i].parent) ++count;
+  if (count > limits::kMaxNavPathPoses) return Status::kCapacityExceeded;
+  NavPath& path = result->path;
+  (void)path.poses_world.resize(count);
+  (void)path.actions.resize(count - 1);
+  std::size_t k = count;
+  for (std::int32_t i = goalNode; i >= 0; i = nodes[i].parent) {
+    --k;
+    const NavWorkspaceBase::Node& n = nodes[i];
+    path.poses_world[k].yaw = common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad);
+    if (k > 0) path.actions[k - 1] = n.action;
+  }
+  double x = query.start_world.x;
+  double y = query.start_world.y;
+  int bin = 0;
+  for (k = 0; k < count; ++k) {
+    if (k > 0) {
+      const NavAction a = navAction(path.actions[k - 1]);
+      advance(a.kind, bin, &x, &y);
+      bin = turnedBin(bin, a.turnBins);
+    }
+    path.poses_world[k].x = x;
+    path.poses_world[k].y = y;
+  }
+  result->cost = nodes[goalNode].g;
+  return Status::kOk;
 }
 
 }  // namespace
@@ -298,22 +489,7 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   result->cost = 0;
   result->path.poses_world.clear();
   result->path.actions.clear();
-  if (workspace == nullptr || !finitePose(query.start_world) || !geometry::isFinite(query.goal_world) ||
-      !std::isfinite(query.goalTolerance) || query.goalTolerance < 0.0 ||
-      !std::isfinite(query.robotRadius) || query.robotRadius < 0.0 ||
-      (query.goalHasYaw && (!std::isfinite(query.goalYaw) || !std::isfinite(query.yawTolerance))) ||
-      !std::isfinite(settings.cellSize) || settings.cellSize <= 0.0 ||
-      !std::isfinite(settings.gridCellSize) || settings.gridCellSize <= 0.0 ||
-      !std::isfinite(settings.clearanceMargin) || !std::isfinite(settings.heuristicWeight) ||
-      settings.heuristicWeight < 1.0 || settings.turnCost < 0 || settings.rotateCost <= 0 ||
-      settings.forwardCost < 200 || settings.backwardCost < 100) {
-    // The cost floors keep 1000 units per metre, which the heuristic needs.
-    result->status = Status::kInvalidArgument;
-    return;
-  }
-  // Coordinates beyond 10 km would overflow the 21-bit cell fields.
-  if (std::fabs(query.start_world.x) > 1e4 || std::fabs(query.start_world.y) > 1e4 ||
-      std::fabs(query.goal_world.x) > 1e4 || std::fabs(query.goal_world.y) > 1e4) {
+  if (workspace == nullptr || !inputValid(query, settings)) {
     result->status = Status::kInvalidArgument;
     return;
   }
@@ -324,175 +500,20 @@ void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const 
   }
   Search search{obstacles, query, settings, ws, ws.nodes(), ws.slots(), ws.slotCapacity(),
                 log2Of(ws.slotCapacity()), 0.0, 0, false, Vec2{}, 0.0, 0, 0};
-  NavWorkspaceBase::Node* const nodes = ws.nodes();
-  Vec2* const positions = ws.positions();
-  std::int32_t* const slots = ws.slots();
-  NavWorkspaceBase::OpenList& open = ws.open();
-  double* const sinTable = ws.sinTable();
-  double* const cosTable = ws.cosTable();
-  search.clearance = query.robotRadius - 0.01 + settings.clearanceMargin;
-  const Vec2 start = query.start_world.position();
-  if (!segmentClear(obstacles, start, start, search.clearance)) {
-    result->status = Status::kCollision;
+  std::int32_t hStart = 0;
+  const Status started = search.start(&hStart);
+  if (started != Status::kOk) {
+    result->status = started;
     return;
   }
-  for (int b = 0; b < kYawBins; ++b) {
-    common::dsincos(common::wrapAngle(query.start_world.yaw + b * kYawBinRad), &sinTable[b], &cosTable[b]);
-  }
-  for (std::size_t i = 0; i < ws.slotCapacity(); ++i) slots[i] = kEmptySlot;
-  open.clear();
-  search.buildGrid();
-  const std::int32_t hStart = search.heuristic(start.x, start.y, 0);
-  if (hStart < 0) {
-    result->status = Status::kNoSolution;  // no free-space route to the goal
-    return;
-  }
-
-  // Root.
-  {
-    NavWorkspaceBase::Node& root = nodes[0];
-    root = NavWorkspaceBase::Node{};
-    if (positions != nullptr) positions[0] = start;
-    root.key = search.keyOf(start.x, start.y, 0);
-    std::size_t slot = 0;
-    (void)search.probe(root.key, &slot);
-    slots[slot] = 0;
-    search.nodeCount = 1;
-    if (open.push({hStart, 0, 0}) != Status::kOk) {
-      result->status = Status::kCapacityExceeded;
-      return;
-    }
-  }
-
   std::size_t expansions = 0;
-  std::size_t openPeak = open.size();
-  NavWorkspaceBase::OpenEntry top;
+  std::size_t openPeak = 0;
   std::int32_t goalNode = -1;
-  Status failure = Status::kNoSolution;
-  while (open.pop(&top) == Status::kOk) {
-    NavWorkspaceBase::Node& n = nodes[top.node];
-    if (n.closed != 0 || top.g != n.g) continue;  // stale entry
-    double nx = 0.0;
-    double ny = 0.0;
-    search.positionOf(top.node, &nx, &ny);
-    if (search.isGoal(n, nx, ny)) {
-      goalNode = top.node;
-      break;
-    }
-    if (expansions >= settings.expansionBudget) {
-      failure = Status::kBudgetExhausted;
-      break;
-    }
-    n.closed = 1;
-    ++expansions;
-    const int nb = n.yawBin;
-    const std::int32_t ng = n.g;
-    // A path holds at most kMaxNavPathPoses poses: deeper nodes could never
-    // be returned, so none is made.
-    if (static_cast<std::size_t>(n.depth) + 2 > limits::kMaxNavPathPoses) continue;
-    const std::uint16_t depth = static_cast<std::uint16_t>(n.depth + 1);
-    bool capacity = false;
-    for (std::size_t ai = 0; ai < kNavActionCount && !capacity; ++ai) {
-      const NavAction a = navAction(ai);
-      double x = nx;
-      double y = ny;
-      search.advance(a.kind, nb, &x, &y);
-      std::int32_t cost = 0;
-      const int turn = a.turnBins < 0 ? -a.turnBins : a.turnBins;
-      switch (a.kind) {
-        case NavActionKind::kBackward:
-          cost = settings.backwardCost;
-          break;
-        case NavActionKind::kRotate:
-          cost = settings.rotateCost + settings.turnCost * turn;
-          break;
-        case NavActionKind::kForward:
-          cost = settings.forwardCost + settings.turnCost * turn;
-          break;
-      }
-      const int b = turnedBin(nb, a.turnBins);
-      const std::int32_t g = ng + cost;
-      const std::uint64_t key = search.keyOf(x, y, b);
-      std::size_t slot = 0;
-      if (!search.probe(key, &slot)) {
-        capacity = true;
-        break;
-      }
-      std::int32_t idx = slots[slot];
-      if (idx != kEmptySlot) {
-        const NavWorkspaceBase::Node& old = nodes[idx];
-        if (old.closed != 0 || old.g <= g) continue;
-      }
-      if (a.kind != NavActionKind::kRotate &&
-          !segmentClear(obstacles, Vec2{nx, ny}, Vec2{x, y}, search.clearance)) {
-        continue;
-      }
-      const std::int32_t h = search.heuristic(x, y, b);
-      if (h < 0) continue;  // cut off from the goal
-      if (idx == kEmptySlot) {
-        if (search.nodeCount >= ws.nodeCapacity()) {
-          capacity = true;
-          break;
-        }
-        idx = static_cast<std::int32_t>(search.nodeCount++);
-        slots[slot] = idx;
-      }
-      NavWorkspaceBase::Node& m = nodes[idx];
-      if (positions != nullptr) positions[idx] = Vec2{x, y};
-      m.depth = depth;
-      m.key = key;
-      m.g = g;
-      m.parent = top.node;
-      m.yawBin = static_cast<std::int16_t>(b);
-      m.action = static_cast<std::uint8_t>(ai);
-      m.closed = 0;
-      if (open.push({g + h, g, idx}) != Status::kOk) capacity = true;
-    }
-    if (open.size() > openPeak) openPeak = open.size();
-    if (capacity) {
-      failure = Status::kCapacityExceeded;
-      break;
-    }
-  }
+  const Status found = search.run(&expansions, &openPeak, &goalNode);
   result->expansions = expansions;
   result->nodes = search.nodeCount;
   result->openPeak = openPeak;
-  if (goalNode < 0) {
-    result->status = failure;
-    return;
-  }
-  // Reconstruct: count, then fill back to front.
-  std::size_t count = 0;
-  for (std::int32_t i = goalNode; i >= 0; i = nodes[i].parent) ++count;
-  if (count > limits::kMaxNavPathPoses) {
-    result->status = Status::kCapacityExceeded;
-    return;
-  }
-  NavPath& path = result->path;
-  (void)path.poses_world.resize(count);
-  (void)path.actions.resize(count - 1);
-  std::size_t k = count;
-  for (std::int32_t i = goalNode; i >= 0; i = nodes[i].parent) {
-    --k;
-    const NavWorkspaceBase::Node& n = nodes[i];
-    path.poses_world[k].yaw = common::wrapAngle(query.start_world.yaw + n.yawBin * kYawBinRad);
-    if (k > 0) path.actions[k - 1] = n.action;
-  }
-  // Positions: the actions replayed from the start, as positionOf does.
-  double x = start.x;
-  double y = start.y;
-  int bin = 0;
-  for (k = 0; k < count; ++k) {
-    if (k > 0) {
-      const NavAction a = navAction(path.actions[k - 1]);
-      search.advance(a.kind, bin, &x, &y);
-      bin = turnedBin(bin, a.turnBins);
-    }
-    path.poses_world[k].x = x;
-    path.poses_world[k].y = y;
-  }
-  result->cost = nodes[goalNode].g;
-  result->status = Status::kOk;
+  result->status = found == Status::kOk ? search.reconstruct(goalNode, result) : found;
 }
 
 }  // namespace namo::locomotion
