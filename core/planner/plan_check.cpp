@@ -211,6 +211,69 @@ struct Checker {
     for (const Vec2& p : in) (void)out.pushBack(t.apply(p));  // same capacity
   }
 
+  // Rules 3, 2 (at the grasp and along the way), 5 and 4 for one
+  // manipulation; the held object's hull moves with it when it passes.
+  bool manipulate(std::int32_t sidx, const PlanStep& st, const Pose2* path, std::size_t count) {
+    const auto n = static_cast<std::int32_t>(scene.objects.size());
+    const std::int32_t oi = st.object;
+    if (oi < 0 || oi >= n) return fail(PlanViolation::kUnknownObject, sidx, path[0].position());
+    r.object = oi;
+    const SceneObject& obj = scene.objects[static_cast<std::size_t>(oi)];
+    if (!obj.movable) return fail(PlanViolation::kStaticObject, sidx, path[0].position());
+    const Hull& shape = ws.hulls[oi];
+    for (std::uint8_t c = 0; c < st.contactCount && c < 2; ++c) {
+      const Vec2 cp{st.contacts[c].x, st.contacts[c].y};
+      r.contact = c;
+      const double d = detail::distanceToOutline(shape, cp);
+      if (d > s.contactTolerance) return fail(PlanViolation::kContactOffOutline, sidx, cp, d, s.contactTolerance);
+      const double reach = dist(cp, path[0].position());
+      if (reach > scene.robot.reach) return fail(PlanViolation::kContactOutOfReach, sidx, cp, reach, scene.robot.reach);
+    }
+    r.contact = -1;
+    r.atGrasp = true;
+    if (!clear(path[0].position(), sidx, oi, -1)) return false;
+    r.atGrasp = false;
+    if (!action(sidx, st, path, count, shape, obj.objectClass)) return false;
+    r.object = -1;
+    if (!forEachSample(path, count, s.sampleStep, [&](Vec2 q) { return clear(q, sidx, -1, oi); })) return false;
+    if (!heldObjectClear(sidx, oi, path, count)) return false;
+    transform(shape, path[count - 1].compose(path[0].inverse()), ws.placed);
+    ws.hulls[oi] = ws.placed;
+    ++r.moved;
+    return true;
+  }
+
+  // Rule 4: the held object stays in the bounds and off every other object.
+  bool heldObjectClear(std::int32_t sidx, std::int32_t oi, const Pose2* path, std::size_t count) {
+    const auto n = static_cast<std::int32_t>(scene.objects.size());
+    const Hull& shape = ws.hulls[oi];
+    const Pose2 startInv = path[0].inverse();
+    const geometry::Box2& b = scene.bounds;
+    const double slack = s.boundsSlack;
+    return forEachDensePose(path, count, s.sampleStep, [&](const Pose2& p) {
+      transform(shape, p.compose(startInv), ws.placed);
+      for (const Vec2& v : ws.placed) {
+        if (!(v.x >= b.min.x - slack && v.x <= b.max.x + slack && v.y >= b.min.y - slack && v.y <= b.max.y + slack)) {
+          r.object = oi;
+          return fail(PlanViolation::kObjectLeavesBounds, sidx, p.position());
+        }
+      }
+      for (std::int32_t k = 0; k < n; ++k) {
+        if (k == oi) continue;
+        double area = 0.0;
+        if (detail::convexIntersectionArea(ws.placed, ws.hulls[k], ws.clipA, ws.clipB, &area) != common::Status::kOk) {
+          area = 0.0;
+        }
+        if (area > s.overlapArea) {
+          r.object = oi;
+          r.other = k;
+          return fail(PlanViolation::kObjectCollides, sidx, p.position(), area, s.overlapArea);
+        }
+      }
+      return true;
+    });
+  }
+
   bool run() {
     const auto n = static_cast<std::int32_t>(scene.objects.size());
     for (std::int32_t i = 0; i < n; ++i) {
@@ -234,61 +297,8 @@ struct Checker {
       }
       if (st.type == StepType::kNavigate) {
         if (!forEachSample(path, count, s.sampleStep, [&](Vec2 q) { return clear(q, sidx, -1, -1); })) return false;
-      } else {
-        const std::int32_t oi = st.object;
-        if (oi < 0 || oi >= n) return fail(PlanViolation::kUnknownObject, sidx, path[0].position());
-        r.object = oi;
-        const SceneObject& obj = scene.objects[static_cast<std::size_t>(oi)];
-        if (!obj.movable) return fail(PlanViolation::kStaticObject, sidx, path[0].position());
-        const Hull& shape = ws.hulls[oi];
-        for (std::uint8_t c = 0; c < st.contactCount && c < 2; ++c) {
-          const Vec2 cp{st.contacts[c].x, st.contacts[c].y};
-          r.contact = c;
-          const double d = detail::distanceToOutline(shape, cp);
-          if (d > s.contactTolerance) return fail(PlanViolation::kContactOffOutline, sidx, cp, d, s.contactTolerance);
-          const double reach = dist(cp, path[0].position());
-          if (reach > scene.robot.reach) {
-            return fail(PlanViolation::kContactOutOfReach, sidx, cp, reach, scene.robot.reach);
-          }
-        }
-        r.contact = -1;
-        r.atGrasp = true;
-        if (!clear(path[0].position(), sidx, oi, -1)) return false;
-        r.atGrasp = false;
-        if (!action(sidx, st, path, count, shape, obj.objectClass)) return false;
-        r.object = -1;
-        if (!forEachSample(path, count, s.sampleStep, [&](Vec2 q) { return clear(q, sidx, -1, oi); })) return false;
-        const Pose2 startInv = path[0].inverse();
-        const geometry::Box2& b = scene.bounds;
-        const double slack = s.boundsSlack;
-        const bool ok = forEachDensePose(path, count, s.sampleStep, [&](const Pose2& p) {
-          transform(shape, p.compose(startInv), ws.placed);
-          for (const Vec2& v : ws.placed) {
-            if (!(v.x >= b.min.x - slack && v.x <= b.max.x + slack && v.y >= b.min.y - slack &&
-                  v.y <= b.max.y + slack)) {
-              r.object = oi;
-              return fail(PlanViolation::kObjectLeavesBounds, sidx, p.position());
-            }
-          }
-          for (std::int32_t k = 0; k < n; ++k) {
-            if (k == oi) continue;
-            double area = 0.0;
-            if (detail::convexIntersectionArea(ws.placed, ws.hulls[k], ws.clipA, ws.clipB, &area) !=
-                common::Status::kOk) {
-              area = 0.0;
-            }
-            if (area > s.overlapArea) {
-              r.object = oi;
-              r.other = k;
-              return fail(PlanViolation::kObjectCollides, sidx, p.position(), area, s.overlapArea);
-            }
-          }
-          return true;
-        });
-        if (!ok) return false;
-        transform(shape, path[count - 1].compose(startInv), ws.placed);
-        ws.hulls[oi] = ws.placed;
-        ++r.moved;
+      } else if (!manipulate(sidx, st, path, count)) {
+        return false;
       }
       prev = path[count - 1].position();
     }

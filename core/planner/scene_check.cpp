@@ -85,16 +85,8 @@ geometry::Box2 boxOf(const common::VectorBase<Vec2>& poly) {
       return issue(Status::kInvalidArgument, k_, (field), (object), (vertex), v_);     \
   } while (0)
 
-}  // namespace
-
-SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
-  const double lim = settings.maxCoordinate;
-  if (!nameOk(scene.name)) return issue(Status::kInvalidArgument, SceneIssueKind::kEmptyId, "name");
-  if (scene.objects.size() > limits::kMaxObjects) {
-    return issue(Status::kCapacityExceeded, SceneIssueKind::kCapacity, "objects");
-  }
-
-  // Numbers first: every later test assumes finite, moderate values.
+// Numbers first: every later test assumes finite, moderate values.
+SceneIssue checkNumbers(const Scene& scene, double lim) {
   NAMO_SCENE_NUMBER(scene.bounds.min.x, "bounds[0]", lim, -1, -1);
   NAMO_SCENE_NUMBER(scene.bounds.min.y, "bounds[1]", lim, -1, -1);
   NAMO_SCENE_NUMBER(scene.bounds.max.x, "bounds[2]", lim, -1, -1);
@@ -123,83 +115,86 @@ SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCh
   if (!(scene.bounds.min.x < scene.bounds.max.x) || !(scene.bounds.min.y < scene.bounds.max.y)) {
     return issue(Status::kInvalidArgument, SceneIssueKind::kBadBounds, "bounds");
   }
+  return SceneIssue{};
+}
 
-  const std::int32_t n = static_cast<std::int32_t>(scene.objects.size());
-  for (std::int32_t i = 0; i < n; ++i) {
-    const SceneObject& o = scene.objects[static_cast<std::size_t>(i)];
-    if (!nameOk(o.id)) return issue(Status::kInvalidArgument, SceneIssueKind::kEmptyId, "objects[].id", i);
-    for (std::int32_t j = 0; j < i; ++j) {
-      if (sameName(o.id, scene.objects[static_cast<std::size_t>(j)].id)) {
-        SceneIssue r = issue(Status::kInvalidArgument, SceneIssueKind::kDuplicateId, "objects[].id", i);
-        r.other = j;
-        return r;
-      }
-    }
-    if (o.footprint.size() > limits::kMaxFootprintVertices) {
-      return issue(Status::kCapacityExceeded, SceneIssueKind::kCapacity, "objects[].footprint", i);
-    }
-    if (o.footprint.size() < 3) {
-      return issue(Status::kInvalidArgument, SceneIssueKind::kTooFewVertices, "objects[].footprint", i, -1,
-                   static_cast<double>(o.footprint.size()));
-    }
-    for (std::size_t k = 0; k < o.footprint.size(); ++k) {
-      const auto vk = static_cast<std::int32_t>(k);
-      NAMO_SCENE_NUMBER(o.footprint[k].x, "objects[].footprint", lim, i, vk);
-      NAMO_SCENE_NUMBER(o.footprint[k].y, "objects[].footprint", lim, i, vk);
-    }
-    NAMO_SCENE_NUMBER(o.zMin, "objects[].height", lim, i, 0);
-    NAMO_SCENE_NUMBER(o.zMax, "objects[].height", lim, i, 1);
-    if (o.zMin > o.zMax) return issue(Status::kInvalidArgument, SceneIssueKind::kBadHeight, "objects[].height", i);
-    NAMO_SCENE_NUMBER(o.mass, "objects[].mass", 1.0e6, i, -1);
-    if (o.mass < 0.0) {
-      return issue(Status::kInvalidArgument, SceneIssueKind::kOutOfRange, "objects[].mass", i, -1, o.mass);
-    }
-    const Status hs = detail::convexHull(o.footprint.data(), o.footprint.size(), ws.hulls[i]);
-    if (hs == Status::kDegenerate) {
-      return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i);
-    }
-    if (hs == Status::kInvalidArgument) {
-      return issue(hs, SceneIssueKind::kNonFinite, "objects[].footprint", i);
-    }
-    if (hs != Status::kOk) return issue(hs, SceneIssueKind::kCapacity, "objects[].footprint", i);
-    const double area = detail::signedArea(ws.hulls[i]);
-    if (!(area >= settings.minFootprintArea)) {
-      return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i, -1, area);
+// Object i's id, footprint, height and mass; fills ws.hulls[i].
+SceneIssue checkObject(const Scene& scene, std::int32_t i, SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
+  const double lim = settings.maxCoordinate;
+  const SceneObject& o = scene.objects[static_cast<std::size_t>(i)];
+  if (!nameOk(o.id)) return issue(Status::kInvalidArgument, SceneIssueKind::kEmptyId, "objects[].id", i);
+  for (std::int32_t j = 0; j < i; ++j) {
+    if (sameName(o.id, scene.objects[static_cast<std::size_t>(j)].id)) {
+      SceneIssue r = issue(Status::kInvalidArgument, SceneIssueKind::kDuplicateId, "objects[].id", i);
+      r.other = j;
+      return r;
     }
   }
+  if (o.footprint.size() > limits::kMaxFootprintVertices) {
+    return issue(Status::kCapacityExceeded, SceneIssueKind::kCapacity, "objects[].footprint", i);
+  }
+  if (o.footprint.size() < 3) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kTooFewVertices, "objects[].footprint", i, -1,
+                 static_cast<double>(o.footprint.size()));
+  }
+  for (std::size_t k = 0; k < o.footprint.size(); ++k) {
+    const auto vk = static_cast<std::int32_t>(k);
+    NAMO_SCENE_NUMBER(o.footprint[k].x, "objects[].footprint", lim, i, vk);
+    NAMO_SCENE_NUMBER(o.footprint[k].y, "objects[].footprint", lim, i, vk);
+  }
+  NAMO_SCENE_NUMBER(o.zMin, "objects[].height", lim, i, 0);
+  NAMO_SCENE_NUMBER(o.zMax, "objects[].height", lim, i, 1);
+  if (o.zMin > o.zMax) return issue(Status::kInvalidArgument, SceneIssueKind::kBadHeight, "objects[].height", i);
+  NAMO_SCENE_NUMBER(o.mass, "objects[].mass", 1.0e6, i, -1);
+  if (o.mass < 0.0) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kOutOfRange, "objects[].mass", i, -1, o.mass);
+  }
+  const Status hs = detail::convexHull(o.footprint.data(), o.footprint.size(), ws.hulls[i]);
+  if (hs == Status::kDegenerate) {
+    return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i);
+  }
+  if (hs == Status::kInvalidArgument) return issue(hs, SceneIssueKind::kNonFinite, "objects[].footprint", i);
+  if (hs != Status::kOk) return issue(hs, SceneIssueKind::kCapacity, "objects[].footprint", i);
+  const double area = detail::signedArea(ws.hulls[i]);
+  if (!(area >= settings.minFootprintArea)) {
+    return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i, -1, area);
+  }
+  return SceneIssue{};
+}
 
-  // Start configuration.
+// The robot's start (inside the bounds, clear of every object) and the goal.
+SceneIssue checkStartAndGoal(const Scene& scene, const SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
   const Vec2 start = scene.robot.start.position();
   const double need = scene.robot.radius - settings.clearanceTolerance;
   const geometry::Box2& b = scene.bounds;
-  {
-    double d = start.x - b.min.x;
-    if (b.max.x - start.x < d) d = b.max.x - start.x;
-    if (start.y - b.min.y < d) d = start.y - b.min.y;
-    if (b.max.y - start.y < d) d = b.max.y - start.y;
-    if (!(d > 0.0) || d < need) {
-      return issue(Status::kInvalidArgument, SceneIssueKind::kRobotOutsideBounds, "robot.pose", -1, -1, d);
-    }
+  double d = start.x - b.min.x;
+  if (b.max.x - start.x < d) d = b.max.x - start.x;
+  if (start.y - b.min.y < d) d = start.y - b.min.y;
+  if (b.max.y - start.y < d) d = b.max.y - start.y;
+  if (!(d > 0.0) || d < need) {
+    return issue(Status::kInvalidArgument, SceneIssueKind::kRobotOutsideBounds, "robot.pose", -1, -1, d);
   }
   if (!(scene.goal.x > b.min.x && scene.goal.x < b.max.x && scene.goal.y > b.min.y && scene.goal.y < b.max.y)) {
     return issue(Status::kInvalidArgument, SceneIssueKind::kGoalOutsideBounds, "goal");
   }
+  const auto n = static_cast<std::int32_t>(scene.objects.size());
   for (std::int32_t i = 0; i < n; ++i) {
-    const double d = detail::distanceToConvex(ws.hulls[i], start);
-    if (d < need) {
-      return issue(Status::kCollision, SceneIssueKind::kRobotInsideObject, "robot.pose", i, -1, d);
-    }
+    const double di = detail::distanceToConvex(ws.hulls[i], start);
+    if (di < need) return issue(Status::kCollision, SceneIssueKind::kRobotInsideObject, "robot.pose", i, -1, di);
   }
+  return SceneIssue{};
+}
+
+// No two footprints overlap at the start (box pre-test: most pairs are far apart).
+SceneIssue checkOverlaps(const Scene& scene, SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
+  const auto n = static_cast<std::int32_t>(scene.objects.size());
   for (std::int32_t i = 0; i < n; ++i) {
     const auto& hi = ws.hulls[i];
     const geometry::Box2 bi = boxOf(hi);
     for (std::int32_t j = i + 1; j < n; ++j) {
       const auto& hj = ws.hulls[j];
       const geometry::Box2 bj = boxOf(hj);
-      // Box pre-test: most pairs are far apart.
-      if (bj.min.x >= bi.max.x || bj.max.x <= bi.min.x || bj.min.y >= bi.max.y || bj.max.y <= bi.min.y) {
-        continue;
-      }
+      if (bj.min.x >= bi.max.x || bj.max.x <= bi.min.x || bj.min.y >= bi.max.y || bj.max.y <= bi.min.y) continue;
       double area = 0.0;
       const Status s = detail::convexIntersectionArea(hi, hj, ws.clipA, ws.clipB, &area);
       if (s != Status::kOk) return issue(s, SceneIssueKind::kCapacity, "objects[].footprint", i);
@@ -211,6 +206,25 @@ SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCh
     }
   }
   return SceneIssue{};
+}
+
+}  // namespace
+
+SceneIssue checkScene(const Scene& scene, SceneCheckWorkspace& ws, const SceneCheckSettings& settings) {
+  if (!nameOk(scene.name)) return issue(Status::kInvalidArgument, SceneIssueKind::kEmptyId, "name");
+  if (scene.objects.size() > limits::kMaxObjects) {
+    return issue(Status::kCapacityExceeded, SceneIssueKind::kCapacity, "objects");
+  }
+  SceneIssue r = checkNumbers(scene, settings.maxCoordinate);
+  if (!r.ok()) return r;
+  const auto n = static_cast<std::int32_t>(scene.objects.size());
+  for (std::int32_t i = 0; i < n; ++i) {
+    r = checkObject(scene, i, ws, settings);
+    if (!r.ok()) return r;
+  }
+  r = checkStartAndGoal(scene, ws, settings);
+  if (!r.ok()) return r;
+  return checkOverlaps(scene, ws, settings);
 }
 
 #undef NAMO_SCENE_NUMBER
