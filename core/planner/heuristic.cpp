@@ -56,6 +56,7 @@ struct Layered {
   }
   Status relax(std::int32_t to, std::int32_t g, std::uint32_t code, bool* improved);
   Status expand(std::int32_t state, std::int32_t g);
+  Status step(std::int32_t stage, std::int32_t c, CellWord wc, std::int32_t gStep, std::int32_t k, std::int32_t nb);
   void readCrossing(std::int32_t from);
   bool finishAtGoal(std::int32_t state, std::int32_t g);
 };
@@ -73,39 +74,41 @@ Status Layered::relax(std::int32_t to, std::int32_t g, std::uint32_t code, bool*
 }
 
 Status Layered::expand(std::int32_t state, std::int32_t g) {
-  const search::GridSpec& s = grid.spec();
   const std::int32_t c = state / 2;
   const std::int32_t stage = state % 2;
   const CellWord wc = grid.word(c);
-  const std::int32_t cx = c % s.width;
-  const std::int32_t cy = c / s.width;
   const search::Move* moves = search::kingMoves();
-  for (std::int32_t k = 0; k < 8; ++k) {
-    const std::int32_t x = cx + moves[k].dx;
-    const std::int32_t y = cy + moves[k].dy;
-    if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
-    const std::int32_t nb = y * s.width + x;
-    const CellWord wn = grid.word(nb);
-    if ((wn & search::kStaticCell) != 0) continue;
-    const std::int64_t cost = g + moves[k].cost + static_cast<std::int64_t>(weight) * regionsEntered(wc, wn);
-    const auto ng = static_cast<std::int32_t>(cost < search::kInfiniteCost ? cost : search::kInfiniteCost);
-    const auto code = static_cast<std::uint32_t>(1 + k + 8 * stage);
-    bool improved = false;
-    if (stage == 1) {
-      NAMO_TRY(relax(2 * nb + 1, ng, code, &improved));
-    } else if (wn == 0) {
-      const std::uint16_t label = ctx.buffers.labels[nb];
-      if (label == q.accLabel) {
-        NAMO_TRY(relax(2 * nb, ng, code, &improved));
-        if (improved) ctx.buffers.firstObject[nb] = kNoObject;
-      } else if (wc != 0 && !avoided(objectOf(first(c)), label)) {
-        NAMO_TRY(relax(2 * nb + 1, ng, code, &improved));
-      }
-    } else {
-      const std::int32_t entering = wc == 0 ? lowestCover(ctx, nb) : objectOf(first(c));
+  Status status = Status::kOk;
+  (void)search::forEachNeighbour(grid.spec(), c, [&](std::int32_t k, std::int32_t nb) {
+    status = step(stage, c, wc, g + moves[k].cost, k, nb);
+    return status == Status::kOk;
+  });
+  return status;
+}
+
+// The step from cell c (word wc, stage) into nb at cost g before regions.
+Status Layered::step(std::int32_t stage, std::int32_t c, CellWord wc, std::int32_t gStep, std::int32_t k,
+                     std::int32_t nb) {
+  const CellWord wn = grid.word(nb);
+  if ((wn & search::kStaticCell) != 0) return Status::kOk;
+  const std::int64_t cost = gStep + static_cast<std::int64_t>(weight) * regionsEntered(wc, wn);
+  const auto ng = static_cast<std::int32_t>(cost < search::kInfiniteCost ? cost : search::kInfiniteCost);
+  const auto code = static_cast<std::uint32_t>(1 + k + 8 * stage);
+  bool improved = false;
+  if (stage == 1) {
+    NAMO_TRY(relax(2 * nb + 1, ng, code, &improved));
+  } else if (wn == 0) {
+    const std::uint16_t label = ctx.buffers.labels[nb];
+    if (label == q.accLabel) {
       NAMO_TRY(relax(2 * nb, ng, code, &improved));
-      if (improved) ctx.buffers.firstObject[nb] = entering < 0 ? kNoObject : static_cast<std::uint16_t>(entering);
+      if (improved) ctx.buffers.firstObject[nb] = kNoObject;
+    } else if (wc != 0 && !avoided(objectOf(first(c)), label)) {
+      NAMO_TRY(relax(2 * nb + 1, ng, code, &improved));
     }
+  } else {
+    const std::int32_t entering = wc == 0 ? lowestCover(ctx, nb) : objectOf(first(c));
+    NAMO_TRY(relax(2 * nb, ng, code, &improved));
+    if (improved) ctx.buffers.firstObject[nb] = entering < 0 ? kNoObject : static_cast<std::uint16_t>(entering);
   }
   return Status::kOk;
 }

@@ -12,25 +12,17 @@ namespace {
 // firstFresh (stale) or none.
 void floodRelabel(const OccupancyGridBase& grid, std::int32_t seed, std::uint16_t label, std::uint32_t firstFresh,
                   std::uint16_t* labels, std::int32_t* queue) {
-  const GridSpec& s = grid.spec();
-  const Move* moves = kingMoves();
   std::int32_t head = 0;
   std::int32_t tail = 0;
   queue[tail++] = seed;
   labels[seed] = label;
   while (head < tail) {
-    const std::int32_t c = queue[head++];
-    const std::int32_t cx = c % s.width;
-    const std::int32_t cy = c / s.width;
-    for (std::int32_t k = 0; k < 8; ++k) {
-      const std::int32_t x = cx + moves[k].dx;
-      const std::int32_t y = cy + moves[k].dy;
-      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
-      const std::int32_t nb = y * s.width + x;
-      if ((labels[nb] != kNoComponent && labels[nb] >= firstFresh) || !grid.isFree(nb)) continue;
+    (void)forEachNeighbour(grid.spec(), queue[head++], [&](std::int32_t, std::int32_t nb) {
+      if ((labels[nb] != kNoComponent && labels[nb] >= firstFresh) || !grid.isFree(nb)) return true;
       labels[nb] = label;
       queue[tail++] = nb;
-    }
+      return true;
+    });
   }
 }
 

@@ -162,8 +162,6 @@ Status findFreePath(const FreePathQuery& q, const OccupancyGridBase& grid, Searc
   };
   m.setWord(q.start, SearchMemory::pack(0, 0));
   NAMO_TRY(open.push({estimate(q.start), 0, q.start}));
-  const std::int32_t w = s.width;
-  const std::int32_t h = s.height;
   const Move* moves = kingMoves();
   std::int32_t expanded = 0;
   OpenList::Entry top;
@@ -180,21 +178,16 @@ Status findFreePath(const FreePathQuery& q, const OccupancyGridBase& grid, Searc
       return wantPath ? writePath(grid, m, c, result) : Status::kOk;
     }
     m.setWord(c, m.word(c) | SearchMemory::kClosedBit);
-    const std::int32_t cx = c % w;
-    const std::int32_t cy = c / w;
-    for (std::uint32_t k = 0; k < 8; ++k) {
-      const Move& mv = moves[k];
-      const std::int32_t x = cx + mv.dx;
-      const std::int32_t y = cy + mv.dy;
-      if (x < 0 || y < 0 || x >= w || y >= h) continue;
-      const std::int32_t nb = y * w + x;
+    Status pushed = Status::kOk;
+    (void)forEachNeighbour(s, c, [&](std::int32_t k, std::int32_t nb) {
       const std::uint32_t wn = m.word(nb);
-      const std::int32_t ng = top.g + mv.cost;
-      if (SearchMemory::closed(wn) || ng >= SearchMemory::costOf(wn)) continue;
-      if (!grid.isFree(nb)) continue;
-      m.setWord(nb, SearchMemory::pack(ng, k + 1));
-      NAMO_TRY(open.push({ng + estimate(nb), ng, nb}));
-    }
+      const std::int32_t ng = top.g + moves[k].cost;
+      if (SearchMemory::closed(wn) || ng >= SearchMemory::costOf(wn) || !grid.isFree(nb)) return true;
+      m.setWord(nb, SearchMemory::pack(ng, static_cast<std::uint32_t>(k + 1)));
+      pushed = open.push({ng + estimate(nb), ng, nb});
+      return pushed == Status::kOk;
+    });
+    NAMO_TRY(pushed);
   }
   return Status::kNoSolution;
 }
@@ -247,26 +240,19 @@ struct Flood {
   // otherwise (the caller tests whether the side ran dry).
   Status expand(std::int32_t side) {
     const std::int32_t c = side == 1 ? queue[head[1]++] : queue[head[2]--];
-    const GridSpec& s = grid.spec();
-    const std::int32_t cx = c % s.width;
-    const std::int32_t cy = c / s.width;
-    const Move* moves = kingMoves();
-    for (std::int32_t k = 0; k < 8; ++k) {
-      const std::int32_t x = cx + moves[k].dx;
-      const std::int32_t y = cy + moves[k].dy;
-      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
-      const std::int32_t nb = y * s.width + x;
+    const bool apart = forEachNeighbour(grid.spec(), c, [&](std::int32_t, std::int32_t nb) {
       const std::uint32_t mark = markOf(m, nb);
-      if (mark == static_cast<std::uint32_t>(side) || mark == 3) continue;
-      if (mark != 0) return Status::kOk;  // the other side's cell: they meet
+      if (mark == static_cast<std::uint32_t>(side) || mark == 3) return true;
+      if (mark != 0) return false;  // the other side's cell: they meet
       if (!grid.isFree(nb)) {
         m.setWord(nb, 3);
-        continue;
+        return true;
       }
-      if (side == 1 && inGoal(nb)) return Status::kOk;
+      if (side == 1 && inGoal(nb)) return false;
       seed(side, nb);
-    }
-    return Status::kNoSolution;
+      return true;
+    });
+    return apart ? Status::kNoSolution : Status::kOk;
   }
   [[nodiscard]] bool dry(std::int32_t side) const {
     return side == 1 ? head[1] >= tail[1] : head[2] <= tail[2];
@@ -316,19 +302,16 @@ Status staticDistanceField(std::int32_t goal, const OccupancyGridBase& grid, Sea
     const std::int32_t c = top.state;
     field[c] = top.g;
     m.setWord(c, m.word(c) | SearchMemory::kClosedBit);
-    const std::int32_t cx = c % s.width;
-    const std::int32_t cy = c / s.width;
-    for (std::int32_t k = 0; k < 8; ++k) {
-      const std::int32_t x = cx + moves[k].dx;
-      const std::int32_t y = cy + moves[k].dy;
-      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
-      const std::int32_t nb = y * s.width + x;
+    Status pushed = Status::kOk;
+    (void)forEachNeighbour(s, c, [&](std::int32_t k, std::int32_t nb) {
       const std::uint32_t wn = m.word(nb);
       const std::int32_t ng = top.g + moves[k].cost;
-      if (SearchMemory::closed(wn) || ng >= SearchMemory::costOf(wn) || grid.isStatic(nb)) continue;
+      if (SearchMemory::closed(wn) || ng >= SearchMemory::costOf(wn) || grid.isStatic(nb)) return true;
       m.setWord(nb, SearchMemory::pack(ng, 0));
-      NAMO_TRY(open.push({ng, ng, nb}));
-    }
+      pushed = open.push({ng, ng, nb});
+      return pushed == Status::kOk;
+    });
+    NAMO_TRY(pushed);
   }
   return Status::kOk;
 }
@@ -363,28 +346,21 @@ Status crossingField(std::int32_t goal, const OccupancyGridBase& grid, SearchMem
   std::size_t size = 0;
   out[goal] = 0;
   q[size++] = static_cast<std::uint32_t>(goal);
-  const Move* moves = kingMoves();
   while (size > 0) {
     const auto b = static_cast<std::int32_t>(q[head]);
     head = head + 1 == ring ? 0 : head + 1;
     --size;
     if (!budget.spend()) return Status::kBudgetExhausted;
     const CellWord wb = grid.word(b);
-    const std::int32_t bx = b % s.width;
-    const std::int32_t by = b / s.width;
-    for (std::int32_t k = 0; k < 8; ++k) {
-      const std::int32_t x = bx + moves[k].dx;
-      const std::int32_t y = by + moves[k].dy;
-      if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
-      const std::int32_t a = y * s.width + x;
+    const bool fits = forEachNeighbour(s, b, [&](std::int32_t, std::int32_t a) {
       const CellWord wa = grid.word(a);
-      if ((wa & kStaticCell) != 0) continue;
+      if ((wa & kStaticCell) != 0) return true;
       const bool enters = entersRegion(wa, wb);  // a path goes from a into b
       int d = out[b] + (enters ? 1 : 0);
       if (d > 254) d = 254;
-      if (d >= out[a]) continue;
+      if (d >= out[a]) return true;
       out[a] = static_cast<std::uint8_t>(d);
-      if (size == ring) return Status::kCapacityExceeded;
+      if (size == ring) return false;
       if (enters) {
         const std::size_t back = head + size;
         q[back >= ring ? back - ring : back] = static_cast<std::uint32_t>(a);
@@ -393,7 +369,9 @@ Status crossingField(std::int32_t goal, const OccupancyGridBase& grid, SearchMem
         q[head] = static_cast<std::uint32_t>(a);
       }
       ++size;
-    }
+      return true;
+    });
+    if (!fits) return Status::kCapacityExceeded;
   }
   return Status::kOk;
 }
