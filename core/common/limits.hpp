@@ -100,16 +100,17 @@ inline constexpr std::size_t kMaxPlanSteps = kEmbedded ? 17 : 65;
 // polylines of a few dozen vertices, more across a building; 4096 poses are
 // 96 KiB. Embedded: 256 (6 KiB) for at most 17 steps in one room.
 inline constexpr std::size_t kMaxPlanPoses = kEmbedded ? 256 : 4096;
-// Occupancy-grid presets (cells; a NamoWorkspace costs 34 B a cell, see
+// Occupancy-grid presets (cells; a host NamoWorkspace costs 37 B a cell,
+// open list included, plus its 1.5 MiB of fixed state, see
 // core/planner/namo_planner.hpp). 25 m^2 at 5 cm is 10,000 cells; 102 x 102
 // leaves a row and column of rounding on each side of a 5 m x 5 m room
-// (354 KiB).
+// (376 KiB of cells).
 inline constexpr std::size_t kGridCells25 = 102 * 102;
 // At least 100 m^2 at 5 cm (10 m x 10 m = 40,000 cells), same rounding
-// (1.3 MiB).
+// (1.4 MiB).
 inline constexpr std::size_t kGridCells100 = 202 * 202;
 // At least 400 m^2 at 5 cm (20 m x 20 m = 160,000 cells), same rounding
-// (5.3 MiB): a building floor without coarsening.
+// (5.8 MiB): a building floor without coarsening.
 inline constexpr std::size_t kGridCells400 = 404 * 404;
 // Free-space components are labelled with 16 bits; more components than
 // this in one grid only happens on pathological input and is refused.
@@ -143,7 +144,8 @@ inline constexpr std::size_t kNavHashSlots = 131072;
 // Open list entries (16 B): lazy deletion pushes a node again when its cost
 // improves; improvements are rare (under 10 % of pushes in the benchmarks).
 inline constexpr std::size_t kMaxNavOpen = 65536;
-// Obstacles the lattice checks: every scene object plus the four bounds.
+// Obstacles the lattice checks: every scene object (2.1 KiB each: hull and
+// box; 2.1 MiB on the host, in the executive's workspace).
 inline constexpr std::size_t kMaxNavObstacles = kMaxObjects;
 // Poses of one lattice path: 0.2 m steps, a 100 m^2 room diagonal is about
 // 70 steps; turns in place add some. 512 covers a long detour. Embedded:
