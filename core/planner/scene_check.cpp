@@ -236,11 +236,10 @@ SceneIssue checkStartAndGoal(const Scene& scene, const SceneCheckWorkspace& ws, 
       return issue(Status::kInvalidArgument, SceneIssueKind::kGoalBlocked, "goal", i, -1, d);
     }
   }
+
   for (std::int32_t i = 0; i < n; ++i) {
-    const double d = detail::distanceToConvex(ws.hulls[i], start);
-    if (d < need) {
-      return issue(Status::kCollision, SceneIssueKind::kRobotInsideObject, "robot.pose", i, -1, d);
-    }
+    const double di = detail::distanceToConvex(ws.hulls[i], start);
+    if (di < need) return issue(Status::kCollision, SceneIssueKind::kRobotInsideObject, "robot.pose", i, -1, di);
   }
   return SceneIssue{};
 }
@@ -253,10 +252,7 @@ SceneIssue checkOverlaps(const Scene& scene, SceneCheckWorkspace& ws, const Scen
     for (std::int32_t j = i + 1; j < n; ++j) {
       const auto& hj = ws.hulls[j];
       const geometry::Box2 bj = boxOf(hj);
-      // Box pre-test: most pairs are far apart.
-      if (bj.min.x >= bi.max.x || bj.max.x <= bi.min.x || bj.min.y >= bi.max.y || bj.max.y <= bi.min.y) {
-        continue;
-      }
+      if (bj.min.x >= bi.max.x || bj.max.x <= bi.min.x || bj.min.y >= bi.max.y || bj.max.y <= bi.min.y) continue;
       double area = 0.0;
       NAMO_TRY_SCENE(detail::convexIntersectionArea(hi, hj, ws.clipA, ws.clipB, &area), i);
       if (area > settings.overlapArea) {

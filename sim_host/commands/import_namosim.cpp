@@ -83,6 +83,8 @@ void registerCommand_import_namosim(CLI::App& app) {
   cmd->add_option("-o,--output", args->out, "scene file to write (default: stdout)");
   cmd->add_option("--name", args->options.name,
                   "scene name, at most 31 bytes of UTF-8 (default: the file's base name)");
+  cmd->add_option("--robot", args->options.robot,
+                  "agent id to import (default: the first; the other robots stay as static obstacles)");
   cmd->add_option("--reach", args->options.reach, "robot reach [m]; 0: max(0.8, radius + 0.5)")
       ->check(finiteIn(0.0, 100.0));
   cmd->add_option("--large-above", args->options.largeAbove,

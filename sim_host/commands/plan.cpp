@@ -38,13 +38,13 @@ common::Status runPlanner(const planner::Scene& scene, const planner::NamoSettin
   const double w = std::ceil((scene.bounds.max.x - scene.bounds.min.x) / settings.resolution);
   const double h = std::ceil((scene.bounds.max.y - scene.bounds.min.y) / settings.resolution);
   std::unique_ptr<planner::NamoWorkspace25> small;
-  std::unique_ptr<planner::NamoWorkspace100> large;
+  std::unique_ptr<planner::NamoWorkspace400> large;
   planner::NamoWorkspaceBase* ws = nullptr;
   if (w * h <= static_cast<double>(limits::kGridCells25)) {
     small = std::make_unique<planner::NamoWorkspace25>();
     ws = small.get();
   } else {
-    large = std::make_unique<planner::NamoWorkspace100>();
+    large = std::make_unique<planner::NamoWorkspace400>();
     ws = large.get();
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -68,14 +68,14 @@ void runPlan(const PlanArgs& args) {
   planner::NamoSettings settings;
   settings.resolution = args.resolution;
   if (!args.resolutionGiven) {
-    // A scene larger than the biggest preset (100 m^2 at 5 cm) is planned
+    // A scene larger than the biggest preset (400 m^2 at 5 cm) is planned
     // on a coarser grid rather than refused: the smallest resolution, in
     // 5 mm steps, whose grid fits.
-    const double res = planner::resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells100);
+    const double res = planner::resolutionToFit(scene->bounds, settings.resolution, limits::kGridCells400);
     if (res != settings.resolution) {
       if (!args.quiet) {
         std::fprintf(stderr, "namo plan: %s: more than %zu cells at %.3f m: planning at %.3f m\n",
-                     args.scene.c_str(), limits::kGridCells100, settings.resolution, res);
+                     args.scene.c_str(), limits::kGridCells400, settings.resolution, res);
       }
       settings.resolution = res;
     }
@@ -98,25 +98,25 @@ void runPlan(const PlanArgs& args) {
               std::to_string(settings.resolution) + " m, objects, grasps, plan poses or avoid list; README, Limits)";
   }
   if (args.output.empty()) {
-    std::fputs(port::host::planToJson(*scene, *plan, message).c_str(), stdout);
-  } else if (!port::host::savePlanFile(args.output, *scene, *plan, error, message)) {
+    std::fputs(port::host::planToJson(*scene, *plan, status, message).c_str(), stdout);
+  } else if (!port::host::savePlanFile(args.output, *scene, *plan, status, error, message)) {
     fail("plan", kExitBadInput, "-o: " + error);
     return;
   }
   if (!args.quiet) {
     std::fprintf(stderr, "%s: %s, %zu steps, %lld expansions, %lld us\n", scene->name.text,
-                 port::host::toString(plan->status), plan->steps.size(), static_cast<long long>(plan->stats.expansions),
+                 port::host::outcomeName(status), plan->steps.size(), static_cast<long long>(plan->stats.expansions),
                  static_cast<long long>(plan->stats.planTimeUs));
     if (!message.empty()) std::fprintf(stderr, "namo plan: %s\n", message.c_str());
   }
-  switch (plan->status) {
-    case planner::PlanStatus::kSolved: setExitCode(kExitOk); break;
-    case planner::PlanStatus::kNoPlan: setExitCode(kExitNoPlan); break;
-    case planner::PlanStatus::kError:
-      setExitCode(plan->error == common::Status::kBudgetExhausted || plan->error == common::Status::kCapacityExceeded
-                      ? kExitBudget
-                      : kExitExecutionFailed);
-      break;
+  if (status == common::Status::kOk) {
+    setExitCode(kExitOk);
+  } else if (status == common::Status::kNoSolution) {
+    setExitCode(kExitNoPlan);
+  } else {
+    setExitCode(status == common::Status::kBudgetExhausted || status == common::Status::kCapacityExceeded
+                    ? kExitBudget
+                    : kExitExecutionFailed);
   }
 }
 

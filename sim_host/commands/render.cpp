@@ -36,9 +36,10 @@ void runRender(const RenderArgs& args) {
     return;
   }
   std::unique_ptr<planner::Plan> plan;
+  port::host::PlanReadInfo info;
   if (!args.plan.empty()) {
     plan = std::make_unique<planner::Plan>();
-    if (!port::host::loadPlanFile(args.plan, *scene, *plan, error)) {
+    if (!port::host::loadPlanFile(args.plan, *scene, *plan, error, &info)) {
       fail("render", kExitBadInput, error);
       return;
     }
@@ -47,6 +48,7 @@ void runRender(const RenderArgs& args) {
   options.pixelsPerMetre = args.scale;
   options.cspace = !args.noCspace;
   options.labels = !args.noLabels;
+  options.planOutcome = info.outcome;
   if (!port::host::renderToFile(*scene, plan.get(), args.out, error, options)) {
     fail("render", kExitBadInput, "-o: " + error);
     return;

@@ -213,13 +213,14 @@ void registerCommand_walk(CLI::App& app) {
       return;
     }
     auto plan = std::make_unique<planner::Plan>();
-    if (!port::host::loadPlanFile(args->plan, *scene, *plan, error)) {
+    port::host::PlanReadInfo planInfo;
+    if (!port::host::loadPlanFile(args->plan, *scene, *plan, error, &planInfo)) {
       fail("walk", kExitBadInput, error);
       return;
     }
-    if (plan->status != planner::PlanStatus::kSolved) {
+    if (planInfo.outcome != common::Status::kOk) {
       fail("walk", kExitBadInput,
-           args->plan + ": the plan's status is " + port::host::toString(plan->status) + ": nothing to walk");
+           args->plan + ": the plan's status is " + port::host::outcomeName(planInfo.outcome) + ": nothing to walk");
       return;
     }
     {
@@ -256,7 +257,6 @@ void registerCommand_walk(CLI::App& app) {
 
     // The plan rewritten with lattice navigation paths.
     auto latticePlan = std::make_unique<planner::Plan>();
-    latticePlan->status = planner::PlanStatus::kSolved;
     latticePlan->stats = plan->stats;
 
     std::vector<Segment> segs;
@@ -475,7 +475,7 @@ void registerCommand_walk(CLI::App& app) {
     std::string latticeCheck;
     if (exit == kExitOk) {
       std::string err;
-      if (!port::host::savePlanFile(dir + "lattice.plan.json", *scene, *latticePlan, err)) {
+      if (!port::host::savePlanFile(dir + "lattice.plan.json", *scene, *latticePlan, common::Status::kOk, err)) {
         failed.emplace_back("lattice.plan.json");
       }
       auto cws = std::make_unique<planner::PlanCheckWorkspace>();

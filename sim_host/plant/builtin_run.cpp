@@ -20,9 +20,12 @@ void hashPose(const geometry::Pose2& p, common::Hash64* h) {
   h->add(p.yaw);
 }
 
-void hashPlan(const planner::Plan& plan, common::Hash64* h) {
-  h->addU64(static_cast<std::uint64_t>(plan.status));
-  h->addU64(static_cast<std::uint64_t>(plan.error));
+// outcome: planNamo's Status (the kPlanEnd event's), hashed as the plan
+// files record it: solved 0 / no_plan 1 / error 2, then the error's code.
+void hashPlan(const planner::Plan& plan, Status outcome, common::Hash64* h) {
+  const bool error = outcome != Status::kOk && outcome != Status::kNoSolution;
+  h->addU64(outcome == Status::kOk ? 0U : (error ? 2U : 1U));
+  h->addU64(error ? static_cast<std::uint64_t>(outcome) : 0U);
   h->addU64(plan.steps.size());
   for (const planner::PlanStep& s : plan.steps) {
     h->addU64(static_cast<std::uint64_t>(s.type));
@@ -47,7 +50,8 @@ class RunSink final : public exec::EventSink {
   RunSink(const BuiltinRunMemory& memory, common::Hash64& hash, exec::EventSink* next)
       : m_memory(memory), m_hash(hash), m_next(next) {}
   void onEvent(const exec::Event& e) override {
-    if (e.type == exec::EventType::kPlanEnd) hashPlan(m_memory.workspace.plan, &m_hash);
+    count(e.type);
+    if (e.type == exec::EventType::kPlanEnd) hashPlan(m_memory.workspace.plan, e.status, &m_hash);
     if (e.type == exec::EventType::kNavEnd) {
       const locomotion::NavResult& r = m_memory.workspace.navResult;
       if (r.nodes > maxNavNodes) maxNavNodes = r.nodes;
@@ -57,8 +61,29 @@ class RunSink final : public exec::EventSink {
   }
   std::size_t maxNavNodes = 0;
   std::size_t maxNavOpen = 0;
+  std::uint64_t planCount = 0;
+  std::uint64_t planCountMax = 0;
+  std::uint64_t navCount = 0;
+  std::uint64_t navCountMax = 0;
+  std::int32_t navQueries = 0;
 
  private:
+  // The counter's reading between each begin and end event.
+  void count(exec::EventType type) {
+    if (m_memory.counter == nullptr) return;
+    const std::uint64_t now = m_memory.counter();
+    if (type == exec::EventType::kPlanBegin || type == exec::EventType::kNavBegin) m_begin = now;
+    if (type == exec::EventType::kPlanEnd) {
+      planCount += now - m_begin;
+      if (now - m_begin > planCountMax) planCountMax = now - m_begin;
+    }
+    if (type == exec::EventType::kNavEnd) {
+      navCount += now - m_begin;
+      if (now - m_begin > navCountMax) navCountMax = now - m_begin;
+      ++navQueries;
+    }
+  }
+  std::uint64_t m_begin = 0;
   const BuiltinRunMemory& m_memory;
   common::Hash64& m_hash;
   exec::EventSink* m_next;
@@ -127,6 +152,11 @@ Status runBuiltinScene(const BuiltinRunMemory& memory, port::LogSink* log, Built
   out.postureWarnings = r.postureWarnings;
   out.maxNavNodes = events.maxNavNodes;
   out.maxNavOpen = events.maxNavOpen;
+  out.planCount = events.planCount;
+  out.planCountMax = events.planCountMax;
+  out.navCount = events.navCount;
+  out.navCountMax = events.navCountMax;
+  out.navQueries = events.navQueries;
   out.execHash = memory.executive.hash();
 
   hash.addU64(out.execHash);

@@ -344,7 +344,13 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
 
   const exec::ExecResult& r = m->executive.result();
   std::string planError;
-  wrote(port::host::savePlanFile(dir + "plan.json", m->ws.planScene, m->executive.plan(), planError), "plan.json");
+  // The last plan's outcome is its kPlanEnd event's status.
+  Status planOutcome = Status::kNoSolution;
+  for (const exec::Event& e : recorder.events) {
+    if (e.type == exec::EventType::kPlanEnd) planOutcome = e.status;
+  }
+  wrote(port::host::savePlanFile(dir + "plan.json", m->ws.planScene, m->executive.plan(), planOutcome, planError),
+        "plan.json");
   wrote(writeTrajectoryCsv(dir + "trajectory.csv", rows), "trajectory.csv");
   wrote(writeJointsCsv(dir + "joints.csv", m->executive.model(), rows), "joints.csv");
   wrote(writeTruthCsv(dir + "truth.csv", rows), "truth.csv");

@@ -48,7 +48,7 @@ namo_cli(plan.capacity --stderr "capacity" 4
   -- ${_namo} plan data/scenes/gen100_000_m10.scene.json --resolution 0.005 -o ${_scratch}/c.plan.json)
 namo_cli(plan.budget_negative --stderr "^namo plan: error: --budget: '-5' is not an integer in \\[1, 100000000\\]" --no-stdout 2
   -- ${_namo} plan ${_fig1} --budget -5)
-namo_cli(plan.max_depth_negative --stderr "^namo plan: error: --max-depth: '-1' is not an integer in \\[0, 16\\]" 2
+namo_cli(plan.max_depth_negative --stderr "^namo plan: error: --max-depth: '-1' is not an integer in \\[0, 32\\]" 2
   -- ${_namo} plan ${_fig1} --max-depth -1)
 namo_cli(plan.resolution_nan --stderr "^namo plan: error: --resolution: 'nan' is not a number" 2
   -- ${_namo} plan ${_fig1} --resolution nan)

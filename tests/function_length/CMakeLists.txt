@@ -1,15 +1,13 @@
 # No function in core/ over 80 lines (tools/check_function_length.sh over
 # Universal Ctags), and checks that the script counts right. Source-level:
-# host only. function_length.core passes while the functions still over 80
-# lines are listed in tools/function_length_allow.txt; the list only
-# shrinks (an entry no longer over 80 lines fails the test too).
+# host only.
 if(NOT NAMO_TARGET STREQUAL "host")
   return()
 endif()
 set(_check ${PROJECT_SOURCE_DIR}/tools/check_function_length.sh)
 
 add_test(NAME function_length.core
-         COMMAND ${_check} --allow tools/function_length_allow.txt core
+         COMMAND ${_check} core
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(function_length.core PROPERTIES LABELS "lint;${NAMO_TARGET}")
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -211,21 +213,25 @@ TEST_F(SceneCheck, DegenerateAndDuplicateObjectsAreRefused) {
 }
 
 TEST_F(SceneCheck, FullSceneAtCapacityIsChecked) {
+  // kMaxObjects boxes on a square grid of 1 m, all inside the bounds.
+  std::size_t side = 1;
+  while (side * side < limits::kMaxObjects) ++side;
   auto s = std::make_unique<Scene>();
   name(s->name, "full");
-  s->bounds = {{0.0, 0.0}, {10.0, 10.0}};
+  const double extent = 2.0 + static_cast<double>(side);
+  s->bounds = {{0.0, 0.0}, {extent, extent}};
   s->robot.start = {0.5, 0.5, 0.0};
-  s->goal = {9.5, 9.5};
-  char id[8] = "o00";
+  s->goal = {extent - 0.5, extent - 0.5};
   for (std::size_t i = 0; i < limits::kMaxObjects; ++i) {
-    id[1] = static_cast<char>('0' + i / 10);
-    id[2] = static_cast<char>('0' + i % 10);
-    const double x = 1.0 + static_cast<double>(i % 8);
-    const double y = 1.0 + static_cast<double>(i / 8);
+    char id[8];
+    std::snprintf(id, sizeof id, "o%04zu", i);
+    const double x = 1.0 + static_cast<double>(i % side);
+    const double y = 1.0 + static_cast<double>(i / side);
     addBox(*s, id, i % 2 == 0, x, y, x + 0.5, y + 0.5);
   }
   EXPECT_TRUE(s->objects.full());
-  EXPECT_TRUE(checkScene(*s, *ws).ok());
+  const SceneIssue issue = checkScene(*s, *ws);
+  EXPECT_TRUE(issue.ok()) << toString(issue.kind) << " object " << issue.object;
 }
 
 }  // namespace
