@@ -68,7 +68,13 @@ if(NAMO_HOST_TOOLS)
   find_package(tinyxml2 REQUIRED CONFIG)
   set(NAMO_HAVE_CAIRO ON)
   set(NAMO_HAVE_TINYXML2 ON)
+  # Physics (`namo sim --plant mujoco`, sim_host/mujoco) and its off-screen
+  # pictures: MuJoCo 2.2 (libmujoco-dev) and Mesa's OSMesa (libosmesa6-dev).
+  find_package(mujoco 2.2 REQUIRED CONFIG)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  set(NAMO_HAVE_MUJOCO ON)
 else()
   set(NAMO_HAVE_CAIRO OFF)
   set(NAMO_HAVE_TINYXML2 OFF)
+  set(NAMO_HAVE_MUJOCO OFF)
 endif()

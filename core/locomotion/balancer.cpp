@@ -31,7 +31,7 @@ void ZmpBalancer::reset() {
 }
 
 geometry::Vec2 ZmpBalancer::update(const geometry::Vec2& measured, const geometry::Vec2& target) {
-  if (!m_configured) return {};
+  if (!m_configured || !m_settings.enabled) return {};
   if (!geometry::isFinite(measured) || !geometry::isFinite(target)) return m_offset;  // hold on bad data
   const double a = m_settings.dt / m_settings.filterTime;
   const geometry::Vec2 e = measured - target;

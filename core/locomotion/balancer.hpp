@@ -22,6 +22,7 @@
 namespace namo::locomotion {
 
 struct BalancerSettings {
+  bool enabled = true;       // false: the offset stays 0 (runs that show what the balancer does)
   double dt = 0.005;         // [s]
   double gain = 1.0;         // [1/s]
   double filterTime = 0.2;   // [s]

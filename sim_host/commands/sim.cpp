@@ -37,6 +37,9 @@ void registerCommand_sim(CLI::App& app) {
     bool force = false;
     std::string fault = "none";
     double maxTime = 900.0;
+    std::string plant = toString(kDefaultPlant);
+    std::string mjcf;
+    bool noBalancer = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("sim", "simulate the whole NAMO run of a scene through the firmware loop");
@@ -49,6 +52,12 @@ void registerCommand_sim(CLI::App& app) {
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line (it is shown only when stderr is a terminal)");
   cmd->add_option("--fault", args->fault, "inject a fault: none, slip, occlude, swap")
       ->check(CLI::IsMember({"none", "slip", "occlude", "swap"}));
+  cmd->add_option("--plant", args->plant,
+                  std::string("the simulated world: mujoco (physics) or kinematic (joints followed exactly); default ") +
+                      toString(kDefaultPlant))
+      ->check(CLI::IsMember({"mujoco", "kinematic"}));
+  cmd->add_option("--mjcf", args->mjcf, "the JVRC-1 MJCF folder for --plant mujoco (default: data/robots/jvrc1_mj)");
+  cmd->add_flag("--no-balancer", args->noBalancer, "turn the executive's ZMP balancer off");
   cmd->add_option("--max-time", args->maxTime, "simulated seconds before giving up (exit 4)")
       ->check(finiteIn(1.0, 7200.0));
   describeExitCodes(cmd);
@@ -63,6 +72,13 @@ void registerCommand_sim(CLI::App& app) {
     o.progress = !args->quiet && ::isatty(STDERR_FILENO) == 1;
     o.force = args->force;
     o.maxSimTime = args->maxTime;
+    o.plant = args->plant == "kinematic" ? PlantKind::kKinematic : PlantKind::kMujoco;
+    if (o.plant == PlantKind::kMujoco && !NAMO_HAVE_MUJOCO) {
+      fail("sim", kExitBadInput, "--plant mujoco: this build has no MuJoCo (use --plant kinematic)");
+      return;
+    }
+    o.mjcfDir = args->mjcf;
+    o.balancer = !args->noBalancer;
     setExitCode(runSimulation(o, nullptr));
   });
 }

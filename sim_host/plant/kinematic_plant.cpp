@@ -407,6 +407,11 @@ void KinematicPlant::checkCollisions() {
   }
 }
 
+double KinematicPlant::pelvisTilt() const {
+  const double z = m_T_world_pelvis.R(2, 2);
+  return std::acos(z > 1.0 ? 1.0 : (z < -1.0 ? -1.0 : z));
+}
+
 void KinematicPlant::displaceObject(std::size_t i, const Vec2& d) {
   if (i >= m_scene->objects.size()) return;
   m_motion[i].x += d.x;

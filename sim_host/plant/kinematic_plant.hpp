@@ -41,6 +41,7 @@
 #include "core/geometry/polygon.hpp"
 #include "core/planner/scene.hpp"
 #include "port/robot_io.hpp"
+#include "sim_host/plant/sim_plant.hpp"
 #include "sim_host/plant/sim_random.hpp"
 #include "sim_host/plant/sim_tracker.hpp"
 
@@ -83,18 +84,7 @@ struct PlantSettings {
   double slipAfterTravel_m = 0.15;    // ... once it has travelled this far
 };
 
-// Collision accounting of the true world.
-struct SimCollisions {
-  std::int64_t robotTicks = 0;      // ticks with the robot body (around the COM) in an object or out of bounds
-  std::int64_t objectTicks = 0;     // ticks with two footprints overlapping
-  double minRobotClearance = 1e9;   // [m] torso centre to the nearest footprint minus radius
-  std::int64_t firstUs = -1;        // first tick with a collision [us], -1 none
-  std::int32_t firstObject = -1;    // what the robot hit first: object index, -1 bounds, -2 an object-object overlap
-  double firstRobotX = 0.0;         // [m] true torso at the first collision (world)
-  double firstRobotY = 0.0;
-};
-
-class KinematicPlant final : public port::RobotIo, public SimTruth {
+class KinematicPlant final : public SimPlant {
  public:
   // The scene and model must outlive the plant. initialJoints: the posture
   // the robot stands in before the first command (the executive's first
@@ -114,16 +104,19 @@ class KinematicPlant final : public port::RobotIo, public SimTruth {
   [[nodiscard]] geometry::Pose2 objectMotion(std::size_t i) const override { return m_motion[i]; }
   [[nodiscard]] geometry::Vec2 objectCentroid(std::size_t i) const override;
 
+  // SimPlant
+  [[nodiscard]] geometry::Pose2 trueRobot() const override { return {m_com_world.x(), m_com_world.y(), m_torso.yaw}; }
+  [[nodiscard]] Eigen::Vector3d trueCom() const override { return m_com_world; }
+  [[nodiscard]] Eigen::Vector3d hand(common::Side side) const override { return m_hand[common::index(side)].p_world; }
+  [[nodiscard]] std::int32_t heldObject() const override { return m_held; }
+  [[nodiscard]] const SimCollisions& collisions() const override { return m_collisions; }
+  [[nodiscard]] std::int64_t faultUs() const override { return m_faultUs; }
+  [[nodiscard]] const SimFall& fall() const override { return m_fall; }  // a kinematic robot never falls
+  [[nodiscard]] double pelvisHeight() const override { return m_T_world_pelvis.p.z(); }
+  [[nodiscard]] double pelvisTilt() const override;
+
   [[nodiscard]] const control::Pose3& truePelvis() const { return m_T_world_pelvis; }
-  // The robot's reference pose, as plans and the safety cylinder mean it:
-  // the whole-body COM (x, y) with the pelvis heading.
-  [[nodiscard]] geometry::Pose2 trueRobot() const { return {m_com_world.x(), m_com_world.y(), m_torso.yaw}; }
-  [[nodiscard]] const Eigen::Vector3d& trueCom() const { return m_com_world; }
-  [[nodiscard]] const SimCollisions& collisions() const { return m_collisions; }
-  [[nodiscard]] std::int32_t heldObject() const { return m_held; }
-  [[nodiscard]] const Eigen::Vector3d& hand(common::Side side) const { return m_hand[common::index(side)].p_world; }
   [[nodiscard]] common::Side stance() const { return m_stance; }
-  [[nodiscard]] std::int64_t faultUs() const { return m_faultUs; }
   [[nodiscard]] std::int64_t jointLimitTicks() const { return m_jointLimitTicks; }
   [[nodiscard]] std::uint64_t stateHash() const;
   // Moves an object in the true world (tests: the world drifts from the plan).
@@ -189,6 +182,7 @@ class KinematicPlant final : public port::RobotIo, public SimTruth {
   std::int64_t m_faultUs = -1;
 
   SimCollisions m_collisions;
+  SimFall m_fall;
 };
 
 }  // namespace namo::sim_host

@@ -3,6 +3,10 @@
 #if NAMO_HAVE_CAIRO
 #include "sim_host/sim/pictures.hpp"
 #endif
+#if NAMO_HAVE_MUJOCO
+#include "sim_host/mujoco/filmstrip.hpp"
+#include "sim_host/mujoco/mujoco_plant.hpp"
+#endif
 
 #include <chrono>
 #include <cinttypes>
@@ -45,7 +49,12 @@ struct Machine {
   exec::SeparatePlanningMemory<planner::NamoWorkspace100, locomotion::NavWorkspace> planning;
   exec::ExecWorkspace ws{planning};
   exec::Executive executive;
-  KinematicPlant plant;
+  KinematicPlant kinematic;
+#if NAMO_HAVE_MUJOCO
+  mujoco::MujocoPlant physics;
+  mujoco::Filmstrip filmstrip;
+#endif
+  SimPlant* plant = &kinematic;
   SimTracker tracker;
   exec::TrackingTemplates templates;
   planner::Scene scene;
@@ -162,11 +171,19 @@ bool readFile(const std::string& path, std::string* out) {
   return true;
 }
 
-// One tick's row: the command and, live, the plant's truth.
-TrajRow rowOf(const exec::ExecCommand& c, const KinematicPlant* plant) {
+// One tick's row: the command, the sensors and, live, the plant's truth.
+TrajRow rowOf(const exec::ExecCommand& c, const port::RobotSensors& sensors, const SimPlant* plant) {
   TrajRow r;
   r.c = c;
+  for (int h = 0; h < 2; ++h) {
+    r.footLoad_N[h] = sensors.foot[h].force_N[2];
+    const double* f = sensors.wrist[h].force_N;
+    r.wristForce_N[h] = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    r.gripForce_N[h] = sensors.gripForce_N[h];
+  }
   if (plant == nullptr) return r;
+  r.truePelvisZ = plant->pelvisHeight();
+  r.trueTilt = plant->pelvisTilt();
   r.live = true;
   r.trueRobot = plant->trueRobot();
   r.truePelvis = plant->trueTorso();
@@ -199,6 +216,7 @@ void progressLine(const exec::Executive& ex, std::int64_t nowUs, std::size_t ste
 // The exit-code contract for a finished run (sim_host/command.hpp).
 int simExitCode(const SimSummary& s, const exec::ExecResult& r, Status loopStatus,
                 const std::vector<exec::Event>& events) {
+  if (s.fell) return kExitExecutionFailed;
   if (s.goalReached) {
     return s.robotCollisionTicks == 0 && s.objectCollisionTicks == 0 ? kExitOk : kExitExecutionFailed;
   }
@@ -215,6 +233,63 @@ int simExitCode(const SimSummary& s, const exec::ExecResult& r, Status loopStatu
     break;
   }
   return kExitExecutionFailed;
+}
+
+// The plant the options ask for, standing in the executive's first posture.
+bool configurePlant(const SimOptions& o, Machine* m, std::string* error) {
+  if (o.plant == PlantKind::kKinematic) {
+    PlantSettings ps;
+    ps.seed = o.seed;
+    ps.noise = o.noise;
+    ps.fault = o.fault == SimFault::kSlip ? PlantFault::kSlip : PlantFault::kNone;
+    m->plant = &m->kinematic;
+    if (m->kinematic.configure(m->scene, m->executive.model(), m->executive.initialJoints(), ps) == Status::kOk) {
+      return true;
+    }
+    *error = "the kinematic plant refused the scene";
+    return false;
+  }
+#if NAMO_HAVE_MUJOCO
+  mujoco::MujocoPlantSettings ps;
+  ps.seed = o.seed;
+  ps.noise = o.noise;
+  ps.slipFault = o.fault == SimFault::kSlip;
+  ps.scene.robotDir = o.mjcfDir.empty() ? std::string(NAMO_SOURCE_DIR) + "/data/robots/jvrc1_mj" : o.mjcfDir;
+  m->plant = &m->physics;
+  return m->physics.configure(m->scene, m->executive.model(), m->executive.initialJoints(), ps, error);
+#else
+  *error = "this build has no MuJoCo (--plant kinematic)";
+  return false;
+#endif
+}
+
+// filmstrip.png's moments: the start, each grasp, each release, the goal.
+void captureKeyFrames(const std::vector<exec::Event>& events, std::size_t* seen, Machine* m) {
+#if NAMO_HAVE_MUJOCO
+  if (m->plant != &m->physics) {
+    *seen = events.size();
+    return;
+  }
+  for (; *seen < events.size(); ++*seen) {
+    const exec::Event& e = events[*seen];
+    const char* what = nullptr;
+    if (e.type == exec::EventType::kStart) what = "start";
+    if (e.type == exec::EventType::kGraspEnd && e.status == Status::kOk) what = "grasped";
+    if (e.type == exec::EventType::kReleaseEnd) what = "released";
+    if (e.type == exec::EventType::kGoalReached) what = "goal";
+    if (what == nullptr) continue;
+    std::string caption = what;
+    if (e.object >= 0 && e.type != exec::EventType::kGoalReached && e.type != exec::EventType::kStart) {
+      caption += std::string(" ") + m->scene.objects[static_cast<std::size_t>(e.object)].id.text;
+    }
+    char t[32];
+    std::snprintf(t, sizeof t, "  t = %.1f s", 1e-6 * static_cast<double>(e.timeUs));
+    m->filmstrip.capture(m->physics.model(), m->physics.data(), caption + t);
+  }
+#else
+  (void)m;
+  *seen = events.size();
+#endif
 }
 
 }  // namespace
@@ -237,7 +312,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   const std::string runDirShown = o.runDir + (o.runDir.empty() || o.runDir.back() == '/' ? "" : "/");
   std::string sceneText;
   if (!readFile(o.scenePath, &sceneText) || !port::host::writeFileAtomically(dir + "scene.json", sceneText, error) ||
-      !port::host::writeFileAtomically(dir + "run.txt", formatRunInfo({o.seed, o.noise, toString(o.fault)}),
+      !port::host::writeFileAtomically(dir + "run.txt", formatRunInfo({o.seed, o.noise, toString(o.fault), o.balancer, toString(o.plant)}),
                                        error)) {
     reportError("sim", "cannot write the run directory: " + error);
     return kExitBadInput;
@@ -258,7 +333,8 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   FileLog log(logFile);
   Recorder recorder(&m->ws);
   firmware::LogEventSink events(log, &recorder);
-  const exec::ExecSettings es;
+  exec::ExecSettings es;
+  if (!o.balancer) es.balancer.enabled = false;
   if (m->executive.configure(m->scene, m->templates, es, &m->ws, &events) != Status::kOk) {
     reportError("sim", o.scenePath + ": the executive refused the scene or its settings");
     std::fclose(logFile);
@@ -266,18 +342,14 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
     return kExitBadInput;
   }
   // The robot starts in the executive's first posture.
-  PlantSettings ps;
-  ps.seed = o.seed;
-  ps.noise = o.noise;
-  ps.fault = o.fault == SimFault::kSlip ? PlantFault::kSlip : PlantFault::kNone;
   TrackerSettings ts;
   ts.seed = o.seed;
   ts.noise = o.noise;
   ts.fault = o.fault == SimFault::kOcclude ? TrackerFault::kOcclude
                                            : (o.fault == SimFault::kSwap ? TrackerFault::kSwap : TrackerFault::kNone);
-  if (m->plant.configure(m->scene, m->executive.model(), m->executive.initialJoints(), ps) != Status::kOk ||
-      m->tracker.configure(m->scene, m->templates, ts, m->plant) != Status::kOk) {
-    reportError("sim", o.scenePath + ": the simulated plant or tracker refused the scene");
+  if (!configurePlant(o, m.get(), &error) ||
+      m->tracker.configure(m->scene, m->templates, ts, *m->plant) != Status::kOk) {
+    reportError("sim", o.scenePath + ": " + (error.empty() ? "the simulated tracker refused the scene" : error));
     std::fclose(logFile);
     std::fclose(sensorFile);
     return kExitBadInput;
@@ -307,7 +379,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   m->tracker.setFrameHook(&hook);
 
   port::VirtualClock clock;
-  RecordingRobotIo robot(m->plant, sensorFile);
+  RecordingRobotIo robot(*m->plant, sensorFile);
   std::vector<TrajRow> rows;
   PostureCheck posture;
   firmware::LoopSettings ls;
@@ -317,17 +389,21 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   Status loopStatus = Status::kOk;
   std::int64_t lastProgress = -1;
   std::int64_t finishedTicks = 0;
+  const Clock::time_point wall0 = Clock::now();
+  std::size_t seenEvents = 0;
   while (loop.stats().ticks < ls.maxTicks) {
     loopStatus = loop.tick();
-    rows.push_back(rowOf(loop.lastCommand(), &m->plant));
+    rows.push_back(rowOf(loop.lastCommand(), loop.lastSensors(), m->plant));
     checkPosture(m->executive.model(), loop.lastCommand(), m->checkPoses, &posture);
-    if (loopStatus != Status::kOk) break;
+    captureKeyFrames(recorder.events, &seenEvents, m.get());
+    if (loopStatus != Status::kOk || m->plant->fall().fell) break;
     if (o.progress && clock.nowUs() / 1000000 != lastProgress) {
       lastProgress = clock.nowUs() / 1000000;
       progressLine(m->executive, clock.nowUs(), m->executive.plan().steps.size());
     }
     if (m->executive.finished() && ++finishedTicks > ls.ticksAfterFinish) break;
   }
+  const double wallS = secondsSince(wall0);
   if (o.progress) {
     progressLine(m->executive, clock.nowUs(), m->executive.plan().steps.size());
     std::fprintf(stderr, "\n");
@@ -358,13 +434,23 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   wrote(writeWalksCsv(dir + "walks.csv", recorder.walks), "walks.csv");
   const std::uint64_t hash = m->executive.hash();
   wrote(port::host::writeFileAtomically(dir + "hash.txt", formatRunHash(hash), planError), "hash.txt");
-  const SimCollisions& col = m->plant.collisions();
+  const SimCollisions& col = m->plant->collisions();
+  const SimFall& fall = m->plant->fall();
   std::vector<Pose2> finalMotion;
-  for (std::size_t i = 0; i < m->scene.objects.size(); ++i) finalMotion.push_back(m->plant.objectMotion(i));
+  for (std::size_t i = 0; i < m->scene.objects.size(); ++i) finalMotion.push_back(m->plant->objectMotion(i));
   if (o.pictures) {
 #if NAMO_HAVE_CAIRO
     wrote(writeScenePicture(dir + "scene.png", m->scene, m->executive.plan(), rows, finalMotion, true), "scene.png");
     wrote(writePlots(dir + "plots.png", m->executive.model(), rows), "plots.png");
+#if NAMO_HAVE_MUJOCO
+    if (o.plant == PlantKind::kMujoco) {
+      std::string filmError;
+      if (fall.fell) m->filmstrip.capture(m->physics.model(), m->physics.data(), "fell: " + std::string(fall.what));
+      if (!m->filmstrip.write(m->physics.model(), dir + "filmstrip.png", &filmError)) {
+        std::fprintf(stderr, "namo sim: filmstrip.png not written: %s\n", filmError.c_str());
+      }
+    }
+#endif
 #else
     std::fprintf(stderr, "namo sim: scene.png, plots.png not written: pictures are not available in this build (no cairo)\n");
 #endif
@@ -373,9 +459,15 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   SimSummary s;
   s.goalReached = r.phase == exec::Phase::kDone;
   // The goal in the true world, too.
-  const double trueGoal = geometry::norm(m->plant.trueRobot().position() - m->scene.goal);
+  const double trueGoal = geometry::norm(m->plant->trueRobot().position() - m->scene.goal);
   if (trueGoal > m->scene.goalTolerance) s.goalReached = false;
-  s.status = loopStatus != Status::kOk ? common::toString(loopStatus)
+  s.fell = fall.fell;
+  s.fallTimeS = 1e-6 * static_cast<double>(fall.timeUs);
+  s.fallWhat = fall.what;
+  s.wallTimeS = wallS;
+  s.simTimeS = 1e-6 * static_cast<double>(clock.nowUs());
+  if (s.fell) s.goalReached = false;
+  s.status = s.fell ? "fell" : loopStatus != Status::kOk ? common::toString(loopStatus)
                                        : (r.phase == exec::Phase::kDone ? "done" : (r.phase == exec::Phase::kFailed
                                                                                         ? common::toString(r.status)
                                                                                         : "timeout"));
@@ -391,7 +483,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   s.hash = hash;
   s.posture = posture;
   if (o.fault != SimFault::kNone) {
-    const std::int64_t faultUs = o.fault == SimFault::kSlip ? m->plant.faultUs() : m->tracker.faultUs();
+    const std::int64_t faultUs = o.fault == SimFault::kSlip ? m->plant->faultUs() : m->tracker.faultUs();
     char buf[96];
     std::snprintf(buf, sizeof buf, " fault %s at %.2f s", toString(o.fault),
                   faultUs < 0 ? -1.0 : 1e-6 * static_cast<double>(faultUs));
@@ -413,8 +505,18 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
                 m->scene.name.text, s.goalReached ? "reached" : "NOT reached", s.status.c_str(), trueGoal,
                 s.moved.c_str(), s.replans, s.planTimeS, s.navTimeS, s.execTimeS, col.robotTicks, col.objectTicks,
                 firstHit.c_str(), s.faultInfo.c_str());
-  wrote(port::host::writeFileAtomically(dir + "result.txt", std::string(line) + "\n" + describe(posture) + "\n",
-                                        planError),
+  std::string fallText;
+  if (s.fell) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "; fell at %.2f s: %s", s.fallTimeS, s.fallWhat.c_str());
+    fallText = buf;
+  }
+  char speed[160];
+  std::snprintf(speed, sizeof speed, "plant %s: %.1f s simulated in %.1f s wall (%.1fx real time)", toString(o.plant),
+                s.simTimeS, s.wallTimeS, s.wallTimeS > 0.0 ? s.simTimeS / s.wallTimeS : 0.0);
+  const std::string resultLine = std::string(line) + fallText;
+  wrote(port::host::writeFileAtomically(dir + "result.txt",
+                                        resultLine + "\n" + describe(posture) + "\n" + speed + "\n", planError),
         "result.txt");
   if (summary != nullptr) *summary = s;
   if (!failed.empty()) {
@@ -431,7 +533,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   std::printf("wrote %s{plan.json,run.trc,events.log,events.csv,walks.csv,sensors.log,trajectory.csv,joints.csv,truth.csv,"
               "%shash.txt,result.txt}\n",
               runDirShown.c_str(), wrotePictures ? "scene.png,plots.png," : "");
-  std::printf("%s\n%s\n", line, describe(posture).c_str());
+  std::printf("%s\n%s\n%s\n", resultLine.c_str(), describe(posture).c_str(), speed);
   return simExitCode(s, r, loopStatus, recorder.events);
 }
 
@@ -469,7 +571,8 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
   }
   PlaybackRobotIo robot(sensors);
   Recorder recorder;
-  const exec::ExecSettings es;
+  exec::ExecSettings es;
+  es.balancer.enabled = run.info.balancer;
   if (m->executive.configure(m->scene, m->templates, es, &m->ws, &recorder) != Status::kOk) {
     reportError("replay", dir + "scene.json: the executive refused the scene");
     return kExitBadInput;
@@ -482,7 +585,7 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
   for (;;) {
     const Status s = loop.tick();
     if (s == Status::kNotFound) break;  // the sensor log ended
-    rows.push_back(rowOf(loop.lastCommand(), nullptr));
+    rows.push_back(rowOf(loop.lastCommand(), loop.lastSensors(), nullptr));
     if (s != Status::kOk && !m->executive.finished()) {
       std::fprintf(stderr, "namo replay: the replay stopped at %.3f s: %s\n", 1e-6 * static_cast<double>(clock.nowUs()),
                    common::toString(s));
@@ -518,6 +621,8 @@ SimFault parseFaultName(const std::string& s) {
   if (s == "swap") return SimFault::kSwap;
   return SimFault::kNone;
 }
+
+const char* toString(PlantKind plant) { return plant == PlantKind::kMujoco ? "mujoco" : "kinematic"; }
 
 const char* toString(SimFault fault) {
   switch (fault) {

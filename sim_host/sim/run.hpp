@@ -9,12 +9,23 @@
 #include "sim_host/plant/kinematic_plant.hpp"
 #include "sim_host/sim/trajectory.hpp"
 
+// Builds with MuJoCo (the host) have the physics plant; cross builds only the kinematic one.
+#ifndef NAMO_HAVE_MUJOCO
+#define NAMO_HAVE_MUJOCO 0
+#endif
+
 namespace namo::sim_host {
 
 // Faults a run can inject: the plant's (slip: the held object slips) or the
 // tracker's (occlude: an object unseen for 2 s; swap: two bodies trade a marker).
 enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap = 3 };
 [[nodiscard]] const char* toString(SimFault fault);
+
+// The world the firmware drives: MuJoCo's physics, or the kinematic plant
+// (the robot follows its joint targets exactly; ARM builds, quick tests).
+enum class PlantKind : std::uint8_t { kMujoco = 0, kKinematic = 1 };
+[[nodiscard]] const char* toString(PlantKind plant);
+inline constexpr PlantKind kDefaultPlant = PlantKind::kKinematic;
 
 struct SimOptions {
   std::string scenePath;
@@ -26,6 +37,9 @@ struct SimOptions {
   bool progress = true;
   bool force = false;         // replace an existing run directory (once the new one is complete)
   double maxSimTime = 900.0;  // [s] of simulated time before giving up
+  PlantKind plant = kDefaultPlant;
+  std::string mjcfDir;        // the JVRC-1 MJCF folder (mujoco plant); empty: the repository's data/robots/jvrc1_mj
+  bool balancer = true;       // false: the executive's ZMP balancer is off (its gain 0)
 };
 
 // What a run did (also written to RUN_DIR/result.txt).
@@ -44,10 +58,16 @@ struct SimSummary {
   std::uint64_t hash = 0;
   std::string faultInfo;
   PostureCheck posture;        // how the joint targets met what was asked
+  bool fell = false;           // the robot fell (physics): the run ended there
+  double fallTimeS = 0.0;
+  std::string fallWhat;
+  double wallTimeS = 0.0;      // wall time of the whole run loop
+  double simTimeS = 0.0;       // simulated time of the run loop
 };
 
 // "slip", "occlude", "swap"; anything else is kNone.
 SimFault parseFaultName(const std::string& name);
+
 
 // Runs the simulation into a temporary sibling of runDir, renamed to runDir
 // once complete. Exit code (sim_host/command.hpp): 0 goal reached without

@@ -109,8 +109,20 @@ bool parseRunInfo(std::string_view text, RunInfo* info, std::string* error) {
         return false;
       }
       info->fault = std::string(value);
+    } else if (key == "balancer") {
+      if (value != "0" && value != "1") {
+        *error = where + "balancer: expected 0 or 1, got " + inQuotes(value);
+        return false;
+      }
+      info->balancer = value == "1";
+    } else if (key == "plant") {
+      if (value != "mujoco" && value != "kinematic") {
+        *error = where + "plant: expected mujoco or kinematic, got " + inQuotes(value);
+        return false;
+      }
+      info->plant = std::string(value);
     } else {
-      *error = where + "unknown key " + inQuotes(key) + " (expected seed, noise, fault)";
+      *error = where + "unknown key " + inQuotes(key) + " (expected seed, noise, fault, balancer, plant)";
       return false;
     }
   }
@@ -122,7 +134,8 @@ bool parseRunInfo(std::string_view text, RunInfo* info, std::string* error) {
 }
 
 std::string formatRunInfo(const RunInfo& info) {
-  return "seed " + std::to_string(info.seed) + "\nnoise " + (info.noise ? "1" : "0") + "\nfault " + info.fault + "\n";
+  return "seed " + std::to_string(info.seed) + "\nnoise " + (info.noise ? "1" : "0") + "\nfault " + info.fault +
+         "\nbalancer " + (info.balancer ? "1" : "0") + "\nplant " + info.plant + "\n";
 }
 
 bool parseRunHash(std::string_view text, std::uint64_t* hash, std::string* error) {

@@ -19,11 +19,15 @@
 
 namespace namo::sim_host {
 
-// run.txt: "seed N" (decimal, required), "noise 0|1", "fault NAME".
+// run.txt: "seed N" (decimal, required), "noise 0|1", "fault NAME",
+// "balancer 0|1" (the executive's ZMP balancer; 1 when absent), "plant
+// mujoco|kinematic" (what moved the world; the replay needs no plant).
 struct RunInfo {
   std::uint64_t seed = 0;
   bool noise = true;
   std::string fault = "none";
+  bool balancer = true;
+  std::string plant = "kinematic";
 };
 [[nodiscard]] bool parseRunInfo(std::string_view text, RunInfo* info, std::string* error);
 [[nodiscard]] std::string formatRunInfo(const RunInfo& info);

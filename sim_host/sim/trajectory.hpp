@@ -29,6 +29,12 @@ struct TrajRow {
   std::int32_t held = -1;
   Eigen::Vector3d hand[common::kSideCount] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // true
   Eigen::Vector3d trueCom = Eigen::Vector3d::Zero();
+  double truePelvisZ = 0.0;          // [m]
+  double trueTilt = 0.0;             // [rad] pelvis from upright
+  // What the robot's sensors said this tick (live and replayed).
+  double footLoad_N[common::kSideCount] = {};    // vertical force of each foot's sensor
+  double wristForce_N[common::kSideCount] = {};  // magnitude of each wrist sensor's force
+  double gripForce_N[common::kSideCount] = {};
 
   // The executive's estimate of the reference (its COM with the torso heading).
   [[nodiscard]] geometry::Pose2 estimatedRobot() const {
