@@ -329,6 +329,30 @@ Pose3 RobotModel::T_root_sole(const LinkPoses& poses, common::Side side) const {
   return poses.T_root_link[s.ankleLink] * s.T_ankle_sole;
 }
 
+Status RobotModel::linkPose(const ModelJointVector& q, std::size_t link, Pose3& T) const {
+  if (link >= m_linkCount) return Status::kOutOfRange;
+  std::uint8_t path[limits::kMaxModelLinks];
+  const std::size_t n = ancestry(link, path);
+  Pose3 at;  // the root
+  for (std::size_t i = n - 1; i-- > 0;) {
+    const Link& l = m_links[path[i]];
+    if (l.dof != kNone && !std::isfinite(q(l.dof))) return Status::kInvalidArgument;
+    Pose3 next;
+    linkPose(path[i], at, q, next);
+    at = next;
+  }
+  T = at;
+  return Status::kOk;
+}
+
+Status RobotModel::solePose(const ModelJointVector& q, common::Side side, Pose3& T) const {
+  const SoleFrame& sole = m_soles[common::index(side)];
+  Pose3 ankle;
+  NAMO_TRY(linkPose(q, sole.ankleLink, ankle));
+  T = ankle * sole.T_ankle_sole;
+  return Status::kOk;
+}
+
 std::size_t RobotModel::ancestry(std::size_t link, std::uint8_t* path) const {
   std::size_t n = 0;
   path[n++] = static_cast<std::uint8_t>(link);

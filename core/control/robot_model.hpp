@@ -140,6 +140,12 @@ class RobotModel {
                                             CenterOfMass& com) const;
   // The sole frame in the root frame from link poses.
   [[nodiscard]] Pose3 T_root_sole(const LinkPoses& poses, common::Side side) const;
+  // T_root_link of one link for q, composed along its ancestry (no
+  // LinkPoses: for the few links a caller needs). kOutOfRange for no such
+  // link, kInvalidArgument when a joint value on its path is not finite.
+  [[nodiscard]] common::Status linkPose(const ModelJointVector& q, std::size_t link, Pose3& T_root_link) const;
+  // The sole frame in the root frame for q.
+  [[nodiscard]] common::Status solePose(const ModelJointVector& q, common::Side side, Pose3& T_root_sole) const;
 
   // The chain from baseLink to tipLink (up the tree, then down, as in
   // chain_spec.hpp) with its model joint indices. kNotFound for an unknown

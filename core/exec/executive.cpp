@@ -487,31 +487,31 @@ void Executive::endWalk() {
 
 Status Executive::sense(const ExecSensors& sensors) {
   if (sensors.jointCount != m_model.dof()) return Status::kInvalidArgument;
-  NAMO_TRY(m_model.forwardKinematics(sensors.jointAngle, m_ws->poses));
-  const control::LinkPoses& poses = m_ws->poses;
+  const control::ModelJointVector& q = sensors.jointAngle;
   if (!m_sensed.started) {
-    m_legOdometry.reset(m_scene.robot.start, poses);
+    NAMO_TRY(m_legOdometry.reset(m_scene.robot.start, q));
     const Pose2 feet[2] = {planarPose(m_legOdometry.sole(common::Side::kLeft)),
                            planarPose(m_legOdometry.sole(common::Side::kRight))};
     m_body.placeFeet(feet);
     m_sensed.started = true;
   } else {
     const double load[2] = {sensors.foot[0].force_N.z(), sensors.foot[1].force_N.z()};
-    m_legOdometry.update(poses, load);
+    NAMO_TRY(m_legOdometry.update(q, load));
   }
   const Status s = m_localiser.tick(sensors.timeUs, m_legOdometry.pelvisPlanar());
   control::CenterOfMass com;
-  if (m_model.centerOfMass(poses, control::PointLoads{}, com) == Status::kOk) {
+  if (m_model.centerOfMass(q, control::PointLoads{}, com) == Status::kOk) {
     m_sensed.comOffset = {com.p_root_m.x(), com.p_root_m.y()};
   }
-  m_sensed.zmpValid = measuredZmp(m_model, poses, m_legOdometry.pelvis(), sensors.foot,
-                                  m_settings.legOdometry.minLoad_N, &m_sensed.zmp_odom);
+  m_sensed.zmpValid = measuredZmp(m_model, m_legOdometry.soles(), sensors.foot, m_settings.legOdometry.minLoad_N,
+                                  &m_sensed.zmp_odom);
   // Wrist forces in the world estimate.
   const Eigen::Matrix3d R_world_pelvis = flatPose(m_localiser.worldFromOdom()).R * m_legOdometry.pelvis().R;
   for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
     const std::size_t i = common::index(side);
-    const Eigen::Matrix3d R = R_world_pelvis * poses.T_root_link[m_arms.handLink(side)].R;
-    m_sensed.arms.wristForce_world[i] = R * sensors.wrist[i].force_N;
+    control::Pose3 T_pelvis_hand;
+    NAMO_TRY(m_model.linkPose(q, m_arms.handLink(side), T_pelvis_hand));
+    m_sensed.arms.wristForce_world[i] = R_world_pelvis * T_pelvis_hand.R * sensors.wrist[i].force_N;
     m_sensed.arms.gripForce_N[i] = sensors.gripForce_N[i];
   }
   return s;

@@ -244,7 +244,6 @@ struct ExecWorkspace {
   WalkResult walkResult;            // the current walk's path
   locomotion::WalkPlan walk;
   locomotion::PreviewGains gains;
-  control::LinkPoses poses;         // FK of the measured joints, this tick
 };
 
 class Executive final : private ArmsListener {

@@ -30,39 +30,51 @@ Status LegOdometry::configure(const control::RobotModel& model, const LegOdometr
   return Status::kOk;
 }
 
-void LegOdometry::place(const control::LinkPoses& poses) {
-  const control::Pose3 T_pelvis_stance = m_model->T_root_sole(poses, m_stance);
-  m_T_odom_pelvis = m_T_odom_stance * T_pelvis_stance.inverse();
+// The soles for q in the pelvis frame.
+Status LegOdometry::measureSoles(const control::ModelJointVector& q) {
   for (Side side : {Side::kLeft, Side::kRight}) {
-    m_T_odom_sole[common::index(side)] = m_T_odom_pelvis * m_model->T_root_sole(poses, side);
+    NAMO_TRY(m_model->solePose(q, side, m_T_pelvis_sole[common::index(side)]));
+  }
+  return Status::kOk;
+}
+
+// The pelvis and the soles in the odometry frame, from the stance.
+void LegOdometry::place() {
+  m_T_odom_pelvis = m_T_odom_stance * m_T_pelvis_sole[common::index(m_stance)].inverse();
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    m_T_odom_sole[common::index(side)] = m_T_odom_pelvis * m_T_pelvis_sole[common::index(side)];
   }
 }
 
-void LegOdometry::reset(const Pose2& T_odom_pelvis, const control::LinkPoses& poses) {
-  const control::Pose3 left = m_model->T_root_sole(poses, Side::kLeft);
-  const control::Pose3 right = m_model->T_root_sole(poses, Side::kRight);
+Status LegOdometry::reset(const Pose2& T_odom_pelvis, const control::ModelJointVector& q) {
+  NAMO_TRY(measureSoles(q));
+  const control::Pose3& left = m_T_pelvis_sole[common::index(Side::kLeft)];
+  const control::Pose3& right = m_T_pelvis_sole[common::index(Side::kRight)];
   m_stance = left.p.z() <= right.p.z() ? Side::kLeft : Side::kRight;
-  const control::Pose3 stance = m_stance == Side::kLeft ? left : right;
+  const control::Pose3& stance = m_stance == Side::kLeft ? left : right;
   // The pelvis height above the stance sole, its heading as given.
   const control::Pose3 pelvis = flatPose(T_odom_pelvis, -stance.p.z());
   m_T_odom_stance = flatPose(planarPose(pelvis * stance));
-  place(poses);
+  place();
+  return Status::kOk;
 }
 
-void LegOdometry::update(const control::LinkPoses& poses, const double (&load)[2]) {
+Status LegOdometry::update(const control::ModelJointVector& q, const double (&load)[2]) {
+  NAMO_TRY(measureSoles(q));
   const Side other = common::other(m_stance);
   const double total = load[0] + load[1];
   if (total > m_settings.minLoad_N && load[common::index(other)] > m_settings.stanceShare * total) {
     // Planted where the joints put it now, flat on the floor.
-    const control::Pose3 T_odom_pelvis = m_T_odom_stance * m_model->T_root_sole(poses, m_stance).inverse();
-    m_T_odom_stance = flatPose(planarPose(T_odom_pelvis * m_model->T_root_sole(poses, other)));
+    const control::Pose3 T_odom_pelvis = m_T_odom_stance * m_T_pelvis_sole[common::index(m_stance)].inverse();
+    m_T_odom_stance = flatPose(planarPose(T_odom_pelvis * m_T_pelvis_sole[common::index(other)]));
     m_stance = other;
   }
-  place(poses);
+  place();
+  return Status::kOk;
 }
 
-bool measuredZmp(const control::RobotModel& model, const control::LinkPoses& poses, const control::Pose3& T_odom_pelvis,
-                 const Wrench (&ankle)[2], double minLoad_N, geometry::Vec2* zmp_odom) {
+bool measuredZmp(const control::RobotModel& model, const control::Pose3 (&T_odom_sole)[2], const Wrench (&ankle)[2],
+                 double minLoad_N, geometry::Vec2* zmp_odom) {
   geometry::Vec2 sum;
   double fz = 0.0;
   for (Side side : {Side::kLeft, Side::kRight}) {
@@ -75,7 +87,8 @@ bool measuredZmp(const control::RobotModel& model, const control::LinkPoses& pos
     const double d = -sole.T_ankle_sole.p.z();
     const Eigen::Vector3d cop_ankle((-w.torque_Nm.y() - w.force_N.x() * d) / f,
                                     (w.torque_Nm.x() - w.force_N.y() * d) / f, -d);
-    const Eigen::Vector3d p = (T_odom_pelvis * poses.T_root_link[sole.ankleLink]).apply(cop_ankle);
+    const control::Pose3 T_odom_ankle = T_odom_sole[common::index(side)] * sole.T_ankle_sole.inverse();
+    const Eigen::Vector3d p = T_odom_ankle.apply(cop_ankle);
     sum = sum + geometry::Vec2{p.x(), p.y()} * f;
     fz += f;
   }

@@ -40,17 +40,19 @@ class LegOdometry {
   [[nodiscard]] common::Status configure(const control::RobotModel& model, const LegOdometrySettings& settings);
   // The pelvis at T_odom_pelvis (its height from the joints), both soles
   // where the joints put them; the lower one is the stance.
-  void reset(const geometry::Pose2& T_odom_pelvis, const control::LinkPoses& poses);
-  // One tick: FK of the measured joints and the feet's vertical loads [N].
-  void update(const control::LinkPoses& poses, const double (&load_N)[2]);
+  [[nodiscard]] common::Status reset(const geometry::Pose2& T_odom_pelvis, const control::ModelJointVector& q);
+  // One tick: the measured joints and the feet's vertical loads [N].
+  [[nodiscard]] common::Status update(const control::ModelJointVector& q, const double (&load_N)[2]);
 
   [[nodiscard]] const control::Pose3& pelvis() const { return m_T_odom_pelvis; }
   [[nodiscard]] geometry::Pose2 pelvisPlanar() const { return planarPose(m_T_odom_pelvis); }
   [[nodiscard]] const control::Pose3& sole(common::Side side) const { return m_T_odom_sole[common::index(side)]; }
+  [[nodiscard]] const control::Pose3 (&soles() const)[common::kSideCount] { return m_T_odom_sole; }
   [[nodiscard]] common::Side stance() const { return m_stance; }
 
  private:
-  void place(const control::LinkPoses& poses);
+  [[nodiscard]] common::Status measureSoles(const control::ModelJointVector& q);
+  void place();
 
   const control::RobotModel* m_model = nullptr;
   LegOdometrySettings m_settings;
@@ -58,13 +60,14 @@ class LegOdometry {
   control::Pose3 m_T_odom_stance;
   control::Pose3 m_T_odom_pelvis;
   control::Pose3 m_T_odom_sole[common::kSideCount];
+  control::Pose3 m_T_pelvis_sole[common::kSideCount];  // this tick's
 };
 
-// The ZMP [m] in the odometry frame from the ankle wrenches ([0] left), the
-// soles' odometry poses and the ankle-to-sole offsets. False (zmp
-// untouched) when the feet carry less than minLoad_N together.
-[[nodiscard]] bool measuredZmp(const control::RobotModel& model, const control::LinkPoses& poses,
-                               const control::Pose3& T_odom_pelvis, const Wrench (&ankle)[2], double minLoad_N,
-                               geometry::Vec2* zmp_odom);
+// The ZMP [m] in the odometry frame from the ankle wrenches ([0] left) and
+// the soles' odometry poses (the ankle frames are the soles' without the
+// sole offset). False (zmp untouched) when the feet carry less than
+// minLoad_N together.
+[[nodiscard]] bool measuredZmp(const control::RobotModel& model, const control::Pose3 (&T_odom_sole)[2],
+                               const Wrench (&ankle)[2], double minLoad_N, geometry::Vec2* zmp_odom);
 
 }  // namespace namo::exec

@@ -110,8 +110,8 @@ void KinematicPlant::setJoints(const port::RobotCommand& command) {
     m_q(static_cast<int>(i)) = q;
   }
   if (limited) ++m_jointLimitTicks;
-  (void)model.forwardKinematics(m_q, m_links);
-  for (Side side : kSides) m_T_pelvis_sole[common::index(side)] = model.T_root_sole(m_links, side);
+  for (Side side : kSides) (void)model.solePose(m_q, side, m_T_pelvis_sole[common::index(side)]);
+  for (int h = 0; h < 2; ++h) (void)model.linkPose(m_q, m_wristLink[h], m_T_pelvis_wrist[h]);
 }
 
 // The stance passes to the other sole when the old stance lifts: the
@@ -125,7 +125,7 @@ void KinematicPlant::placeRobot() {
   m_T_world_pelvis = m_T_world_stance * m_T_pelvis_sole[common::index(m_stance)].inverse();
   m_torso = planar(m_T_world_pelvis);
   control::CenterOfMass com;
-  (void)m_model->centerOfMass(m_links, control::PointLoads{}, com);
+  (void)m_model->centerOfMass(m_q, control::PointLoads{}, com);
   m_com_world = m_T_world_pelvis.apply(com.p_root_m);
 }
 
@@ -151,7 +151,7 @@ void KinematicPlant::changeStance(Side next) {
 
 void KinematicPlant::updateHands() {
   for (int h = 0; h < 2; ++h) {
-    const control::Pose3 T = m_T_world_pelvis * m_links.T_root_link[m_wristLink[h]];
+    const control::Pose3 T = m_T_world_pelvis * m_T_pelvis_wrist[h];
     m_hand[h].p_world = T.p;
     m_hand[h].R_world = T.R;
   }
@@ -310,7 +310,8 @@ void KinematicPlant::updateZmp() {
 // weighted mean is the ZMP).
 void KinematicPlant::fillFoot(Side side, double share, port::Wrench* w) const {
   const control::SoleFrame& sole = m_model->sole(side);
-  const control::Pose3 T_world_ankle = m_T_world_pelvis * m_links.T_root_link[sole.ankleLink];
+  const control::Pose3 T_world_ankle =
+      m_T_world_pelvis * m_T_pelvis_sole[common::index(side)] * sole.T_ankle_sole.inverse();
   const Eigen::Vector3d cop_ankle = T_world_ankle.inverse().apply({m_zmp_world.x, m_zmp_world.y, 0.0});
   const Eigen::Vector3d f_ankle = T_world_ankle.R.transpose() * Eigen::Vector3d(0.0, 0.0, share * m_model->totalMass_kg() * m_settings.gravity);
   const Eigen::Vector3d tau = cop_ankle.cross(f_ankle);

@@ -164,8 +164,8 @@ class KinematicPlant final : public port::RobotIo, public SimTruth {
   double m_yawPerMetre = 0.0;
   control::ModelJointVector m_q = control::ModelJointVector::Zero();
   control::ModelJointVector m_qPrev = control::ModelJointVector::Zero();
-  control::LinkPoses m_links;                 // root (pelvis) frame
-  control::Pose3 m_T_pelvis_sole[2];
+  control::Pose3 m_T_pelvis_sole[2];         // by the joints
+  control::Pose3 m_T_pelvis_wrist[2];
   common::Side m_stance = common::Side::kLeft;
   control::Pose3 m_T_world_stance;            // the stance sole, flat on the floor
   control::Pose3 m_T_world_pelvis;

@@ -15,7 +15,7 @@ Status SimTracker::configure(const planner::Scene& scene, const exec::TrackingTe
   }
   m_scene = &scene;
   m_truth = &truth;
-  m_templates = templates;
+  m_templates = &templates;
   m_settings = settings;
   m_rng = SimRandom(settings.seed * 2 + 2);
   m_frameIndex = 0;
@@ -52,7 +52,7 @@ void SimTracker::triggerFaults(std::int64_t nowUs, std::int32_t* swapObject) {
   if (m_settings.fault == TrackerFault::kOcclude && m_faultUs < 0 &&
       static_cast<double>(nowUs) > m_settings.occludeAfter_s * 1e6) {
     for (std::size_t i = 0; i < n; ++i) {
-      if (m_templates.objects[i].count == 0) continue;
+      if (m_templates->objects[i].count == 0) continue;
       if (geometry::norm(m_truth->objectCentroid(i) - m_truth->trueTorso().position()) < m_settings.occludeNear_m) {
         m_faultUs = nowUs;
         m_faultObject = static_cast<std::int32_t>(i);
@@ -62,7 +62,7 @@ void SimTracker::triggerFaults(std::int64_t nowUs, std::int32_t* swapObject) {
   }
   if (m_settings.fault == TrackerFault::kSwap && static_cast<double>(nowUs) >= m_settings.swapAt_s * 1e6) {
     for (std::size_t i = 0; i < n && *swapObject < 0; ++i) {
-      if (m_templates.objects[i].count > 0) *swapObject = static_cast<std::int32_t>(i);
+      if (m_templates->objects[i].count > 0) *swapObject = static_cast<std::int32_t>(i);
     }
     if (m_faultUs < 0) {
       m_faultUs = nowUs;
@@ -88,14 +88,14 @@ bool SimTracker::render(std::size_t c, std::int32_t swapObject, bool occluding, 
     *marker = spurious();
     return noise && m_rng.uniform() < 0.5;
   }
-  const perception::MarkerTemplate& tm = body == -1 ? m_templates.robot : m_templates.objects[body];
+  const perception::MarkerTemplate& tm = body == -1 ? m_templates->robot : m_templates->objects[body];
   Eigen::Vector3d local = tm.p_model[mk];
   std::int32_t renderOn = body;
   // Marker 0 of the robot and of the swap object trade bodies: the moved
   // sticker sits near the other body's first marker.
   if (swapObject >= 0 && mk == 0 && (body == -1 || body == swapObject)) {
     renderOn = body == -1 ? swapObject : -1;
-    const perception::MarkerTemplate& other = renderOn == -1 ? m_templates.robot : m_templates.objects[renderOn];
+    const perception::MarkerTemplate& other = renderOn == -1 ? m_templates->robot : m_templates->objects[renderOn];
     local = other.p_model[0] + Eigen::Vector3d(0.05, 0.03, 0.0);
   }
   const Pose2 T = renderOn == -1 ? m_truth->trueTorso() : m_truth->objectMotion(static_cast<std::size_t>(renderOn));

@@ -70,8 +70,8 @@ class FrameHook {
 class SimTracker final : public port::TrackerSource {
  public:
   // kInvalidArgument for templates that do not match the scene;
-  // kCapacityExceeded beyond limits::kMaxMarkersPerFrame columns. The scene
-  // and truth must outlive the tracker.
+  // kCapacityExceeded beyond limits::kMaxMarkersPerFrame columns. The
+  // scene, templates and truth must outlive the tracker.
   [[nodiscard]] common::Status configure(const planner::Scene& scene, const exec::TrackingTemplates& templates,
                                          const TrackerSettings& settings, const SimTruth& truth);
   void setFrameHook(FrameHook* hook) { m_hook = hook; }
@@ -93,7 +93,7 @@ class SimTracker final : public port::TrackerSource {
 
   const planner::Scene* m_scene = nullptr;
   const SimTruth* m_truth = nullptr;
-  exec::TrackingTemplates m_templates;
+  const exec::TrackingTemplates* m_templates = nullptr;
   TrackerSettings m_settings;
   SimRandom m_rng;
   FrameHook* m_hook = nullptr;
