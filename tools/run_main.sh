@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: set up, build, then run the host simulation of the paper's
-# Figure 4 scene (a table pulled with both hands, a chair pushed): perceive,
+# Figure 4 scene (the table moved with both hands, then the chair): perceive,
 # plan, walk, grasp, move the objects, reach the goal. Also checks the plan
 # with the project's own checker. Outputs in out/figure4/ (run/ holds the
 # simulation: plan.json, run.trc, events, CSV trajectories, pictures).
@@ -17,6 +17,6 @@ build/host/bin/namo plan "$scene" -o "$out/plan.json"
 build/host/bin/namo check "$scene" "$out/plan.json"
 build/host/bin/namo render "$scene" "$out/plan.json" -o "$out/plan.png"
 build/host/bin/namo render "$scene" "$out/plan.json" -o "$out/plan.svg"
-build/host/bin/namo sim "$scene" -o "$out/run" --seed 1
+build/host/bin/namo sim "$scene" -o "$out/run" --seed 1 --force
 build/host/bin/namo replay "$out/run"
 echo "main: plan, check, pictures and the simulated run in $out/"
