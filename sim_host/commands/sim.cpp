@@ -1,4 +1,4 @@
-// `namo sim SCENE.json -o RUN_DIR [--seed N] [--no-noise] [--fault slip|occlude|swap]`:
+// `namo sim SCENE.json -o RUN_DIR [--seed N] [--no-noise] [--fault NAME]`:
 // the whole NAMO run (perceive, plan, walk, grasp, manipulate, walk to the
 // goal) through the firmware loop against a simulated world (firmware/
 // sim_plant). RUN_DIR is built in a temporary sibling and appears only when
@@ -47,8 +47,11 @@ void registerCommand_sim(CLI::App& app) {
   cmd->add_flag("--no-noise", args->noNoise, "perfect odometry and tracker");
   cmd->add_flag("--no-pictures", args->noPictures, "skip scene.png and plots.png");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line (it is shown only when stderr is a terminal)");
-  cmd->add_option("--fault", args->fault, "inject a fault: none, slip, occlude, swap")
-      ->check(CLI::IsMember({"none", "slip", "occlude", "swap"}));
+  cmd->add_option("--fault", args->fault,
+                  "inject a fault: slip (the held object slips 10 cm), occlude (an object unseen 2 s), swap (two "
+                  "bodies trade a marker), heavy (objects 50 % heavier), grip-slip (the grip gives way), bump (an "
+                  "object pushed 20 cm at 10 s)")
+      ->check(CLI::IsMember({"none", "slip", "occlude", "swap", "heavy", "grip-slip", "bump"}));
   cmd->add_option("--max-time", args->maxTime, "simulated seconds before giving up (exit 4)")
       ->check(finiteIn(1.0, 7200.0));
   describeExitCodes(cmd);

@@ -69,7 +69,9 @@ Status KinematicPlant::configure(const planner::Scene& scene, const control::Rob
   m_manipCount = 0;
   m_carryTravel = 0.0;
   m_slipped = false;
-  m_faultUs = -1;
+  m_gripGone = false;
+  m_gripGoneObject = -1;
+  m_faultUs = s.fault == PlantFault::kHeavy ? 0 : -1;
   m_nowUs = 0;
   m_comCount = 0;
   m_jointLimitTicks = 0;
@@ -181,7 +183,9 @@ double KinematicPlant::railForce(int h, double* grip) const {
     // on it loads the wrist no further), or into the outline.
     if (out <= s.railPressReach_m && z < rail && z < hand.p_prev.z() - 1e-6) force += s.railStiffness_N_m * (rail - z);
     if (d < 0.0) force += s.railStiffness_N_m * -d;
-    if (hand.closure > s.gripStartClosure && out <= s.gripReach_m && std::fabs(z - rail) < s.gripHeightRange_m) {
+    const bool slipsOff = m_gripGone && static_cast<std::int32_t>(i) == m_gripGoneObject;
+    if (!slipsOff && hand.closure > s.gripStartClosure && out <= s.gripReach_m &&
+        std::fabs(z - rail) < s.gripHeightRange_m) {
       const double g = s.maxGripForce_N * (hand.closure - s.gripStartClosure) / (1.0 - s.gripStartClosure);
       if (g > *grip) *grip = g;
     }
@@ -239,12 +243,20 @@ void KinematicPlant::updateHeld() {
     attach();
     return;
   }
-  // Held while every holding hand stays closed.
+  // Held while every holding hand stays closed (and the grip holds).
   const std::size_t obj = static_cast<std::size_t>(m_held);
+  if (m_settings.fault == PlantFault::kGripSlip && !m_gripGone && m_manipCount == 1 &&
+      m_carryTravel > m_settings.slipAfterTravel_m) {
+    m_gripGone = true;  // from now on the fingers slide off this object
+    m_gripGoneObject = m_held;
+    m_faultUs = m_nowUs;
+  }
   for (int h = 0; h < 2; ++h) {
-    if (((m_heldHands >> h) & 1) != 0 && m_hand[h].closure < m_settings.holdClosure) {
+    if ((((m_heldHands >> h) & 1) != 0 && m_hand[h].closure < m_settings.holdClosure) ||
+        (m_gripGone && m_held == m_gripGoneObject)) {
       m_held = -1;
       m_heldHands = 0;
+      for (HandState& hand : m_hand) hand.grip_N = 0.0;
       return;
     }
   }
@@ -256,7 +268,9 @@ void KinematicPlant::updateHeld() {
   m_carryTravel += len;
   // Caster friction against the motion, shared by the holding hands.
   const int hands = m_heldHands == 3 ? 2 : 1;
-  const double mass = m_scene->objects[obj].mass > 0.0 ? m_scene->objects[obj].mass : m_settings.defaultObjectMass_kg;
+  const double sceneMass =
+      m_scene->objects[obj].mass > 0.0 ? m_scene->objects[obj].mass : m_settings.defaultObjectMass_kg;
+  const double mass = m_settings.fault == PlantFault::kHeavy ? m_settings.heavyFactor * sceneMass : sceneMass;
   const double f = m_settings.casterFriction * mass * m_settings.gravity / hands;
   for (int h = 0; h < 2; ++h) {
     const bool holds = ((m_heldHands >> h) & 1) != 0;
@@ -273,6 +287,31 @@ void KinematicPlant::updateHeld() {
     m_motion[obj].y += slip.y;
     m_T_hands_object = handsFrame(m_heldHands).inverse().compose(m_motion[obj]);
   }
+}
+
+// Fault: a movable object not held, the one nearest the robot, is pushed
+// away from it, once.
+void KinematicPlant::bump() {
+  if (m_settings.fault != PlantFault::kBump || m_faultUs >= 0 ||
+      static_cast<double>(m_nowUs) < m_settings.bumpAt_s * 1e6) {
+    return;
+  }
+  std::int32_t nearest = -1;
+  double best = 1e300;
+  for (std::size_t i = 0; i < m_scene->objects.size(); ++i) {
+    if (!m_scene->objects[i].movable || static_cast<std::int32_t>(i) == m_held) continue;
+    const double d = geometry::norm(objectCentroid(i) - m_torso.position());
+    if (d < best) {
+      best = d;
+      nearest = static_cast<std::int32_t>(i);
+    }
+  }
+  if (nearest < 0) return;
+  const Vec2 away = objectCentroid(static_cast<std::size_t>(nearest)) - m_torso.position();
+  const double len = geometry::norm(away);
+  const Vec2 dir = len > 1e-9 ? away * (1.0 / len) : Vec2{1.0, 0.0};
+  displaceObject(static_cast<std::size_t>(nearest), dir * m_settings.bumpDistance_m);
+  m_faultUs = m_nowUs;
 }
 
 // --- sensors ---------------------------------------------------------------
@@ -365,6 +404,7 @@ Status KinematicPlant::write(const port::RobotCommand& command) {
   for (int h = 0; h < 2; ++h) m_hand[h].closure = clamp(command.grip[h], 0.0, 1.0);
   updateHands();
   updateHeld();
+  bump();
   updateZmp();
   checkCollisions();
   m_nowUs += m_settings.dtUs;

@@ -26,8 +26,9 @@
 // moments of the hand forces, plus a bias and noise, shared by the soles on
 // the floor (nearer sole more) and reported as each foot's ankle wrench;
 // wrist wrenches in the wrist frames; an IMU; grip forces.
-// Faults: slip (the held object slips slipDistance_m along the carry late
-// in the first manipulation).
+// Faults (PlantFault): the held object slips, objects heavier than the
+// scene says, a grip that gives way, an object bumped while the robot is
+// elsewhere.
 // Collisions of the true robot disc (around the whole-body COM, the point
 // plans are about) and of objects are counted.
 #pragma once
@@ -46,7 +47,14 @@
 
 namespace namo::sim_host {
 
-enum class PlantFault : std::uint8_t { kNone = 0, kSlip = 1 };
+// Faults the plant injects (the tracker injects its own, sim_tracker.hpp).
+enum class PlantFault : std::uint8_t {
+  kNone = 0,
+  kSlip = 1,      // the held object slips slipDistance_m along the carry, once, late in the first one
+  kHeavy = 2,     // every object is heavyFactor times as heavy as the scene says
+  kGripSlip = 3,  // the grip gives way late in the first carry: the hands lose the object
+  kBump = 4,      // at bumpAt_s a movable object not held is pushed bumpDistance_m away from the robot
+};
 
 struct PlantSettings {
   std::uint64_t seed = 1;
@@ -80,7 +88,10 @@ struct PlantSettings {
   double bodyMargin_m = 0.05;
   PlantFault fault = PlantFault::kNone;
   double slipDistance_m = 0.10;       // slip fault: how far the held object slips ...
-  double slipAfterTravel_m = 0.15;    // ... once it has travelled this far
+  double slipAfterTravel_m = 0.15;    // ... once it has travelled this far (also when a slipping grip gives way)
+  double heavyFactor = 1.5;           // heavy fault: true mass / the scene's
+  double bumpAt_s = 10.0;             // bump fault: when ...
+  double bumpDistance_m = 0.20;       // ... and how far
 };
 
 // Collision accounting of the true world.
@@ -147,6 +158,7 @@ class KinematicPlant final : public port::RobotIo, public SimTruth {
   [[nodiscard]] geometry::Pose2 handsFrame(int mask) const;
   void attach();
   void updateHeld();
+  void bump();
   void updateZmp();
   void checkCollisions();
   void fillFoot(common::Side side, double share, port::Wrench* wrench) const;
@@ -186,6 +198,8 @@ class KinematicPlant final : public port::RobotIo, public SimTruth {
   std::int32_t m_manipCount = 0;
   double m_carryTravel = 0.0;
   bool m_slipped = false;
+  bool m_gripGone = false;            // grip slip fault: the grip has given way ...
+  std::int32_t m_gripGoneObject = -1;  // ... on this object
   std::int64_t m_faultUs = -1;
 
   SimCollisions m_collisions;

@@ -162,6 +162,16 @@ bool readFile(const std::string& path, std::string* out) {
   return true;
 }
 
+PlantFault plantFault(SimFault f) {
+  switch (f) {
+    case SimFault::kSlip: return PlantFault::kSlip;
+    case SimFault::kHeavy: return PlantFault::kHeavy;
+    case SimFault::kGripSlip: return PlantFault::kGripSlip;
+    case SimFault::kBump: return PlantFault::kBump;
+    default: return PlantFault::kNone;
+  }
+}
+
 // One tick's row: the command and, live, the plant's truth.
 TrajRow rowOf(const exec::ExecCommand& c, const KinematicPlant* plant) {
   TrajRow r;
@@ -269,7 +279,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   PlantSettings ps;
   ps.seed = o.seed;
   ps.noise = o.noise;
-  ps.fault = o.fault == SimFault::kSlip ? PlantFault::kSlip : PlantFault::kNone;
+  ps.fault = plantFault(o.fault);
   TrackerSettings ts;
   ts.seed = o.seed;
   ts.noise = o.noise;
@@ -391,7 +401,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   s.hash = hash;
   s.posture = posture;
   if (o.fault != SimFault::kNone) {
-    const std::int64_t faultUs = o.fault == SimFault::kSlip ? m->plant.faultUs() : m->tracker.faultUs();
+    const std::int64_t faultUs = plantFault(o.fault) != PlantFault::kNone ? m->plant.faultUs() : m->tracker.faultUs();
     char buf[96];
     std::snprintf(buf, sizeof buf, " fault %s at %.2f s", toString(o.fault),
                   faultUs < 0 ? -1.0 : 1e-6 * static_cast<double>(faultUs));
@@ -512,21 +522,25 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
   return h == live ? kExitOk : kExitDiffers;
 }
 
-SimFault parseFaultName(const std::string& s) {
-  if (s == "slip") return SimFault::kSlip;
-  if (s == "occlude") return SimFault::kOcclude;
-  if (s == "swap") return SimFault::kSwap;
-  return SimFault::kNone;
-}
-
 const char* toString(SimFault fault) {
   switch (fault) {
     case SimFault::kNone: return "none";
     case SimFault::kSlip: return "slip";
     case SimFault::kOcclude: return "occlude";
     case SimFault::kSwap: return "swap";
+    case SimFault::kHeavy: return "heavy";
+    case SimFault::kGripSlip: return "grip-slip";
+    case SimFault::kBump: return "bump";
   }
   return "?";
+}
+
+SimFault parseFaultName(const std::string& s) {
+  for (SimFault f : {SimFault::kSlip, SimFault::kOcclude, SimFault::kSwap, SimFault::kHeavy, SimFault::kGripSlip,
+                     SimFault::kBump}) {
+    if (s == toString(f)) return f;
+  }
+  return SimFault::kNone;
 }
 
 }  // namespace namo::sim_host

@@ -11,9 +11,12 @@
 
 namespace namo::sim_host {
 
-// Faults a run can inject: the plant's (slip: the held object slips) or the
-// tracker's (occlude: an object unseen for 2 s; swap: two bodies trade a marker).
-enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap = 3 };
+// Faults a run can inject: the plant's (slip: the held object slips 10 cm;
+// heavy: objects 50 % heavier than the scene says; grip-slip: the grip
+// gives way during the first carry; bump: an object pushed 20 cm at 10 s)
+// or the tracker's (occlude: an object unseen for 2 s; swap: two bodies
+// trade a marker).
+enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap = 3, kHeavy = 4, kGripSlip = 5, kBump = 6 };
 [[nodiscard]] const char* toString(SimFault fault);
 
 struct SimOptions {
@@ -46,7 +49,7 @@ struct SimSummary {
   PostureCheck posture;        // how the joint targets met what was asked
 };
 
-// "slip", "occlude", "swap"; anything else is kNone.
+// "slip", "occlude", "swap", "heavy", "grip-slip", "bump"; anything else is kNone.
 SimFault parseFaultName(const std::string& name);
 
 // Runs the simulation into a temporary sibling of runDir, renamed to runDir
