@@ -1,6 +1,10 @@
 # Portable: the executive with the kinematic plant (sim_host/plant) on the
 # compiled-in Figure 1 scene (also under qemu on aarch64).
 namo_add_test(exec_test SOURCES executive_test.cpp planning_memory_test.cpp LIBS namo_exec namo_firmware_core namo_sim_plant)
+# The executive's parts one by one, without the plant (portable, fast).
+namo_add_test(exec_parts_test
+  SOURCES localiser_test.cpp walk_policy_test.cpp
+  LIBS namo_exec)
 
 if(NAMO_SIM_HOST)
   # End to end through the host simulator: scenes from data/, the replay
