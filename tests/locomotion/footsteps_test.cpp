@@ -86,5 +86,141 @@ TEST(Footsteps, RefusesBadInput) {
   EXPECT_EQ(planFootsteps(test_paths::forwardPath({0, 0, 0}, 2, 0), s, &plan), Status::kInvalidArgument);
 }
 
+TEST(Footsteps, SingleSupportZmpSitsInwardOfTheStanceSoleCentre) {
+  const auto path = test_paths::forwardPath({1.0, 2.0, 0.5}, 5, 3);
+  for (double inward : {0.0, 0.02}) {
+    FootstepSettings s;
+    s.zmpInward = inward;
+    WalkPlan plan;
+    ASSERT_EQ(planFootsteps(path, s, &plan), Status::kOk);
+    // Phases 1 .. n-2 are the single supports; the stance is the foot that
+    // does not swing then.
+    for (std::size_t i = 1; i + 1 < plan.phases.size(); ++i) {
+      const ZmpPhase& ph = plan.phases[i];
+      FootPhase feet[2];
+      footPhasesAt(plan, 0.5 * (ph.tHoldStart + ph.tHoldEnd), s, feet);
+      ASSERT_NE(feet[0].swinging, feet[1].swinging) << "phase " << i << ": exactly one foot swings";
+      const int stance = feet[0].swinging ? 1 : 0;
+      const Footstep& on = plan.footsteps[feet[stance].on];
+      const geometry::Vec2 local = on.T_world_foot.inverse().apply(ph.zmp_world);
+      EXPECT_NEAR(local.x, 0.0, 1e-12);
+      // Towards the other foot: -y of a left sole, +y of a right one.
+      EXPECT_NEAR(local.y, stance == 0 ? -inward : inward, 1e-12) << "phase " << i;
+      const geometry::Vec2 mid = zmpReferenceAt(plan, 0.5 * (ph.tHoldStart + ph.tHoldEnd));
+      EXPECT_NEAR(mid.x, ph.zmp_world.x, 1e-12);
+      EXPECT_NEAR(mid.y, ph.zmp_world.y, 1e-12);
+    }
+  }
+  FootstepSettings s;
+  WalkPlan plan;
+  s.zmpInward = -0.01;
+  EXPECT_EQ(planFootsteps(path, s, &plan), Status::kInvalidArgument);
+  s.zmpInward = s.footOffset;  // at the torso path: no longer inside the stance side
+  EXPECT_EQ(planFootsteps(path, s, &plan), Status::kInvalidArgument);
+}
+
+TEST(Footsteps, FeetAtMovesEachFootAsFootPhasesAtSays) {
+  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 4, -2);
+  FootstepSettings s;
+  s.zmpInward = 0.02;
+  WalkPlan plan;
+  ASSERT_EQ(planFootsteps(path, s, &plan), Status::kOk);
+  const geometry::Pose2 unset{9.0, 9.0, 0.0};
+  FootState feet[2] = {{unset, 0.5}, {unset, 0.5}};
+  double previousS[2] = {0.0, 0.0};
+  std::size_t previousTo[2] = {0, 0};
+  double maxLift = 0.0;
+  int swings = 0;
+  for (int k = -20; k * 0.005 <= plan.duration + 0.1; ++k) {
+    const double t = k * 0.005;
+    FootPhase ph[2];
+    footPhasesAt(plan, t, s, ph);
+    feetAt(plan, t, s, feet);
+    EXPECT_FALSE(ph[0].swinging && ph[1].swinging) << "t " << t;
+    for (int side = 0; side < 2; ++side) {
+      if (!ph[side].landed) {
+        // Before the walk starts nothing has landed: the feet keep what they had.
+        EXPECT_LT(t, 0.0);
+        EXPECT_EQ(feet[side].T_world_foot.x, unset.x);
+        EXPECT_EQ(feet[side].lift_m, 0.5);
+        continue;
+      }
+      const Footstep& on = plan.footsteps[ph[side].on];
+      EXPECT_EQ(static_cast<int>(on.foot), side);
+      EXPECT_LE(on.tLand, t);
+      if (!ph[side].swinging) {
+        EXPECT_EQ(feet[side].T_world_foot.x, on.T_world_foot.x);
+        EXPECT_EQ(feet[side].T_world_foot.y, on.T_world_foot.y);
+        EXPECT_EQ(feet[side].lift_m, 0.0);
+        continue;
+      }
+      const Footstep& to = plan.footsteps[ph[side].to];
+      EXPECT_EQ(static_cast<int>(to.foot), side);
+      EXPECT_GT(to.tLand, t);
+      EXPECT_GT(t, to.tLand - s.singleSupport) << "swings only in the single support before it lands";
+      const geometry::Pose2 want = geometry::lerp(on.T_world_foot, to.T_world_foot, ph[side].s);
+      EXPECT_NEAR(feet[side].T_world_foot.x, want.x, 1e-15);
+      EXPECT_NEAR(feet[side].T_world_foot.y, want.y, 1e-15);
+      EXPECT_NEAR(feet[side].T_world_foot.yaw, want.yaw, 1e-15);
+      EXPECT_NEAR(feet[side].lift_m, s.swingHeight * std::sin(common::kPi * ph[side].s), 1e-12);
+      EXPECT_NEAR(ph[side].s, (t - (to.tLand - s.singleSupport)) / s.singleSupport, 1e-12);
+      if (ph[side].to != previousTo[side]) {
+        ++swings;
+        previousTo[side] = ph[side].to;
+      } else {
+        EXPECT_GT(ph[side].s, previousS[side]);
+      }
+      previousS[side] = ph[side].s;
+      maxLift = std::fmax(maxLift, feet[side].lift_m);
+    }
+  }
+  EXPECT_EQ(swings, static_cast<int>(plan.footsteps.size()) - 2) << "every footstep after the initial two is swung to";
+  EXPECT_NEAR(maxLift, s.swingHeight, 1e-4);
+  // After the walk: both feet on the last two footsteps.
+  feetAt(plan, plan.duration, s, feet);
+  const std::size_t n = plan.footsteps.size();
+  for (std::size_t k = n - 2; k < n; ++k) {
+    const int side = static_cast<int>(plan.footsteps[k].foot);
+    EXPECT_EQ(feet[side].T_world_foot.x, plan.footsteps[k].T_world_foot.x);
+    EXPECT_EQ(feet[side].T_world_foot.y, plan.footsteps[k].T_world_foot.y);
+  }
+}
+
+TEST(Footsteps, WalkStartsFromTheGivenFeet) {
+  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 3, 0);
+  FootstepSettings s;
+  s.zmpInward = 0.02;
+  const geometry::Pose2 start[2] = {{0.05, 0.12, 0.1}, {-0.03, -0.07, -0.05}};
+  WalkPlan fromFeet;
+  WalkPlan beside;
+  ASSERT_EQ(planFootsteps(path, start, s, &fromFeet), Status::kOk);
+  ASSERT_EQ(planFootsteps(path, s, &beside), Status::kOk);
+  ASSERT_EQ(fromFeet.footsteps.size(), beside.footsteps.size());
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_EQ(fromFeet.footsteps[side].T_world_foot.x, start[side].x);
+    EXPECT_EQ(fromFeet.footsteps[side].T_world_foot.y, start[side].y);
+    EXPECT_EQ(fromFeet.footsteps[side].T_world_foot.yaw, start[side].yaw);
+    EXPECT_EQ(static_cast<int>(fromFeet.footsteps[side].foot), side);
+    EXPECT_EQ(fromFeet.footsteps[side].tLand, 0.0);
+  }
+  // The walk holds the ZMP between the given feet first, then the first
+  // single support stands on the given right foot (the left one leads).
+  EXPECT_NEAR(fromFeet.phases[0].zmp_world.x, 0.01, 1e-15);
+  EXPECT_NEAR(fromFeet.phases[0].zmp_world.y, 0.025, 1e-15);
+  const geometry::Vec2 firstStance = start[1].apply({0.0, 0.02});
+  EXPECT_NEAR(fromFeet.phases[1].zmp_world.x, firstStance.x, 1e-15);
+  EXPECT_NEAR(fromFeet.phases[1].zmp_world.y, firstStance.y, 1e-15);
+  // The footsteps after them are the path's, at the same times.
+  for (std::size_t k = 2; k < beside.footsteps.size(); ++k) {
+    EXPECT_EQ(fromFeet.footsteps[k].T_world_foot.x, beside.footsteps[k].T_world_foot.x);
+    EXPECT_EQ(fromFeet.footsteps[k].T_world_foot.y, beside.footsteps[k].T_world_foot.y);
+    EXPECT_EQ(fromFeet.footsteps[k].tLand, beside.footsteps[k].tLand);
+  }
+  EXPECT_EQ(fromFeet.duration, beside.duration);
+  geometry::Pose2 bad[2] = {start[0], start[1]};
+  bad[1].yaw = NAN;
+  EXPECT_EQ(planFootsteps(path, bad, s, &fromFeet), Status::kInvalidArgument);
+}
+
 }  // namespace
 }  // namespace namo::locomotion
