@@ -54,7 +54,9 @@ const Pose2& Localiser::odometryAt(std::int64_t timeUs) const {
 }
 
 void Localiser::observe(std::int64_t frameUs, const Pose2& T_world_torso) {
-  if (m_history.empty()) return;
+  // A non-finite sighting would poison the target, and through the filter
+  // every later pose.
+  if (m_history.empty() || !finite(T_world_torso)) return;
   const Pose2 measured = T_world_torso.compose(odometryAt(frameUs).inverse());
   approach(measured, m_settings.gain, &m_T_world_odom_target);
 }

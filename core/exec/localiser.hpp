@@ -36,7 +36,8 @@ class Localiser {
   // One control tick with the odometry at timeUs. Non-finite odometry is
   // refused with kInvalidArgument; the last good pose is kept (and recorded).
   [[nodiscard]] common::Status tick(std::int64_t timeUs, const geometry::Pose2& T_odom_torso);
-  // A tracker sighting of the torso at frameUs (ignored before the first tick).
+  // A tracker sighting of the torso at frameUs (ignored before the first
+  // tick, and when not finite).
   void observe(std::int64_t frameUs, const geometry::Pose2& T_world_torso);
 
   [[nodiscard]] const geometry::Pose2& worldFromOdom() const { return m_T_world_odom; }

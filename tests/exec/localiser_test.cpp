@@ -132,6 +132,24 @@ TEST(Localiser, NonFiniteOdometryIsRefusedAndTheLastGoodPoseKept) {
   expectPose(l.torso(), seen, 1e-12);
 }
 
+TEST(Localiser, NonFiniteSightingIsIgnored) {
+  Localiser l;
+  configureImmediate(l);
+  ASSERT_EQ(l.tick(0, Pose2{}), Status::kOk);
+  l.observe(0, {1.0, 2.0, 0.0});
+  ASSERT_EQ(l.tick(kTickUs, Pose2{}), Status::kOk);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  l.observe(kTickUs, {nan, 0.0, 0.0});
+  l.observe(kTickUs, {0.0, std::numeric_limits<double>::infinity(), 0.0});
+  l.observe(kTickUs, {0.0, 0.0, nan});
+  ASSERT_EQ(l.tick(2 * kTickUs, Pose2{}), Status::kOk);
+  // One bad frame must not poison the estimate for good.
+  expectPose(l.worldFromOdom(), {1.0, 2.0, 0.0}, 0.0);
+  l.observe(2 * kTickUs, {3.0, 2.0, 0.0});
+  ASSERT_EQ(l.tick(3 * kTickUs, Pose2{}), Status::kOk);
+  expectPose(l.torso(), {3.0, 2.0, 0.0}, 1e-12);
+}
+
 TEST(Localiser, SmoothingFollowsTheTargetAsAFirstOrderFilter) {
   Localiser l;
   const LocaliserSettings s{1.0, 0.5, 0.005};

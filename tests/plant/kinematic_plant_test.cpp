@@ -329,22 +329,40 @@ void boxAtRightHand(double inside) {
 }
 
 TEST(KinematicPlant, WristForceIsReportedInTheWristFrame) {
-  boxAtRightHand(0.01);  // the hand 1 cm into the outline: 500 N/m x 1 cm
-  configure(g_plant);
+  // The right hand 2 cm outside a box whose rail is 1 cm above it; the
+  // pelvis sinks 1 mm, so the hand presses down on the rail: the rail
+  // pushes up with 500 N/m x 1.1 cm.
+  boxAtRightHand(-0.02);
+  PlantSettings s = quiet();
+  s.railHeight_m = g_plant.hand(Side::kRight).z() + 0.01;
+  configure(g_plant, s);
   ASSERT_EQ(g_plant.write(command(standing())), Status::kOk);
+  const double z0 = g_plant.hand(Side::kRight).z();
+  control::ModelJointVector lower = robot().ready();
+  const Pose2 soles[2] = {kLeft0, kRight0};
+  const double flat[2] = {};
+  ASSERT_EQ(exec::test::setLegs(robot().legs, Pose2{}, soles, flat, lower, exec::test::kPelvisHeight_m - 0.001),
+            Status::kOk);
+  ASSERT_EQ(g_plant.write(command(lower)), Status::kOk);
   const Truth t = truth(g_plant);
+  ASSERT_NEAR(g_plant.hand(Side::kRight).z(), z0 - 0.001, 1e-9);
+  const double push = s.railStiffness_N_m * (s.railHeight_m - g_plant.hand(Side::kRight).z());
   const port::Wrench& w = t.sensors.wrist[common::index(Side::kRight)];
   const Eigen::Vector3d reported(w.force_N[0], w.force_N[1], w.force_N[2]);
   const Eigen::Vector3d world = t.wrist[1].R * reported;
   std::printf("[plant] wrist frame reading (%.3f %.3f %.3f) N = world (%.3f %.3f %.3f) N\n", reported.x(), reported.y(),
               reported.z(), world.x(), world.y(), world.z());
+  EXPECT_NEAR(push, 5.5, 1e-6);
   EXPECT_NEAR(world.x(), 0.0, 1e-9);
   EXPECT_NEAR(world.y(), 0.0, 1e-9);
-  EXPECT_NEAR(world.z(), 5.0, 1e-9);
+  EXPECT_NEAR(world.z(), push, 1e-9);
   EXPECT_GT((reported - world).norm(), 1.0) << "the wrist frame is turned: the reading is not the world's";
   const port::Wrench& l = t.sensors.wrist[common::index(Side::kLeft)];
   EXPECT_EQ(l.force_N[0] * l.force_N[0] + l.force_N[1] * l.force_N[1] + l.force_N[2] * l.force_N[2], 0.0);
   EXPECT_EQ(t.sensors.gripForce_N[1], 0.0) << "an open hand grips nothing";
+  // Resting there (no longer moving down), the wrist is not loaded further.
+  ASSERT_EQ(g_plant.write(command(lower)), Status::kOk);
+  EXPECT_EQ(truth(g_plant).sensors.wrist[1].force_N[2], 0.0);
 }
 
 TEST(KinematicPlant, ClosedHandOnTheRailGripsAndCarriesTheObject) {
