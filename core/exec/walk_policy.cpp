@@ -116,6 +116,10 @@ Status buildNavObstacles(const planner::Scene& scene, const Pose2* motion, std::
 
 Status straightWalk(const Pose2& from, const Vec2& d, common::VectorBase<Pose2>& out) {
   out.clear();
+  if (!(std::isfinite(from.x) && std::isfinite(from.y) && std::isfinite(from.yaw) && std::isfinite(d.x) &&
+        std::isfinite(d.y))) {
+    return Status::kInvalidArgument;
+  }
   const double len = geometry::norm(d);
   double s = 0.0;
   double c = 0.0;

@@ -42,7 +42,8 @@ using WalkPath = common::FixedVector<geometry::Pose2, limits::kMaxNavPathPoses>;
 
 // Straight walking poses from `from` by `displacement` at from.yaw: steps of
 // at most 0.2 m when walking forward (within 8 deg of the heading), 0.1 m
-// otherwise, at least one. kCapacityExceeded when out cannot hold them.
+// otherwise, at least one. kCapacityExceeded when out cannot hold them,
+// kInvalidArgument for non-finite input.
 [[nodiscard]] common::Status straightWalk(const geometry::Pose2& from, const geometry::Vec2& displacement,
                                           common::VectorBase<geometry::Pose2>& out);
 

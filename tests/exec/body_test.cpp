@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/common/dmath.hpp"
 
@@ -249,6 +250,17 @@ TEST(Body, RefusesMissingMemory) {
   configure();
   g_path.clear();
   EXPECT_EQ(g_body.startWalk(g_path, kWorldFromOdom, {}), Status::kInvalidArgument);
+}
+
+TEST(Body, RefusesANonFiniteStart) {
+  configure();
+  g_body.placeFeet(kFeetOdom);
+  straightPath(kWorldFromOdom, 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(g_body.startWalk(g_path, kWorldFromOdom, {nan, 0.0}), Status::kInvalidArgument);
+  EXPECT_EQ(g_body.startWalk(g_path, {0.0, nan, 0.0}, {0.0, 0.0}), Status::kInvalidArgument);
+  BodySample s;
+  EXPECT_FALSE(g_body.tickWalk(false, {}, kWorldFromOdom, &s)) << "no walk was started";
 }
 
 }  // namespace

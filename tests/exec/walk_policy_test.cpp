@@ -184,9 +184,17 @@ TEST(WalkPolicy, StraightWalkRefusesWhatItsOutputCannotHold) {
   EXPECT_EQ(out.size(), 3u);
   EXPECT_EQ(straightWalk(from, {0.5, 0.0}, out), Status::kCapacityExceeded);
   EXPECT_EQ(straightWalk(from, {0.0, 0.25}, out), Status::kCapacityExceeded);
+}
+
+TEST(WalkPolicy, StraightWalkRefusesNonFiniteInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(straightWalk(from, {nan, 0.0}, out), Status::kOk);
-  EXPECT_NE(straightWalk(from, {std::numeric_limits<double>::infinity(), 0.0}, out), Status::kOk);
+  const double inf = std::numeric_limits<double>::infinity();
+  Poses out;
+  EXPECT_EQ(straightWalk({0.0, 0.0, 0.0}, {nan, 0.0}, out), Status::kInvalidArgument);
+  EXPECT_EQ(straightWalk({0.0, 0.0, 0.0}, {0.0, inf}, out), Status::kInvalidArgument);
+  EXPECT_EQ(straightWalk({nan, 0.0, 0.0}, {0.2, 0.0}, out), Status::kInvalidArgument);
+  EXPECT_EQ(straightWalk({0.0, 0.0, inf}, {0.2, 0.0}, out), Status::kInvalidArgument);
+  EXPECT_EQ(out.size(), 0u);
 }
 
 // --- solveWalk ---------------------------------------------------------------
@@ -326,6 +334,25 @@ TEST(WalkPolicy, ExactTargetAppendsTheShuffleOntoTheTarget) {
   ASSERT_EQ(walk(in, s, r), Status::kOk);
   EXPECT_EQ(r.path_world.size(), 6u);
   EXPECT_EQ(r.path_world.size(), g_navResult.path.poses_world.size());
+}
+
+TEST(WalkPolicy, RefusesNonFiniteStartOrTarget) {
+  room(0.0, 0.0, 6.0, 4.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  WalkResult r;
+  for (bool retreat : {false, true}) {
+    WalkInput in = input({nan, 2.0, 0.0}, {4.0, 2.0, 0.0});
+    in.retreatFirst = retreat;
+    EXPECT_EQ(walk(in, settings(), r), Status::kInvalidArgument);
+    in = input({1.0, 2.0, 0.0}, {4.0, nan, 0.0});
+    in.retreatFirst = retreat;
+    EXPECT_EQ(walk(in, settings(), r), Status::kInvalidArgument);
+    in = input({1.0, 2.0, 0.0}, {4.0, 2.0, nan});
+    EXPECT_EQ(walk(in, settings(), r), Status::kInvalidArgument);
+    in = input({1.0, 2.0, 0.0}, {4.0, 2.0, 0.0});
+    in.goalTolerance_m = nan;
+    EXPECT_EQ(walk(in, settings(), r), Status::kInvalidArgument);
+  }
 }
 
 TEST(WalkPolicy, RefusesBadInputAndSettings) {
