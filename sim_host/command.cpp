@@ -40,8 +40,10 @@ std::string number(double v) {
 
 }  // namespace
 
+std::string rangeText(double lo, double hi) { return "[" + number(lo) + ", " + number(hi) + "]"; }
+
 CLI::Validator finiteIn(double lo, double hi) {
-  const std::string range = "[" + number(lo) + ", " + number(hi) + "]";
+  const std::string range = rangeText(lo, hi);
   return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
         char* end = nullptr;

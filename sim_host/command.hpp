@@ -29,6 +29,16 @@ inline constexpr const char* kExitCodeHelp =
     "iteration cap, time limit or capacity ran out; 5 execution failed (sim: collision, replans exhausted, goal "
     "not reached).";
 
+// Ranges of the program's own flags and values, so that every command ends
+// in bounded time and never computes with values the math does not support
+// (`namo limits` prints them with the capacities of core/common/limits.hpp).
+inline constexpr long long kMaxPlanBudget = 100000000;  // plan --budget: about 20 s of search
+inline constexpr long long kDefaultWalkBudget = 20000;  // walk --budget per lattice query ...
+inline constexpr long long kMaxWalkBudget = 1000000;    // ... and its largest value
+inline constexpr long long kMaxIkIterations = 100000;   // ik --max-iterations: about 0.3 s
+inline constexpr double kMaxJointValue = 1.0e4;         // fk and ik values [rad] or [m]
+inline constexpr double kMaxSimTime = 7200.0;           // sim --max-time [s]
+
 void setExitCode(int code);
 [[nodiscard]] int exitCode();
 
@@ -44,6 +54,8 @@ void describeExitCodes(CLI::App* subcommand);
 // [lo, hi] (CLI::Range lets NaN through), with the range in the message.
 [[nodiscard]] CLI::Validator finiteIn(double lo, double hi);
 [[nodiscard]] CLI::Validator integerIn(long long lo, long long hi);
+// "[lo, hi]" as those messages print it.
+[[nodiscard]] std::string rangeText(double lo, double hi);
 
 // True when `output` names the same file as `input` (existing or not:
 // "./s.json" and "s.json" are the same). Writing a result over an input

@@ -17,6 +17,6 @@ build/host/bin/namo plan "$scene" -o "$out/plan.json"
 build/host/bin/namo check "$scene" "$out/plan.json"
 build/host/bin/namo render "$scene" "$out/plan.json" -o "$out/plan.png"
 build/host/bin/namo render "$scene" "$out/plan.json" -o "$out/plan.svg"
-build/host/bin/namo sim "$scene" -o "$out/run" --seed 1
+build/host/bin/namo sim "$scene" -o "$out/run" --seed 1 --force
 build/host/bin/namo replay "$out/run"
 echo "main: plan, check, pictures and the simulated run in $out/"

@@ -6,6 +6,7 @@
 #   4. aarch64 cross build + its unit tests under qemu-aarch64
 #   5. Cortex-M7 firmware image + its run under qemu-system-arm
 #   6. size report of every firmware image
+#   7. every libFuzzer harness for 30 s (clang, ASan + UBSan; fails on a crash)
 # Exits non-zero when any stage fails; the last line counts the stages.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -51,6 +52,7 @@ stage host-asan build_and_test host-asan
 stage aarch64 build_and_test aarch64
 stage cortex-m7 cortex_m7
 stage size-report tools/size_report.sh
+stage fuzz env NAMO_JOBS="$jobs" tools/fuzz/run_fuzzers.sh "${NAMO_FUZZ_SECONDS:-30}"
 
 if [ $failed -gt 0 ]; then echo "failed stages: ${failures[*]}"; fi
 echo "test_all: $passed passed, $failed failed"

@@ -187,7 +187,7 @@ SceneIssue checkObject(const Scene& scene, std::int32_t i, SceneCheckWorkspace& 
   NAMO_SCENE_NUMBER(o.zMin, "objects[].height", lim, i, 0);
   NAMO_SCENE_NUMBER(o.zMax, "objects[].height", lim, i, 1);
   if (o.zMin > o.zMax) return issue(Status::kInvalidArgument, SceneIssueKind::kBadHeight, "objects[].height", i);
-  NAMO_SCENE_NUMBER(o.mass, "objects[].mass", 1.0e6, i, -1);
+  NAMO_SCENE_NUMBER(o.mass, "objects[].mass", settings.maxMass, i, -1);
   if (o.mass < 0.0) {
     return issue(Status::kInvalidArgument, SceneIssueKind::kOutOfRange, "objects[].mass", i, -1, o.mass);
   }

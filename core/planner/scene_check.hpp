@@ -43,6 +43,9 @@ struct SceneCheckSettings {
   // No scene spans more than this [m] from the origin: rejects garbage such
   // as 1e300 that would overflow squared distances.
   double maxCoordinate = 1.0e4;
+  // Heaviest object [kg]: above any furniture, far below where forces lose
+  // precision.
+  double maxMass = 1.0e6;
   // Footprints overlap when their hulls share more than this area [m^2]
   // (the plan checker's rule 4 tolerance: touching is allowed).
   double overlapArea = 1.0e-6;

@@ -37,9 +37,10 @@ using json_util::Failure;
 using json_util::fail;
 using json_util::typeName;
 
-// Scene values beyond this are rejected while parsing (the checker repeats
-// the test for scenes built in code).
-constexpr double kMaxNumber = 1.0e4;
+// Scene values beyond the checker's limits are rejected while parsing (the
+// checker repeats the test for scenes built in code).
+constexpr double kMaxNumber = planner::SceneCheckSettings{}.maxCoordinate;
+constexpr double kMaxMass = planner::SceneCheckSettings{}.maxMass;
 
 double number(const json& v, const std::string& where, double limit = kMaxNumber) {
   if (!v.is_number()) fail(where + ": expected a number, got " + typeName(v));
@@ -132,7 +133,7 @@ void parseObject(const json& o, const std::string& where, SceneObject& out) {
   }
   out.mass = 0.0;
   if (const json* m = optional(o, "mass")) {
-    out.mass = number(*m, where + ".mass", 1.0e6);
+    out.mass = number(*m, where + ".mass", kMaxMass);
     if (out.mass < 0.0) fail(where + ".mass: must not be negative");
   }
 }

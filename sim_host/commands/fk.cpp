@@ -2,7 +2,7 @@
 // of the chain base -> tip read from the URDF at run time (same reader as the
 // chain generator). Prints the tip frame in the base frame: x y z qw qx qy qz
 // ([m], unit quaternion with qw >= 0). Joint values must be finite with
-// |q| <= 10000 (rad or m). Exit 0, or 2 on a bad file, link or value.
+// |q| <= kMaxJointValue (rad or m). Exit 0, or 2 on a bad file, link or value.
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -16,10 +16,6 @@
 namespace namo::sim_host {
 
 namespace {
-
-// Joint values beyond this [rad] or [m] mean nothing for a robot, and far
-// beyond it trigonometry loses every digit (dmath returns NaN past 1e9).
-constexpr double kMaxJointValue = 1.0e4;
 
 struct FkOptions {
   std::string urdf, base, tip;
@@ -45,9 +41,11 @@ void runFk(const FkOptions& opt) {
       const double v = std::strtod(opt.q[i].c_str(), &end);
       if (opt.q[i].empty() || end != opt.q[i].c_str() + opt.q[i].size() || !std::isfinite(v) ||
           std::fabs(v) > kMaxJointValue) {
+        // Beyond this a joint value means nothing for a robot, and far beyond
+        // it trigonometry loses every digit (dmath returns NaN past 1e9 rad).
         fail("fk", kExitBadInput,
              "joint value " + std::to_string(i + 1) + " (" + chain.jointName(i) + "): " +
-                 port::host::inQuotes(opt.q[i]) + " is not a number in [-10000, 10000]");
+                 port::host::inQuotes(opt.q[i]) + " is not a number in " + rangeText(-kMaxJointValue, kMaxJointValue));
         return;
       }
       q(static_cast<Eigen::Index>(i)) = v;
@@ -75,7 +73,7 @@ void registerCommand_fk(CLI::App& app) {
   cmd->add_option("--urdf", opt->urdf, "URDF file")->required();
   cmd->add_option("--base", opt->base, "base link")->required();
   cmd->add_option("--tip", opt->tip, "tip link")->required();
-  cmd->add_option("q", opt->q, "joint values in chain order [rad] or [m], |q| <= 10000");
+  cmd->add_option("q", opt->q, "joint values in chain order [rad] or [m], in " + rangeText(-kMaxJointValue, kMaxJointValue));
   describeExitCodes(cmd);
   cmd->callback([opt] { runFk(*opt); });
 }

@@ -20,12 +20,6 @@ namespace namo::sim_host {
 
 namespace {
 
-// |target| and |seed| values beyond this [m] or [rad] are refused: no
-// robot reaches 10 km, and the solver's squared errors must stay finite.
-constexpr double kMaxValue = 1.0e4;
-// --max-iterations cap: about a second of solving (a few us an iteration).
-constexpr long long kMaxIterations = 100000;
-
 struct IkOptions {
   std::string urdf, base, tip;
   std::vector<double> target, seed;
@@ -34,9 +28,10 @@ struct IkOptions {
 
 bool valuesOk(const std::vector<double>& v, const char* what) {
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!std::isfinite(v[i]) || std::fabs(v[i]) > kMaxValue) {
+    if (!std::isfinite(v[i]) || std::fabs(v[i]) > kMaxJointValue) {
       fail("ik", kExitBadInput,
-           std::string(what) + " value " + std::to_string(i + 1) + " is not a number in [-10000, 10000]");
+           std::string(what) + " value " + std::to_string(i + 1) + " is not a number in " +
+               rangeText(-kMaxJointValue, kMaxJointValue));
       return false;
     }
   }
@@ -102,10 +97,12 @@ void registerCommand_ik(CLI::App& app) {
   cmd->add_option("--urdf", opt->urdf, "URDF file")->required();
   cmd->add_option("--base", opt->base, "base link")->required();
   cmd->add_option("--tip", opt->tip, "tip link")->required();
-  cmd->add_option("target", opt->target, "X Y Z [QW QX QY QZ] in the base frame [m], |value| <= 10000")->required();
+  cmd->add_option("target", opt->target,
+                  "X Y Z [QW QX QY QZ] in the base frame [m], each in " + rangeText(-kMaxJointValue, kMaxJointValue))
+      ->required();
   cmd->add_option("--seed", opt->seed, "initial joint values, chain order")->expected(1, -1);
   cmd->add_option("--max-iterations", opt->maxIterations, "iteration cap over all restarts (then exit 4)")
-      ->check(integerIn(1, kMaxIterations));
+      ->check(integerIn(1, kMaxIkIterations));
   describeExitCodes(cmd);
   cmd->callback([opt] {
     try {

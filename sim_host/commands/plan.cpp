@@ -28,9 +28,6 @@ struct PlanArgs {
   bool quiet = false;
 };
 
-// Largest --budget: about 20 s of planning (5 M expansions a second).
-constexpr long long kMaxBudget = 100000000;
-
 // Smallest preset that holds the scene's grid; only planNamo is timed (the
 // workspace is allocated and zeroed before the clock starts).
 common::Status runPlanner(const planner::Scene& scene, const planner::NamoSettings& settings,
@@ -132,7 +129,7 @@ void registerCommand_plan(CLI::App& app) {
       ->check(finiteIn(0.005, 1.0))
       ->each([args](const std::string&) { args->resolutionGiven = true; });
   cmd->add_option("--budget", args->budget, "work budget in search expansions")
-      ->check(integerIn(1, kMaxBudget));
+      ->check(integerIn(1, kMaxPlanBudget));
   cmd->add_option("--max-depth", args->maxDepth, "most manipulations in a plan")
       ->check(integerIn(0, static_cast<long long>(limits::kMaxPlanDepth)));
   cmd->add_flag("-q,--quiet", args->quiet, "no summary on stderr");

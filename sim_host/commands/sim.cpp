@@ -50,7 +50,7 @@ void registerCommand_sim(CLI::App& app) {
   cmd->add_option("--fault", args->fault, "inject a fault: none, slip, occlude, swap")
       ->check(CLI::IsMember({"none", "slip", "occlude", "swap"}));
   cmd->add_option("--max-time", args->maxTime, "simulated seconds before giving up (exit 4)")
-      ->check(finiteIn(1.0, 7200.0));
+      ->check(finiteIn(1.0, kMaxSimTime));
   describeExitCodes(cmd);
   cmd->callback([args] {
     SimOptions o;

@@ -229,7 +229,7 @@ void registerCommand_walk(CLI::App& app) {
     bool force = false;
     bool quiet = false;
     double navTolerance = 0.05;
-    std::size_t budget = 20000;
+    std::size_t budget = kDefaultWalkBudget;
     double weight = loco::NavSettings{}.heuristicWeight;
   };
   auto args = std::make_shared<Args>();
@@ -242,7 +242,7 @@ void registerCommand_walk(CLI::App& app) {
   cmd->add_option("--nav-tolerance", args->navTolerance, "lattice goal tolerance before a manipulation [m]")
       ->check(finiteIn(0.001, 1.0));
   cmd->add_option("--budget", args->budget, "lattice expansion budget per query")
-      ->check(integerIn(1, static_cast<long long>(limits::kMaxNavNodes) * 16));
+      ->check(integerIn(1, kMaxWalkBudget));
   cmd->add_option("--weight", args->weight, "heuristic weight (1: A*)")->check(finiteIn(1.0, 100.0));
   describeExitCodes(cmd);
   cmd->callback([args] {

@@ -26,7 +26,7 @@ function(namo_cli name)
 endfunction()
 
 # --- every subcommand: the contract is in its --help ----------------------
-foreach(sub check fk gains ik import-namosim plan render replay selftest sim track trc walk)
+foreach(sub check fk gains ik import-namosim limits plan render replay selftest sim track trc walk)
   namo_cli(help.${sub} --stdout "Exit codes: 0 success" 0 -- ${_namo} ${sub} --help)
 endforeach()
 namo_cli(app.unknown_subcommand --stderr "^namo: error: " --no-stdout 2 -- ${_namo} fly)
@@ -151,3 +151,8 @@ add_test(NAME namo_cli.replay_run_dirs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(namo_cli.outputs namo_cli.messages namo_cli.replay_run_dirs PROPERTIES LABELS host)
 set_tests_properties(namo_cli.replay_run_dirs PROPERTIES FIXTURES_REQUIRED namo_cli_figure1)
+
+# The documented limits are the program's (tools/update_limits_doc.sh).
+add_test(NAME namo_cli.limits_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits_doc.sh ${_namo}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(namo_cli.limits_doc PROPERTIES LABELS host)
