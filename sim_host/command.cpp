@@ -53,7 +53,7 @@ CLI::Validator finiteIn(double lo, double hi) {
         }
         return "";
       },
-      "NUMBER in " + range);
+      range);
 }
 
 CLI::Validator integerIn(long long lo, long long hi) {
@@ -68,7 +68,7 @@ CLI::Validator integerIn(long long lo, long long hi) {
         }
         return "";
       },
-      "INT in " + range);
+      range);
 }
 
 bool sameFile(const std::string& output, const std::string& input) {

@@ -27,7 +27,7 @@ inline constexpr const char* kExitCodeHelp =
     "Exit codes: 0 success; 1 the answer is no (check: a rule is broken; replay, selftest: the hash differs; "
     "track: a label is wrong); 2 bad input (a file or flag, named on stderr); 3 no plan exists; 4 a budget, "
     "iteration cap, time limit or capacity ran out; 5 execution failed (sim: collision, replans exhausted, goal "
-    "not reached).";
+    "not reached).\n";
 
 // Ranges of the program's own flags and values, so that every command ends
 // in bounded time and never computes with values the math does not support

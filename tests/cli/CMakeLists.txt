@@ -156,3 +156,6 @@ set_tests_properties(namo_cli.replay_run_dirs PROPERTIES FIXTURES_REQUIRED namo_
 add_test(NAME namo_cli.limits_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits_doc.sh ${_namo}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(namo_cli.limits_doc PROPERTIES LABELS host)
+
+# The run-directory readers on their own (sim_host/sim/run_dir).
+namo_add_test(run_dir_test HOST_ONLY SOURCES run_dir_test.cpp LIBS namo_sim)
