@@ -1,8 +1,12 @@
-# namo_control: whole-body control (kinematics, IK, splines, grasping,
-# fixed-hand walking, compliance). Add sources to this list (one per line).
+# namo_control: whole-body control (kinematics, the robot model, IK, leg IK,
+# whole-body placement, splines, grasping, fixed-hand walking, compliance).
+# Add sources to this list (one per line).
 set(NAMO_CONTROL_SOURCES
   kinematics.cpp
+  robot_model.cpp
   ik.cpp
+  leg_ik.cpp
+  whole_body.cpp
   compliance.cpp
   grasp.cpp
   torso_positioning.cpp

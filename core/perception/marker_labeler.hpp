@@ -117,12 +117,12 @@ class MarkerLabeler {
                                          const LabelSettings& settings);
 
   // Labels one frame (positions in the tracker frame [m]). Every configured
-  // object gets an observation in result->objects, in template order.
+  // object gets an observation in result.objects, in template order.
   // kInvalidArgument: frame count above capacity or a valid marker with a
   // non-finite coordinate; kCapacityExceeded: more than kMaxLabelPairs
   // nearby pairs (a pathologically dense cloud). On failure no object is seen.
-  [[nodiscard]] common::Status label(const MarkerFrame& frame, LabelWorkspace* workspace,
-                                     LabelResult* result) const;
+  [[nodiscard]] common::Status label(const MarkerFrame& frame, LabelWorkspace& workspace,
+                                     LabelResult& result) const;
 
   [[nodiscard]] std::size_t objectCount() const { return m_count; }
   [[nodiscard]] const MarkerTemplate& markerTemplate(std::size_t i) const { return m_templates[i].tmpl; }
@@ -146,13 +146,25 @@ class MarkerLabeler {
     // Distance bins (distanceBin) of the float bands, for the prefilter.
     std::uint8_t binLow[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
     std::uint8_t binHigh[limits::kMaxMarkersPerObject][limits::kMaxMarkersPerObject];
-  };
 
-  [[nodiscard]] common::Status buildNeighbours(const MarkerFrame& frame, LabelWorkspace* ws) const;
+    // The steps of configure, in order, for tmpl: the distance bands
+    // (returns the largest marker distance [m]), byDistance, the bins.
+    double setBands(double tolerance);
+    void sortByDistance();
+    void setBins(float binScale);
+  };
+  // One object's search for distance-consistent assignments (marker_labeler.cpp).
+  struct Search;
+
+  void markSharedTriangles(std::size_t count, double tolerance);
+  [[nodiscard]] common::Status buildNeighbours(const MarkerFrame& frame, LabelWorkspace& ws) const;
   void labelObject(std::size_t object, const MarkerFrame& frame, const LabelWorkspace& ws,
-                   ObjectObservation* out) const;
+                   ObjectObservation& out) const;
+  void chooseAssignment(const Prepared& p, const MarkerFrame& frame, const Search& s, ObjectObservation& out) const;
+  void chooseAmongFits(const Prepared& p, const MarkerFrame& frame, const ObjectObservation* passing,
+                       std::size_t passed, ObjectObservation& out) const;
   void fitAssignment(const Prepared& p, const MarkerFrame& frame, const std::int16_t* assign,
-                     ObjectObservation* out) const;
+                     ObjectObservation& out) const;
 
   Prepared m_templates[limits::kMaxTrackedObjects];
   std::size_t m_count = 0;

@@ -51,7 +51,7 @@ void runFk(const FkOptions& opt) {
       q(static_cast<Eigen::Index>(i)) = v;
     }
     control::Pose3 T;
-    const common::Status st = chain.forward(q, &T);
+    const common::Status st = chain.forward(q, T);
     const Eigen::Vector4d qt = control::quaternionWxyz(T.R);
     if (st != common::Status::kOk || !T.p.allFinite() || !qt.allFinite()) {
       fail("fk", kExitBadInput, std::string("the chain gave no finite pose for these values (") +

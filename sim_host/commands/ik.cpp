@@ -53,7 +53,7 @@ void runIk(const IkOptions& opt) {
   if (opt.target.size() == 7) {
     target.mode = control::IkMode::kPose;
     const Eigen::Vector4d wxyz(opt.target[3], opt.target[4], opt.target[5], opt.target[6]);
-    if (control::rotationFromQuaternion(wxyz, &target.T_base_tip.R) != common::Status::kOk) {
+    if (control::rotationFromQuaternion(wxyz, target.T_base_tip.R) != common::Status::kOk) {
       fail("ik", kExitBadInput, "target quaternion QW QX QY QZ must be non-zero");
       return;
     }
@@ -75,7 +75,7 @@ void runIk(const IkOptions& opt) {
   settings.maxIterations = opt.maxIterations;
   control::IkWorkspace ws;
   control::IkResult r;
-  const common::Status st = control::solveIk(chain, target, seed, settings, &ws, &r);
+  const common::Status st = control::solveIk({chain, target, seed}, settings, ws, r);
   if (st == common::Status::kInvalidArgument) {
     fail("ik", kExitBadInput, "the solver refused the target or seed (invalid_argument)");
     return;
