@@ -70,6 +70,18 @@ double number(const json& v, const std::string& where) {
   return d;
 }
 
+// A statistic held as a 64-bit integer: values beyond what it holds are
+// refused (a cast of 1e300 would be undefined), fractions truncated.
+std::int64_t count(const json& v, const std::string& where) {
+  const double d = number(v, where);
+  if (!(std::fabs(d) < 9.0e18)) {
+    std::ostringstream os;
+    os << where << ": " << d << " is out of range (|value| < 9e18)";
+    fail(os.str());
+  }
+  return static_cast<std::int64_t>(d);
+}
+
 void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& info) {
   if (!j.is_object()) fail("expected a JSON object at the top level, got " + typeName(j));
   auto ver = j.find("namo_plan");
@@ -108,10 +120,10 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
   if (auto s = j.find("stats"); s != j.end()) {
     if (!s->is_object()) fail("stats: expected an object, got " + typeName(*s));
     if (auto t = s->find("plan_time_us"); t != s->end()) {
-      plan.stats.planTimeUs = static_cast<std::int64_t>(number(*t, "stats.plan_time_us"));
+      plan.stats.planTimeUs = count(*t, "stats.plan_time_us");
     }
     if (auto x = s->find("expansions"); x != s->end()) {
-      plan.stats.expansions = static_cast<std::int64_t>(number(*x, "stats.expansions"));
+      plan.stats.expansions = count(*x, "stats.expansions");
     }
   }
 

@@ -117,6 +117,9 @@ TEST_F(PlanIo, BrokenPlansNameTheField) {
        PlanReadError::kFormat, "steps[0].contacts: 3 contacts, at most 2"},
       {R"({"namo_plan": 1, "status": "solved", "steps": [)", PlanReadError::kUnreadable, "malformed JSON"},
       {R"([1, 2])", PlanReadError::kFormat, "expected a JSON object at the top level"},
+      // Found by plan_fuzz: a count beyond 64 bits was cast (undefined).
+      {R"({"namo_plan": 1, "status": "no_plan", "stats": {"expansions": 4.5e45}})", PlanReadError::kFormat,
+       "stats.expansions: 4.5e+45 is out of range"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);
