@@ -63,23 +63,26 @@ common::Status statusFromCode(const std::string& code) {
   return common::Status::kInternal;
 }
 
-double number(const json& v, const std::string& where) {
+// Poses and contacts obey the scene's limit on lengths (|value| <= 1e4 m):
+// beyond it no scene has room, and the checker's sampling would not end.
+constexpr double kMaxCoordinate = planner::SceneCheckSettings{}.maxCoordinate;
+
+double number(const json& v, const std::string& where, double limit = kMaxCoordinate) {
   if (!v.is_number()) fail(where + ": expected a number, got " + typeName(v));
   const double d = v.get<double>();
   if (!std::isfinite(d)) fail(where + ": not a finite number");
+  if (!(std::fabs(d) <= limit)) {
+    std::ostringstream os;
+    os << where << ": " << d << " is out of range (|value| <= " << limit << ")";
+    fail(os.str());
+  }
   return d;
 }
 
 // A statistic held as a 64-bit integer: values beyond what it holds are
 // refused (a cast of 1e300 would be undefined), fractions truncated.
 std::int64_t count(const json& v, const std::string& where) {
-  const double d = number(v, where);
-  if (!(std::fabs(d) < 9.0e18)) {
-    std::ostringstream os;
-    os << where << ": " << d << " is out of range (|value| < 9e18)";
-    fail(os.str());
-  }
-  return static_cast<std::int64_t>(d);
+  return static_cast<std::int64_t>(number(v, where, 9.0e18));
 }
 
 void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& info) {

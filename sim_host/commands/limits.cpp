@@ -51,7 +51,8 @@ std::vector<LimitRow> limitRows() {
       {true, "Objects in a scene (walls included)", n(kMaxObjects), refused},
       {true, "Object id, scene name", n(kMaxIdLength - 1) + " bytes", refused},
       {true, "Footprint points of one object", n(kMaxFootprintVertices), refused},
-      {true, "Any length or coordinate of a scene (bounds, poses, footprints, heights, radius, reach, tolerance)",
+      {true, "Any length or coordinate (scene: bounds, poses, footprints, heights, radius, reach, tolerance; plan: "
+             "poses, contacts)",
        "\\|value\\| <= " + g(sc.maxCoordinate) + " m", refused},
       {true, "Object mass", n(static_cast<std::size_t>(sc.maxMass)) + " kg", refused},
       {true, "Steps of a plan", n(kMaxPlanSteps),

@@ -119,7 +119,9 @@ TEST_F(PlanIo, BrokenPlansNameTheField) {
       {R"([1, 2])", PlanReadError::kFormat, "expected a JSON object at the top level"},
       // Found by plan_fuzz: a count beyond 64 bits was cast (undefined).
       {R"({"namo_plan": 1, "status": "no_plan", "stats": {"expansions": 4.5e45}})", PlanReadError::kFormat,
-       "stats.expansions: 4.5e+45 is out of range"},
+       "stats.expansions: 4.5e+45 is out of range (|value| <= 9e+18)"},
+      {R"({"namo_plan": 1, "status": "solved", "steps": [{"type": "navigate", "path": [[0, 2e4, 0]]}]})",
+       PlanReadError::kFormat, "steps[0].path[0][1]: 20000 is out of range (|value| <= 10000)"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);
