@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // CLI11 echoes the offending value: cut it to a readable length.
     reportError(sub.empty() ? std::string_view("") : std::string_view(sub),
-                namo::port::host::printable(e.what(), 300) + " (namo " + sub + " --help lists the options)");
+                namo::port::host::printable(e.what(), 300) + " (namo " + (sub.empty() ? "" : sub + " ") +
+                    "--help lists the options)");
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
     reportError(sub, "out of memory");
