@@ -23,14 +23,25 @@ namespace {
   throw std::runtime_error(source + ": " + what);
 }
 
+// Lengths, angles, limits, masses and inertias of a robot beyond this are
+// mistakes, and composing them over a chain would overflow to infinity.
+constexpr double kMaxUrdfValue = 1.0e6;
+
 double parseDouble(const std::string& source, const char* text, const std::string& where) {
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
   const char* begin = text;
-  while (*begin == ' ' || *begin == '\t' || *begin == '\n' || *begin == '\r') ++begin;
+  while (space(*begin)) ++begin;
   const char* end = begin;
   while (*end != '\0') ++end;
+  while (end > begin && space(end[-1])) --end;
   double v = 0.0;
   const auto r = std::from_chars(begin, end, v);
-  if (r.ec != std::errc() || !std::isfinite(v)) fail(source, "bad number " + inQuotes(text) + " in " + where);
+  if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v)) {
+    fail(source, "bad number " + inQuotes(text) + " in " + where);
+  }
+  if (std::fabs(v) > kMaxUrdfValue) {
+    fail(source, inQuotes(text) + " in " + where + " is out of range (|value| <= 1e6)");
+  }
   return v;
 }
 
