@@ -23,10 +23,6 @@ namespace {
   throw std::runtime_error(source + ": " + what);
 }
 
-// Lengths, angles, limits, masses and inertias of a robot beyond this are
-// mistakes, and composing them over a chain would overflow to infinity.
-constexpr double kMaxUrdfValue = 1.0e6;
-
 double parseDouble(const std::string& source, const char* text, const std::string& where) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
   const char* begin = text;

@@ -14,6 +14,11 @@
 
 namespace namo::port::host {
 
+// Lengths, angles, limits, masses and inertias of a robot beyond this are
+// mistakes, and composing them over a chain would overflow to infinity: the
+// reader refuses them, naming the element.
+inline constexpr double kMaxUrdfValue = 1.0e6;
+
 // One URDF <joint>, numbers exactly as written (parsed with from_chars).
 struct UrdfJoint {
   std::string name;
