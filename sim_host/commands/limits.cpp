@@ -87,7 +87,7 @@ std::vector<LimitRow> limitRows() {
       {false, "Hand trajectory knots of one carry (one per 0.1 s)", n(kMaxHandKnots), "`walk`: exit 4"},
       {false, "Preview-control samples (horizon / dt)", n(kMaxPreviewSamples), "`gains`: exit 4"},
       {false, "Numbers in a URDF (origins, axes, limits, masses, inertias)",
-       "\\|value\\| <= " + g(port::host::kMaxUrdfValue), "`fk`, `ik`: exit 2, naming the element"},
+       "\\|value\\| <= " + n(static_cast<std::size_t>(port::host::kMaxUrdfValue)), "`fk`, `ik`: exit 2, naming the element"},
       {false, "Segments of a kinematic chain (fixed joints included)", n(kMaxChainSegments), "`fk`, `ik`: exit 2"},
       {false, "Moving joints of a kinematic chain", n(kMaxChainDof), "`fk`, `ik`: exit 2"},
       {false, "`fk`, `ik` joint values and targets", "\\|value\\| <= " + g(kMaxJointValue) + " rad or m",
