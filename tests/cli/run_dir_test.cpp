@@ -46,16 +46,17 @@ TEST(RunDir, SensorLinesRoundTripExactly) {
   port::RobotSensors s;
   s.timeUs = 123456;
   s.jointCount = 3;
-  s.jointAngle[0] = 0.1;
-  s.jointAngle[1] = -1.0 / 3.0;
-  s.jointAngle[2] = 1e-300;
-  s.footForce[1][2] = 412.25;
-  s.torsoPose[2] = 3.141592653589793;
+  s.jointAngle_rad[0] = 0.1;
+  s.jointAngle_rad[1] = -1.0 / 3.0;
+  s.jointVelocity_rad_s[2] = 1e-300;
+  s.foot[1].force_N[2] = 412.25;
+  s.imu.gyro_rad_s[2] = 3.141592653589793;
+  s.gripForce_N[0] = -0.0;
   port::RobotSensors t;
   const std::string line = formatSensorLine(s);
   ASSERT_EQ(parseSensorLine(line, &t), common::Status::kOk) << line;
   EXPECT_EQ(formatSensorLine(t), line);
-  EXPECT_EQ(t.jointAngle[1], s.jointAngle[1]);
+  EXPECT_EQ(t.jointAngle_rad[1], s.jointAngle_rad[1]);
   EXPECT_EQ(parseSensorLine("12 x y z", &t), common::Status::kParseError);
   EXPECT_EQ(parseSensorLine(line.substr(0, line.rfind(' ')), &t), common::Status::kParseError);  // a value short
   EXPECT_EQ(parseSensorLine(line.substr(0, line.size() - 1) + " 0x1p+0", &t), common::Status::kParseError);
