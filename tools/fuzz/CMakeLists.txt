@@ -17,8 +17,10 @@
 # corpus in tests/fuzz_corpus/<name>/. List only the sources and libraries
 # the target needs, so a fuzz build compiles little of the tree.
 
-if(NOT DEFINED NAMO_TARGET)
-  # Standalone: this folder is the top-level project.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR AND NOT NAMO_FUZZ_STANDALONE)
+  # Standalone: this folder is the top-level project (tested by directory,
+  # not by NAMO_TARGET, which the tree below leaves in the cache: testing it
+  # made every re-configure skip project() and fail to generate).
   cmake_minimum_required(VERSION 3.25)
   project(namo_fuzz LANGUAGES C CXX)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
