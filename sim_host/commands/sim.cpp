@@ -53,7 +53,7 @@ void registerCommand_sim(CLI::App& app) {
                   "object pushed 20 cm at 10 s)")
       ->check(CLI::IsMember({"none", "slip", "occlude", "swap", "heavy", "grip-slip", "bump"}));
   cmd->add_option("--max-time", args->maxTime, "simulated seconds before giving up (exit 4)")
-      ->check(finiteIn(1.0, 7200.0));
+      ->check(finiteIn(1.0, kMaxSimTime));
   describeExitCodes(cmd);
   cmd->callback([args] {
     SimOptions o;
