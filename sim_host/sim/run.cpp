@@ -171,6 +171,16 @@ bool readFile(const std::string& path, std::string* out) {
   return true;
 }
 
+PlantFault plantFault(SimFault f) {
+  switch (f) {
+    case SimFault::kSlip: return PlantFault::kSlip;
+    case SimFault::kHeavy: return PlantFault::kHeavy;
+    case SimFault::kGripSlip: return PlantFault::kGripSlip;
+    case SimFault::kBump: return PlantFault::kBump;
+    default: return PlantFault::kNone;
+  }
+}
+
 // One tick's row: the command, the sensors and, live, the plant's truth.
 TrajRow rowOf(const exec::ExecCommand& c, const port::RobotSensors& sensors, const SimPlant* plant) {
   TrajRow r;
@@ -241,7 +251,7 @@ bool configurePlant(const SimOptions& o, Machine* m, std::string* error) {
     PlantSettings ps;
     ps.seed = o.seed;
     ps.noise = o.noise;
-    ps.fault = o.fault == SimFault::kSlip ? PlantFault::kSlip : PlantFault::kNone;
+    ps.fault = plantFault(o.fault);
     m->plant = &m->kinematic;
     if (m->kinematic.configure(m->scene, m->executive.model(), m->executive.initialJoints(), ps) == Status::kOk) {
       return true;
@@ -254,6 +264,10 @@ bool configurePlant(const SimOptions& o, Machine* m, std::string* error) {
   ps.seed = o.seed;
   ps.noise = o.noise;
   ps.slipFault = o.fault == SimFault::kSlip;
+  if (plantFault(o.fault) != PlantFault::kNone && o.fault != SimFault::kSlip) {
+    *error = std::string("--fault ") + toString(o.fault) + ": the mujoco plant models only the slip fault of the plant's";
+    return false;
+  }
   ps.scene.robotDir = o.mjcfDir.empty() ? std::string(NAMO_SOURCE_DIR) + "/data/robots/jvrc1_mj" : o.mjcfDir;
   m->plant = &m->physics;
   return m->physics.configure(m->scene, m->executive.model(), m->executive.initialJoints(), ps, error);
@@ -483,7 +497,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   s.hash = hash;
   s.posture = posture;
   if (o.fault != SimFault::kNone) {
-    const std::int64_t faultUs = o.fault == SimFault::kSlip ? m->plant->faultUs() : m->tracker.faultUs();
+    const std::int64_t faultUs = plantFault(o.fault) != PlantFault::kNone ? m->plant->faultUs() : m->tracker.faultUs();
     char buf[96];
     std::snprintf(buf, sizeof buf, " fault %s at %.2f s", toString(o.fault),
                   faultUs < 0 ? -1.0 : 1e-6 * static_cast<double>(faultUs));
@@ -615,13 +629,6 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
   return h == live ? kExitOk : kExitDiffers;
 }
 
-SimFault parseFaultName(const std::string& s) {
-  if (s == "slip") return SimFault::kSlip;
-  if (s == "occlude") return SimFault::kOcclude;
-  if (s == "swap") return SimFault::kSwap;
-  return SimFault::kNone;
-}
-
 const char* toString(PlantKind plant) { return plant == PlantKind::kMujoco ? "mujoco" : "kinematic"; }
 
 const char* toString(SimFault fault) {
@@ -630,8 +637,19 @@ const char* toString(SimFault fault) {
     case SimFault::kSlip: return "slip";
     case SimFault::kOcclude: return "occlude";
     case SimFault::kSwap: return "swap";
+    case SimFault::kHeavy: return "heavy";
+    case SimFault::kGripSlip: return "grip-slip";
+    case SimFault::kBump: return "bump";
   }
   return "?";
+}
+
+SimFault parseFaultName(const std::string& s) {
+  for (SimFault f : {SimFault::kSlip, SimFault::kOcclude, SimFault::kSwap, SimFault::kHeavy, SimFault::kGripSlip,
+                     SimFault::kBump}) {
+    if (s == toString(f)) return f;
+  }
+  return SimFault::kNone;
 }
 
 }  // namespace namo::sim_host

@@ -16,9 +16,12 @@
 
 namespace namo::sim_host {
 
-// Faults a run can inject: the plant's (slip: the held object slips) or the
-// tracker's (occlude: an object unseen for 2 s; swap: two bodies trade a marker).
-enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap = 3 };
+// Faults a run can inject: the plant's (slip: the held object slips 10 cm;
+// heavy: objects 50 % heavier than the scene says; grip-slip: the grip
+// gives way during the first carry; bump: an object pushed 20 cm at 10 s)
+// or the tracker's (occlude: an object unseen for 2 s; swap: two bodies
+// trade a marker).
+enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap = 3, kHeavy = 4, kGripSlip = 5, kBump = 6 };
 [[nodiscard]] const char* toString(SimFault fault);
 
 // The world the firmware drives: MuJoCo's physics, or the kinematic plant
@@ -65,7 +68,7 @@ struct SimSummary {
   double simTimeS = 0.0;       // simulated time of the run loop
 };
 
-// "slip", "occlude", "swap"; anything else is kNone.
+// "slip", "occlude", "swap", "heavy", "grip-slip", "bump"; anything else is kNone.
 SimFault parseFaultName(const std::string& name);
 
 
