@@ -114,6 +114,10 @@ bool MujocoPlant::mapJoints(std::string* error) {
     }
     joint.kp = gain->kp;
     joint.kd = gain->kd;
+    // The servo's -kd qd as joint damping, which MuJoCo's Euler integrator
+    // takes implicitly: stable for any kd at 1 ms (as motor torque it diverges
+    // once kd dt / inertia nears 2, as 4x the published knee kd did).
+    m_m->dof_damping[joint.dof] += joint.kd;
   }
   m_target.assign(model.dof(), 0.0);
   m_prevTarget.assign(model.dof(), 0.0);
@@ -224,7 +228,7 @@ void MujocoPlant::servo(double alpha) {
     if (j.actuator < 0) continue;
     const double qRef = m_prevTarget[i] + alpha * (m_target[i] - m_prevTarget[i]);
     const double vRef = (m_target[i] - m_prevTarget[i]) / dt;
-    m_d->ctrl[j.actuator] = j.kp * (qRef - m_d->qpos[j.qpos]) + j.kd * (vRef - m_d->qvel[j.dof]);
+    m_d->ctrl[j.actuator] = j.kp * (qRef - m_d->qpos[j.qpos]) + j.kd * vRef;  // - kd qd: the joint damping
   }
 }
 

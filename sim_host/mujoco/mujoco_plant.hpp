@@ -5,7 +5,8 @@
 // joint at every physics step (the model's 1 ms), as the position-controlled
 // robot's servo amplifiers do: tau = kp (q_ref - q) + kd (qd_ref - qd). The
 // port's 200 Hz targets are interpolated linearly over the control period
-// (q_ref), their difference is the velocity reference (qd_ref). The gains
+// (q_ref), their difference is the velocity reference (qd_ref). The -kd qd
+// part is MuJoCo joint damping (integrated implicitly), the rest motor torque. The gains
 // are the published ones for JVRC-1 (PdGains). Model joints map to MJCF
 // joints by name. The fingers other than the thumbs follow the thumbs
 // through the MJCF's mimic equalities.
