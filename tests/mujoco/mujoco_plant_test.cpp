@@ -1,0 +1,127 @@
+// The MuJoCo plant on its own (sim_host/mujoco/mujoco_plant.hpp), driven
+// by JVRC-1 postures made by leg IK, without the executive: it stands in a
+// held posture, its foot sensors carry the robot's weight with their centre
+// of pressure between the soles, a posture it cannot hold ends in a fall
+// that names its time and cause, and a missing MJCF folder is refused.
+#include "sim_host/mujoco/mujoco_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/control/jvrc1_robot.hpp"
+#include "tests/exec/leg_poses.hpp"
+
+namespace namo::sim_host::mujoco {
+namespace {
+
+using common::Status;
+using geometry::Pose2;
+
+const control::test::Jvrc1Robot& robot() {
+  static const control::test::Jvrc1Robot r;
+  return r;
+}
+
+// Static: scenes are large (kMaxObjects footprints).
+planner::Scene g_scene;
+
+void emptyScene() {
+  g_scene = planner::Scene{};
+  g_scene.bounds = {{-2.0, -2.0}, {4.0, 2.0}};
+  g_scene.robot.start = {0.0, 0.0, 0.0};
+  g_scene.robot.radius = 0.3;
+  g_scene.goal = {3.0, 0.0};
+}
+
+// Standing: the pelvis 0.72 m up over the sole midpoint, soles 0.18 m apart.
+control::ModelJointVector standing() {
+  control::ModelJointVector q = robot().ready();
+  const Pose2 soles[2] = {{0.0, 0.09, 0.0}, {0.0, -0.09, 0.0}};
+  const double lift[2] = {0.0, 0.0};
+  EXPECT_EQ(exec::test::setLegs(robot().legs, Pose2{}, soles, lift, q), Status::kOk);
+  return q;
+}
+
+port::RobotCommand command(const control::ModelJointVector& q) {
+  port::RobotCommand c;
+  c.jointCount = robot().model.dof();
+  for (std::size_t i = 0; i < c.jointCount; ++i) c.jointTarget_rad[i] = q(static_cast<int>(i));
+  return c;
+}
+
+MujocoPlantSettings quiet() {
+  MujocoPlantSettings s;
+  s.noise = false;
+  s.scene.robotDir = "data/robots/jvrc1_mj";  // tests run in the source tree
+  return s;
+}
+
+void configure(MujocoPlant& plant, const control::ModelJointVector& q) {
+  ASSERT_TRUE(robot().ok);
+  std::string error;
+  ASSERT_TRUE(plant.configure(g_scene, robot().model, q, quiet(), &error)) << error;
+}
+
+TEST(MujocoPlant, StandsInAHeldPostureWithItsWeightOnTheFootSensors) {
+  emptyScene();
+  MujocoPlant plant;
+  const control::ModelJointVector q = standing();
+  configure(plant, q);
+  const double z0 = plant.pelvisHeight();
+  const Eigen::Vector3d com0 = plant.trueCom();
+  const double weight_N = plant.model()->body_subtreemass[mj_name2id(plant.model(), mjOBJ_BODY, "PELVIS_S")] * 9.81;
+  port::RobotSensors s;
+  for (int tick = 0; tick < 400; ++tick) {  // 2 s
+    ASSERT_EQ(plant.write(command(q)), Status::kOk);
+  }
+  ASSERT_EQ(plant.read(&s), Status::kOk);
+  EXPECT_FALSE(plant.fall().fell) << plant.fall().what;
+  EXPECT_NEAR(plant.pelvisHeight(), z0, 0.01);
+  EXPECT_LT(plant.pelvisTilt(), 0.03);
+  // At rest the soles carry the robot (the wrists carry nothing).
+  EXPECT_NEAR(s.foot[0].force_N[2] + s.foot[1].force_N[2], weight_N, 0.02 * weight_N);
+  EXPECT_GT(s.foot[0].force_N[2], 0.3 * weight_N);
+  EXPECT_GT(s.foot[1].force_N[2], 0.3 * weight_N);
+  for (int h = 0; h < 2; ++h) {
+    EXPECT_LT(std::fabs(s.wrist[h].force_N[2]), 2.0);
+    EXPECT_EQ(s.gripForce_N[h], 0.0);
+  }
+  // The joints read back what was held (the servo's sag under load aside).
+  for (std::size_t i = 0; i < s.jointCount; ++i) {
+    EXPECT_NEAR(s.jointAngle_rad[i], q(static_cast<int>(i)), 0.03) << robot().model.jointName(i);
+  }
+  // The robot stays where it stood.
+  EXPECT_LT((plant.trueCom() - com0).head<2>().norm(), 0.01);
+}
+
+TEST(MujocoPlant, AFallEndsWithItsTimeAndWhatTouched) {
+  emptyScene();
+  MujocoPlant plant;
+  const control::ModelJointVector q = standing();
+  configure(plant, q);
+  // The knees fold: nothing holds the body up.
+  control::ModelJointVector limp = q;
+  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+    limp(static_cast<int>(robot().legs.modelJoint(side, 3))) = 2.5;  // the knees folded
+  }
+  for (int tick = 0; tick < 600 && !plant.fall().fell; ++tick) ASSERT_EQ(plant.write(command(limp)), Status::kOk);
+  ASSERT_TRUE(plant.fall().fell);
+  EXPECT_GT(plant.fall().timeUs, 0);
+  EXPECT_NE(std::string(plant.fall().what), "");
+}
+
+TEST(MujocoPlant, AFolderWithoutTheMjcfIsRefusedByName) {
+  emptyScene();
+  MujocoPlant plant;
+  MujocoPlantSettings s = quiet();
+  s.scene.robotDir = "data/robots/no_such_robot";
+  std::string error;
+  EXPECT_FALSE(plant.configure(g_scene, robot().model, standing(), s, &error));
+  EXPECT_NE(error.find("data/robots/no_such_robot"), std::string::npos) << error;
+  port::RobotSensors sensors;
+  EXPECT_EQ(plant.read(&sensors), Status::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace namo::sim_host::mujoco
