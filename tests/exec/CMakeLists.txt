@@ -32,6 +32,21 @@ if(NAMO_SIM_HOST)
   set_tests_properties(namo_cli_replay PROPERTIES FIXTURES_REQUIRED namo_cli_figure1 LABELS ${NAMO_TARGET})
 endif()
 
+if(NAMO_HAVE_MUJOCO AND TARGET namo)
+  # A physics run replays bit for bit without physics: the firmware replays
+  # the recorded sensors and tracker frames. The run's outcome is not the
+  # point here (it may fall, or stop at --max-time 20 s, exit 4 or 5); bad
+  # input or no plan (2, 3) fails the set-up.
+  set(_mj_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1_mujoco)
+  add_test(NAME namo_cli_sim_mujoco
+    COMMAND bash -c "\"$1\" sim data/scenes/figure1_chair.scene.json --plant mujoco -o \"$2\" --force --seed 11 --quiet --no-pictures --max-time 20; rc=$?; [ $rc -ne 2 ] && [ $rc -ne 3 ]"
+            _ $<TARGET_FILE:namo> ${_mj_dir}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME namo_cli_replay_mujoco COMMAND namo replay ${_mj_dir} --quiet)
+  set_tests_properties(namo_cli_sim_mujoco PROPERTIES FIXTURES_SETUP namo_cli_figure1_mujoco LABELS host)
+  set_tests_properties(namo_cli_replay_mujoco PROPERTIES FIXTURES_REQUIRED namo_cli_figure1_mujoco LABELS host)
+endif()
+
 if(NAMO_TARGET STREQUAL "host")
   # The committed firmware tables must equal what the generator writes now.
   add_test(NAME firmware_tables_current
