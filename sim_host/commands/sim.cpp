@@ -48,7 +48,7 @@ void registerCommand_sim(CLI::App& app) {
   cmd->add_flag("--force", args->force, "replace an existing run directory");
   cmd->add_option("--seed", args->seed, "seed of drift, noise and marker templates");
   cmd->add_flag("--no-noise", args->noNoise, "perfect odometry and tracker");
-  cmd->add_flag("--no-pictures", args->noPictures, "skip scene.png and plots.png");
+  cmd->add_flag("--no-pictures", args->noPictures, "skip scene.png, plots.png (and filmstrip.png of --plant mujoco)");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line (it is shown only when stderr is a terminal)");
   cmd->add_option("--fault", args->fault,
                   "inject a fault: slip (the held object slips 10 cm), occlude (an object unseen 2 s), swap (two "

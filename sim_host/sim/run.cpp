@@ -546,7 +546,8 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   }
   std::printf("wrote %s{plan.json,run.trc,events.log,events.csv,walks.csv,sensors.log,trajectory.csv,joints.csv,truth.csv,"
               "%shash.txt,result.txt}\n",
-              runDirShown.c_str(), wrotePictures ? "scene.png,plots.png," : "");
+              runDirShown.c_str(),
+              !wrotePictures ? "" : (o.plant == PlantKind::kMujoco ? "scene.png,plots.png,filmstrip.png," : "scene.png,plots.png,"));
   std::printf("%s\n%s\n%s\n", resultLine.c_str(), describe(posture).c_str(), speed);
   return simExitCode(s, r, loopStatus, recorder.events);
 }
