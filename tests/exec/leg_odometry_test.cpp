@@ -26,13 +26,11 @@ const control::test::Jvrc1Robot& robot() {
   return r;
 }
 
-// FK of the posture that puts the pelvis and the soles where asked.
-control::LinkPoses posesFor(const Pose2& pelvis, const Pose2 (&soles)[2], const double (&lift)[2]) {
+// The posture (joint angles) that puts the pelvis and the soles where asked.
+control::ModelJointVector posesFor(const Pose2& pelvis, const Pose2 (&soles)[2], const double (&lift)[2]) {
   control::ModelJointVector q = robot().ready();
   EXPECT_EQ(test::setLegs(robot().legs, pelvis, soles, lift, q), Status::kOk);
-  control::LinkPoses poses;
-  EXPECT_EQ(robot().model.forwardKinematics(q, poses), Status::kOk);
-  return poses;
+  return q;
 }
 
 void expectPose(const Pose2& got, const Pose2& want, double tol) {
@@ -50,7 +48,7 @@ TEST(LegOdometry, ResetPutsThePelvisAtTheStartWithTheLowerSoleOnTheFloor) {
   const Pose2 pelvis{1.0, 2.0, 0.4};
   const Pose2 soles[2] = {pelvis.compose({0.0, 0.09, 0.0}), pelvis.compose({0.05, -0.09, 0.0})};
   const double lift[2] = {0.0, 0.02};  // the right foot 2 cm up
-  odo.reset(pelvis, posesFor(pelvis, soles, lift));
+  ASSERT_EQ(odo.reset(pelvis, posesFor(pelvis, soles, lift)), Status::kOk);
   EXPECT_EQ(odo.stance(), Side::kLeft);
   expectPose(odo.pelvisPlanar(), pelvis, 1e-12);
   EXPECT_NEAR(odo.pelvis().p.z(), test::kPelvisHeight_m, 1e-9);
@@ -59,7 +57,7 @@ TEST(LegOdometry, ResetPutsThePelvisAtTheStartWithTheLowerSoleOnTheFloor) {
   expectPose(planarPose(odo.sole(Side::kRight)), soles[1], 1e-9);
   // The other way round: the right one is lower.
   const double liftLeft[2] = {0.02, 0.0};
-  odo.reset(pelvis, posesFor(pelvis, soles, liftLeft));
+  ASSERT_EQ(odo.reset(pelvis, posesFor(pelvis, soles, liftLeft)), Status::kOk);
   EXPECT_EQ(odo.stance(), Side::kRight);
   EXPECT_NEAR(odo.sole(Side::kRight).p.z(), 0.0, 1e-12);
 }
@@ -75,7 +73,7 @@ struct Walker {
   double worst = 0.0;  // [m] or [rad], odometry pelvis against the world's
 
   void tick(const double (&lift)[2], const double (&load)[2]) {
-    odo.update(posesFor(pelvis, soles, lift), load);
+    ASSERT_EQ(odo.update(posesFor(pelvis, soles, lift), load), Status::kOk);
     const Pose2 got = odo.pelvisPlanar();
     worst = std::fmax(worst, std::fmax(geometry::norm(got.position() - pelvis.position()),
                                        std::fabs(common::wrapAngle(got.yaw - pelvis.yaw))));
@@ -115,7 +113,7 @@ TEST(LegOdometry, WalkingInPlaceKeepsThePelvisPose) {
   w.soles[0] = w.pelvis.compose({0.0, 0.09, 0.0});
   w.soles[1] = w.pelvis.compose({0.0, -0.09, 0.0});
   const double flat[2] = {};
-  w.odo.reset(w.pelvis, posesFor(w.pelvis, w.soles, flat));
+  ASSERT_EQ(w.odo.reset(w.pelvis, posesFor(w.pelvis, w.soles, flat)), Status::kOk);
   const Pose2 start = w.pelvis;
   for (int i = 0; i < 3; ++i) {
     w.step(Side::kRight, start, w.soles[1]);
@@ -132,7 +130,7 @@ TEST(LegOdometry, WalkingForwardFollowsTheFeetAndPlantsEachWhereFkPutsIt) {
   w.soles[0] = w.pelvis.compose({0.0, 0.09, 0.0});
   w.soles[1] = w.pelvis.compose({0.0, -0.09, 0.0});
   const double flat[2] = {};
-  w.odo.reset(w.pelvis, posesFor(w.pelvis, w.soles, flat));
+  ASSERT_EQ(w.odo.reset(w.pelvis, posesFor(w.pelvis, w.soles, flat)), Status::kOk);
   // Steps of 0.2 m turning 0.05 rad: right, left, right, closing left.
   Pose2 torso = w.pelvis;
   Side swing = Side::kRight;
@@ -157,16 +155,16 @@ TEST(LegOdometry, StancePassesOnlyWithEnoughOfEnoughLoad) {
   const Pose2 pelvis{};
   const Pose2 soles[2] = {{0.0, 0.09, 0.0}, {0.0, -0.09, 0.0}};
   const double flat[2] = {};
-  const control::LinkPoses poses = posesFor(pelvis, soles, flat);
-  odo.reset(pelvis, poses);
+  const control::ModelJointVector poses = posesFor(pelvis, soles, flat);
+  ASSERT_EQ(odo.reset(pelvis, poses), Status::kOk);
   ASSERT_EQ(odo.stance(), Side::kLeft);  // equal heights: the left
-  odo.update(poses, {250.0, 350.0});     // 58 %: not enough
+  ASSERT_EQ(odo.update(poses, {250.0, 350.0}), Status::kOk);     // 58 %: not enough
   EXPECT_EQ(odo.stance(), Side::kLeft);
-  odo.update(poses, {10.0, 30.0});       // 75 % of 40 N: not standing
+  ASSERT_EQ(odo.update(poses, {10.0, 30.0}), Status::kOk);       // 75 % of 40 N: not standing
   EXPECT_EQ(odo.stance(), Side::kLeft);
-  odo.update(poses, {230.0, 370.0});     // 62 %
+  ASSERT_EQ(odo.update(poses, {230.0, 370.0}), Status::kOk);     // 62 %
   EXPECT_EQ(odo.stance(), Side::kRight);
-  odo.update(poses, {250.0, 350.0});
+  ASSERT_EQ(odo.update(poses, {250.0, 350.0}), Status::kOk);
   EXPECT_EQ(odo.stance(), Side::kRight);
   expectPose(odo.pelvisPlanar(), pelvis, 1e-9);
 }
@@ -193,7 +191,7 @@ Wrench ankleWrench(const control::Pose3& T_odom_ankle, const Eigen::Vector3d& co
 }
 
 struct Stand {
-  control::LinkPoses poses;
+  control::ModelJointVector poses;
   control::Pose3 T_odom_pelvis;
   control::Pose3 T_odom_sole[2];
   control::Pose3 T_odom_ankle[2];
@@ -208,8 +206,12 @@ Stand stand(const Pose2& pelvis) {
   s.T_odom_pelvis = flatPose(pelvis, test::kPelvisHeight_m);
   for (Side side : {Side::kLeft, Side::kRight}) {
     const std::size_t i = common::index(side);
-    s.T_odom_sole[i] = s.T_odom_pelvis * robot().model.T_root_sole(s.poses, side);
-    s.T_odom_ankle[i] = s.T_odom_pelvis * s.poses.T_root_link[robot().model.sole(side).ankleLink];
+    control::Pose3 T_root_sole;
+    control::Pose3 T_root_ankle;
+    EXPECT_EQ(robot().model.solePose(s.poses, side, T_root_sole), Status::kOk);
+    EXPECT_EQ(robot().model.linkPose(s.poses, robot().model.sole(side).ankleLink, T_root_ankle), Status::kOk);
+    s.T_odom_sole[i] = s.T_odom_pelvis * T_root_sole;
+    s.T_odom_ankle[i] = s.T_odom_pelvis * T_root_ankle;
   }
   return s;
 }
@@ -223,13 +225,13 @@ TEST(MeasuredZmp, IsTheForceWeightedCentreOfPressureOfTheFeet) {
   const Eigen::Vector3d fR(-2.0, 4.0, 200.0);
   const Wrench w[2] = {ankleWrench(s.T_odom_ankle[0], copL, fL), ankleWrench(s.T_odom_ankle[1], copR, fR)};
   Vec2 zmp{-9.0, -9.0};
-  ASSERT_TRUE(measuredZmp(robot().model, s.poses, s.T_odom_pelvis, w, 50.0, &zmp));
+  ASSERT_TRUE(measuredZmp(robot().model, s.T_odom_sole, w, 50.0, &zmp));
   const Eigen::Vector3d want = (copL * 300.0 + copR * 200.0) / 500.0;
   EXPECT_NEAR(zmp.x, want.x(), 1e-12);
   EXPECT_NEAR(zmp.y, want.y(), 1e-12);
   // One foot alone: its own centre of pressure.
   const Wrench leftOnly[2] = {w[0], Wrench{}};
-  ASSERT_TRUE(measuredZmp(robot().model, s.poses, s.T_odom_pelvis, leftOnly, 50.0, &zmp));
+  ASSERT_TRUE(measuredZmp(robot().model, s.T_odom_sole, leftOnly, 50.0, &zmp));
   EXPECT_NEAR(zmp.x, copL.x(), 1e-12);
   EXPECT_NEAR(zmp.y, copL.y(), 1e-12);
 }
@@ -241,13 +243,13 @@ TEST(MeasuredZmp, IgnoresAFootPullingUpAndRefusesTooLittleLoad) {
   Wrench w[2] = {ankleWrench(s.T_odom_ankle[0], s.T_odom_sole[0].p, {0.0, 0.0, -8.0}),
                  ankleWrench(s.T_odom_ankle[1], copR, {0.0, 0.0, 600.0})};
   Vec2 zmp;
-  ASSERT_TRUE(measuredZmp(robot().model, s.poses, s.T_odom_pelvis, w, 50.0, &zmp));
+  ASSERT_TRUE(measuredZmp(robot().model, s.T_odom_sole, w, 50.0, &zmp));
   EXPECT_NEAR(zmp.x, copR.x(), 1e-12);
   EXPECT_NEAR(zmp.y, copR.y(), 1e-12);
   // 40 N in all: not standing; the ZMP is left as it was.
   w[1] = ankleWrench(s.T_odom_ankle[1], copR, {0.0, 0.0, 40.0});
   zmp = {7.0, 8.0};
-  EXPECT_FALSE(measuredZmp(robot().model, s.poses, s.T_odom_pelvis, w, 50.0, &zmp));
+  EXPECT_FALSE(measuredZmp(robot().model, s.T_odom_sole, w, 50.0, &zmp));
   EXPECT_EQ(zmp.x, 7.0);
   EXPECT_EQ(zmp.y, 8.0);
 }

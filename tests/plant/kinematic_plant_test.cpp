@@ -250,7 +250,7 @@ Vec2 wrenchZmp(KinematicPlant& plant, double* totalFz, double fz[2]) {
   fz[1] = w[1].force_N.z();
   *totalFz = fz[0] + fz[1];
   Vec2 zmp{-99.0, -99.0};
-  EXPECT_TRUE(exec::measuredZmp(robot().model, t.poses, plant.truePelvis(), w, 50.0, &zmp));
+  EXPECT_TRUE(exec::measuredZmp(robot().model, t.sole, w, 50.0, &zmp));
   return zmp;
 }
 
