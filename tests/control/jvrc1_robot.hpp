@@ -45,6 +45,12 @@ struct Jvrc1Robot {
   }
 };
 
+// One JVRC-1 for every test of a program (built on first use).
+inline const Jvrc1Robot& jvrc1() {
+  static const Jvrc1Robot robot;
+  return robot;
+}
+
 // A sole (or any frame) flat on the floor.
 inline Pose3 flatPose(double x, double y, double yaw) {
   Pose3 T;

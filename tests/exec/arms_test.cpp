@@ -22,10 +22,7 @@ namespace {
 using common::Side;
 using common::Status;
 
-const control::test::Jvrc1Robot& robot() {
-  static const control::test::Jvrc1Robot r;
-  return r;
-}
+const control::test::Jvrc1Robot& robot() { return control::test::jvrc1(); }
 
 struct Recorded {
   EventType type = EventType::kStart;

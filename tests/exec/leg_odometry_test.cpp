@@ -21,10 +21,7 @@ using common::Status;
 using geometry::Pose2;
 using geometry::Vec2;
 
-const control::test::Jvrc1Robot& robot() {
-  static const control::test::Jvrc1Robot r;
-  return r;
-}
+const control::test::Jvrc1Robot& robot() { return control::test::jvrc1(); }
 
 // The posture (joint angles) that puts the pelvis and the soles where asked.
 control::ModelJointVector posesFor(const Pose2& pelvis, const Pose2 (&soles)[2], const double (&lift)[2]) {

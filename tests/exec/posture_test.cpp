@@ -23,10 +23,7 @@ using common::Status;
 using geometry::Pose2;
 using geometry::Vec2;
 
-const control::test::Jvrc1Robot& robot() {
-  static const control::test::Jvrc1Robot r;
-  return r;
-}
+const control::test::Jvrc1Robot& robot() { return control::test::jvrc1(); }
 
 PostureSettings settings() { return {0.72, control::WholeBodySettings{}}; }
 

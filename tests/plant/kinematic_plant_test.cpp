@@ -24,10 +24,7 @@ using common::Status;
 using geometry::Pose2;
 using geometry::Vec2;
 
-const control::test::Jvrc1Robot& robot() {
-  static const control::test::Jvrc1Robot r;
-  return r;
-}
+const control::test::Jvrc1Robot& robot() { return control::test::jvrc1(); }
 
 // Static: scenes and plants are large (kMaxObjects footprints).
 planner::Scene g_scene;
