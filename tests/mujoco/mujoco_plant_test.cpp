@@ -18,10 +18,7 @@ namespace {
 using common::Status;
 using geometry::Pose2;
 
-const control::test::Jvrc1Robot& robot() {
-  static const control::test::Jvrc1Robot r;
-  return r;
-}
+const control::test::Jvrc1Robot& robot() { return control::test::jvrc1(); }
 
 // Static: scenes are large (kMaxObjects footprints).
 planner::Scene g_scene;
