@@ -28,6 +28,10 @@ void toExecSensors(const port::RobotSensors& s, exec::ExecSensors* out) {
     }
     out->gripForce_N[side] = s.gripForce_N[side];
   }
+  for (int k = 0; k < 3; ++k) {
+    out->gyro_rad_s(k) = s.imu.gyro_rad_s[k];
+    out->accel_m_s2(k) = s.imu.accel_m_s2[k];
+  }
 }
 
 void toRobotCommand(const exec::ExecCommand& c, port::RobotCommand* out) {

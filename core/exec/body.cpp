@@ -78,7 +78,9 @@ void Body::stand(double torsoYaw, const Pose2& T_world_odom, BodySample* out) co
     out->feet[side].T_world_foot = T_world_odom.compose(m_planted[side]);
     out->feet[side].lift_m = 0.0;
   }
-  const Vec2 mid = (out->feet[0].T_world_foot.position() + out->feet[1].T_world_foot.position()) * 0.5;
+  // Where the walks stand: zmpForward ahead of the soles' midpoint.
+  const Vec2 ahead{m_footsteps.zmpForward, 0.0};
+  const Vec2 mid = (out->feet[0].T_world_foot.apply(ahead) + out->feet[1].T_world_foot.apply(ahead)) * 0.5;
   out->walking = false;
   out->com_world = mid;
   out->comPattern_world = mid;

@@ -32,7 +32,9 @@ void addVec(const Vec2& p, common::Hash64* h) {
 }
 
 bool validSettings(const ExecSettings& s) {
-  return s.controlPeriodUs > 0 && std::fabs(s.preview.dt * 1e6 - static_cast<double>(s.controlPeriodUs)) <= 0.5 &&
+  return s.controlPeriodUs > 0 && std::isfinite(s.tiltGain) && s.tiltGain >= 0.0 && std::isfinite(s.tiltDamping) &&
+         s.tiltDamping >= 0.0 && std::isfinite(s.tiltTime) && s.tiltTime > 0.0 &&
+         std::fabs(s.preview.dt * 1e6 - static_cast<double>(s.controlPeriodUs)) <= 0.5 &&
          std::fabs(s.balancer.dt - s.preview.dt) <= 1e-12 && s.localisationGain > 0.0 && s.localisationGain <= 1.0 &&
          s.pelvisHeight > 0.0 && s.settleTime >= 0.0 && s.localisationTime >= 0.0 && s.releaseTime > 0.0 &&
          s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 &&
@@ -503,6 +505,7 @@ Status Executive::sense(const ExecSensors& sensors) {
   if (m_model.centerOfMass(q, control::PointLoads{}, com) == Status::kOk) {
     m_sensed.comOffset = {com.p_root_m.x(), com.p_root_m.y()};
   }
+  if (m_settings.tiltGain > 0.0) senseTilt(sensors);
   m_sensed.zmpValid = measuredZmp(m_model, m_legOdometry.soles(), sensors.foot, m_settings.legOdometry.minLoad_N,
                                   &m_sensed.zmp_odom);
   // Wrist forces in the world estimate.
@@ -515,6 +518,37 @@ Status Executive::sense(const ExecSensors& sensors) {
     m_sensed.arms.gripForce_N[i] = sensors.gripForce_N[i];
   }
   return s;
+}
+
+// The pelvis attitude from the IMU: the gyro integrated (small angles),
+// pulled to gravity's direction over tiltTime; against the legs' attitude
+// it is how far the feet have rolled.
+void Executive::senseTilt(const ExecSensors& sensors) {
+  const double dt = m_settings.preview.dt;
+  const Eigen::Vector3d& a = sensors.accel_m_s2;
+  m_sensed.imuRoll += dt * sensors.gyro_rad_s.x();
+  m_sensed.imuPitch += dt * sensors.gyro_rad_s.y();
+  if (a.z() > 0.5 * m_settings.preview.gravity) {  // not falling freely (nor an empty first reading)
+    const double k = dt / m_settings.tiltTime;
+    m_sensed.imuRoll += k * (common::datan2(a.y(), a.z()) - m_sensed.imuRoll);
+    m_sensed.imuPitch += k * (common::datan2(-a.x(), a.z()) - m_sensed.imuPitch);
+  }
+  const Eigen::Matrix3d& R = m_legOdometry.pelvis().R;  // small angles: roll R(2,1), pitch -R(2,0)
+  m_sensed.footRoll = m_sensed.imuRoll - R(2, 1);
+  m_sensed.footPitch = m_sensed.imuPitch + R(2, 0);
+  m_sensed.gyro = {sensors.gyro_rad_s.x(), sensors.gyro_rad_s.y()};
+}
+
+// Both ankles turn the soles back by the feet's roll (the swinging one so
+// it lands flat).
+void Executive::tiltFeet(ExecCommand* command) const {
+  if (!(m_settings.tiltGain > 0.0)) return;
+  const double roll = m_settings.tiltGain * (m_sensed.footRoll + m_settings.tiltDamping * m_sensed.gyro.x);
+  const double pitch = m_settings.tiltGain * (m_sensed.footPitch + m_settings.tiltDamping * m_sensed.gyro.y);
+  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+    command->jointTarget(static_cast<int>(m_legs.modelJoint(side, 4))) -= roll;
+    command->jointTarget(static_cast<int>(m_legs.modelJoint(side, 5))) -= pitch;
+  }
 }
 
 Vec2 Executive::zmpMeasured() const { return m_localiser.worldFromOdom().apply(m_sensed.zmp_odom); }
@@ -637,6 +671,7 @@ void Executive::fillCommand(const BodySample& body, ExecCommand* command) {
     for (int k = 0; k < 3; ++k) command->handTarget_world[f][k] = m_arms.handTarget(side)(k);
   }
   command->heldObject = m_progress.heldObject;
+  tiltFeet(command);
   m_result.phase = m_phase;
   m_result.ikWarnings = m_arms.ikWarnings();
 }

@@ -95,6 +95,14 @@ struct ExecSettings {
   locomotion::FootstepSettings footsteps = footstepDefaults();
   locomotion::PreviewSettings preview;
   locomotion::BalancerSettings balancer;
+  // Foot tilt control: the IMU's pelvis attitude against the legs' (leg
+  // odometry stands the stance sole flat) is how far the feet have rolled
+  // over a sole edge; the ankles turn them back by tiltGain of it, damped by
+  // the gyro over tiltDamping. 0 (off): a robot whose joints hold exactly
+  // (the kinematic plant) has feet that never roll.
+  double tiltGain = 0.0;        // [-]
+  double tiltDamping = 0.0;     // [s]
+  double tiltTime = 1.0;        // [s] the accelerometer's pull on the integrated gyro
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;
@@ -177,6 +185,8 @@ struct ExecSensors {
   Wrench foot[common::kSideCount];       // ankle frames (lfsensor, rfsensor)
   Wrench wrist[common::kSideCount];      // wrist frames (lhsensor, rhsensor)
   double gripForce_N[common::kSideCount] = {};
+  Eigen::Vector3d gyro_rad_s = Eigen::Vector3d::Zero();  // pelvis IMU, pelvis frame
+  Eigen::Vector3d accel_m_s2 = Eigen::Vector3d::Zero();  // specific force, pelvis frame
 };
 
 // Commands of one tick: a position target for every model joint and a grip
@@ -300,6 +310,11 @@ class Executive final : private ArmsListener {
     geometry::Vec2 zmp_odom;
     geometry::Vec2 comOffset;        // the whole-body COM in the pelvis frame (x, y) [m]
     ArmsSensors arms;
+    double imuRoll = 0.0;            // pelvis attitude from the IMU [rad]
+    double imuPitch = 0.0;
+    double footRoll = 0.0;           // the IMU's minus the legs' (the feet's roll over an edge) [rad]
+    double footPitch = 0.0;
+    geometry::Vec2 gyro;             // pelvis roll and pitch rates [rad/s]
   };
 
   void onArmsEvent(EventType type, common::Status status, double a, double b, double c,
@@ -344,6 +359,8 @@ class Executive final : private ArmsListener {
   [[nodiscard]] common::Status standingStart();
   [[nodiscard]] common::Status sense(const ExecSensors& sensors);
   [[nodiscard]] geometry::Vec2 zmpMeasured() const;
+  void senseTilt(const ExecSensors& sensors);
+  void tiltFeet(ExecCommand* command) const;
   void heldLoads(common::VectorBase<control::PointLoad>& loads) const;
   [[nodiscard]] common::Status solvePosture(const BodySample& body);
   void fillCommand(const BodySample& body, ExecCommand* command);

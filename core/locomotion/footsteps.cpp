@@ -31,7 +31,7 @@ Status checkInput(const common::VectorBase<Pose2>& path, const FootstepSettings&
   if (!finitePositive(s.footOffset) || !finitePositive(s.singleSupport) ||
       !finitePositive(s.doubleSupport) || !std::isfinite(s.initialHold) || s.initialHold < 0.0 ||
       !std::isfinite(s.finalHold) || s.finalHold < 0.0 || !std::isfinite(s.zmpInward) || s.zmpInward < 0.0 ||
-      s.zmpInward >= s.footOffset) {
+      s.zmpInward >= s.footOffset || !std::isfinite(s.zmpForward)) {
     return Status::kInvalidArgument;
   }
   for (const Pose2& p : path) {
@@ -60,7 +60,8 @@ Status planSwings(const common::VectorBase<Pose2>& path, const FootstepSettings&
     const Pose2& target = path[i < n ? i : n - 1];
     const double yawNext = i < n ? *yaw + common::wrapAngle(target.yaw - path[i - 1].yaw) : *yaw;
     *t += s.doubleSupport;
-    const Vec2 zmp = stance.T_world_foot.apply({0.0, stance.foot == Foot::kLeft ? -s.zmpInward : s.zmpInward});
+    const Vec2 zmp =
+        stance.T_world_foot.apply({s.zmpForward, stance.foot == Foot::kLeft ? -s.zmpInward : s.zmpInward});
     NAMO_TRY(out->phases.pushBack(phaseAtZmp(zmp, *t, *t + s.singleSupport, *yaw, yawNext)));
     *t += s.singleSupport;
     stance = Footstep{footBeside(target, swing, s.footOffset), swing, *t};
@@ -90,12 +91,14 @@ Status planFrom(const common::VectorBase<Pose2>& path, const Pose2* startFeet, c
   NAMO_TRY(plan->footsteps.pushBack(left));
   NAMO_TRY(plan->footsteps.pushBack(right));
   double t = s.initialHold;
-  const Vec2 mid = (left.T_world_foot.position() + right.T_world_foot.position()) * 0.5;
+  const Vec2 ahead{s.zmpForward, 0.0};
+  const Vec2 mid = (left.T_world_foot.apply(ahead) + right.T_world_foot.apply(ahead)) * 0.5;
   NAMO_TRY(plan->phases.pushBack(phaseAtZmp(mid, 0.0, t, yaw, yaw)));
   NAMO_TRY(planSwings(path, s, swing, swing == Foot::kLeft ? right : left, plan, &t, &yaw));
   // Back to double support between the last two feet.
   const std::size_t m = plan->footsteps.size();
-  const Vec2 end = (plan->footsteps[m - 1].T_world_foot.position() + plan->footsteps[m - 2].T_world_foot.position()) * 0.5;
+  const Vec2 end =
+      (plan->footsteps[m - 1].T_world_foot.apply(ahead) + plan->footsteps[m - 2].T_world_foot.apply(ahead)) * 0.5;
   NAMO_TRY(plan->phases.pushBack(phaseAtZmp(end, t + s.doubleSupport, t + s.doubleSupport + s.finalHold, yaw, yaw)));
   plan->duration = t + s.doubleSupport + s.finalHold;
   return Status::kOk;

@@ -58,6 +58,10 @@ struct FootstepSettings {
   // towards the other foot: less lateral COM sway (BaselineWalkingController
   // walks JVRC-1 with 0.02 m). 0 keeps it at the centre.
   double zmpInward = 0.0;
+  // [m] the ZMP (standing and single support) this far ahead of the sole
+  // frames: JVRC-1's sole frame is under the ankle, 6 cm from the heel and
+  // 14 cm from the toe. 0 keeps it under the ankles.
+  double zmpForward = 0.0;
 };
 
 struct WalkPlan {

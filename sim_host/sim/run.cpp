@@ -245,6 +245,20 @@ int simExitCode(const SimSummary& s, const exec::ExecResult& r, Status loopStatu
   return kExitExecutionFailed;
 }
 
+// The executive for a robot whose feet can roll over their edges (physics;
+// Figure 1, seed 1, --no-balancer, measured): JVRC-1's sole is 8.4 cm wide,
+// and 2 cm inward of its centre the ZMP left 2.2 cm to the inner edge, over
+// which the robot rolled (inward 0: later); its sole frame is under the
+// ankle, 6 cm from the heel, over which it rolled back (3 cm forward:
+// later; 5 cm no better); the ankles turn the rolled feet back (tilt gain 1:
+// 0.5 and 0.8 fell sooner, 2 at once; gyro damping 0.03 s and 0.05 s
+// sooner). Together the first fall moved from 4.0 s to 12.9 s.
+void forPhysics(exec::ExecSettings* es) {
+  es->footsteps.zmpInward = 0.0;
+  es->footsteps.zmpForward = 0.03;
+  es->tiltGain = 1.0;
+}
+
 // The plant the options ask for, standing in the executive's first posture.
 bool configurePlant(const SimOptions& o, Machine* m, std::string* error) {
   if (o.plant == PlantKind::kKinematic) {
@@ -349,6 +363,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   firmware::LogEventSink events(log, &recorder);
   exec::ExecSettings es;
   if (!o.balancer) es.balancer.enabled = false;
+  if (o.plant == PlantKind::kMujoco) forPhysics(&es);
   if (m->executive.configure(m->scene, m->templates, es, &m->ws, &events) != Status::kOk) {
     reportError("sim", o.scenePath + ": the executive refused the scene or its settings");
     std::fclose(logFile);
@@ -588,6 +603,7 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
   Recorder recorder;
   exec::ExecSettings es;
   es.balancer.enabled = run.info.balancer;
+  if (run.info.plant == "mujoco") forPhysics(&es);
   if (m->executive.configure(m->scene, m->templates, es, &m->ws, &recorder) != Status::kOk) {
     reportError("replay", dir + "scene.json: the executive refused the scene");
     return kExitBadInput;

@@ -174,6 +174,11 @@ TEST(Executive, RefusesInconsistentSettings) {
   es = ExecSettings{};
   es.localisationGain = 0.0;
   EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
+  for (double* v : {&es.tiltGain, &es.tiltDamping, &es.tiltTime}) {
+    es = ExecSettings{};
+    *v = -0.1;  // foot tilt control: a gain, damping or time below 0
+    EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
+  }
   TrackingTemplates wrong = g_templates;
   wrong.objectCount = 1;
   EXPECT_EQ(g_exec.configure(g_scene, wrong, ExecSettings{}, &g_ws, &sink), Status::kInvalidArgument);

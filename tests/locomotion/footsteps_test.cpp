@@ -91,6 +91,7 @@ TEST(Footsteps, SingleSupportZmpSitsInwardOfTheStanceSoleCentre) {
   for (double inward : {0.0, 0.02}) {
     FootstepSettings s;
     s.zmpInward = inward;
+    s.zmpForward = inward > 0.0 ? 0.03 : 0.0;  // and ahead of it by zmpForward
     WalkPlan plan;
     ASSERT_EQ(planFootsteps(path, s, &plan), Status::kOk);
     // Phases 1 .. n-2 are the single supports; the stance is the foot that
@@ -103,7 +104,7 @@ TEST(Footsteps, SingleSupportZmpSitsInwardOfTheStanceSoleCentre) {
       const int stance = feet[0].swinging ? 1 : 0;
       const Footstep& on = plan.footsteps[feet[stance].on];
       const geometry::Vec2 local = on.T_world_foot.inverse().apply(ph.zmp_world);
-      EXPECT_NEAR(local.x, 0.0, 1e-12);
+      EXPECT_NEAR(local.x, s.zmpForward, 1e-12);
       // Towards the other foot: -y of a left sole, +y of a right one.
       EXPECT_NEAR(local.y, stance == 0 ? -inward : inward, 1e-12) << "phase " << i;
       const geometry::Vec2 mid = zmpReferenceAt(plan, 0.5 * (ph.tHoldStart + ph.tHoldEnd));
@@ -115,8 +116,31 @@ TEST(Footsteps, SingleSupportZmpSitsInwardOfTheStanceSoleCentre) {
   WalkPlan plan;
   s.zmpInward = -0.01;
   EXPECT_EQ(planFootsteps(path, s, &plan), Status::kInvalidArgument);
+  s.zmpInward = 0.0;
+  s.zmpForward = NAN;
+  EXPECT_EQ(planFootsteps(path, s, &plan), Status::kInvalidArgument);
+  s.zmpForward = 0.0;
   s.zmpInward = s.footOffset;  // at the torso path: no longer inside the stance side
   EXPECT_EQ(planFootsteps(path, s, &plan), Status::kInvalidArgument);
+}
+
+TEST(Footsteps, StandingZmpIsZmpForwardAheadOfTheSolesMidpoint) {
+  const auto path = test_paths::forwardPath({1.0, 2.0, 0.5}, 4, 0);
+  FootstepSettings s;
+  s.zmpForward = 0.03;
+  WalkPlan plan;
+  ASSERT_EQ(planFootsteps(path, s, &plan), Status::kOk);
+  const std::size_t m = plan.footsteps.size();
+  const geometry::Pose2 firsts[2] = {plan.footsteps[0].T_world_foot, plan.footsteps[1].T_world_foot};
+  const geometry::Pose2 lasts[2] = {plan.footsteps[m - 2].T_world_foot, plan.footsteps[m - 1].T_world_foot};
+  for (const auto* feet : {firsts, lasts}) {
+    const ZmpPhase& ph = feet == firsts ? plan.phases[0] : plan.phases[plan.phases.size() - 1];
+    // Both soles head the same way when standing: ahead along that heading.
+    const geometry::Vec2 mid = (feet[0].position() + feet[1].position()) * 0.5;
+    const geometry::Vec2 local = geometry::Pose2{mid.x, mid.y, feet[0].yaw}.inverse().apply(ph.zmp_world);
+    EXPECT_NEAR(local.x, 0.03, 1e-9);
+    EXPECT_NEAR(local.y, 0.0, 1e-9);
+  }
 }
 
 TEST(Footsteps, FeetAtMovesEachFootAsFootPhasesAtSays) {
