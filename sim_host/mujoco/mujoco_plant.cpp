@@ -30,11 +30,6 @@ Eigen::Matrix3d matOf(const mjtNum* R) {
   return M;
 }
 
-void movedHull(const geometry::PolygonBase& hull, const Pose2& T, geometry::PolygonBase* out) {
-  out->clear();
-  for (std::size_t i = 0; i < hull.size(); ++i) (void)out->pushBack(T.apply(hull[i]));
-}
-
 }  // namespace
 
 MujocoPlant::~MujocoPlant() {
@@ -444,10 +439,7 @@ Vec2 MujocoPlant::objectCentroid(std::size_t i) const { return objectMotion(i).a
 
 double MujocoPlant::pelvisHeight() const { return m_d->xpos[3 * m_pelvisBody + 2]; }
 
-double MujocoPlant::pelvisTilt() const {
-  const double z = m_d->xmat[9 * m_pelvisBody + 8];
-  return std::acos(z > 1.0 ? 1.0 : (z < -1.0 ? -1.0 : z));
-}
+double MujocoPlant::pelvisTilt() const { return tiltFromVertical(m_d->xmat[9 * m_pelvisBody + 8]); }
 
 // --- contacts, falls, collisions -------------------------------------------
 
@@ -504,31 +496,10 @@ void MujocoPlant::checkContacts() {
 // The kinematic plant's count: the robot disc around the COM against the
 // true footprints (the held object excepted) and the scene's bounds.
 void MujocoPlant::checkDisc() {
-  const double r = m_scene->robot.radius;
   const Vec2 t = trueRobot().position();
-  bool hit = false;
-  std::int32_t what = -2;
-  const geometry::Box2& bounds = m_scene->bounds;
-  const double wall =
-      std::fmin(std::fmin(t.x - bounds.min.x, bounds.max.x - t.x), std::fmin(t.y - bounds.min.y, bounds.max.y - t.y));
-  if (wall < r - m_settings.bodyMargin_m) {
-    hit = true;
-    what = -1;
-  }
-  const std::int32_t held = heldObject();
-  for (std::size_t i = 0; i < m_scene->objects.size(); ++i) {
-    if (static_cast<std::int32_t>(i) == held) continue;
-    geometry::Polygon hull;
-    movedHull(m_hull[i], objectMotion(i), &hull);
-    const double sd = geometry::signedDistance(hull, t);
-    const double d = sd > 0.0 ? sd : 0.0;
-    if (d - r < m_collisions.minRobotClearance) m_collisions.minRobotClearance = d - r;
-    if (d < r - m_settings.bodyMargin_m && !hit) {
-      hit = true;
-      what = static_cast<std::int32_t>(i);
-    }
-  }
-  if (!hit) return;
+  const std::int32_t what = discHit(*m_scene, m_hull.data(), *this, heldObject(), t, m_settings.bodyMargin_m,
+                                    &m_collisions.minRobotClearance);
+  if (what == -2) return;
   ++m_collisions.robotTicks;
   if (m_collisions.firstUs < 0) {
     m_collisions.firstUs = m_nowUs;

@@ -31,11 +31,6 @@ control::Pose3 flatPose(const Pose2& p) {
   return T;
 }
 
-void movedHull(const geometry::PolygonBase& hull, const Pose2& T, geometry::PolygonBase* out) {
-  out->clear();
-  for (std::size_t i = 0; i < hull.size(); ++i) (void)out->pushBack(T.apply(hull[i]));
-}
-
 double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 }  // namespace
@@ -412,46 +407,32 @@ Status KinematicPlant::write(const port::RobotCommand& command) {
 }
 
 void KinematicPlant::checkCollisions() {
-  const double r = m_scene->robot.radius;
   const Vec2 t = trueRobot().position();
-  bool robotHit = false;
-  std::int32_t hitWhat = -2;
-  const geometry::Box2& b = m_scene->bounds;
-  const double wall = std::fmin(std::fmin(t.x - b.min.x, b.max.x - t.x), std::fmin(t.y - b.min.y, b.max.y - t.y));
-  if (wall < r - m_settings.bodyMargin_m) {
-    robotHit = true;
-    hitWhat = -1;
-  }
-  geometry::Polygon held;
-  if (m_held >= 0) movedHull(m_hull[m_held], m_motion[m_held], &held);
+  const std::int32_t hitWhat =
+      discHit(*m_scene, m_hull, *this, m_held, t, m_settings.bodyMargin_m, &m_collisions.minRobotClearance);
+  const bool robotHit = hitWhat != -2;
   bool objectHit = false;
-  for (std::size_t i = 0; i < m_scene->objects.size(); ++i) {
-    if (static_cast<std::int32_t>(i) == m_held) continue;
-    geometry::Polygon hull;
-    movedHull(m_hull[i], m_motion[i], &hull);
-    const double sd = geometry::signedDistance(hull, t);
-    const double d = sd > 0.0 ? sd : 0.0;
-    if (d - r < m_collisions.minRobotClearance) m_collisions.minRobotClearance = d - r;
-    if (d < r - m_settings.bodyMargin_m && !robotHit) {
-      robotHit = true;
-      hitWhat = static_cast<std::int32_t>(i);
+  if (m_held >= 0) {
+    geometry::Polygon held;
+    movedHull(m_hull[m_held], m_motion[m_held], &held);
+    for (std::size_t i = 0; i < m_scene->objects.size() && !objectHit; ++i) {
+      if (static_cast<std::int32_t>(i) == m_held) continue;
+      geometry::Polygon hull;
+      movedHull(m_hull[i], m_motion[i], &hull);
+      objectHit = geometry::penetrationDepth(held, hull) > 0.001;
     }
-    if (m_held >= 0 && geometry::penetrationDepth(held, hull) > 0.001) objectHit = true;
   }
   if (robotHit) ++m_collisions.robotTicks;
   if (objectHit) ++m_collisions.objectTicks;
   if ((robotHit || objectHit) && m_collisions.firstUs < 0) {
     m_collisions.firstUs = m_nowUs;
-    m_collisions.firstObject = hitWhat;
+    m_collisions.firstObject = robotHit ? hitWhat : -2;
     m_collisions.firstRobotX = t.x;
     m_collisions.firstRobotY = t.y;
   }
 }
 
-double KinematicPlant::pelvisTilt() const {
-  const double z = m_T_world_pelvis.R(2, 2);
-  return std::acos(z > 1.0 ? 1.0 : (z < -1.0 ? -1.0 : z));
-}
+double KinematicPlant::pelvisTilt() const { return tiltFromVertical(m_T_world_pelvis.R(2, 2)); }
 
 void KinematicPlant::displaceObject(std::size_t i, const Vec2& d) {
   if (i >= m_scene->objects.size()) return;

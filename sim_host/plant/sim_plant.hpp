@@ -10,7 +10,9 @@
 #include <Eigen/Core>
 
 #include "core/common/side.hpp"
+#include "core/geometry/polygon.hpp"
 #include "core/geometry/vec2.hpp"
+#include "core/planner/scene.hpp"
 #include "port/robot_io.hpp"
 #include "sim_host/plant/sim_tracker.hpp"
 
@@ -34,6 +36,21 @@ struct SimFall {
   std::int64_t timeUs = -1;
   char what[96] = {};               // "pelvis at 0.52 m", "R_KNEE_S touched table", ...
 };
+
+// A hull moved by a planar motion (out: its vertices moved).
+void movedHull(const geometry::PolygonBase& hull, const geometry::Pose2& T, geometry::PolygonBase* out);
+
+// The robot disc of the scene's radius around com_world against the
+// scene's bounds and the objects' start hulls moved as truth says (object
+// skip aside, -1 none): what it overlaps by more than margin_m first, an
+// object index or -1 for the bounds, -2 nothing. *minClearance_m is lowered
+// to the nearest footprint's distance less the radius.
+[[nodiscard]] std::int32_t discHit(const planner::Scene& scene, const geometry::Polygon* hulls, const SimTruth& truth,
+                                   std::int32_t skip, const geometry::Vec2& com_world, double margin_m,
+                                   double* minClearance_m);
+
+// A link's tilt from upright [rad] from the z-z entry of its rotation.
+[[nodiscard]] double tiltFromVertical(double R22);
 
 class SimPlant : public port::RobotIo, public SimTruth {
  public:
