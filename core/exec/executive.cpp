@@ -348,7 +348,7 @@ void Executive::nextAction() {
   Pose2 target = plan.poses[step.firstPose + step.poseCount - 1];
   if (last) target = {m_scene.goal.x, m_scene.goal.y, m_scene.goalHasYaw ? m_scene.goalYaw : target.yaw};
   if (!startNavigate(target, last, manipObject)) {
-    emit(EventType::kPathBlocked, m_ws->navResult.status);
+    emit(EventType::kPathBlocked, m_ws->navStatus);
     if (replan()) enter(Phase::kSettle);
   }
 }
@@ -378,11 +378,12 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
   WalkWorkspace ws{m_ws->planning.nav(), m_ws->navResult};
   WalkResult& walk = m_ws->walkResult;
   const Status s = solveWalk(in, m_walkSettings, ws, walk);
+  m_ws->navStatus = s;
   m_result.navQueries += walk.queries;
   m_result.navExpansions += walk.expansions;
   const locomotion::NavResult& r = m_ws->navResult;
   // a: poses, b: expansions, c: clearance margin used beyond radius - 1 cm [m].
-  emit(EventType::kNavEnd, r.status, static_cast<double>(r.path.poses_world.size()), static_cast<double>(r.expansions),
+  emit(EventType::kNavEnd, s, static_cast<double>(r.path.poses_world.size()), static_cast<double>(r.expansions),
        walk.margin_m);
   if (s != Status::kOk) return false;
   m_carry.active = false;

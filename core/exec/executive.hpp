@@ -241,6 +241,7 @@ struct ExecWorkspace {
   planner::Plan plan;
   locomotion::NavObstacles obstacles;
   locomotion::NavResult navResult;  // the last lattice query
+  common::Status navStatus = common::Status::kInternal;  // its status (solveWalk's)
   WalkResult walkResult;            // the current walk's path
   locomotion::WalkPlan walk;
   locomotion::PreviewGains gains;

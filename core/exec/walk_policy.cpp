@@ -28,10 +28,10 @@ Status query(const WalkInput& in, const Pose2& start, double radius_m, double ma
   q.yawTolerance = in.yawTolerance_rad;
   locomotion::NavSettings nav = s.nav;
   nav.clearanceMargin = margin_m;
-  locomotion::planNavigation(*in.obstacles, q, nav, &ws.nav, &ws.navResult);
+  const Status status = locomotion::planNavigation({*in.obstacles, q}, nav, ws.nav, ws.navResult);
   ++result.queries;
   result.expansions += static_cast<std::int64_t>(ws.navResult.expansions);
-  return ws.navResult.status;
+  return status;
 }
 
 // Step 1: back steps while they gain room. Returns the clearance [m] of the

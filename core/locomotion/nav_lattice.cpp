@@ -480,40 +480,31 @@ Status Search::reconstruct(std::int32_t goalNode, NavResult* result) const {
 
 }  // namespace
 
-void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const NavSettings& settings,
-                    NavWorkspaceBase* workspace, NavResult* result) {
-  if (result == nullptr) return;
-  result->status = Status::kInternal;
-  result->expansions = 0;
-  result->nodes = 0;
-  result->cost = 0;
-  result->path.poses_world.clear();
-  result->path.actions.clear();
-  if (workspace == nullptr || !inputValid(query, settings)) {
-    result->status = Status::kInvalidArgument;
-    return;
-  }
-  NavWorkspaceBase& ws = *workspace;
+Status planNavigation(const NavInput& input, const NavSettings& settings, NavWorkspaceBase& ws,
+                      NavResult& result) {
+  result.expansions = 0;
+  result.nodes = 0;
+  result.openPeak = 0;
+  result.cost = 0;
+  result.path.poses_world.clear();
+  result.path.actions.clear();
+  if (!inputValid(input.query, settings)) return Status::kInvalidArgument;
   if (ws.nodeCapacity() == 0 || ws.slotCapacity() < 2 || (ws.slotCapacity() & (ws.slotCapacity() - 1)) != 0) {
-    result->status = Status::kInvalidArgument;  // NavWorkspaceN rules these out at compile time
-    return;
+    return Status::kInvalidArgument;  // NavWorkspaceN rules these out at compile time
   }
-  Search search{obstacles, query, settings, ws, ws.nodes(), ws.slots(), ws.slotCapacity(),
+  Search search{input.obstacles, input.query, settings, ws, ws.nodes(), ws.slots(), ws.slotCapacity(),
                 log2Of(ws.slotCapacity()), 0.0, 0, false, Vec2{}, 0.0, 0, 0};
   std::int32_t hStart = 0;
-  const Status started = search.start(&hStart);
-  if (started != Status::kOk) {
-    result->status = started;
-    return;
-  }
+  NAMO_TRY(search.start(&hStart));
   std::size_t expansions = 0;
   std::size_t openPeak = 0;
   std::int32_t goalNode = -1;
   const Status found = search.run(&expansions, &openPeak, &goalNode);
-  result->expansions = expansions;
-  result->nodes = search.nodeCount;
-  result->openPeak = openPeak;
-  result->status = found == Status::kOk ? search.reconstruct(goalNode, result) : found;
+  result.expansions = expansions;
+  result.nodes = search.nodeCount;
+  result.openPeak = openPeak;
+  NAMO_TRY(found);
+  return search.reconstruct(goalNode, &result);
 }
 
 }  // namespace namo::locomotion

@@ -95,6 +95,13 @@ struct NavQuery {
   double robotRadius = 0.3;      // [m]
 };
 
+// What planNavigation plans around and for: the obstacles (caller-owned,
+// 2.1 MiB on the host: never copied) and the query.
+struct NavInput {
+  const NavObstacles& obstacles;
+  NavQuery query;
+};
+
 struct NavPath {
   common::FixedVector<geometry::Pose2, limits::kMaxNavPathPoses> poses_world;  // T_world_torso
   // actions[i] is the index (0..40) that leads from poses[i] to poses[i+1].
@@ -102,7 +109,6 @@ struct NavPath {
 };
 
 struct NavResult {
-  common::Status status = common::Status::kInternal;
   std::size_t expansions = 0;
   std::size_t nodes = 0;    // search nodes created
   std::size_t openPeak = 0; // most open-list entries at once (sizes kOpen)
@@ -230,12 +236,13 @@ class NavWorkspaceN : public NavWorkspaceBase {
 using NavWorkspace = NavWorkspaceN<limits::kMaxNavNodes, limits::kNavHashSlots, limits::kMaxNavOpen,
                                    limits::kNavHeuristicCells>;
 
-// Plans from query.start_world to the goal region. result->status:
-// kOk (path filled), kNoSolution (the lattice reachable within the
-// obstacles holds no goal state), kBudgetExhausted, kCapacityExceeded
-// (the workspace's nodes, hash slots or open list, or path poses), kCollision (start not clear),
-// kInvalidArgument (non-finite input, bad settings).
-void planNavigation(const NavObstacles& obstacles, const NavQuery& query, const NavSettings& settings,
-                    NavWorkspaceBase* workspace, NavResult* result);
+// Plans from input.query.start_world to the goal region: kOk (result.path
+// filled), kNoSolution (the lattice reachable within the obstacles holds no
+// goal state), kBudgetExhausted, kCapacityExceeded (the workspace's nodes,
+// hash slots or open list, or path poses), kCollision (start not clear),
+// kInvalidArgument (non-finite input, bad settings). The counts in result
+// are filled whatever the status.
+[[nodiscard]] common::Status planNavigation(const NavInput& input, const NavSettings& settings,
+                                            NavWorkspaceBase& workspace, NavResult& result);
 
 }  // namespace namo::locomotion

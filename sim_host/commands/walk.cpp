@@ -296,7 +296,7 @@ void registerCommand_walk(CLI::App& app) {
         ws.escapeShrink_m = 0.0;
         exec::WalkWorkspace walkWs{*navWs, *result};
         const common::Status walkStatus = exec::solveWalk(in, ws, walkWs, *walk);
-        seg.latticeStatus = result->status;
+        seg.latticeStatus = walkStatus;
         seg.expansions = result->expansions;
         if (walkStatus != common::Status::kOk) {
           std::fprintf(stderr, "namo walk: step %zu navigate: lattice %s after %zu expansions%s\n", si,

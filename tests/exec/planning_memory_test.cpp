@@ -68,7 +68,6 @@ void expectSamePlan(const planner::Plan& a, const planner::Plan& b) {
 }
 
 void expectSamePath(const locomotion::NavResult& a, const locomotion::NavResult& b) {
-  EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.expansions, b.expansions);
   EXPECT_EQ(a.nodes, b.nodes);
   EXPECT_EQ(a.cost, b.cost);
@@ -105,12 +104,13 @@ TEST(PlanningMemory, EachPlannerGivesTheSameBitsAfterTheOtherUsedTheStorage) {
 
   ASSERT_EQ(planner::planNamo(g_scene, namoSettings(), g_separate.namo(), g_planSeparate), Status::kOk);
   ASSERT_GE(g_planSeparate.steps.size(), 3u);  // walk, move the chair, walk
-  locomotion::planNavigation(g_obstacles, roomQuery(), navSettings, &g_separate.nav(), &g_navSeparate);
-  ASSERT_EQ(g_navSeparate.status, Status::kOk);
+  ASSERT_EQ(locomotion::planNavigation({g_obstacles, roomQuery()}, navSettings, g_separate.nav(), g_navSeparate),
+            Status::kOk);
 
   for (int round = 0; round < 2; ++round) {
     SCOPED_TRACE(round);
-    locomotion::planNavigation(g_obstacles, roomQuery(), navSettings, &g_shared.nav(), &g_navShared);
+    ASSERT_EQ(locomotion::planNavigation({g_obstacles, roomQuery()}, navSettings, g_shared.nav(), g_navShared),
+              Status::kOk);
     expectSamePath(g_navShared, g_navSeparate);
     g_planShared = planner::Plan{};
     ASSERT_EQ(planner::planNamo(g_scene, namoSettings(), g_shared.namo(), g_planShared), Status::kOk);

@@ -35,8 +35,8 @@ TEST(LocomotionDeterminism, HashOfGainsPathAndWalkMatchesGolden) {
   q.start_world = {0.8, 1.2, 0.1};
   q.goal_world = {4.2, 3.8};
   static NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  ASSERT_EQ(r.status, Status::kOk);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  ASSERT_EQ(rStatus, Status::kOk);
   hash.add(static_cast<std::int64_t>(r.expansions));
   hash.add(r.cost);
   for (const auto& p : r.path.poses_world) {

@@ -76,8 +76,8 @@ TEST(NavPlanner, FreeRoomPathReachesGoalWithLatticeActions) {
   q.start_world = {0.8, 0.8, 0.3};
   q.goal_world = {4.0, 3.5};
   NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  ASSERT_EQ(r.status, Status::kOk);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  ASSERT_EQ(rStatus, Status::kOk);
   expectLatticePath(r.path);
   const auto& last = r.path.poses_world.back();
   EXPECT_LE(std::hypot(last.x - 4.0, last.y - 3.5), q.goalTolerance);
@@ -93,8 +93,8 @@ TEST(NavPlanner, Figure1SceneGoesThroughTheGapClearByRule2) {
   q.start_world = {0.8, 1.2, 0.0};
   q.goal_world = {4.2, 3.8};
   NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  ASSERT_EQ(r.status, Status::kOk) << common::toString(r.status);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  ASSERT_EQ(rStatus, Status::kOk) << common::toString(rStatus);
   expectLatticePath(r.path);
   EXPECT_GT(test_scenes::minRule2Margin(scene, r.path, q.robotRadius), 0.0);
   bool crossed = false;
@@ -134,11 +134,11 @@ TEST(NavPlanner, ManyRandomQueriesAreClearAndOnTheLattice) {
   for (int i = 0; i < 12; ++i) {
     NavQuery q = randomRoomQuery(uniform);
     NavResult r;
-    planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-    if (r.status == Status::kCollision) continue;  // sampled start inside clutter
-    EXPECT_TRUE(r.status == Status::kOk || r.status == Status::kNoSolution ||
-                r.status == Status::kBudgetExhausted) << common::toString(r.status);
-    if (r.status != Status::kOk) continue;
+    const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+    if (rStatus == Status::kCollision) continue;  // sampled start inside clutter
+    EXPECT_TRUE(rStatus == Status::kOk || rStatus == Status::kNoSolution ||
+                rStatus == Status::kBudgetExhausted) << common::toString(rStatus);
+    if (rStatus != Status::kOk) continue;
     ++solved;
     expectLatticePath(r.path);
     EXPECT_GT(test_scenes::minRule2Margin(scene, r.path, q.robotRadius), 0.0) << "query " << i;
@@ -169,10 +169,10 @@ TEST(NavPlanner, ReplayedPositionsGiveTheSameBitsAsKeptOnes) {
     s.expansionBudget = i % 4 == 3 ? 300 : 20000;  // some cut off mid-search
     NavResult kept;
     NavResult replayed;
-    planNavigation(obs, q, s, &g_ws, &kept);
-    planNavigation(obs, q, s, &g_replayWs, &replayed);
+    const Status keptStatus = planNavigation({obs, q}, s, g_ws, kept);
+    const Status replayedStatus = planNavigation({obs, q}, s, g_replayWs, replayed);
     SCOPED_TRACE(i);
-    EXPECT_EQ(replayed.status, kept.status);
+    EXPECT_EQ(replayedStatus, keptStatus);
     EXPECT_EQ(replayed.expansions, kept.expansions);
     EXPECT_EQ(replayed.nodes, kept.nodes);
     EXPECT_EQ(replayed.openPeak, kept.openPeak);
@@ -187,8 +187,8 @@ TEST(NavPlanner, ReplayedPositionsGiveTheSameBitsAsKeptOnes) {
         EXPECT_EQ(replayed.path.actions[k], kept.path.actions[k]);
       }
     }
-    solved += kept.status == Status::kOk ? 1 : 0;
-    budget += kept.status == Status::kBudgetExhausted ? 1 : 0;
+    solved += keptStatus == Status::kOk ? 1 : 0;
+    budget += keptStatus == Status::kBudgetExhausted ? 1 : 0;
   }
   EXPECT_GE(solved, 5);
   EXPECT_GE(budget, 1);
@@ -205,8 +205,8 @@ TEST(NavPlanner, GoalYawIsReached) {
   q.goalHasYaw = true;
   q.goalYaw = common::kHalfPi;
   NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  ASSERT_EQ(r.status, Status::kOk);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  ASSERT_EQ(rStatus, Status::kOk);
   EXPECT_LE(std::fabs(common::wrapAngle(r.path.poses_world.back().yaw - common::kHalfPi)), q.yawTolerance);
 }
 
@@ -223,13 +223,13 @@ TEST(NavPlanner, EnclosedStartEndsWithNoSolutionWithinBudget) {
   q.goal_world = {4.0, 4.0};
   NavSettings s;
   NavResult r;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  Status rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kNoSolution) << common::toString(rStatus);
   EXPECT_EQ(r.expansions, 0u);  // the free-space grid proves it up front
   // Without the grid the lattice search itself exhausts the pocket.
   s.gridHeuristic = false;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kNoSolution) << common::toString(rStatus);
   EXPECT_LE(r.expansions, s.expansionBudget);
   EXPECT_GT(r.expansions, 100u);
 }
@@ -249,11 +249,11 @@ TEST(NavPlanner, EnclosedGoalInAnOpenRoomEndsWithinTheBudget) {
   NavSettings s;
   s.expansionBudget = 5000;
   NavResult r;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  Status rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kNoSolution) << common::toString(rStatus);
   s.gridHeuristic = false;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kBudgetExhausted) << common::toString(r.status);
+  rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kBudgetExhausted) << common::toString(rStatus);
   EXPECT_EQ(r.expansions, s.expansionBudget);
   EXPECT_TRUE(r.path.poses_world.empty());
 }
@@ -272,12 +272,12 @@ TEST(NavPlanner, PlainAStarWithTheGridIsNoDearerThanWeighted) {
   NavSettings s;
   s.heuristicWeight = 1.0;
   NavResult optimal;
-  planNavigation(obs, q, s, &g_ws, &optimal);
+  const Status optimalStatus = planNavigation({obs, q}, s, g_ws, optimal);
   s.heuristicWeight = 1.5;
   NavResult weighted;
-  planNavigation(obs, q, s, &g_ws, &weighted);
-  ASSERT_EQ(optimal.status, Status::kOk) << common::toString(optimal.status) << " after " << optimal.expansions;
-  ASSERT_EQ(weighted.status, Status::kOk);
+  const Status weightedStatus = planNavigation({obs, q}, s, g_ws, weighted);
+  ASSERT_EQ(optimalStatus, Status::kOk) << common::toString(optimalStatus) << " after " << optimal.expansions;
+  ASSERT_EQ(weightedStatus, Status::kOk);
   std::printf("A* %zu expansions cost %lld; weighted %zu expansions cost %lld\n", optimal.expansions,
               static_cast<long long>(optimal.cost), weighted.expansions, static_cast<long long>(weighted.cost));
   EXPECT_LE(optimal.cost, weighted.cost);
@@ -297,14 +297,14 @@ TEST(NavPlanner, GridHeuristicFindsDetoursBehindWalls) {
   q.goal_world = {3.0, 1.0};
   NavSettings s;
   NavResult withGrid;
-  planNavigation(obs, q, s, &g_ws, &withGrid);
+  const Status withGridStatus = planNavigation({obs, q}, s, g_ws, withGrid);
   s.gridHeuristic = false;
   NavResult euclid;
-  planNavigation(obs, q, s, &g_ws, &euclid);
-  ASSERT_EQ(withGrid.status, Status::kOk);
+  const Status euclidStatus = planNavigation({obs, q}, s, g_ws, euclid);
+  ASSERT_EQ(withGridStatus, Status::kOk);
   std::printf("detour: grid %zu expansions, Euclidean %zu expansions (%s)\n", withGrid.expansions,
-              euclid.expansions, common::toString(euclid.status));
-  EXPECT_TRUE(euclid.status == Status::kBudgetExhausted || euclid.expansions > 2 * withGrid.expansions);
+              euclid.expansions, common::toString(euclidStatus));
+  EXPECT_TRUE(euclidStatus == Status::kBudgetExhausted || euclid.expansions > 2 * withGrid.expansions);
   EXPECT_GT(test_scenes::minRule2Margin(scene, withGrid.path, q.robotRadius), 0.0);
 }
 
@@ -318,8 +318,8 @@ TEST(NavPlanner, BudgetExhaustedIsItsOwnStatus) {
   NavSettings s;
   s.expansionBudget = 50;
   NavResult r;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kBudgetExhausted);
+  const Status rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kBudgetExhausted);
   EXPECT_EQ(r.expansions, 50u);
 }
 
@@ -330,16 +330,16 @@ TEST(NavPlanner, BadInputGivesClearStatus) {
   NavQuery q;
   q.start_world = {NAN, 1.0, 0.0};
   NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kInvalidArgument);
+  Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kInvalidArgument);
   q.start_world = {2.5, 1.0, 0.0};  // inside the wall
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kCollision);
+  rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kCollision);
   q.start_world = {0.8, 1.0, 0.0};
   NavSettings s;
   s.heuristicWeight = 0.5;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kInvalidArgument);
+  rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kInvalidArgument);
   geometry::Polygon line;
   (void)line.pushBack({0, 0});
   (void)line.pushBack({1, 1});
@@ -357,9 +357,9 @@ TEST(NavPlanner, PlanningAllocatesNothing) {
   q.goal_world = {4.2, 3.8};
   static NavResult r;
   test::AllocationCounter counter;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
   EXPECT_EQ(counter.count(), 0u);
-  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_EQ(rStatus, Status::kOk);
 }
 
 TEST(Clearance, SegmentDistanceIsExact) {

@@ -45,12 +45,13 @@ void runQuery(benchmark::State& state, const test_scenes::TestScene& scene, cons
   NavSettings settings;
   settings.heuristicWeight = weight;
   std::size_t expansions = 0;
+  common::Status status = common::Status::kInternal;
   for (auto _ : state) {
-    planNavigation(obs, query, settings, ws, &g_result);
+    status = planNavigation({obs, query}, settings, *ws, g_result);
     expansions += g_result.expansions;
     benchmark::DoNotOptimize(g_result.cost);
   }
-  state.counters["status"] = static_cast<double>(g_result.status);
+  state.counters["status"] = static_cast<double>(status);
   state.counters["expansions"] = static_cast<double>(g_result.expansions);
   state.counters["nodes"] = static_cast<double>(g_result.nodes);
   state.counters["poses"] = static_cast<double>(g_result.path.poses_world.size());
