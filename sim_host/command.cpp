@@ -40,8 +40,10 @@ std::string number(double v) {
 
 }  // namespace
 
+std::string rangeText(double lo, double hi) { return "[" + number(lo) + ", " + number(hi) + "]"; }
+
 CLI::Validator finiteIn(double lo, double hi) {
-  const std::string range = "[" + number(lo) + ", " + number(hi) + "]";
+  const std::string range = rangeText(lo, hi);
   return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
         char* end = nullptr;
@@ -51,7 +53,7 @@ CLI::Validator finiteIn(double lo, double hi) {
         }
         return "";
       },
-      "NUMBER in " + range);
+      range);
 }
 
 CLI::Validator integerIn(long long lo, long long hi) {
@@ -66,7 +68,7 @@ CLI::Validator integerIn(long long lo, long long hi) {
         }
         return "";
       },
-      "INT in " + range);
+      range);
 }
 
 bool sameFile(const std::string& output, const std::string& input) {

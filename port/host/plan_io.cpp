@@ -59,11 +59,26 @@ common::Status statusFromCode(const std::string& code) {
   return common::Status::kInternal;
 }
 
-double number(const json& v, const std::string& where) {
+// Poses and contacts obey the scene's limit on lengths (|value| <= 1e4 m):
+// beyond it no scene has room, and the checker's sampling would not end.
+constexpr double kMaxCoordinate = planner::SceneCheckSettings{}.maxCoordinate;
+
+double number(const json& v, const std::string& where, double limit = kMaxCoordinate) {
   if (!v.is_number()) fail(where + ": expected a number, got " + typeName(v));
   const double d = v.get<double>();
   if (!std::isfinite(d)) fail(where + ": not a finite number");
+  if (!(std::fabs(d) <= limit)) {
+    std::ostringstream os;
+    os << where << ": " << d << " is out of range (|value| <= " << limit << ")";
+    fail(os.str());
+  }
   return d;
+}
+
+// A statistic held as a 64-bit integer: values beyond what it holds are
+// refused (a cast of 1e300 would be undefined), fractions truncated.
+std::int64_t count(const json& v, const std::string& where) {
+  return static_cast<std::int64_t>(number(v, where, 9.0e18));
 }
 
 void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& info) {
@@ -105,10 +120,10 @@ void parsePlanJson(const json& j, const Scene& scene, Plan& plan, PlanReadInfo& 
   if (auto s = j.find("stats"); s != j.end()) {
     if (!s->is_object()) fail("stats: expected an object, got " + typeName(*s));
     if (auto t = s->find("plan_time_us"); t != s->end()) {
-      plan.stats.planTimeUs = static_cast<std::int64_t>(number(*t, "stats.plan_time_us"));
+      plan.stats.planTimeUs = count(*t, "stats.plan_time_us");
     }
     if (auto x = s->find("expansions"); x != s->end()) {
-      plan.stats.expansions = static_cast<std::int64_t>(number(*x, "stats.expansions"));
+      plan.stats.expansions = count(*x, "stats.expansions");
     }
   }
 
