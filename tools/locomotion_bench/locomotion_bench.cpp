@@ -1,7 +1,8 @@
 // Locomotion figures: lattice navigation query times on a Figure-1-like
-// scene (5 m x 5 m room, a wall with a gap between robot and goal) and on
-// Figure-4-like targets (a cluttered room), expansions per second, the cost
-// of the preview gains and of one preview-control tick.
+// scene (5 m x 5 m room, a wall with a gap between robot and goal), on
+// Figure-4-like targets (a cluttered room) and straight walks onto a pose,
+// expansions per second, the cost of the preview gains and of one
+// preview-control tick. The walks of whole plans are in plan_walks.cpp.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -33,7 +34,7 @@ const Query kFigure4Queries[] = {
 };
 
 void runQuery(benchmark::State& state, const test_scenes::TestScene& scene, const Query& q,
-              double weight, NavWorkspaceBase* ws = &g_ws) {
+              double weight, NavWorkspaceBase* ws = &g_ws, bool walkGoal = false) {
   static NavObstacles obs;
   if (test_scenes::toObstacles(scene, &obs) != common::Status::kOk) {
     state.SkipWithError("scene");
@@ -42,6 +43,11 @@ void runQuery(benchmark::State& state, const test_scenes::TestScene& scene, cons
   NavQuery query;
   query.start_world = q.start;
   query.goal_world = q.goal;
+  if (walkGoal) {  // a walk onto a plan pose: 5 cm, the start's heading
+    query.goalTolerance = 0.05;
+    query.goalHasYaw = true;
+    query.goalYaw = q.start.yaw;
+  }
   NavSettings settings;
   settings.heuristicWeight = weight;
   std::size_t expansions = 0;
@@ -80,6 +86,18 @@ void BM_NavFigure4(benchmark::State& state) {
   runQuery(state, test_scenes::figure4Scene(), q, 1.5);
 }
 BENCHMARK(BM_NavFigure4)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
+// A straight walk of `range` cm in an empty room onto a pose (5 cm, the
+// start's heading), as a walk before a manipulation: expansions should grow
+// with the steps, not with the area the heuristic leaves open.
+void BM_NavStraight(benchmark::State& state) {
+  test_scenes::TestScene room;
+  room.bounds = {{0.0, 0.0}, {5.0, 5.0}};
+  const double length = static_cast<double>(state.range(0)) / 100.0;
+  const Query q{"straight", {1.0, 2.5, 0.0}, {1.0 + length, 2.5}};
+  runQuery(state, room, q, 1.5, &g_ws, true);
+}
+BENCHMARK(BM_NavStraight)->Arg(50)->Arg(130)->Arg(300)->Unit(benchmark::kMillisecond);
 
 void BM_PreviewGains(benchmark::State& state) {
   static PreviewGains gains;
