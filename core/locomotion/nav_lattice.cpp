@@ -1,5 +1,6 @@
 #include "core/locomotion/nav_lattice.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/dmath.hpp"
@@ -49,6 +50,193 @@ Pose2 applyNavAction(const Pose2& from, const NavAction& action) {
 
 namespace {
 
+// --- cost-to-go bound ---------------------------------------------------------
+// A lower bound on the cost of any action sequence from a pose to the goal,
+// in free space (obstacles only take sequences away). Let D be the distance
+// the centre still has to cover (|goal - p| - tolerance) and b the bearing
+// to the goal. A forward step at heading x moves the centre 0.2 cos(x - b)
+// along b, a backward step at most 0.1, so with n forward and k backward
+// steps 0.2 n cos(a) + 0.1 k >= D, a the smallest deviation from b of any
+// forward step: some forward step is taken within A_n = acos((D - 0.1 k) /
+// (0.2 n)) of b. The heading must therefore turn from where it is to that
+// arc (and on to the goal yaw, when there is one): at least B bins, each
+// costing turnCost, and since one action turns at most 10 bins, at least
+// ceil(B / 10) - n rotations in place beyond the forward steps, each
+// costing at least min(rotateCost, forwardCost). The bound is the least
+// such cost over n and k. Backward steps are costed as if forward steps were
+// no dearer than two of them (a relaxation that keeps the enumeration over k
+// short). A heading already inside the arc needs no turn before the step:
+// then the bound is the plain one (steps plus the turn to the goal yaw),
+// found without any arc. With the fewest steps n0 = ceil(D / 0.2), the
+// steps are costed between their whole cost and the length's share of it
+// (kLengthShare).
+constexpr int kMaxTurnBinsPerAction = 10;
+constexpr double kBoundEps = 1e-9;  // rounding slack: never round a bound up past an exact value
+constexpr double kTwoPi = 2.0 * common::kPi;
+// Weight of the length's share in the cost of the fewest steps (below):
+// 0.35 expands least over locomotion_bench's walks and queries.
+constexpr double kLengthShare = 0.35;
+
+// Circular distance [rad], in [0, pi]; a and b within a few turns of 0.
+double angleGap(double a, double b) {
+  double d = std::fabs(a - b);
+  if (d >= kTwoPi) d = std::fmod(d, kTwoPi);  // exact
+  return d > common::kPi ? kTwoPi - d : d;
+}
+
+std::int64_t ceilCount(double v) {
+  const double c = std::ceil(v - kBoundEps);
+  return c > 0.0 ? static_cast<std::int64_t>(c) : 0;
+}
+
+// What the bound needs of one state.
+struct BoundState {
+  double heading = 0.0;    // [rad], in [-pi, pi)
+  double cosToGoal = 1.0;  // cos(heading - bearing)
+  double bearing = 0.0;    // [rad] towards the goal centre, when hasBearing
+  bool hasBearing = false;  // computed only when the heading is off the first arc (CostBound::needsBearing)
+  std::int64_t yawBins = 0;  // bins from the heading to the goal yaw's tolerance
+  const NavQuery* query = nullptr;
+  double goalYaw = 0.0;    // [rad], the query's, wrapped
+};
+
+class CostBound {
+ public:
+  explicit CostBound(const NavSettings& s)
+      : m_forward(std::min<std::int64_t>(s.forwardCost, 2 * std::int64_t{s.backwardCost})),
+        m_backward(s.backwardCost),
+        m_turn(s.turnCost),
+        m_carrier(std::min<std::int64_t>(s.rotateCost, m_forward)) {}
+
+  // Least cost to cover `dist` [m] (a path length, or the distance to the
+  // goal disc) and reach the goal yaw; aimed: dist is along the bearing, so
+  // the heading must turn towards it.
+  [[nodiscard]] std::int64_t bound(const BoundState& st, double dist, bool aimed) const {
+    std::int64_t best = forwardPart(st, dist, aimed);
+    // With k backward steps: total >= forward * dist / 0.2 + k * (backward -
+    // forward / 2), which grows with k; stop when it passes the best.
+    constexpr std::int64_t kMaxBackSteps = 16;
+    const double slope = static_cast<double>(m_backward) - 0.5 * static_cast<double>(m_forward);
+    const double floorAll = static_cast<double>(m_forward) * dist / kForwardStep;
+    for (std::int64_t k = 1;; ++k) {
+      // + 1: forwardPart rounds its share of the length down.
+      if (floorAll + static_cast<double>(k) * slope >= static_cast<double>(best) + 1.0) break;
+      if (k > kMaxBackSteps) {  // more back steps: no aim needed, the floor above
+        best = std::min(best, static_cast<std::int64_t>(std::floor(floorAll + static_cast<double>(k) * slope)));
+        break;
+      }
+      const double left = dist - kBackwardStep * static_cast<double>(k);
+      best = std::min(best, m_backward * k + forwardPart(st, left, aimed));
+      if (left <= 0.0) break;
+    }
+    return best;
+  }
+  // Whether a state this far [m] and this aimed needs its bearing: its
+  // heading lies outside the widest arc the bound looks at.
+  [[nodiscard]] static bool needsBearing(double dist, double cosToGoal) {
+    return dist > 0.0 && cosToGoal < dist / (kForwardStep * static_cast<double>(firstSteps(dist)));
+  }
+
+ private:
+  [[nodiscard]] static std::int64_t firstSteps(double dist) {
+    return std::max<std::int64_t>(1, ceilCount(dist / kForwardStep));
+  }
+  // Turning `bins` in all, `before` of them before some forward step, with
+  // `forwardSteps` forward steps: each action turns at most 10 bins, and a
+  // forward step turns after it moves, so at most forwardSteps - 1 of them
+  // carry the turn made before one of them; rotations carry the rest.
+  [[nodiscard]] std::int64_t turnCost(std::int64_t bins, std::int64_t before, std::int64_t forwardSteps) const {
+    const auto actions = [](std::int64_t b) { return (b + kMaxTurnBinsPerAction - 1) / kMaxTurnBinsPerAction; };
+    const std::int64_t beforeRotations = forwardSteps > 0 ? actions(before) - (forwardSteps - 1) : 0;
+    const std::int64_t rotations = std::max({std::int64_t{0}, actions(bins) - forwardSteps, beforeRotations});
+    return m_turn * bins + m_carrier * rotations;
+  }
+  // Bins from heading x to the goal yaw's tolerance (0 without a goal yaw).
+  [[nodiscard]] static double yawGap(const BoundState& st, double x) {
+    const NavQuery& q = *st.query;
+    return q.goalHasYaw ? std::fmax(0.0, angleGap(x, st.goalYaw) - q.yawTolerance) : 0.0;
+  }
+  // The least turning cost of a path that takes one of its `forwardSteps`
+  // forward steps at a heading x within halfWidth of the bearing: turn from
+  // the heading to x, then from x to the goal yaw. The cost grows with both
+  // turns and each is piecewise linear in x, so its least value over the arc
+  // is at an end of the arc or at a kink: the heading, the edges of the goal
+  // yaw's tolerance and their opposites.
+  [[nodiscard]] std::int64_t arcTurnCost(const BoundState& st, double halfWidth, std::int64_t forwardSteps) const {
+    const NavQuery& q = *st.query;
+    // x need not be a lattice heading: a lattice one turns whole bins before
+    // it and so at least as much in all.
+    const auto via = [&](double x) {
+      const double before = angleGap(st.heading, x);
+      return turnCost(ceilCount((before + yawGap(st, x)) / kYawBinRad), ceilCount(before / kYawBinRad),
+                      forwardSteps);
+    };
+    std::int64_t best = std::min(via(st.bearing - halfWidth), via(st.bearing + halfWidth));
+    double kinks[6] = {st.heading, st.heading + common::kPi};
+    std::size_t count = 2;
+    if (q.goalHasYaw) {
+      for (const double k : {st.goalYaw - q.yawTolerance, st.goalYaw + q.yawTolerance}) {
+        kinks[count++] = k;
+        kinks[count++] = k + common::kPi;
+      }
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      if (angleGap(kinks[i], st.bearing) <= halfWidth) best = std::min(best, via(kinks[i]));
+    }
+    return best;
+  }
+  // Forward steps only (plus rotations) to cover `dist`.
+  [[nodiscard]] std::int64_t forwardPart(const BoundState& st, double dist, bool aimed) const {
+    if (dist <= 0.0) return turnCost(st.yawBins, 0, 0);
+    const std::int64_t n0 = firstSteps(dist);
+    // The steps' cost with the least number of them: a blend of their whole
+    // cost and the length's share of it (both lower bounds, so the blend is
+    // one). Whole steps alone make plateaus 0.2 m wide that the weighted
+    // search floods; the share alone loses the count near the goal.
+    const double wholeCost = static_cast<double>(m_forward * n0);
+    const double shareCost = static_cast<double>(m_forward) * dist / kForwardStep;
+    const auto firstCost =
+        static_cast<std::int64_t>(std::floor(wholeCost - kLengthShare * (wholeCost - shareCost)));
+    const auto stepsCost = [&](std::int64_t n) { return n == n0 ? firstCost : m_forward * n; };
+    const auto noTurnBefore = [&](std::int64_t n) { return stepsCost(n) + turnCost(st.yawBins, 0, n); };
+    // Without a bearing the plain bound stands: it never exceeds the aimed one.
+    if (!aimed || !st.hasBearing || !needsBearing(dist, st.cosToGoal)) return noTurnBefore(n0);
+    // More steps widen the arc; three more or beyond cost at least the steps
+    // and the turn to the goal yaw they can carry (which grows with n).
+    std::int64_t best = noTurnBefore(n0 + 3);
+    for (std::int64_t n = n0; n < n0 + 3; ++n) {
+      if (noTurnBefore(n) >= best) break;  // so do all later n
+      const double c = std::fmin(1.0, dist / (kForwardStep * static_cast<double>(n)));
+      const double halfWidth = common::datan2(std::sqrt(1.0 - c * c), c);  // acos(c)
+      best = std::min(best, stepsCost(n) + arcTurnCost(st, halfWidth, n));
+    }
+    return best;
+  }
+
+  std::int64_t m_forward;   // per 0.2 m step
+  std::int64_t m_backward;  // per 0.1 m step
+  std::int64_t m_turn;      // per bin
+  std::int64_t m_carrier;   // least cost of an action that carries a turn, beyond its turn cost
+};
+
+// The state of a pose at heading `yaw` [rad, wrapped] with cos, sin of it.
+BoundState boundState(const Pose2& pose, double cosYaw, double sinYaw, const NavQuery& query, double* dist) {
+  const Vec2 toGoal = query.goal_world - pose.position();
+  const double norm = geometry::norm(toGoal);
+  *dist = norm - query.goalTolerance;
+  BoundState st;
+  st.heading = pose.yaw;
+  st.query = &query;
+  st.goalYaw = query.goalHasYaw ? common::wrapAngle(query.goalYaw) : 0.0;
+  st.cosToGoal = norm > 0.0 ? (cosYaw * toGoal.x + sinYaw * toGoal.y) / norm : 1.0;
+  st.hasBearing = CostBound::needsBearing(*dist, st.cosToGoal);
+  if (st.hasBearing) st.bearing = common::datan2(toGoal.y, toGoal.x);
+  if (query.goalHasYaw) {
+    st.yawBins = ceilCount(std::fmax(0.0, angleGap(pose.yaw, st.goalYaw) - query.yawTolerance) / kYawBinRad);
+  }
+  return st;
+}
+
 constexpr std::int32_t kEmptySlot = -1;
 constexpr std::int64_t kCellOffset = 1 << 20;  // cells are 21-bit fields
 
@@ -83,6 +271,7 @@ struct Search {
   const NavQuery& query;
   const NavSettings& settings;
   NavWorkspaceBase& ws;
+  CostBound costBound;
   NavWorkspaceBase::Node* nodes = nullptr;
   std::int32_t* slots = nullptr;
   std::size_t slotCount = 0;   // a power of two
@@ -128,21 +317,19 @@ struct Search {
   [[nodiscard]] std::uint64_t keyOf(double x, double y, int yawBin) const {
     return makeKey(cellOf(x, query.start_world.x), cellOf(y, query.start_world.y), yawBin);
   }
-  // -1 when the state cannot reach the goal.
+  // -1 when the state cannot reach the goal. Else the larger of the
+  // free-space bound (aimed at the goal) and the grid's path length costed
+  // the same way without aim (the path bends).
   [[nodiscard]] std::int32_t heuristic(double x, double y, int yawBin) const {
-    double dist = geometry::norm(Vec2{x, y} - query.goal_world) - query.goalTolerance;
-    if (grid) {
-      const double g = gridBound(x, y);
-      if (g < 0.0) return -1;
-      dist = std::fmax(dist, g);
-    }
-    double h = dist > 0.0 ? 1000.0 * dist : 0.0;
-    if (query.goalHasYaw) {
-      const double yaw = common::wrapAngle(query.start_world.yaw + yawBin * kYawBinRad);
-      const double turn = std::fabs(common::wrapAngle(yaw - query.goalYaw)) - query.yawTolerance;
-      if (turn > 0.0) h += static_cast<double>(settings.turnCost) * (turn / kYawBinRad);
-    }
-    return static_cast<std::int32_t>(std::floor(settings.heuristicWeight * h));
+    const Pose2 pose{x, y, common::wrapAngle(query.start_world.yaw + yawBin * kYawBinRad)};
+    double dist = 0.0;
+    const BoundState st = boundState(pose, ws.cosTable()[yawBin], ws.sinTable()[yawBin], query, &dist);
+    const double g = grid ? gridBound(x, y) : 0.0;
+    if (g < 0.0) return -1;
+    std::int64_t h = costBound.bound(st, dist, true);
+    // Unaimed, the bound grows with the length and is below the aimed one.
+    if (g > dist) h = std::max(h, costBound.bound(st, g, false));
+    return static_cast<std::int32_t>(std::floor(settings.heuristicWeight * static_cast<double>(h)));
   }
   [[nodiscard]] bool isGoal(const NavWorkspaceBase::Node& n, double x, double y) const {
     if (geometry::norm(Vec2{x, y} - query.goal_world) > query.goalTolerance) return false;
@@ -480,6 +667,17 @@ Status Search::reconstruct(std::int32_t goalNode, NavResult* result) const {
 
 }  // namespace
 
+std::int32_t navFreeSpaceBound(const Pose2& from_world, const NavQuery& query, const NavSettings& settings) {
+  Pose2 pose = from_world;
+  pose.yaw = common::wrapAngle(pose.yaw);
+  double s = 0.0;
+  double c = 0.0;
+  common::dsincos(pose.yaw, &s, &c);
+  double dist = 0.0;
+  const BoundState st = boundState(pose, c, s, query, &dist);
+  return static_cast<std::int32_t>(CostBound(settings).bound(st, dist, true));
+}
+
 Status planNavigation(const NavInput& input, const NavSettings& settings, NavWorkspaceBase& ws,
                       NavResult& result) {
   result.expansions = 0;
@@ -492,7 +690,7 @@ Status planNavigation(const NavInput& input, const NavSettings& settings, NavWor
   if (ws.nodeCapacity() == 0 || ws.slotCapacity() < 2 || (ws.slotCapacity() & (ws.slotCapacity() - 1)) != 0) {
     return Status::kInvalidArgument;  // NavWorkspaceN rules these out at compile time
   }
-  Search search{input.obstacles, input.query, settings, ws, ws.nodes(), ws.slots(), ws.slotCapacity(),
+  Search search{input.obstacles, input.query, settings, ws, CostBound(settings), ws.nodes(), ws.slots(), ws.slotCapacity(),
                 log2Of(ws.slotCapacity()), 0.0, 0, false, Vec2{}, 0.0, 0, 0};
   std::int32_t hStart = 0;
   NAMO_TRY(search.start(&hStart));

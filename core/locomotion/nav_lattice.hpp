@@ -24,12 +24,23 @@
 // centre. Costs are integers (1 unit = 1 mm of forward walking):
 //   forward 200 + turnCost*|k|, rotate rotateCost + turnCost*|k|, backward 300.
 // Heuristic (admissible, then multiplied by heuristicWeight >= 1: weighted
-// A*, cost within that factor of the lattice optimum). Every action costs at
-// least 1000 units per metre of centre motion plus turnCost per bin turned,
-// so with L the length still to walk and dYaw the turn still needed,
-//   h = 1000 * max(hEuclid, hGrid) + turnCost * max(0, dYaw - yawTolerance) / 1.5 deg
-// where hEuclid = |goal - p| - tolerance, and hGrid comes from a free-space
-// grid over the bounds (cells of gridCellSize h, marked free when their
+// A*). It is the larger of two lower bounds on the cost still to pay, both
+// costed in actions rather than metres:
+//  - free space (navFreeSpaceBound, nav_lattice.cpp): with D = |goal - p| -
+//    tolerance, at least ceil(D / 0.2) forward steps, one of them taken
+//    within acos(D / 0.2 n) of the bearing to the goal, so the heading must
+//    turn to that arc first and on to the goal yaw after (turnCost a bin,
+//    and a rotation in place for every 10 bins the steps cannot carry); back
+//    steps are enumerated against it.
+//  - the grid: hGrid (below) walked in steps with the turn to the goal yaw,
+//    without aim, since the path it measures bends.
+// The steps are costed between their whole cost and the length's share of
+// it, so the bound still falls inside a step. Both are admissible
+// (tests/locomotion: random action sequences never cost less than the bound
+// from any of their poses); the heuristic is not consistent, and closed
+// states are not reopened, so with weight 1 the cost is near the lattice
+// optimum rather than proven equal to it (the cell merging already makes
+// it so). hGrid comes from a free-space grid over the bounds (cells of gridCellSize h, marked free when their
 // centre has clearance - h/sqrt(2), i.e. whenever any point in them could be
 // clear) by breadth-first search from the goal cells with king moves:
 // a path of length L visits cells at most ceil(L / h) king moves apart, so
@@ -235,6 +246,12 @@ class NavWorkspaceN : public NavWorkspaceBase {
 // The host's capacities (core/common/limits.hpp, section locomotion).
 using NavWorkspace = NavWorkspaceN<limits::kMaxNavNodes, limits::kNavHashSlots, limits::kMaxNavOpen,
                                    limits::kNavHeuristicCells>;
+
+// The heuristic's free-space part before weighting [cost units]: a lower
+// bound on the cost of every action sequence that takes the torso from
+// from_world to the query's goal (obstacles ignored; see the file comment).
+[[nodiscard]] std::int32_t navFreeSpaceBound(const geometry::Pose2& from_world, const NavQuery& query,
+                                             const NavSettings& settings);
 
 // Plans from input.query.start_world to the goal region: kOk (result.path
 // filled), kNoSolution (the lattice reachable within the obstacles holds no

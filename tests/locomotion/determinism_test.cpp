@@ -16,7 +16,7 @@ namespace {
 using common::Status;
 
 // x86-64 value; the lead confirms it on aarch64 (qemu) and Cortex-M7.
-constexpr std::uint64_t kGoldenHash = 0x33875904e07aa94dULL;
+constexpr std::uint64_t kGoldenHash = 0x64f6600ab5d9bee4ULL;
 
 NavWorkspace g_ws;
 

@@ -258,6 +258,89 @@ TEST(NavPlanner, EnclosedGoalInAnOpenRoomEndsWithinTheBudget) {
   EXPECT_TRUE(r.path.poses_world.empty());
 }
 
+// The heuristic's free-space bound is admissible: from every pose of a
+// random action sequence it is at most what the rest of the sequence costs,
+// with the goal placed (and its yaw, or not) anywhere that sequence ends
+// inside. Sequences mix forward steps with turns, rotations and back steps;
+// the settings include cheap back steps, cheap rotations and no turn cost,
+// where the bound's relaxations are tightest.
+TEST(NavFreeSpaceBound, NeverExceedsWhatAnActionSequenceToTheGoalCosts) {
+  NavSettings cheapBack;
+  cheapBack.backwardCost = 100;
+  cheapBack.rotateCost = 10;
+  cheapBack.turnCost = 20;
+  NavSettings noTurn;
+  noTurn.turnCost = 0;
+  NavSettings dearForward;
+  dearForward.forwardCost = 400;
+  dearForward.backwardCost = 120;
+  dearForward.rotateCost = 500;
+  const NavSettings settingsSet[] = {NavSettings{}, cheapBack, noTurn, dearForward};
+  Uniform uniform(20261217u);
+  int checked = 0;
+  int tight = 0;  // within 5 % of the sequence's cost: the bound is not trivially low
+  for (int i = 0; i < 4000; ++i) {
+    const NavSettings& settings = settingsSet[i % 4];
+    geometry::Pose2 poses[26];
+    std::int64_t costAfter[26];  // cost of the actions from pose k on
+    const int n = 1 + static_cast<int>(uniform(0.0, 25.0));
+    poses[0] = {uniform(-2.0, 2.0), uniform(-2.0, 2.0), uniform(-3.1, 3.1)};
+    std::int32_t actionCosts[25];
+    for (int k = 0; k < n; ++k) {
+      const double pick = uniform(0.0, 1.0);
+      // 60 % forward (a third of them straight), 25 % rotations, 15 % back.
+      const std::size_t index = pick < 0.2 ? 31 : pick < 0.6 ? 21 + static_cast<std::size_t>(uniform(0.0, 20.0))
+                                : pick < 0.85 ? 1 + static_cast<std::size_t>(uniform(0.0, 20.0)) : 0;
+      const NavAction a = navAction(index);
+      poses[k + 1] = applyNavAction(poses[k], a);
+      const int turn = a.turnBins < 0 ? -a.turnBins : a.turnBins;
+      actionCosts[k] = a.kind == NavActionKind::kBackward ? settings.backwardCost
+                       : a.kind == NavActionKind::kRotate ? settings.rotateCost + settings.turnCost * turn
+                                                          : settings.forwardCost + settings.turnCost * turn;
+    }
+    costAfter[n] = 0;
+    for (int k = n - 1; k >= 0; --k) costAfter[k] = costAfter[k + 1] + actionCosts[k];
+    NavQuery q;
+    q.goalTolerance = uniform(0.0, 0.3);
+    const double r = 0.999 * q.goalTolerance * uniform(0.0, 1.0);
+    const double angle = uniform(-3.1, 3.1);
+    q.goal_world = {poses[n].x + r * std::cos(angle), poses[n].y + r * std::sin(angle)};
+    q.goalHasYaw = uniform(0.0, 1.0) < 0.6;
+    q.yawTolerance = uniform(0.014, 0.2);
+    // The goal yaw within its tolerance of where the sequence ends, and not
+    // necessarily wrapped.
+    q.goalYaw = poses[n].yaw + 0.999 * q.yawTolerance * uniform(-1.0, 1.0) + 2.0 * common::kPi * (i % 3 - 1);
+    for (int k = 0; k <= n; ++k) {
+      const std::int32_t h = navFreeSpaceBound(poses[k], q, settings);
+      ASSERT_LE(h, costAfter[k]) << "sequence " << i << " pose " << k << " of " << n;
+      ++checked;
+      if (costAfter[k] > 0 && 20 * h >= 19 * costAfter[k]) ++tight;
+    }
+  }
+  std::printf("%d bounds checked, %d within 5 %% of the sequence's cost\n", checked, tight);
+  EXPECT_GT(tight, checked / 60);  // 2.1 % with this seed: a bound 5 % too high fails above
+}
+
+// The bound charges the turn a walk needs: facing away from a goal 1.3 m
+// ahead costs at least half a turn more than facing it; facing it, the bound
+// counts steps: more than the 1.25 m to walk, at most the 7 steps it takes.
+TEST(NavFreeSpaceBound, ChargesTheTurnTowardsTheGoal) {
+  NavQuery q;
+  q.goal_world = {1.3, 0.0};
+  q.goalTolerance = 0.05;
+  const NavSettings s;
+  const std::int32_t facing = navFreeSpaceBound({0.0, 0.0, 0.0}, q, s);
+  const std::int32_t away = navFreeSpaceBound({0.0, 0.0, common::kPi}, q, s);
+  EXPECT_GT(facing, 1250);
+  EXPECT_LE(facing, 7 * s.forwardCost);
+  // Half a turn is 120 bins, turnCost each.
+  EXPECT_GE(away, facing + 120 * s.turnCost);
+  q.goalHasYaw = true;
+  q.goalYaw = common::kHalfPi;  // and a quarter turn at the goal, less the tolerance
+  const std::int32_t withYaw = navFreeSpaceBound({0.0, 0.0, 0.0}, q, s);
+  EXPECT_GE(withYaw, facing + (60 - 2) * s.turnCost);
+}
+
 TEST(NavPlanner, PlainAStarWithTheGridIsNoDearerThanWeighted) {
   // A small room (plain A* over 240 yaw bins is expensive). Weight 1
   // (admissible heuristic) must find a path at most as dear as weight 1.5.
