@@ -16,7 +16,7 @@ namespace {
 using common::Status;
 
 // x86-64 value; the lead confirms it on aarch64 (qemu) and Cortex-M7.
-constexpr std::uint64_t kGoldenHash = 0x33875904e07aa94dULL;
+constexpr std::uint64_t kGoldenHash = 0x64f6600ab5d9bee4ULL;
 
 NavWorkspace g_ws;
 
@@ -35,8 +35,8 @@ TEST(LocomotionDeterminism, HashOfGainsPathAndWalkMatchesGolden) {
   q.start_world = {0.8, 1.2, 0.1};
   q.goal_world = {4.2, 3.8};
   static NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  ASSERT_EQ(r.status, Status::kOk);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  ASSERT_EQ(rStatus, Status::kOk);
   hash.add(static_cast<std::int64_t>(r.expansions));
   hash.add(r.cost);
   for (const auto& p : r.path.poses_world) {

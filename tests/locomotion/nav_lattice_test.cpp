@@ -76,8 +76,8 @@ TEST(NavPlanner, FreeRoomPathReachesGoalWithLatticeActions) {
   q.start_world = {0.8, 0.8, 0.3};
   q.goal_world = {4.0, 3.5};
   NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  ASSERT_EQ(r.status, Status::kOk);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  ASSERT_EQ(rStatus, Status::kOk);
   expectLatticePath(r.path);
   const auto& last = r.path.poses_world.back();
   EXPECT_LE(std::hypot(last.x - 4.0, last.y - 3.5), q.goalTolerance);
@@ -93,8 +93,8 @@ TEST(NavPlanner, Figure1SceneGoesThroughTheGapClearByRule2) {
   q.start_world = {0.8, 1.2, 0.0};
   q.goal_world = {4.2, 3.8};
   NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  ASSERT_EQ(r.status, Status::kOk) << common::toString(r.status);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  ASSERT_EQ(rStatus, Status::kOk) << common::toString(rStatus);
   expectLatticePath(r.path);
   EXPECT_GT(test_scenes::minRule2Margin(scene, r.path, q.robotRadius), 0.0);
   bool crossed = false;
@@ -134,11 +134,11 @@ TEST(NavPlanner, ManyRandomQueriesAreClearAndOnTheLattice) {
   for (int i = 0; i < 12; ++i) {
     NavQuery q = randomRoomQuery(uniform);
     NavResult r;
-    planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-    if (r.status == Status::kCollision) continue;  // sampled start inside clutter
-    EXPECT_TRUE(r.status == Status::kOk || r.status == Status::kNoSolution ||
-                r.status == Status::kBudgetExhausted) << common::toString(r.status);
-    if (r.status != Status::kOk) continue;
+    const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+    if (rStatus == Status::kCollision) continue;  // sampled start inside clutter
+    EXPECT_TRUE(rStatus == Status::kOk || rStatus == Status::kNoSolution ||
+                rStatus == Status::kBudgetExhausted) << common::toString(rStatus);
+    if (rStatus != Status::kOk) continue;
     ++solved;
     expectLatticePath(r.path);
     EXPECT_GT(test_scenes::minRule2Margin(scene, r.path, q.robotRadius), 0.0) << "query " << i;
@@ -169,10 +169,10 @@ TEST(NavPlanner, ReplayedPositionsGiveTheSameBitsAsKeptOnes) {
     s.expansionBudget = i % 4 == 3 ? 300 : 20000;  // some cut off mid-search
     NavResult kept;
     NavResult replayed;
-    planNavigation(obs, q, s, &g_ws, &kept);
-    planNavigation(obs, q, s, &g_replayWs, &replayed);
+    const Status keptStatus = planNavigation({obs, q}, s, g_ws, kept);
+    const Status replayedStatus = planNavigation({obs, q}, s, g_replayWs, replayed);
     SCOPED_TRACE(i);
-    EXPECT_EQ(replayed.status, kept.status);
+    EXPECT_EQ(replayedStatus, keptStatus);
     EXPECT_EQ(replayed.expansions, kept.expansions);
     EXPECT_EQ(replayed.nodes, kept.nodes);
     EXPECT_EQ(replayed.openPeak, kept.openPeak);
@@ -187,8 +187,8 @@ TEST(NavPlanner, ReplayedPositionsGiveTheSameBitsAsKeptOnes) {
         EXPECT_EQ(replayed.path.actions[k], kept.path.actions[k]);
       }
     }
-    solved += kept.status == Status::kOk ? 1 : 0;
-    budget += kept.status == Status::kBudgetExhausted ? 1 : 0;
+    solved += keptStatus == Status::kOk ? 1 : 0;
+    budget += keptStatus == Status::kBudgetExhausted ? 1 : 0;
   }
   EXPECT_GE(solved, 5);
   EXPECT_GE(budget, 1);
@@ -205,8 +205,8 @@ TEST(NavPlanner, GoalYawIsReached) {
   q.goalHasYaw = true;
   q.goalYaw = common::kHalfPi;
   NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  ASSERT_EQ(r.status, Status::kOk);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  ASSERT_EQ(rStatus, Status::kOk);
   EXPECT_LE(std::fabs(common::wrapAngle(r.path.poses_world.back().yaw - common::kHalfPi)), q.yawTolerance);
 }
 
@@ -223,13 +223,13 @@ TEST(NavPlanner, EnclosedStartEndsWithNoSolutionWithinBudget) {
   q.goal_world = {4.0, 4.0};
   NavSettings s;
   NavResult r;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  Status rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kNoSolution) << common::toString(rStatus);
   EXPECT_EQ(r.expansions, 0u);  // the free-space grid proves it up front
   // Without the grid the lattice search itself exhausts the pocket.
   s.gridHeuristic = false;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kNoSolution) << common::toString(rStatus);
   EXPECT_LE(r.expansions, s.expansionBudget);
   EXPECT_GT(r.expansions, 100u);
 }
@@ -249,13 +249,96 @@ TEST(NavPlanner, EnclosedGoalInAnOpenRoomEndsWithinTheBudget) {
   NavSettings s;
   s.expansionBudget = 5000;
   NavResult r;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kNoSolution) << common::toString(r.status);
+  Status rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kNoSolution) << common::toString(rStatus);
   s.gridHeuristic = false;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kBudgetExhausted) << common::toString(r.status);
+  rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kBudgetExhausted) << common::toString(rStatus);
   EXPECT_EQ(r.expansions, s.expansionBudget);
   EXPECT_TRUE(r.path.poses_world.empty());
+}
+
+// The heuristic's free-space bound is admissible: from every pose of a
+// random action sequence it is at most what the rest of the sequence costs,
+// with the goal placed (and its yaw, or not) anywhere that sequence ends
+// inside. Sequences mix forward steps with turns, rotations and back steps;
+// the settings include cheap back steps, cheap rotations and no turn cost,
+// where the bound's relaxations are tightest.
+TEST(NavFreeSpaceBound, NeverExceedsWhatAnActionSequenceToTheGoalCosts) {
+  NavSettings cheapBack;
+  cheapBack.backwardCost = 100;
+  cheapBack.rotateCost = 10;
+  cheapBack.turnCost = 20;
+  NavSettings noTurn;
+  noTurn.turnCost = 0;
+  NavSettings dearForward;
+  dearForward.forwardCost = 400;
+  dearForward.backwardCost = 120;
+  dearForward.rotateCost = 500;
+  const NavSettings settingsSet[] = {NavSettings{}, cheapBack, noTurn, dearForward};
+  Uniform uniform(20261217u);
+  int checked = 0;
+  int tight = 0;  // within 5 % of the sequence's cost: the bound is not trivially low
+  for (int i = 0; i < 4000; ++i) {
+    const NavSettings& settings = settingsSet[i % 4];
+    geometry::Pose2 poses[26];
+    std::int64_t costAfter[26];  // cost of the actions from pose k on
+    const int n = 1 + static_cast<int>(uniform(0.0, 25.0));
+    poses[0] = {uniform(-2.0, 2.0), uniform(-2.0, 2.0), uniform(-3.1, 3.1)};
+    std::int32_t actionCosts[25];
+    for (int k = 0; k < n; ++k) {
+      const double pick = uniform(0.0, 1.0);
+      // 60 % forward (a third of them straight), 25 % rotations, 15 % back.
+      const std::size_t index = pick < 0.2 ? 31 : pick < 0.6 ? 21 + static_cast<std::size_t>(uniform(0.0, 20.0))
+                                : pick < 0.85 ? 1 + static_cast<std::size_t>(uniform(0.0, 20.0)) : 0;
+      const NavAction a = navAction(index);
+      poses[k + 1] = applyNavAction(poses[k], a);
+      const int turn = a.turnBins < 0 ? -a.turnBins : a.turnBins;
+      actionCosts[k] = a.kind == NavActionKind::kBackward ? settings.backwardCost
+                       : a.kind == NavActionKind::kRotate ? settings.rotateCost + settings.turnCost * turn
+                                                          : settings.forwardCost + settings.turnCost * turn;
+    }
+    costAfter[n] = 0;
+    for (int k = n - 1; k >= 0; --k) costAfter[k] = costAfter[k + 1] + actionCosts[k];
+    NavQuery q;
+    q.goalTolerance = uniform(0.0, 0.3);
+    const double r = 0.999 * q.goalTolerance * uniform(0.0, 1.0);
+    const double angle = uniform(-3.1, 3.1);
+    q.goal_world = {poses[n].x + r * std::cos(angle), poses[n].y + r * std::sin(angle)};
+    q.goalHasYaw = uniform(0.0, 1.0) < 0.6;
+    q.yawTolerance = uniform(0.014, 0.2);
+    // The goal yaw within its tolerance of where the sequence ends, and not
+    // necessarily wrapped.
+    q.goalYaw = poses[n].yaw + 0.999 * q.yawTolerance * uniform(-1.0, 1.0) + 2.0 * common::kPi * (i % 3 - 1);
+    for (int k = 0; k <= n; ++k) {
+      const std::int32_t h = navFreeSpaceBound(poses[k], q, settings);
+      ASSERT_LE(h, costAfter[k]) << "sequence " << i << " pose " << k << " of " << n;
+      ++checked;
+      if (costAfter[k] > 0 && 20 * h >= 19 * costAfter[k]) ++tight;
+    }
+  }
+  std::printf("%d bounds checked, %d within 5 %% of the sequence's cost\n", checked, tight);
+  EXPECT_GT(tight, checked / 60);  // 2.1 % with this seed: a bound 5 % too high fails above
+}
+
+// The bound charges the turn a walk needs: facing away from a goal 1.3 m
+// ahead costs at least half a turn more than facing it; facing it, the bound
+// counts steps: more than the 1.25 m to walk, at most the 7 steps it takes.
+TEST(NavFreeSpaceBound, ChargesTheTurnTowardsTheGoal) {
+  NavQuery q;
+  q.goal_world = {1.3, 0.0};
+  q.goalTolerance = 0.05;
+  const NavSettings s;
+  const std::int32_t facing = navFreeSpaceBound({0.0, 0.0, 0.0}, q, s);
+  const std::int32_t away = navFreeSpaceBound({0.0, 0.0, common::kPi}, q, s);
+  EXPECT_GT(facing, 1250);
+  EXPECT_LE(facing, 7 * s.forwardCost);
+  // Half a turn is 120 bins, turnCost each.
+  EXPECT_GE(away, facing + 120 * s.turnCost);
+  q.goalHasYaw = true;
+  q.goalYaw = common::kHalfPi;  // and a quarter turn at the goal, less the tolerance
+  const std::int32_t withYaw = navFreeSpaceBound({0.0, 0.0, 0.0}, q, s);
+  EXPECT_GE(withYaw, facing + (60 - 2) * s.turnCost);
 }
 
 TEST(NavPlanner, PlainAStarWithTheGridIsNoDearerThanWeighted) {
@@ -272,12 +355,12 @@ TEST(NavPlanner, PlainAStarWithTheGridIsNoDearerThanWeighted) {
   NavSettings s;
   s.heuristicWeight = 1.0;
   NavResult optimal;
-  planNavigation(obs, q, s, &g_ws, &optimal);
+  const Status optimalStatus = planNavigation({obs, q}, s, g_ws, optimal);
   s.heuristicWeight = 1.5;
   NavResult weighted;
-  planNavigation(obs, q, s, &g_ws, &weighted);
-  ASSERT_EQ(optimal.status, Status::kOk) << common::toString(optimal.status) << " after " << optimal.expansions;
-  ASSERT_EQ(weighted.status, Status::kOk);
+  const Status weightedStatus = planNavigation({obs, q}, s, g_ws, weighted);
+  ASSERT_EQ(optimalStatus, Status::kOk) << common::toString(optimalStatus) << " after " << optimal.expansions;
+  ASSERT_EQ(weightedStatus, Status::kOk);
   std::printf("A* %zu expansions cost %lld; weighted %zu expansions cost %lld\n", optimal.expansions,
               static_cast<long long>(optimal.cost), weighted.expansions, static_cast<long long>(weighted.cost));
   EXPECT_LE(optimal.cost, weighted.cost);
@@ -297,14 +380,14 @@ TEST(NavPlanner, GridHeuristicFindsDetoursBehindWalls) {
   q.goal_world = {3.0, 1.0};
   NavSettings s;
   NavResult withGrid;
-  planNavigation(obs, q, s, &g_ws, &withGrid);
+  const Status withGridStatus = planNavigation({obs, q}, s, g_ws, withGrid);
   s.gridHeuristic = false;
   NavResult euclid;
-  planNavigation(obs, q, s, &g_ws, &euclid);
-  ASSERT_EQ(withGrid.status, Status::kOk);
+  const Status euclidStatus = planNavigation({obs, q}, s, g_ws, euclid);
+  ASSERT_EQ(withGridStatus, Status::kOk);
   std::printf("detour: grid %zu expansions, Euclidean %zu expansions (%s)\n", withGrid.expansions,
-              euclid.expansions, common::toString(euclid.status));
-  EXPECT_TRUE(euclid.status == Status::kBudgetExhausted || euclid.expansions > 2 * withGrid.expansions);
+              euclid.expansions, common::toString(euclidStatus));
+  EXPECT_TRUE(euclidStatus == Status::kBudgetExhausted || euclid.expansions > 2 * withGrid.expansions);
   EXPECT_GT(test_scenes::minRule2Margin(scene, withGrid.path, q.robotRadius), 0.0);
 }
 
@@ -318,8 +401,8 @@ TEST(NavPlanner, BudgetExhaustedIsItsOwnStatus) {
   NavSettings s;
   s.expansionBudget = 50;
   NavResult r;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kBudgetExhausted);
+  const Status rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kBudgetExhausted);
   EXPECT_EQ(r.expansions, 50u);
 }
 
@@ -330,16 +413,16 @@ TEST(NavPlanner, BadInputGivesClearStatus) {
   NavQuery q;
   q.start_world = {NAN, 1.0, 0.0};
   NavResult r;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kInvalidArgument);
+  Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kInvalidArgument);
   q.start_world = {2.5, 1.0, 0.0};  // inside the wall
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kCollision);
+  rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kCollision);
   q.start_world = {0.8, 1.0, 0.0};
   NavSettings s;
   s.heuristicWeight = 0.5;
-  planNavigation(obs, q, s, &g_ws, &r);
-  EXPECT_EQ(r.status, Status::kInvalidArgument);
+  rStatus = planNavigation({obs, q}, s, g_ws, r);
+  EXPECT_EQ(rStatus, Status::kInvalidArgument);
   geometry::Polygon line;
   (void)line.pushBack({0, 0});
   (void)line.pushBack({1, 1});
@@ -357,9 +440,9 @@ TEST(NavPlanner, PlanningAllocatesNothing) {
   q.goal_world = {4.2, 3.8};
   static NavResult r;
   test::AllocationCounter counter;
-  planNavigation(obs, q, NavSettings{}, &g_ws, &r);
+  const Status rStatus = planNavigation({obs, q}, NavSettings{}, g_ws, r);
   EXPECT_EQ(counter.count(), 0u);
-  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_EQ(rStatus, Status::kOk);
 }
 
 TEST(Clearance, SegmentDistanceIsExact) {
