@@ -70,9 +70,9 @@ struct MujocoPlantSettings {
   bool noise = true;                 // false: exact force/torque sensors
   std::int64_t dtUs = 5000;          // one write() per control tick (an integer number of physics steps)
   SceneModelSettings scene;
-  // JVRC-1's PD gains for simulation (PDgains_sim.dat of the hrpsys-base
-  // JVRC1 sample and of mc_mujoco's jvrc_mj_description, per joint in URDF
-  // order): legs stiff enough to stand at 1 ms with the MJCF's armature
+  // JVRC-1's PD gains for simulation, as jvrc_mj_description's
+  // pdgains/PDgains_sim.dat gives them per joint in URDF order (the file
+  // mc_mujoco loads for this MJCF; checked value by value): legs stiff enough to stand at 1 ms with the MJCF's armature
   // (rotor inertia), which is what keeps these gains stable at that step;
   // knees the stiffest (they carry the body bent); the waist as stiff as
   // the hips (it carries the torso, arms and what they hold); neck, arms

@@ -11,6 +11,7 @@
 
 #include "tests/control/jvrc1_robot.hpp"
 #include "tests/exec/leg_poses.hpp"
+#include "tests/plant/empty_room.hpp"
 
 namespace namo::sim_host::mujoco {
 namespace {
@@ -23,13 +24,7 @@ const control::test::Jvrc1Robot& robot() { return control::test::jvrc1(); }
 // Static: scenes are large (kMaxObjects footprints).
 planner::Scene g_scene;
 
-void emptyScene() {
-  g_scene = planner::Scene{};
-  g_scene.bounds = {{-2.0, -2.0}, {4.0, 2.0}};
-  g_scene.robot.start = {0.0, 0.0, 0.0};
-  g_scene.robot.radius = 0.3;
-  g_scene.goal = {3.0, 0.0};
-}
+void emptyScene() { test::emptyRoom(&g_scene); }
 
 // Standing: the pelvis 0.72 m up over the sole midpoint, soles 0.18 m apart.
 control::ModelJointVector standing() {

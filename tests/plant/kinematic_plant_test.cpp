@@ -15,6 +15,7 @@
 #include "core/exec/leg_odometry.hpp"
 #include "tests/control/jvrc1_robot.hpp"
 #include "tests/exec/leg_poses.hpp"
+#include "tests/plant/empty_room.hpp"
 
 namespace namo::sim_host {
 namespace {
@@ -31,13 +32,7 @@ planner::Scene g_scene;
 KinematicPlant g_plant;
 KinematicPlant g_other;
 
-void emptyScene() {
-  g_scene = planner::Scene{};
-  g_scene.bounds = {{-2.0, -2.0}, {4.0, 2.0}};
-  g_scene.robot.start = {0.0, 0.0, 0.0};
-  g_scene.robot.radius = 0.3;
-  g_scene.goal = {3.0, 0.0};
-}
+void emptyScene() { test::emptyRoom(&g_scene); }
 
 void addBox(bool movable, double x0, double y0, double x1, double y1) {
   planner::SceneObject o;
