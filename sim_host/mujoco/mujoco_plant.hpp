@@ -72,8 +72,9 @@ struct MujocoPlantSettings {
   SceneModelSettings scene;
   // JVRC-1's PD gains for simulation, as jvrc_mj_description's
   // pdgains/PDgains_sim.dat gives them per joint in URDF order (the file
-  // mc_mujoco loads for this MJCF; checked value by value): legs stiff enough to stand at 1 ms with the MJCF's armature
-  // (rotor inertia), which is what keeps these gains stable at that step;
+  // mc_mujoco loads for this MJCF; checked value by value): legs stiff
+  // enough to stand at 1 ms with the MJCF's armature (rotor inertia), which
+  // is what keeps these gains stable at that step;
   // knees the stiffest (they carry the body bent); the waist as stiff as
   // the hips (it carries the torso, arms and what they hold); neck, arms
   // and hands soft (light links; compliance comes from the wrist sensors).
