@@ -279,7 +279,8 @@ bool configurePlant(const SimOptions& o, Machine* m, std::string* error) {
   ps.noise = o.noise;
   ps.slipFault = o.fault == SimFault::kSlip;
   if (plantFault(o.fault) != PlantFault::kNone && o.fault != SimFault::kSlip) {
-    *error = std::string("--fault ") + toString(o.fault) + ": the mujoco plant models only the slip fault of the plant's";
+    *error = std::string("--fault ") + toString(o.fault) +
+             ": not modelled by the mujoco plant (of the plant's faults it has slip; --plant kinematic has all)";
     return false;
   }
   ps.scene.robotDir = o.mjcfDir.empty() ? std::string(NAMO_SOURCE_DIR) + "/data/robots/jvrc1_mj" : o.mjcfDir;
