@@ -88,6 +88,12 @@ namo_cli(sim.bad_scene --stderr "^namo sim: error: .*wholly outside the bounds" 
   -- ${_namo} sim ${_scenes}/object_outside.scene.json -o ${_scratch}/sim_never)
 namo_cli(sim.output_is_a_file --stderr "^namo sim: error: -o: .*exists and is not a directory" --no-stdout 2
   -- ${_namo} sim ${_fig1} -o ${_fig1})
+if(NAMO_HAVE_MUJOCO)
+  namo_cli(sim.mujoco_fault_not_modelled --stderr "^namo sim: error: .*--fault heavy: not modelled by the mujoco plant" --no-stdout 2
+    -- ${_namo} sim ${_fig1} -o ${_scratch}/sim_never --plant mujoco --fault heavy)
+  namo_cli(sim.mujoco_no_mjcf --stderr "^namo sim: error: .*no/such/robot: not a JVRC-1 MJCF folder" --no-stdout 2
+    -- ${_namo} sim ${_fig1} -o ${_scratch}/sim_never --plant mujoco --mjcf no/such/robot)
+endif()
 
 # --- walk: checks its plan first ------------------------------------------
 namo_cli(walk.ok --stdout "lattice plan check: ok" 0
