@@ -115,6 +115,17 @@ Status convexHull(const Vec2* points, std::size_t count, PolygonBase& hull) {
   return hullOfNormalised(buffer, count, hull);
 }
 
+Status sweptHull(const ConvexView& polygon, const Vec2& deltaA, const Vec2& deltaB, PolygonBase& hull) {
+  hull.clear();
+  if (2 * polygon.size() > limits::kMaxSmallHullInput) return Status::kCapacityExceeded;
+  Vec2 points[limits::kMaxSmallHullInput];
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    points[2 * i] = polygon[i] + deltaA;
+    points[2 * i + 1] = polygon[i] + deltaB;
+  }
+  return convexHull(points, 2 * polygon.size(), hull);
+}
+
 // --- BFP ---------------------------------------------------------------------
 
 namespace {

@@ -34,6 +34,11 @@ struct HullWorkspace {
 // Same, for small inputs (footprints, hulls of hulls): copies the points into
 // a stack buffer; kCapacityExceeded when count > kMaxSmallHullInput.
 [[nodiscard]] common::Status convexHull(const Vec2* points, std::size_t count, PolygonBase& hull);
+// Hull of the polygon translated by deltaA and by deltaB: the region a
+// polygon sweeps translating between the two (kCapacityExceeded beyond
+// kMaxSmallHullInput / 2 vertices; errors as convexHull otherwise).
+[[nodiscard]] common::Status sweptHull(const ConvexView& polygon, const Vec2& deltaA, const Vec2& deltaB,
+                                       PolygonBase& hull);
 // Same, sorting the caller's array in place (no copy, any count; the array's
 // contents are unspecified afterwards).
 [[nodiscard]] common::Status convexHullInPlace(Vec2* points, std::size_t count, PolygonBase& hull);

@@ -7,6 +7,9 @@
 #include "core/geometry/predicates.hpp"
 
 namespace namo::geometry {
+
+using common::Status;
+
 namespace {
 
 // --- libccd: polygons as prisms P x [-1, 1] --------------------------------
@@ -87,29 +90,10 @@ bool separatedByEdgeOf(const PolygonBase& a, const PolygonBase& b) {
   return false;
 }
 
-inline bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
-  // p collinear with ab (checked by the caller) and within its box.
-  return (a.x <= b.x ? (a.x <= p.x && p.x <= b.x) : (b.x <= p.x && p.x <= a.x)) &&
-         (a.y <= b.y ? (a.y <= p.y && p.y <= b.y) : (b.y <= p.y && p.y <= a.y));
-}
-
-bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const int o1 = orient2d(a, b, c);
-  const int o2 = orient2d(a, b, d);
-  const int o3 = orient2d(c, d, a);
-  const int o4 = orient2d(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  if (o1 == 0 && onSegment(a, b, c)) return true;
-  if (o2 == 0 && onSegment(a, b, d)) return true;
-  if (o3 == 0 && onSegment(c, d, a)) return true;
-  if (o4 == 0 && onSegment(c, d, b)) return true;
-  return false;
-}
-
 // Point in the convex hull of `s` (a point, a segment or a convex polygon).
 bool pointInSet(const PolygonBase& s, const Vec2& p) {
   if (s.size() == 1) return s[0] == p;
-  if (s.size() == 2) return orient2d(s[0], s[1], p) == 0 && onSegment(s[0], s[1], p);
+  if (s.size() == 2) return segmentsIntersect(s[0], s[1], p, p);
   return containsPoint(s, p);
 }
 
@@ -160,7 +144,7 @@ bool intersectSat(const PolygonBase& a, const PolygonBase& b) {
 
 namespace {
 
-void project(const PolygonBase& p, const Vec2& axis, double* lo, double* hi) {
+void project(const ConvexView& p, const Vec2& axis, double* lo, double* hi) {
   *lo = 1e300;
   *hi = -1e300;
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -171,7 +155,7 @@ void project(const PolygonBase& p, const Vec2& axis, double* lo, double* hi) {
 }
 
 // The least overlap along the edge normals of `edges`.
-double leastOverlap(const PolygonBase& edges, const PolygonBase& a, const PolygonBase& b) {
+double leastOverlap(const ConvexView& edges, const ConvexView& a, const ConvexView& b) {
   double least = 1e300;
   const std::size_t n = edges.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -190,11 +174,45 @@ double leastOverlap(const PolygonBase& edges, const PolygonBase& a, const Polygo
 
 }  // namespace
 
-double penetrationDepth(const PolygonBase& a, const PolygonBase& b) {
+double penetrationDepth(const ConvexView& a, const ConvexView& b) {
   if (a.size() < 3 || b.size() < 3) return -std::numeric_limits<double>::infinity();
   const double da = leastOverlap(a, a, b);
   const double db = leastOverlap(b, a, b);
   return da < db ? da : db;
+}
+
+Status convexIntersectionArea(const PolygonBase& a, const PolygonBase& b, PolygonBase& scratchA,
+                              PolygonBase& scratchB, double* area) {
+  *area = 0.0;
+  if (a.size() < 3 || b.size() < 3) return Status::kOk;
+  NAMO_TRY(scratchA.assign(a.data(), a.size()));
+  PolygonBase* in = &scratchA;
+  PolygonBase* out = &scratchB;
+  const std::size_t m = b.size();
+  // Sutherland-Hodgman: a clipped by the half-plane left of each edge of b.
+  for (std::size_t e = 0; e < m && !in->empty(); ++e) {
+    const Vec2 p0 = b[e];
+    const Vec2 p1 = b[(e + 1) % m];
+    out->clear();
+    const std::size_t n = in->size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 s = (*in)[i];
+      const Vec2 t = (*in)[(i + 1) % n];
+      const double ds = cross(p1 - p0, s - p0);
+      const double dt = cross(p1 - p0, t - p0);
+      if (ds >= 0.0) NAMO_TRY(out->pushBack(s));
+      if ((ds >= 0.0) != (dt >= 0.0)) {
+        const double u = ds / (ds - dt);
+        NAMO_TRY(out->pushBack(s + (t - s) * u));
+      }
+    }
+    PolygonBase* tmp = in;
+    in = out;
+    out = tmp;
+  }
+  const double s = signedArea(*in);
+  *area = s > 0.0 ? s : 0.0;
+  return Status::kOk;
 }
 
 }  // namespace namo::geometry

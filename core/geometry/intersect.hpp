@@ -7,6 +7,7 @@
 
 #include <cstddef>
 
+#include "core/common/status.hpp"
 #include "core/geometry/polygon.hpp"
 
 namespace namo::geometry {
@@ -33,8 +34,16 @@ struct CcdSettings {
 
 // Penetration depth [m] of two convex polygons by separating axes: the least
 // overlap of their projections on the edge normals of both (> 0: they
-// overlap that deep along every such axis; <= 0: apart or touching). O(n m).
-// Zero-length edges are skipped; -inf when either has fewer than 3 vertices.
-[[nodiscard]] double penetrationDepth(const PolygonBase& a, const PolygonBase& b);
+// overlap that deep along every such axis; <= 0: apart or touching, and
+// -penetrationDepth is a lower bound of their distance, the largest gap
+// along those axes). O(n m). Zero-length edges are skipped; -inf when
+// either has fewer than 3 vertices.
+[[nodiscard]] double penetrationDepth(const ConvexView& a, const ConvexView& b);
+
+// Area [m^2] of the intersection of two convex CCW polygons (a clipped by
+// each edge of b). scratchA and scratchB must hold a.size() + b.size()
+// points; kCapacityExceeded otherwise (area 0).
+[[nodiscard]] common::Status convexIntersectionArea(const PolygonBase& a, const PolygonBase& b,
+                                                    PolygonBase& scratchA, PolygonBase& scratchB, double* area);
 
 }  // namespace namo::geometry

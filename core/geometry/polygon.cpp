@@ -8,6 +8,18 @@
 
 namespace namo::geometry {
 
+Box2 boundingBox(const ConvexView& polygon) {
+  Box2 b{{1e300, 1e300}, {-1e300, -1e300}};
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2 p = polygon[i];
+    if (p.x < b.min.x) b.min.x = p.x;
+    if (p.y < b.min.y) b.min.y = p.y;
+    if (p.x > b.max.x) b.max.x = p.x;
+    if (p.y > b.max.y) b.max.y = p.y;
+  }
+  return b;
+}
+
 common::Status boundingBox(const Vec2* points, std::size_t count, Box2& box) {
   box = {};
   if (points == nullptr || count == 0) return common::Status::kInvalidArgument;
@@ -106,21 +118,24 @@ double distancePointSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   double t = dot(ap, ab) / len2;
   if (t < 0.0) t = 0.0;
   if (t > 1.0) t = 1.0;
-  return norm(ap - ab * t);
+  // From the foot point a + ab t (not ap - ab t): the rounding the planner's
+  // and the lattice's clearance checks have always had.
+  return norm(p - (a + ab * t));
 }
 
-bool containsPoint(const PolygonBase& convexCcw, const Vec2& p) {
+bool containsPoint(const ConvexView& convexCcw, const Vec2& p) {
   const std::size_t n = convexCcw.size();
   if (n < 3) return false;
-  const Vec2* v = convexCcw.data();
+  const ConvexView& v = convexCcw;
+  const Vec2 v0 = v[0];
   // Wedge search around v[0]: O(log n) exact orientation tests.
-  if (orient2d(v[0], v[1], p) < 0) return false;
-  if (orient2d(v[0], v[n - 1], p) > 0) return false;
+  if (orient2d(v0, v[1], p) < 0) return false;
+  if (orient2d(v0, v[n - 1], p) > 0) return false;
   std::size_t lo = 1;
   std::size_t hi = n - 1;
   while (hi - lo > 1) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    if (orient2d(v[0], v[mid], p) >= 0) {
+    if (orient2d(v0, v[mid], p) >= 0) {
       lo = mid;
     } else {
       hi = mid;
@@ -129,16 +144,68 @@ bool containsPoint(const PolygonBase& convexCcw, const Vec2& p) {
   return orient2d(v[lo], v[lo + 1], p) >= 0;
 }
 
-double signedDistance(const PolygonBase& convexCcw, const Vec2& p) {
-  const std::size_t n = convexCcw.size();
-  if (n == 0) return std::numeric_limits<double>::infinity();
-  if (n == 1) return norm(p - convexCcw[0]);
+namespace {
+
+// Least distance [m] from p to the polygon's edges (its vertex for one).
+double boundaryDistance(const ConvexView& v, const Vec2& p) {
+  const std::size_t n = v.size();
+  if (n == 1) return norm(p - v[0]);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    const double d = distancePointSegment(p, convexCcw[i], convexCcw[(i + 1) % n]);
+    const double d = distancePointSegment(p, v[i], v[(i + 1) % n]);
     if (d < best) best = d;
   }
-  if (n >= 3 && containsPoint(convexCcw, p)) return -best;
+  return best;
+}
+
+inline bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  // p collinear with ab (checked by the caller) and within its box.
+  return (a.x <= b.x ? (a.x <= p.x && p.x <= b.x) : (b.x <= p.x && p.x <= a.x)) &&
+         (a.y <= b.y ? (a.y <= p.y && p.y <= b.y) : (b.y <= p.y && p.y <= a.y));
+}
+
+}  // namespace
+
+double signedDistance(const ConvexView& convexCcw, const Vec2& p) {
+  if (convexCcw.size() == 0) return std::numeric_limits<double>::infinity();
+  const double best = boundaryDistance(convexCcw, p);
+  if (convexCcw.size() >= 3 && containsPoint(convexCcw, p)) return -best;
+  return best;
+}
+
+double regionDistance(const ConvexView& convexCcw, const Vec2& p) {
+  if (convexCcw.size() == 0) return std::numeric_limits<double>::infinity();
+  if (convexCcw.size() >= 3 && containsPoint(convexCcw, p)) return 0.0;
+  return boundaryDistance(convexCcw, p);
+}
+
+bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const int o1 = orient2d(a, b, c);
+  const int o2 = orient2d(a, b, d);
+  const int o3 = orient2d(c, d, a);
+  const int o4 = orient2d(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  if (o1 == 0 && onSegment(a, b, c)) return true;
+  if (o2 == 0 && onSegment(a, b, d)) return true;
+  if (o3 == 0 && onSegment(c, d, a)) return true;
+  if (o4 == 0 && onSegment(c, d, b)) return true;
+  return false;
+}
+
+double segmentRegionDistance(const ConvexView& convexCcw, const Vec2& a, const Vec2& b) {
+  const std::size_t n = convexCcw.size();
+  if (n == 0) return std::numeric_limits<double>::infinity();
+  if (n >= 3 && (containsPoint(convexCcw, a) || containsPoint(convexCcw, b))) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t edges = n >= 3 ? n : n - 1;
+  for (std::size_t i = 0; i < edges; ++i) {
+    const Vec2 c = convexCcw[i];
+    const Vec2 d = convexCcw[(i + 1) % n];
+    if (segmentsIntersect(a, b, c, d)) return 0.0;
+    best = std::fmin(best, distancePointSegment(a, c, d));
+    best = std::fmin(best, distancePointSegment(b, c, d));
+  }
+  for (std::size_t i = 0; i < n; ++i) best = std::fmin(best, distancePointSegment(convexCcw[i], a, b));
   return best;
 }
 

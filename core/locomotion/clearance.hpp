@@ -8,14 +8,14 @@
 #include "core/common/fixed_vector.hpp"
 #include "core/common/limits.hpp"
 #include "core/common/status.hpp"
+#include "core/geometry/clearance.hpp"
 #include "core/geometry/polygon.hpp"
 #include "core/geometry/vec2.hpp"
 
 namespace namo::locomotion {
 
-// Rule 2's slack: the torso centre keeps at least radius - this from every
-// footprint and from the bounds [m].
-inline constexpr double kClearanceSlack_m = 0.01;
+// Rule 2's slack (core/geometry/clearance.hpp).
+using geometry::kClearanceSlack_m;
 
 // A convex footprint (counter-clockwise, no repeated vertex) with its box.
 struct ConvexObstacle {
@@ -33,12 +33,6 @@ struct NavObstacles {
 // Adds a convex CCW polygon (3+ finite vertices, positive area). Collinear or
 // clockwise input is refused with kDegenerate; callers pass hulls.
 [[nodiscard]] common::Status addConvexObstacle(NavObstacles* set, const geometry::PolygonBase& hull_world);
-
-// Distance [m] from point p to the convex polygon (0 inside).
-[[nodiscard]] double pointPolygonDistance(const geometry::Vec2& p, const geometry::PolygonBase& hull);
-// Distance [m] from segment ab to the convex polygon (0 if they meet).
-[[nodiscard]] double segmentPolygonDistance(const geometry::Vec2& a, const geometry::Vec2& b,
-                                            const geometry::PolygonBase& hull);
 
 // Distance [m] from p to the nearest obstacle or bounds side (1e9 when the
 // set is empty and unbounded; 0 or less outside the bounds).

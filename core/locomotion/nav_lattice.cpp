@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/common/dmath.hpp"
+#include "core/common/king_moves.hpp"
 
 namespace namo::locomotion {
 
@@ -256,7 +257,7 @@ void Search::markObstacleCells(double need) {
         if (d == -1) continue;
         const Vec2 c{gridOrigin.x + (static_cast<double>(i) + 0.5) * cell,
                      gridOrigin.y + (static_cast<double>(j) + 0.5) * cell};
-        if (pointPolygonDistance(c, o.hull_world) < need) d = -1;
+        if (geometry::regionDistance(o.hull_world, c) < need) d = -1;
       }
     }
   }
@@ -284,21 +285,15 @@ void Search::floodFromGoal() {
   }
   while (head < tail) {
     const std::int32_t c = queue[head++];
-    const std::int64_t ci = c % gridNx;
-    const std::int64_t cj = c / gridNx;
     const std::int32_t next = dist[c] + 1;
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        if (di == 0 && dj == 0) continue;
-        const std::int64_t i = ci + di;
-        const std::int64_t j = cj + dj;
-        if (i < 0 || j < 0 || i >= gridNx || j >= gridNy) continue;
-        std::int32_t& d = dist[j * gridNx + i];
-        if (d != -2) continue;
-        d = next;
-        queue[tail++] = static_cast<std::int32_t>(j * gridNx + i);
-      }
-    }
+    (void)common::forEachKingNeighbour(static_cast<std::int32_t>(gridNx), static_cast<std::int32_t>(gridNy), c,
+                                       [&](std::int32_t, std::int32_t nb) {
+                                         if (dist[nb] == -2) {
+                                           dist[nb] = next;
+                                           queue[tail++] = nb;
+                                         }
+                                         return true;
+                                       });
   }
   for (std::int64_t c = 0; c < n; ++c) {
     if (dist[c] == -2) dist[c] = -1;  // cut off from the goal
@@ -336,7 +331,7 @@ bool inputValid(const NavQuery& query, const NavSettings& settings) {
 // kCollision when the start is not clear, kNoSolution when the grid cuts
 // it off from the goal.
 Status Search::start(std::int32_t* hStart) {
-  clearance = query.robotRadius - 0.01 + settings.clearanceMargin;
+  clearance = query.robotRadius - kClearanceSlack_m + settings.clearanceMargin;
   const Vec2 s0 = query.start_world.position();
   if (!segmentClear(obstacles, s0, s0, clearance)) return Status::kCollision;
   for (int b = 0; b < kYawBins; ++b) {

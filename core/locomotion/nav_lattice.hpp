@@ -44,6 +44,7 @@
 #include <cstdint>
 
 #include "core/common/binary_heap.hpp"
+#include "core/common/dmath.hpp"
 #include "core/common/fixed_vector.hpp"
 #include "core/common/limits.hpp"
 #include "core/common/status.hpp"
@@ -53,7 +54,7 @@
 namespace namo::locomotion {
 
 inline constexpr int kYawBins = 240;                          // per full turn
-inline constexpr double kYawBinRad = 1.5 * 3.14159265358979311600 / 180.0;  // [rad]
+inline constexpr double kYawBinRad = 1.5 * common::kPi / 180.0;  // [rad]
 inline constexpr std::size_t kNavActionCount = 41;
 inline constexpr double kForwardStep = 0.2;   // [m]
 inline constexpr double kBackwardStep = 0.1;  // [m]

@@ -1,7 +1,6 @@
 # namo_planner: scene and plan in fixed-capacity form, their checkers, and
 # NAMO-PLAN. Add sources to this list (one per line).
 set(NAMO_PLANNER_SOURCES
-  check_geometry.cpp
   heuristic.cpp
   manip_search.cpp
   namo_planner.cpp

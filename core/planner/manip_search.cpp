@@ -3,7 +3,8 @@
 #include <cmath>
 
 #include "core/common/dmath.hpp"
-#include "core/search/convex.hpp"
+#include "core/geometry/hull.hpp"
+#include "core/geometry/intersect.hpp"
 
 namespace namo::planner {
 
@@ -41,10 +42,10 @@ struct GraspBuilder {
   // cellInflate from the object; false when that needs more than maxBack.
   bool standoff(Vec2 front, Vec2 heading, double maxBack, Vec2* torso) const {
     const double need = ctx.cellInflate;
-    const search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
+    const geometry::ConvexView ref = ctx.ref(static_cast<std::size_t>(object));
     for (double s = need; s <= maxBack + 1e-12; s += set.standoffStep) {
       const Vec2 p = front - heading * s;
-      if (search::distanceToConvex(ref, p) >= need) {
+      if (geometry::regionDistance(ref, p) >= need) {
         *torso = p;
         return true;
       }
@@ -136,30 +137,27 @@ struct GraspBuilder {
 // Exact check of moving the object and the torso by dir * [d0, d1].
 bool motionClear(const PlannerContext& ctx, double clearance, std::int32_t object, Vec2 torso, Vec2 dir, double d0,
                  double d1) {
-  const search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
-  common::FixedVector<Vec2, search::kMaxHullPoints> swept;
-  if (search::sweptHull(ref, dir * d0, dir * d1, swept) != Status::kOk) return false;
+  const geometry::ConvexView ref = ctx.ref(static_cast<std::size_t>(object));
+  common::FixedVector<Vec2, limits::kMaxSmallHullInput> swept;
+  if (geometry::sweptHull(ref, dir * d0, dir * d1, swept) != Status::kOk) return false;
   const geometry::Box2& b = ctx.scene->bounds;
   for (const Vec2& v : swept) {
-    if (v.x - b.min.x < clearance || b.max.x - v.x < clearance || v.y - b.min.y < clearance ||
-        b.max.y - v.y < clearance) {
-      return false;
-    }
+    if (geometry::insideDistance(b, v) < clearance) return false;
   }
-  const search::ConvexRef sweptRef{swept.data(), swept.size(), {0.0, 0.0}};
-  const search::Aabb sweptBox = search::aabbOf(sweptRef);
+  const geometry::Box2 sweptBox = geometry::boundingBox(geometry::ConvexView(swept));
   for (std::size_t j = 0; j < ctx.objectCount; ++j) {
     if (static_cast<std::int32_t>(j) == object) continue;
-    if (!search::aabbOverlap(sweptBox, ctx.box(j), clearance)) continue;
-    if (search::convexGap(sweptRef, ctx.ref(j)) < clearance) return false;
+    if (!geometry::overlaps(sweptBox, ctx.box(j), clearance)) continue;
+    // -penetrationDepth: the largest separating-axis gap, a lower bound of the distance.
+    if (-geometry::penetrationDepth(swept, ctx.ref(j)) < clearance) return false;
   }
   return segmentClear(ctx, torso + dir * d0, torso + dir * d1, object, ctx.pathNeed);
 }
 
 bool coversCrossing(const PlannerContext& ctx, std::int32_t object, Vec2 delta, const ManipTarget& t) {
-  search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
+  geometry::ConvexView ref = ctx.ref(static_cast<std::size_t>(object));
   ref.offset = ref.offset + delta;
-  const search::Aabb box = search::aabbOf(ref);
+  const geometry::Box2 box = geometry::boundingBox(ref);
   const double inflate = ctx.cellInflate;
   const search::GridSpec& s = ctx.grid->spec();
   for (std::size_t i = 0; i < t.crossingCount; ++i) {
@@ -168,7 +166,7 @@ bool coversCrossing(const PlannerContext& ctx, std::int32_t object, Vec2 delta, 
         c.y > box.max.y + inflate) {
       continue;
     }
-    if (search::distanceToConvex(ref, c) <= inflate) return true;
+    if (geometry::regionDistance(ref, c) <= inflate) return true;
   }
   return false;
 }

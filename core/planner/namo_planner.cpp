@@ -4,7 +4,7 @@
 
 #include "core/common/dmath.hpp"
 #include "core/search/components.hpp"
-#include "core/search/convex.hpp"
+#include "core/geometry/hull.hpp"
 
 namespace namo::planner {
 
@@ -37,9 +37,9 @@ Status setUpObjects(const Scene& scene, NamoFixedState& fx) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& so = scene.objects[i];
     WorldObject& wo = fx.objects[i];
-    NAMO_TRY(search::convexHull(so.footprint.data(), so.footprint.size(), wo.hull));
-    wo.centroid = search::polygonCentroid(wo.hull.data(), wo.hull.size());
-    wo.box = search::aabbOf({wo.hull.data(), wo.hull.size(), {0.0, 0.0}});
+    NAMO_TRY(geometry::convexHull(so.footprint.data(), so.footprint.size(), wo.hull));
+    wo.centroid = geometry::centroid(wo.hull);
+    wo.box = geometry::boundingBox(geometry::ConvexView(wo.hull));
     wo.movable = so.movable;
     wo.objectClass = so.objectClass;
     wo.mass = std::isfinite(so.mass) ? so.mass : 0.0;
@@ -278,7 +278,7 @@ void Planner::collectCrossedWith(const HeuristicResult& h) {
     if (m_ctx.grid->movableCount(c) == 0) continue;
     const Vec2 p = s.centre(c);
     for (std::size_t i = 0; i < m_ctx.objectCount; ++i) {
-      if (!search::aabbOverlap({p, p}, m_ctx.box(i), m_ctx.cellInflate)) continue;
+      if (!geometry::overlaps({p, p}, m_ctx.box(i), m_ctx.cellInflate)) continue;
       if (search::coversCell(s, m_ctx.ref(i), m_ctx.cellInflate, c)) add(static_cast<std::int32_t>(i));
     }
   }

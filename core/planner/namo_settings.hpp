@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "core/common/limits.hpp"
+#include "core/geometry/clearance.hpp"
 
 namespace namo::planner {
 
@@ -19,9 +20,9 @@ struct NamoSettings {
   // radius - pathSlack even across corners (a 7 cm diagonal dips < 2 mm).
   double cellMargin = 0.005;
   // Exact checks of simplified path segments and manipulation motions keep
-  // the torso radius - pathSlack [m] from footprints and bounds (the checker
-  // accepts radius - 1 cm).
-  double pathSlack = 0.004;
+  // the torso radius - pathSlack [m] from footprints and bounds: 6 mm inside
+  // the checker's radius - kClearanceSlack_m (rule 2).
+  double pathSlack = geometry::kClearanceSlack_m - 0.006;
   // A moved object keeps this gap [m] (separating-axis, conservative) to
   // every other footprint and inside the bounds.
   double objectClearance = 0.002;

@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "core/common/dmath.hpp"
-#include "core/planner/check_geometry.hpp"
+#include "core/geometry/hull.hpp"
+#include "core/geometry/intersect.hpp"
+#include "core/geometry/polygon.hpp"
 
 namespace namo::planner {
 
@@ -139,10 +141,7 @@ struct Checker {
     const double need = scene.robot.radius - s.clearanceTolerance;
     const geometry::Box2& b = scene.bounds;
     const bool inside = q.x > b.min.x && q.x < b.max.x && q.y > b.min.y && q.y < b.max.y;
-    double d = q.x - b.min.x;
-    if (b.max.x - q.x < d) d = b.max.x - q.x;
-    if (q.y - b.min.y < d) d = q.y - b.min.y;
-    if (b.max.y - q.y < d) d = b.max.y - q.y;
+    const double d = geometry::insideDistance(b, q);
     if (!inside || d < need) {
       r.boundsHit = true;
       return fail(PlanViolation::kTooCloseToBounds, step, q, inside ? d : 0.0, need);
@@ -151,7 +150,7 @@ struct Checker {
     for (std::int32_t i = 0; i < n; ++i) {
       if (only >= 0 && i != only) continue;
       if (i == skip) continue;
-      const double di = detail::distanceToConvex(ws.hulls[i], q);
+      const double di = geometry::regionDistance(ws.hulls[i], q);
       if (di < need) {
         r.object = i;
         return fail(PlanViolation::kTooCloseToObject, step, q, di, need);
@@ -172,7 +171,7 @@ struct Checker {
     const double length = dist(a, b);
     if (length < 1.0e-6) return fail(PlanViolation::kNoMotion, si, a, length, 1.0e-6);
     for (std::size_t k = 0; k < count; ++k) {
-      const double d = detail::distanceToSegment(a, b, path[k].position());
+      const double d = geometry::distancePointSegment(path[k].position(), a, b);
       if (d > s.lineTolerance) return fail(PlanViolation::kNotStraight, si, path[k].position(), d, s.lineTolerance);
     }
     const double heading = common::datan2(b.y - a.y, b.x - a.x);
@@ -198,7 +197,7 @@ struct Checker {
       const double cosine = std::fabs(cx * ch + cy * sh) / len;
       const double limit = common::dsin(s.angleTolerance);
       if (cosine > limit) return fail(PlanViolation::kLargeNotPerpendicular, si, a, cosine, limit);
-      const Vec2 c = detail::centroid(shape);
+      const Vec2 c = geometry::centroid(shape);
       // Distance from the centroid to the line of action through a.
       const double d = std::fabs(geometry::cross(Vec2{ch, sh}, c - a));
       if (d > s.centroidTolerance) return fail(PlanViolation::kLargeCentroidOffLine, si, a, d, s.centroidTolerance);
@@ -224,7 +223,7 @@ struct Checker {
     for (std::uint8_t c = 0; c < st.contactCount && c < 2; ++c) {
       const Vec2 cp{st.contacts[c].x, st.contacts[c].y};
       r.contact = c;
-      const double d = detail::distanceToOutline(shape, cp);
+      const double d = std::fabs(geometry::signedDistance(shape, cp));
       if (d > s.contactTolerance) return fail(PlanViolation::kContactOffOutline, sidx, cp, d, s.contactTolerance);
       const double reach = dist(cp, path[0].position());
       if (reach > scene.robot.reach) return fail(PlanViolation::kContactOutOfReach, sidx, cp, reach, scene.robot.reach);
@@ -261,7 +260,7 @@ struct Checker {
       for (std::int32_t k = 0; k < n; ++k) {
         if (k == oi) continue;
         double area = 0.0;
-        if (detail::convexIntersectionArea(ws.placed, ws.hulls[k], ws.clipA, ws.clipB, &area) != common::Status::kOk) {
+        if (geometry::convexIntersectionArea(ws.placed, ws.hulls[k], ws.clipA, ws.clipB, &area) != common::Status::kOk) {
           area = 0.0;
         }
         if (area > s.overlapArea) {
@@ -278,7 +277,7 @@ struct Checker {
     const auto n = static_cast<std::int32_t>(scene.objects.size());
     for (std::int32_t i = 0; i < n; ++i) {
       const auto& fp = scene.objects[static_cast<std::size_t>(i)].footprint;
-      if (detail::convexHull(fp.data(), fp.size(), ws.hulls[i]) != common::Status::kOk) ws.hulls[i].clear();
+      if (geometry::convexHull(fp.data(), fp.size(), ws.hulls[i]) != common::Status::kOk) ws.hulls[i].clear();
     }
     if (plan.steps.empty()) return fail(PlanViolation::kNoSteps, -1);
     Vec2 prev = scene.robot.start.position();

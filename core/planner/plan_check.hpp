@@ -9,6 +9,7 @@
 
 #include "core/common/fixed_vector.hpp"
 #include "core/common/limits.hpp"
+#include "core/geometry/clearance.hpp"
 #include "core/geometry/vec2.hpp"
 #include "core/planner/plan.hpp"
 #include "core/planner/scene.hpp"
@@ -59,7 +60,7 @@ enum class PlanViolation : std::uint8_t {
 // Tolerances of the spec / namo_check.py.
 struct PlanCheckSettings {
   double positionTolerance = 1.0e-3;   // rule 1 [m]
-  double clearanceTolerance = 0.01;    // rule 2: allowed clearance shortfall [m]
+  double clearanceTolerance = geometry::kClearanceSlack_m;  // rule 2: allowed clearance shortfall [m]
   double sampleStep = 0.01;            // rules 2 and 4: sampling interval [m]
   double contactTolerance = 0.03;      // rule 3 [m]
   double lineTolerance = 1.0e-3;       // rule 5 straightness [m]

@@ -10,19 +10,18 @@ namespace {
 
 bool insideBounds(const PlannerContext& ctx, Vec2 p, double need) {
   const geometry::Box2& b = ctx.scene->bounds;
-  return p.x - b.min.x >= need && b.max.x - p.x >= need && p.y - b.min.y >= need &&
-         b.max.y - p.y >= need;
+  return geometry::insideDistance(b, p) >= need;
 }
 
 }  // namespace
 
 bool pointClear(const PlannerContext& ctx, Vec2 p, int skip, double need) {
   if (!isFinite(p) || !insideBounds(ctx, p, need)) return false;
-  const search::Aabb pb{p, p};
+  const geometry::Box2 pb{p, p};
   for (std::size_t i = 0; i < ctx.objectCount; ++i) {
     if (static_cast<int>(i) == skip) continue;
-    if (!search::aabbOverlap(pb, ctx.box(i), need)) continue;
-    if (search::distanceToConvex(ctx.ref(i), p) < need) return false;
+    if (!geometry::overlaps(pb, ctx.box(i), need)) continue;
+    if (geometry::regionDistance(ctx.ref(i), p) < need) return false;
   }
   return true;
 }
@@ -30,12 +29,12 @@ bool pointClear(const PlannerContext& ctx, Vec2 p, int skip, double need) {
 bool segmentClear(const PlannerContext& ctx, Vec2 a, Vec2 b, int skip, double need) {
   if (!isFinite(a) || !isFinite(b)) return false;
   if (!insideBounds(ctx, a, need) || !insideBounds(ctx, b, need)) return false;
-  const search::Aabb sb{{a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y},
-                        {a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y}};
+  const geometry::Box2 sb{{a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y},
+                          {a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y}};
   for (std::size_t i = 0; i < ctx.objectCount; ++i) {
     if (static_cast<int>(i) == skip) continue;
-    if (!search::aabbOverlap(sb, ctx.box(i), need)) continue;
-    if (search::segmentDistanceToConvex(ctx.ref(i), a, b) < need) return false;
+    if (!geometry::overlaps(sb, ctx.box(i), need)) continue;
+    if (geometry::segmentRegionDistance(ctx.ref(i), a, b) < need) return false;
   }
   return true;
 }
@@ -102,9 +101,9 @@ std::int32_t lowestCover(const PlannerContext& ctx, std::int32_t cell) {
   if (sole >= 0 || ctx.grid->movableCount(cell) == 0) return sole;
   const search::GridSpec& s = ctx.grid->spec();
   const Vec2 c = s.centre(cell);
-  const search::Aabb pb{c, c};
+  const geometry::Box2 pb{c, c};
   for (std::size_t i = 0; i < ctx.objectCount; ++i) {
-    if (!ctx.objects[i].movable || !search::aabbOverlap(pb, ctx.box(i), ctx.cellInflate)) continue;
+    if (!ctx.objects[i].movable || !geometry::overlaps(pb, ctx.box(i), ctx.cellInflate)) continue;
     if (search::coversCell(s, ctx.ref(i), ctx.cellInflate, cell)) return static_cast<std::int32_t>(i);
   }
   return -1;

@@ -13,7 +13,7 @@
 #include "core/geometry/vec2.hpp"
 #include "core/planner/namo_settings.hpp"
 #include "core/planner/scene.hpp"
-#include "core/search/convex.hpp"
+#include "core/geometry/polygon.hpp"
 #include "core/search/grid.hpp"
 #include "core/search/grid_search.hpp"
 
@@ -24,7 +24,7 @@ using geometry::Vec2;
 struct WorldObject {
   common::FixedVector<Vec2, limits::kMaxFootprintVertices> hull;  // CCW, at the start
   Vec2 centroid;           // area centroid of the hull at the start
-  search::Aabb box;        // of the hull at the start
+  geometry::Box2 box;      // of the hull at the start
   bool movable = false;
   ObjectClass objectClass = ObjectClass::kSmall;
   double mass = 0.0;       // [kg]
@@ -59,10 +59,10 @@ struct PlannerContext {
   double pathNeed = 0.0;           // radius - pathSlack: exact clearance of paths [m]
   std::int32_t attachCells = 0;    // NamoSettings::attachCells
 
-  [[nodiscard]] search::ConvexRef ref(std::size_t i) const {
+  [[nodiscard]] geometry::ConvexView ref(std::size_t i) const {
     return {objects[i].hull.data(), objects[i].hull.size(), offset[i]};
   }
-  [[nodiscard]] search::Aabb box(std::size_t i) const {
+  [[nodiscard]] geometry::Box2 box(std::size_t i) const {
     return {objects[i].box.min + offset[i], objects[i].box.max + offset[i]};
   }
 };

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
-#include "core/planner/check_geometry.hpp"
+#include "core/geometry/hull.hpp"
+#include "core/geometry/intersect.hpp"
+#include "core/geometry/polygon.hpp"
 
 namespace namo::planner {
 
@@ -69,26 +71,6 @@ bool sameName(const Name& a, const Name& b) {
   return true;
 }
 
-geometry::Box2 boxOf(const common::VectorBase<Vec2>& poly) {
-  geometry::Box2 box{poly[0], poly[0]};
-  for (const Vec2& p : poly) {
-    if (p.x < box.min.x) box.min.x = p.x;
-    if (p.y < box.min.y) box.min.y = p.y;
-    if (p.x > box.max.x) box.max.x = p.x;
-    if (p.y > box.max.y) box.max.y = p.y;
-  }
-  return box;
-}
-
-// Distance [m] from p to the nearest edge of the bounds (negative outside).
-double distanceToBoundsEdges(const geometry::Box2& b, Vec2 p) {
-  double d = p.x - b.min.x;
-  if (b.max.x - p.x < d) d = b.max.x - p.x;
-  if (p.y - b.min.y < d) d = p.y - b.min.y;
-  if (b.max.y - p.y < d) d = b.max.y - p.y;
-  return d;
-}
-
 // Area [m^2] of a ccw convex hull inside the bounds.
 Status areaInsideBounds(const common::VectorBase<Vec2>& hull, const geometry::Box2& b, SceneCheckWorkspace& ws,
                         double* area) {
@@ -97,7 +79,7 @@ Status areaInsideBounds(const common::VectorBase<Vec2>& hull, const geometry::Bo
   (void)box.pushBack({b.max.x, b.min.y});
   (void)box.pushBack(b.max);
   (void)box.pushBack({b.min.x, b.max.y});
-  return detail::convexIntersectionArea(hull, box, ws.clipA, ws.clipB, area);
+  return geometry::convexIntersectionArea(hull, box, ws.clipA, ws.clipB, area);
 }
 
 #define NAMO_TRY_SCENE(expr, object)                                                          \
@@ -191,13 +173,13 @@ SceneIssue checkObject(const Scene& scene, std::int32_t i, SceneCheckWorkspace& 
   if (o.mass < 0.0) {
     return issue(Status::kInvalidArgument, SceneIssueKind::kOutOfRange, "objects[].mass", i, -1, o.mass);
   }
-  const Status hs = detail::convexHull(o.footprint.data(), o.footprint.size(), ws.hulls[i]);
+  const Status hs = geometry::convexHull(o.footprint.data(), o.footprint.size(), ws.hulls[i]);
   if (hs == Status::kDegenerate) {
     return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i);
   }
   if (hs == Status::kInvalidArgument) return issue(hs, SceneIssueKind::kNonFinite, "objects[].footprint", i);
   if (hs != Status::kOk) return issue(hs, SceneIssueKind::kCapacity, "objects[].footprint", i);
-  const double area = detail::signedArea(ws.hulls[i]);
+  const double area = geometry::signedArea(ws.hulls[i]);
   if (!(area >= settings.minFootprintArea)) {
     return issue(Status::kDegenerate, SceneIssueKind::kDegenerateFootprint, "objects[].footprint", i, -1, area);
   }
@@ -217,28 +199,28 @@ SceneIssue checkStartAndGoal(const Scene& scene, const SceneCheckWorkspace& ws, 
   const Vec2 start = scene.robot.start.position();
   const double need = scene.robot.radius - settings.clearanceTolerance;
   const geometry::Box2& b = scene.bounds;
-  const double dStart = distanceToBoundsEdges(b, start);
+  const double dStart = geometry::insideDistance(b, start);
   if (!(dStart > 0.0) || dStart < need) {
     return issue(Status::kInvalidArgument, SceneIssueKind::kRobotOutsideBounds, "robot.pose", -1, -1, dStart);
   }
   // The torso ends within goalTolerance of the goal, at least `need` from
   // the bounds and from static objects (plan rule 2): a goal closer than
   // need - goalTolerance to either can never be reached.
-  const double dGoal = distanceToBoundsEdges(b, scene.goal);
+  const double dGoal = geometry::insideDistance(b, scene.goal);
   if (!(dGoal > 0.0) || dGoal + scene.goalTolerance < need) {
     return issue(Status::kInvalidArgument, SceneIssueKind::kGoalOutsideBounds, "goal", -1, -1, dGoal);
   }
   const std::int32_t n = static_cast<std::int32_t>(scene.objects.size());
   for (std::int32_t i = 0; i < n; ++i) {
     if (scene.objects[static_cast<std::size_t>(i)].movable) continue;
-    const double d = detail::distanceToConvex(ws.hulls[i], scene.goal);
+    const double d = geometry::regionDistance(ws.hulls[i], scene.goal);
     if (d + scene.goalTolerance < need) {
       return issue(Status::kInvalidArgument, SceneIssueKind::kGoalBlocked, "goal", i, -1, d);
     }
   }
 
   for (std::int32_t i = 0; i < n; ++i) {
-    const double di = detail::distanceToConvex(ws.hulls[i], start);
+    const double di = geometry::regionDistance(ws.hulls[i], start);
     if (di < need) return issue(Status::kCollision, SceneIssueKind::kRobotInsideObject, "robot.pose", i, -1, di);
   }
   return SceneIssue{};
@@ -248,13 +230,13 @@ SceneIssue checkOverlaps(const Scene& scene, SceneCheckWorkspace& ws, const Scen
   const std::int32_t n = static_cast<std::int32_t>(scene.objects.size());
   for (std::int32_t i = 0; i < n; ++i) {
     const auto& hi = ws.hulls[i];
-    const geometry::Box2 bi = boxOf(hi);
+    const geometry::Box2 bi = geometry::boundingBox(geometry::ConvexView(hi));
     for (std::int32_t j = i + 1; j < n; ++j) {
       const auto& hj = ws.hulls[j];
-      const geometry::Box2 bj = boxOf(hj);
+      const geometry::Box2 bj = geometry::boundingBox(geometry::ConvexView(hj));
       if (bj.min.x >= bi.max.x || bj.max.x <= bi.min.x || bj.min.y >= bi.max.y || bj.max.y <= bi.min.y) continue;
       double area = 0.0;
-      NAMO_TRY_SCENE(detail::convexIntersectionArea(hi, hj, ws.clipA, ws.clipB, &area), i);
+      NAMO_TRY_SCENE(geometry::convexIntersectionArea(hi, hj, ws.clipA, ws.clipB, &area), i);
       if (area > settings.overlapArea) {
         SceneIssue r = issue(Status::kCollision, SceneIssueKind::kObjectsOverlap, "objects", i, -1, area);
         r.other = j;

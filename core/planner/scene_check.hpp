@@ -8,6 +8,7 @@
 #include "core/common/fixed_vector.hpp"
 #include "core/common/limits.hpp"
 #include "core/common/status.hpp"
+#include "core/geometry/clearance.hpp"
 #include "core/geometry/vec2.hpp"
 #include "core/planner/scene.hpp"
 
@@ -48,7 +49,7 @@ struct SceneCheckSettings {
   double overlapArea = 1.0e-6;
   // The robot may start this much [m] closer than its radius to an object
   // or the bounds (the plan checker's rule 2 tolerance).
-  double clearanceTolerance = 0.01;
+  double clearanceTolerance = geometry::kClearanceSlack_m;
   // Footprint hulls smaller than this [m^2] (1 mm^2) count as degenerate:
   // nearly collinear points give exact but meaningless slivers.
   double minFootprintArea = 1.0e-6;

@@ -1,3 +1,3 @@
 namo_core_library(namo_search
-  SOURCES convex.cpp grid.cpp components.cpp grid_search.cpp
+  SOURCES grid.cpp components.cpp grid_search.cpp
   DEPS namo_geometry namo_common)

@@ -43,7 +43,7 @@ Status OccupancyGridBase::reset(const GridSpec& spec) {
   return Status::kOk;
 }
 
-CellRange cellRange(const GridSpec& spec, const Aabb& box, double inflate) {
+CellRange cellRange(const GridSpec& spec, const geometry::Box2& box, double inflate) {
   CellRange r;
   const double res = spec.resolution;
   // Centre of cell i is origin + (i + 0.5) res.
@@ -63,39 +63,39 @@ CellRange cellRange(const GridSpec& spec, const Aabb& box, double inflate) {
   return r;
 }
 
-bool coversCell(const GridSpec& spec, const ConvexRef& poly, double inflate, std::int32_t cell) {
-  return distanceToConvex(poly, spec.centre(cell)) <= inflate;
+bool coversCell(const GridSpec& spec, const geometry::ConvexView& poly, double inflate, std::int32_t cell) {
+  return geometry::regionDistance(poly, spec.centre(cell)) <= inflate;
 }
 
 // Row by row: the inflated convex set meets each row in one interval, found
 // by scanning in from both ends.
 template <class F>
-void OccupancyGridBase::forEachRun(const ConvexRef& poly, double inflate, F&& f) {
-  const CellRange r = cellRange(m_spec, aabbOf(poly), inflate);
+void OccupancyGridBase::forEachRun(const geometry::ConvexView& poly, double inflate, F&& f) {
+  const CellRange r = cellRange(m_spec, geometry::boundingBox(poly), inflate);
   const double res = m_spec.resolution;
   for (std::int32_t j = r.j0; j <= r.j1; ++j) {
     const double y = m_spec.origin.y + (j + 0.5) * res;
     std::int32_t lo = r.i0;
     for (; lo <= r.i1; ++lo) {
-      if (distanceToConvex(poly, {m_spec.origin.x + (lo + 0.5) * res, y}) <= inflate) break;
+      if (geometry::regionDistance(poly, {m_spec.origin.x + (lo + 0.5) * res, y}) <= inflate) break;
     }
     if (lo > r.i1) continue;
     std::int32_t hi = r.i1;
     for (; hi > lo; --hi) {
-      if (distanceToConvex(poly, {m_spec.origin.x + (hi + 0.5) * res, y}) <= inflate) break;
+      if (geometry::regionDistance(poly, {m_spec.origin.x + (hi + 0.5) * res, y}) <= inflate) break;
     }
     f(m_cells + static_cast<std::size_t>(j) * static_cast<std::size_t>(m_spec.width), lo, hi);
   }
 }
 
-void OccupancyGridBase::addMovable(const ConvexRef& poly, double inflate, std::int32_t object) {
+void OccupancyGridBase::addMovable(const geometry::ConvexView& poly, double inflate, std::int32_t object) {
   const auto tag = static_cast<CellWord>(object + 1) & kTagMask;
   forEachRun(poly, inflate, [tag](CellWord* row, std::int32_t lo, std::int32_t hi) {
     for (std::int32_t i = lo; i <= hi; ++i) row[i] = (row[i] + kCoverOne) ^ tag;
   });
 }
 
-void OccupancyGridBase::removeMovable(const ConvexRef& poly, double inflate, std::int32_t object) {
+void OccupancyGridBase::removeMovable(const geometry::ConvexView& poly, double inflate, std::int32_t object) {
   const auto tag = static_cast<CellWord>(object + 1) & kTagMask;
   forEachRun(poly, inflate, [tag](CellWord* row, std::int32_t lo, std::int32_t hi) {
     for (std::int32_t i = lo; i <= hi; ++i) {
@@ -105,7 +105,7 @@ void OccupancyGridBase::removeMovable(const ConvexRef& poly, double inflate, std
   });
 }
 
-void OccupancyGridBase::addStatic(const ConvexRef& poly, double inflate) {
+void OccupancyGridBase::addStatic(const geometry::ConvexView& poly, double inflate) {
   forEachRun(poly, inflate, [](CellWord* row, std::int32_t lo, std::int32_t hi) {
     for (std::int32_t i = lo; i <= hi; ++i) row[i] |= kStaticCell;
   });

@@ -18,9 +18,10 @@
 #include "core/common/status.hpp"
 #include "core/geometry/polygon.hpp"
 #include "core/geometry/vec2.hpp"
-#include "core/search/convex.hpp"
 
 namespace namo::search {
+
+using geometry::Vec2;
 
 using CellWord = std::uint32_t;
 inline constexpr CellWord kStaticCell = CellWord{1} << 31;  // a static object or the bounds
@@ -80,10 +81,10 @@ class OccupancyGridBase {
   // grown by inflate [m]: the cells whose centre lies within inflate of it).
   // Callers keep each object in the grid at most once; removing a region
   // that was not added is a caller bug (caught by the assert hook).
-  void addMovable(const ConvexRef& poly, double inflate, std::int32_t object);
-  void removeMovable(const ConvexRef& poly, double inflate, std::int32_t object);
+  void addMovable(const geometry::ConvexView& poly, double inflate, std::int32_t object);
+  void removeMovable(const geometry::ConvexView& poly, double inflate, std::int32_t object);
   // Marks the region of a static object (never removed).
-  void addStatic(const ConvexRef& poly, double inflate);
+  void addStatic(const geometry::ConvexView& poly, double inflate);
   // Marks static the cells whose centre is closer than inflate [m] to the
   // boundary of bounds (or outside).
   void rasterizeBounds(const geometry::Box2& bounds, double inflate);
@@ -95,7 +96,7 @@ class OccupancyGridBase {
  private:
   // Calls f(row pointer, first, last) for each row's run of covered cells.
   template <class F>
-  void forEachRun(const ConvexRef& poly, double inflate, F&& f);
+  void forEachRun(const geometry::ConvexView& poly, double inflate, F&& f);
   CellWord* m_cells;
   std::size_t m_capacity;
   GridSpec m_spec;
@@ -116,10 +117,10 @@ class OccupancyGrid : public OccupancyGridBase {
 struct CellRange {
   std::int32_t i0 = 0, i1 = -1, j0 = 0, j1 = -1;
 };
-[[nodiscard]] CellRange cellRange(const GridSpec& spec, const Aabb& box, double inflate);
+[[nodiscard]] CellRange cellRange(const GridSpec& spec, const geometry::Box2& box, double inflate);
 
 // Whether the cell's centre lies within inflate [m] of the polygon: the
 // test every rasterisation above uses.
-[[nodiscard]] bool coversCell(const GridSpec& spec, const ConvexRef& poly, double inflate, std::int32_t cell);
+[[nodiscard]] bool coversCell(const GridSpec& spec, const geometry::ConvexView& poly, double inflate, std::int32_t cell);
 
 }  // namespace namo::search

@@ -14,10 +14,17 @@ std::int32_t octileCost(const GridSpec& spec, std::int32_t a, std::int32_t b) {
   return kDiagonalCost * lo + kStraightCost * (hi - lo);
 }
 
+namespace {
+
+constexpr Move move(const common::KingMove& m) { return {m.dx, m.dy, m.diagonal ? kDiagonalCost : kStraightCost}; }
+
+}  // namespace
+
 const Move* kingMoves() {
-  static constexpr Move kMoves[8] = {
-      {-1, -1, kDiagonalCost}, {0, -1, kStraightCost}, {1, -1, kDiagonalCost}, {-1, 0, kStraightCost},
-      {1, 0, kStraightCost},   {-1, 1, kDiagonalCost}, {0, 1, kStraightCost},  {1, 1, kDiagonalCost}};
+  static constexpr Move kMoves[8] = {move(common::kKingMoves[0]), move(common::kKingMoves[1]),
+                                     move(common::kKingMoves[2]), move(common::kKingMoves[3]),
+                                     move(common::kKingMoves[4]), move(common::kKingMoves[5]),
+                                     move(common::kKingMoves[6]), move(common::kKingMoves[7])};
   return kMoves;
 }
 

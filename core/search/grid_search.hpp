@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/common/king_moves.hpp"
 #include "core/common/status.hpp"
 #include "core/search/grid.hpp"
 
@@ -48,20 +49,11 @@ struct Move {
 [[nodiscard]] const Move* kingMoves();  // 8 entries
 
 // Calls visit(k, neighbour) for the king moves k from cell c that stay in
-// the grid, in kingMoves() order, while visit returns true; false when one
-// stopped it.
+// the grid, in kingMoves() order (common::kKingMoves), while visit returns
+// true; false when one stopped it.
 template <class Visit>
 bool forEachNeighbour(const GridSpec& s, std::int32_t c, Visit&& visit) {
-  const Move* moves = kingMoves();
-  const std::int32_t cx = c % s.width;
-  const std::int32_t cy = c / s.width;
-  for (std::int32_t k = 0; k < 8; ++k) {
-    const std::int32_t x = cx + moves[k].dx;
-    const std::int32_t y = cy + moves[k].dy;
-    if (x < 0 || y < 0 || x >= s.width || y >= s.height) continue;
-    if (!visit(k, y * s.width + x)) return false;
-  }
-  return true;
+  return common::forEachKingNeighbour(s.width, s.height, c, static_cast<Visit&&>(visit));
 }
 
 // Caller-owned scratch memory of the searches (see the file comment).

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/dmath.hpp"
 #include "core/geometry/hull.hpp"
 #include "core/planner/scene_check.hpp"
 #include "port/host/scene_io.hpp"
@@ -38,7 +39,7 @@ struct Affine {
   }
 };
 
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 
 std::string localName(const char* name) {
   const char* colon = std::strrchr(name, ':');

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "core/common/dmath.hpp"
 #include "core/geometry/hull.hpp"
 #include "core/geometry/polygon.hpp"
 #include "port/host/atomic_file.hpp"
@@ -95,7 +96,7 @@ void cspacePath(cairo_t* cr, const View& v, const Hull& h, double r) {
     // Outward normals of a ccw polygon: (dy, -dx).
     const double a0 = std::atan2(-e0.x, e0.y);
     double a1 = std::atan2(-e1.x, e1.y);
-    while (a1 < a0) a1 += 2 * M_PI;
+    while (a1 < a0) a1 += 2 * common::kPi;
     // World angle a is image angle -a; walking ccw in the world is cw on screen.
     cairo_arc_negative(cr, v.x(cur.x), v.y(cur.y), v.len(r), -a0, -a1);
   }
@@ -115,7 +116,7 @@ void label(cairo_t* cr, double x, double y, const char* text, double size) {
 
 void robotDisc(cairo_t* cr, const View& v, const Pose2& p, double radius, Rgb c, bool filled) {
   cairo_new_path(cr);
-  cairo_arc(cr, v.x(p.x), v.y(p.y), v.len(radius), 0, 2 * M_PI);
+  cairo_arc(cr, v.x(p.x), v.y(p.y), v.len(radius), 0, 2 * common::kPi);
   setColour(cr, c, filled ? 0.35 : 1.0);
   if (filled) cairo_fill_preserve(cr);
   setColour(cr, c);
@@ -201,7 +202,7 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const Re
       const auto oi = static_cast<std::size_t>(st.object);
       for (std::uint8_t c = 0; c < st.contactCount && c < 2; ++c) {
         cairo_new_path(cr);
-        cairo_arc(cr, v.x(st.contacts[c].x), v.y(st.contacts[c].y), 4.0, 0, 2 * M_PI);
+        cairo_arc(cr, v.x(st.contacts[c].x), v.y(st.contacts[c].y), 4.0, 0, 2 * common::kPi);
         cairo_set_source_rgb(cr, 0.9, 0.0, 0.0);
         cairo_fill(cr);
         cairo_move_to(cr, v.x(path[0].x), v.y(path[0].y));
@@ -250,11 +251,11 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const Re
   robotDisc(cr, v, s.robot.start, r, kNavigate, true);
   cairo_set_source_rgb(cr, 0.0, 0.55, 0.0);
   cairo_new_path(cr);
-  cairo_arc(cr, v.x(s.goal.x), v.y(s.goal.y), v.len(r), 0, 2 * M_PI);
+  cairo_arc(cr, v.x(s.goal.x), v.y(s.goal.y), v.len(r), 0, 2 * common::kPi);
   cairo_set_line_width(cr, 1.5);
   cairo_stroke(cr);
   cairo_new_path(cr);
-  cairo_arc(cr, v.x(s.goal.x), v.y(s.goal.y), std::fmax(2.0, v.len(s.goalTolerance)), 0, 2 * M_PI);
+  cairo_arc(cr, v.x(s.goal.x), v.y(s.goal.y), std::fmax(2.0, v.len(s.goalTolerance)), 0, 2 * common::kPi);
   cairo_fill(cr);
   label(cr, v.x(s.goal.x), v.y(s.goal.y) - v.len(r) - 8, "goal", 11.0);
   cairo_set_source_rgb(cr, kNavigate.r, kNavigate.g, kNavigate.b);

@@ -1,6 +1,6 @@
 namo_add_test(geometry_test
   SOURCES predicates_test.cpp polygon_test.cpp hull_test.cpp minkowski_test.cpp
-          intersect_test.cpp mesh_test.cpp determinism_test.cpp
+          intersect_test.cpp mesh_test.cpp determinism_test.cpp convex_view_test.cpp
   LIBS namo_geometry)
 
 # Reference checks against Debian's Qhull: host only, test-only dependency.

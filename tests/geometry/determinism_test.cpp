@@ -19,7 +19,7 @@ namespace {
 
 using common::Status;
 
-constexpr std::uint64_t kGolden = 0x21ae24641c208ae3ULL;
+constexpr std::uint64_t kGolden = 0xcda2f6b3fc2b4dccULL;
 
 void addPolygon(common::Hash64& h, const PolygonBase& p) {
   h.addU64(p.size());

@@ -80,9 +80,9 @@ TEST(MinkowskiDisc, BoxCornersDefaultSettings) {
   ASSERT_EQ(minkowskiDisc(box, MinkowskiSettings{}, cspace, res), Status::kOk);
   EXPECT_EQ(cspace.size(), 16u);  // 4 corners x 4 segments
   // 90 deg corners, 4 segments: 0.3 (1 / cos(11.25 deg) - 1) = 5.9 mm.
-  EXPECT_NEAR(res.maxOverApproximation, 0.3 * (1.0 / std::cos(M_PI / 16.0) - 1.0), 1e-9);
+  EXPECT_NEAR(res.maxOverApproximation, 0.3 * (1.0 / std::cos(common::kPi / 16.0) - 1.0), 1e-9);
   // Area between the exact sum's (2 + 2 * 3 * 0.3 + pi 0.09) and a bit more.
-  const double exact = 2.0 + 2.0 * 3.0 * 0.3 + M_PI * 0.09;
+  const double exact = 2.0 + 2.0 * 3.0 * 0.3 + common::kPi * 0.09;
   EXPECT_GT(signedArea(cspace), exact);
   EXPECT_LT(signedArea(cspace), exact * 1.01);
 }

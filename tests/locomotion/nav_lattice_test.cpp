@@ -362,18 +362,5 @@ TEST(NavPlanner, PlanningAllocatesNothing) {
   EXPECT_EQ(r.status, Status::kOk);
 }
 
-TEST(Clearance, SegmentDistanceIsExact) {
-  geometry::Polygon sq;
-  (void)sq.pushBack({0, 0});
-  (void)sq.pushBack({1, 0});
-  (void)sq.pushBack({1, 1});
-  (void)sq.pushBack({0, 1});
-  EXPECT_NEAR(segmentPolygonDistance({-1, 2}, {2, 2}, sq), 1.0, 1e-12);
-  EXPECT_NEAR(segmentPolygonDistance({-1, 0.5}, {2, 0.5}, sq), 0.0, 1e-12);  // crosses
-  EXPECT_NEAR(segmentPolygonDistance({2, 2}, {3, 3}, sq), std::sqrt(2.0), 1e-12);
-  EXPECT_NEAR(pointPolygonDistance({0.5, 0.5}, sq), 0.0, 1e-12);
-  EXPECT_NEAR(pointPolygonDistance({1.5, 0.5}, sq), 0.5, 1e-12);
-}
-
 }  // namespace
 }  // namespace namo::locomotion

@@ -65,8 +65,8 @@ TEST(ManipSearch, ChairIsPushedThroughTheDoorwayJustFarEnough) {
   // The torso at the grasp is clear of the chair and within reach of the contact.
   const Vec2 c{m.grasp.contacts[0].x, m.grasp.contacts[0].y};
   EXPECT_LE(norm(c - m.grasp.torso), w.scene->robot.reach);
-  EXPECT_GE(search::distanceToConvex(w.ctx.ref(2), m.grasp.torso), w.scene->robot.radius);
-  EXPECT_LT(search::distanceToConvex(w.ctx.ref(2), c), 1e-9);
+  EXPECT_GE(geometry::regionDistance(w.ctx.ref(2), m.grasp.torso), w.scene->robot.radius);
+  EXPECT_LT(geometry::regionDistance(w.ctx.ref(2), c), 1e-9);
   // Least work: one step less does not open the doorway.
   EXPECT_GT(m.placementsTried, 0);
 }

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "core/geometry/hull.hpp"
 #include "core/search/components.hpp"
 
 namespace namo::search {
@@ -27,7 +28,7 @@ struct Room {
     EXPECT_EQ(grid->reset(spec), common::Status::kOk);
     grid->rasterizeBounds({{0, 0}, {5, 5}}, 0.3);
     const Vec2 w[] = {{2.4, 0.0}, {2.6, 0.0}, {2.6, 5.0}, {2.4, 5.0}};
-    EXPECT_EQ(convexHull(w, 4, wall), common::Status::kOk);
+    EXPECT_EQ(geometry::convexHull(w, 4, wall), common::Status::kOk);
   }
   std::uint16_t label(Vec2 p) const { return labels[spec.cellOf(p)]; }
 };
@@ -48,7 +49,7 @@ bool samePartition(const std::uint16_t* a, const std::uint16_t* b, std::int32_t 
 
 TEST(Components, WallSplitsRoomAndTakingItOffJoins) {
   auto room = std::make_unique<Room>();
-  const ConvexRef wall{room->wall.data(), room->wall.size(), {}};
+  const geometry::ConvexView wall{room->wall.data(), room->wall.size(), {}};
   room->grid->addMovable(wall, 0.3, 0);
   std::uint16_t count = 0;
   ASSERT_EQ(labelFreeComponents(*room->grid, room->memory, room->labels, &count), common::Status::kOk);
@@ -69,8 +70,8 @@ TEST(Components, DoorwayNarrowerThanTheRobotStaysClosed) {
     const Vec2 n[] = {{2.4, 2.5 + door / 2}, {2.6, 2.5 + door / 2}, {2.6, 5.0}, {2.4, 5.0}};
     Poly ps;
     Poly pn;
-    ASSERT_EQ(convexHull(s, 4, ps), common::Status::kOk);
-    ASSERT_EQ(convexHull(n, 4, pn), common::Status::kOk);
+    ASSERT_EQ(geometry::convexHull(s, 4, ps), common::Status::kOk);
+    ASSERT_EQ(geometry::convexHull(n, 4, pn), common::Status::kOk);
     room->grid->addStatic({ps.data(), ps.size(), {}}, 0.305);
     room->grid->addStatic({pn.data(), pn.size(), {}}, 0.305);
     std::uint16_t count = 0;
@@ -87,12 +88,12 @@ TEST(Components, RelabellingAroundAMoveMatchesAFullRelabelling) {
   const Vec2 n[] = {{2.4, 3.0}, {2.6, 3.0}, {2.6, 5.0}, {2.4, 5.0}};
   const Vec2 b[] = {{2.3, 2.2}, {2.7, 2.2}, {2.7, 2.8}, {2.3, 2.8}};
   Poly ps, pn, box;
-  ASSERT_EQ(convexHull(s, 4, ps), common::Status::kOk);
-  ASSERT_EQ(convexHull(n, 4, pn), common::Status::kOk);
-  ASSERT_EQ(convexHull(b, 4, box), common::Status::kOk);
+  ASSERT_EQ(geometry::convexHull(s, 4, ps), common::Status::kOk);
+  ASSERT_EQ(geometry::convexHull(n, 4, pn), common::Status::kOk);
+  ASSERT_EQ(geometry::convexHull(b, 4, box), common::Status::kOk);
   room->grid->addStatic({ps.data(), ps.size(), {}}, 0.3);
   room->grid->addStatic({pn.data(), pn.size(), {}}, 0.3);
-  ConvexRef ref{box.data(), box.size(), {}};
+  geometry::ConvexView ref{box.data(), box.size(), {}};
   room->grid->addMovable(ref, 0.3, 1);
   std::uint16_t count = 0;
   ASSERT_EQ(labelFreeComponents(*room->grid, room->memory, room->labels, &count), common::Status::kOk);
@@ -100,11 +101,11 @@ TEST(Components, RelabellingAroundAMoveMatchesAFullRelabelling) {
   std::uint32_t next = count + 1U;
   const Vec2 moves[] = {{0.0, 1.2}, {0.0, 0.0}, {-1.0, 0.0}, {0.9, -1.5}, {0.0, 0.0}};
   for (const Vec2 to : moves) {
-    CellRange r = cellRange(room->spec, aabbOf(ref), 0.35);
+    CellRange r = cellRange(room->spec, geometry::boundingBox(ref), 0.35);
     room->grid->removeMovable(ref, 0.3, 1);
     ref.offset = to;
     room->grid->addMovable(ref, 0.3, 1);
-    const CellRange r2 = cellRange(room->spec, aabbOf(ref), 0.35);
+    const CellRange r2 = cellRange(room->spec, geometry::boundingBox(ref), 0.35);
     r = {std::min(r.i0, r2.i0), std::max(r.i1, r2.i1), std::min(r.j0, r2.j0), std::max(r.j1, r2.j1)};
     ASSERT_EQ(relabelRegion(*room->grid, r, room->memory, room->labels, &next), common::Status::kOk);
     std::copy(room->labels, room->labels + kCells, room->full);

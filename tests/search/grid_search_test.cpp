@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "core/geometry/hull.hpp"
 #include "core/search/grid_search.hpp"
 
 namespace namo::search {
@@ -29,7 +30,7 @@ struct Buffers {
   void box(Vec2 lo, Vec2 hi, std::int32_t object) {
     const Vec2 pts[] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
     common::FixedVector<Vec2, 8> hull;
-    ASSERT_EQ(convexHull(pts, 4, hull), common::Status::kOk);
+    ASSERT_EQ(geometry::convexHull(pts, 4, hull), common::Status::kOk);
     grid->addMovable({hull.data(), hull.size(), {}}, 0.0, object);
   }
 };
@@ -87,7 +88,7 @@ TEST(GridSearch, FieldIsALowerBoundAndStaticsCutItOff) {
   auto b = std::make_unique<Buffers>();
   const Vec2 pts[] = {{1.55, 0.0}, {1.65, 0.0}, {1.65, 2.8}, {1.55, 2.8}};
   common::FixedVector<Vec2, 8> wall;
-  ASSERT_EQ(convexHull(pts, 4, wall), common::Status::kOk);
+  ASSERT_EQ(geometry::convexHull(pts, 4, wall), common::Status::kOk);
   b->grid->addStatic({wall.data(), wall.size(), {}}, 0.0);
   b->box({0.4, 1.0}, {1.0, 1.4}, 3);  // movable: ignored by the field
   Budget budget{0, 1000000};
@@ -104,7 +105,7 @@ TEST(GridSearch, FieldIsALowerBoundAndStaticsCutItOff) {
   EXPECT_GT(b->field[start], octileCost(b->spec, start, goal) + 4500);
   // The same wall up to the top: the left half is cut off.
   const Vec2 top[] = {{1.55, 2.8}, {1.65, 2.8}, {1.65, 3.2}, {1.55, 3.2}};
-  ASSERT_EQ(convexHull(top, 4, wall), common::Status::kOk);
+  ASSERT_EQ(geometry::convexHull(top, 4, wall), common::Status::kOk);
   b->grid->addStatic({wall.data(), wall.size(), {}}, 0.0);
   ASSERT_EQ(staticDistanceField(goal, *b->grid, b->memory, budget, b->field), common::Status::kOk);
   EXPECT_EQ(b->field[start], kFieldCut);

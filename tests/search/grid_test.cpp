@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "core/geometry/hull.hpp"
 #include "core/search/grid.hpp"
 
 namespace namo::search {
@@ -31,9 +32,9 @@ TEST(Grid, RegionsMatchBruteForceAndComeOffExactly) {
   ASSERT_EQ(grid->reset(s), common::Status::kOk);
   const Vec2 pts[] = {{1.0, 1.1}, {1.8, 0.9}, {2.1, 1.7}, {1.3, 2.0}};
   Poly hull;
-  ASSERT_EQ(convexHull(pts, 4, hull), common::Status::kOk);
-  const ConvexRef a{hull.data(), hull.size(), {0.1, -0.05}};
-  const ConvexRef b{hull.data(), hull.size(), {0.5, 0.3}};  // overlaps a
+  ASSERT_EQ(geometry::convexHull(pts, 4, hull), common::Status::kOk);
+  const geometry::ConvexView a{hull.data(), hull.size(), {0.1, -0.05}};
+  const geometry::ConvexView b{hull.data(), hull.size(), {0.5, 0.3}};  // overlaps a
   const double inflate = 0.305;
   grid->addMovable(a, inflate, 3);
   grid->addMovable(b, inflate, 700);
@@ -71,7 +72,7 @@ TEST(Grid, StaticRegionsAndBoundsBlockForGood) {
   EXPECT_TRUE(grid->isStatic(s.cellOf({1.0, 1.73})));
   const Vec2 pts[] = {{0.9, 0.9}, {1.1, 0.9}, {1.1, 1.1}, {0.9, 1.1}};
   Poly pillar;
-  ASSERT_EQ(convexHull(pts, 4, pillar), common::Status::kOk);
+  ASSERT_EQ(geometry::convexHull(pts, 4, pillar), common::Status::kOk);
   grid->addStatic({pillar.data(), pillar.size(), {}}, 0.0);
   const std::int32_t c = s.cellOf({1.0, 1.0});
   EXPECT_TRUE(grid->isStatic(c));
