@@ -111,8 +111,8 @@ TEST(WalkPolicy, ObstaclesMoveMovablesByTheirMotionAndSkipOne) {
   expectBox(out.obstacles[0], 1.0, 1.0, 1.5, 1.5);  // static: the motion does not apply
   // Turned a quarter about the origin, (x, y) -> (-y, x), then 0.5 along x.
   expectBox(out.obstacles[1], -0.9, 2.0, -0.5, 2.4);
-  EXPECT_EQ(locomotion::pointPolygonDistance({-0.7, 2.2}, out.obstacles[1].hull_world), 0.0);
-  EXPECT_GT(locomotion::pointPolygonDistance({2.2, 1.2}, out.obstacles[1].hull_world), 1.0);
+  EXPECT_EQ(geometry::regionDistance(out.obstacles[1].hull_world, {-0.7, 2.2}), 0.0);
+  EXPECT_GT(geometry::regionDistance(out.obstacles[1].hull_world, {2.2, 1.2}), 1.0);
   expectBox(out.obstacles[2], 4.0, 0.5, 4.3, 0.8);
   // The skipped object's square is free space.
   EXPECT_GT(locomotion::pointClearance(out, {3.1, 3.1}), 0.5);
