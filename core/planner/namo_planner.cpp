@@ -96,6 +96,9 @@ class Planner {
   // kOk when the plan from here is complete, kNoSolution when this branch
   // fails, or an error.
   Status solveLevel(std::int32_t depth, Pose2 robot);
+  // solveLevel(0) from the scene's start, moved out first when it sits
+  // inside pathNeed; kCollision when it cannot be (never kNoSolution).
+  Status solveFromStart();
   [[nodiscard]] std::int64_t expansions() const { return m_ctx.budget.used; }
 
  private:
@@ -119,6 +122,7 @@ class Planner {
   std::int32_t m_searchGoal = -1;  // the heuristic's goal cell (static only, fixed per plan)
   std::uint32_t m_world = 0;       // counts moves: the world the crossings were computed for
   std::uint32_t m_crossingsWorld = ~0U;
+  bool m_startMoved = false;  // the plan's first pose is the scene's start, then the moved-out one
 };
 
 Status Planner::setUp() {
@@ -221,6 +225,7 @@ Status Planner::appendNavigate(Pose2 from, std::int32_t fromCell, std::int32_t t
   PlanStep step;
   step.type = StepType::kNavigate;
   step.firstPose = static_cast<std::uint32_t>(m_plan.poses.size());
+  if (m_startMoved && m_plan.poses.empty()) NAMO_TRY(m_plan.poses.pushBack(m_scene.robot.start));
   NAMO_TRY(m_plan.poses.pushBack(from));
   double yaw = from.yaw;
   std::int32_t i = 0;
@@ -373,6 +378,22 @@ Status Planner::solveLevel(std::int32_t depth, Pose2 robot) {
   }
 }
 
+Status Planner::solveFromStart() {
+  Pose2 start = m_scene.robot.start;
+  if (!pointClear(m_ctx, start.position(), -1, m_ctx.pathNeed)) {
+    // At most twice the checker's slack: the scene checker lets the start
+    // sit kClearanceSlack_m inside the radius, pathNeed is less than that.
+    Vec2 out;
+    const double keep = m_scene.robot.radius - geometry::kClearanceSlack_m;
+    if (!moveOutToClearance(m_ctx, start.position(), keep, 2.0 * geometry::kClearanceSlack_m, &out)) {
+      return Status::kCollision;
+    }
+    start = Pose2{out.x, out.y, start.yaw};
+    m_startMoved = true;
+  }
+  return solveLevel(0, start);
+}
+
 }  // namespace
 
 double resolutionToFit(const geometry::Box2& bounds, double resolution, std::size_t cells) {
@@ -392,7 +413,7 @@ Status planNamo(const Scene& scene, const NamoSettings& settings, NamoWorkspaceB
   plan.stats = PlanStats{};
   Planner planner(scene, settings, workspace, plan);
   Status status = planner.setUp();
-  if (status == Status::kOk) status = planner.solveLevel(0, scene.robot.start);
+  if (status == Status::kOk) status = planner.solveFromStart();
   plan.stats.expansions = planner.expansions();
   if (status != Status::kOk) {
     plan.steps.clear();

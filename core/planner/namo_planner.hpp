@@ -132,7 +132,10 @@ using NamoWorkspace400 = NamoWorkspace<limits::kGridCells400>;
 // Plans for scene into plan (cleared first): kOk with the plan's steps,
 // kNoSolution when the search finished without a plan (no steps), or the
 // error (kBudgetExhausted, kCapacityExceeded, kInvalidArgument, kDegenerate;
-// no steps). plan.stats.expansions is filled either way;
+// no steps). A start closer than radius - pathSlack to a footprint or the
+// bounds is first moved out along the clearance gradient (the plan's first
+// navigate goes from the start to that point: at most 2 kClearanceSlack_m,
+// clear by the checker's rule 2); kCollision when it cannot be (wedged). plan.stats.expansions is filled either way;
 // plan.stats.planTimeUs is left to the caller, who owns the clock.
 [[nodiscard]] common::Status planNamo(const Scene& scene, const NamoSettings& settings,
                                       NamoWorkspaceBase& workspace, Plan& plan);

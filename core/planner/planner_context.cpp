@@ -39,6 +39,36 @@ bool segmentClear(const PlannerContext& ctx, Vec2 a, Vec2 b, int skip, double ne
   return true;
 }
 
+double clearanceAt(const PlannerContext& ctx, Vec2 p) {
+  double best = geometry::insideDistance(ctx.scene->bounds, p);
+  for (std::size_t i = 0; i < ctx.objectCount; ++i) {
+    const double d = geometry::regionDistance(ctx.ref(i), p);
+    if (d < best) best = d;
+  }
+  return best;
+}
+
+bool moveOutToClearance(const PlannerContext& ctx, Vec2 start, double keep, double maxMove, Vec2* out) {
+  // 0.1 mm beyond pathNeed: the gradient step is linear, the distance not quite.
+  const double target = ctx.pathNeed + 1.0e-4;
+  constexpr double kH = 1.0e-5;  // central-difference step [m]
+  Vec2 p = start;
+  for (int it = 0; it < 8; ++it) {
+    const double c = clearanceAt(ctx, p);
+    if (c >= target) break;
+    const Vec2 g{clearanceAt(ctx, {p.x + kH, p.y}) - clearanceAt(ctx, {p.x - kH, p.y}),
+                 clearanceAt(ctx, {p.x, p.y + kH}) - clearanceAt(ctx, {p.x, p.y - kH})};
+    const double len = norm(g);
+    // A flat gradient: equally close to opposite sides, no way out.
+    if (!(len > 1.0e-3 * kH)) return false;
+    p = p + g * ((target - c) / len);
+  }
+  if (!(clearanceAt(ctx, p) >= target) || norm(p - start) > maxMove) return false;
+  if (!segmentClear(ctx, start, p, -1, keep)) return false;
+  *out = p;
+  return true;
+}
+
 std::int32_t attachPoint(const PlannerContext& ctx, Vec2 p, std::uint16_t requiredLabel) {
   constexpr std::int32_t kMaxRadius = 7;
   constexpr std::int32_t kMaxCandidates = (2 * kMaxRadius + 1) * (2 * kMaxRadius + 1);

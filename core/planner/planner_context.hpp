@@ -72,6 +72,19 @@ struct PlannerContext {
 [[nodiscard]] bool pointClear(const PlannerContext& ctx, Vec2 p, int skip, double need);
 [[nodiscard]] bool segmentClear(const PlannerContext& ctx, Vec2 a, Vec2 b, int skip, double need);
 
+// Distance [m] from p to the nearest footprint (objects at their offsets)
+// or side of the bounds: the torso's clearance.
+[[nodiscard]] double clearanceAt(const PlannerContext& ctx, Vec2 p);
+
+// A start closer than ctx.pathNeed to a footprint or the bounds (the scene
+// checker accepts radius - kClearanceSlack_m, and the executive replans from
+// estimates a few mm inside) moved out along the clearance gradient until
+// it keeps pathNeed. True with *out when that takes at most maxMove [m] and
+// the straight move keeps `keep` [m] (the plan checker's rule 2) all the
+// way; false when it does not (wedged between two footprints, say).
+[[nodiscard]] bool moveOutToClearance(const PlannerContext& ctx, Vec2 start, double keep, double maxMove,
+                                      Vec2* out);
+
 // A free cell near p (within attachCells) whose centre p reaches by an
 // exactly clear segment, nearest first (ties by cell index); -1 when none.
 // requiredLabel != 0 restricts to that component.

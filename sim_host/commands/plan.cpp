@@ -2,7 +2,8 @@
 // writes the plan (stdout by default, a file atomically). Exit 0 solved,
 // 3 no_plan, 4 budget or capacity exhausted (status error: the plan file
 // says which), 2 bad input (the message names the field, line or flag),
-// 5 an internal planner error (status error).
+// 5 an internal planner error or a start wedged inside the clearance
+// (status error).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -90,6 +91,13 @@ void runPlan(const PlanArgs& args) {
   std::string message;
   if (status == common::Status::kBudgetExhausted) {
     message = "work budget of " + std::to_string(settings.maxExpansions) + " expansions exhausted (--budget)";
+  } else if (status == common::Status::kCollision) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "robot.pose: the start is closer than radius - %.3f m to an object or the bounds, and no move of "
+                  "at most %.3f m along the clearance gradient clears it",
+                  settings.pathSlack, 2.0 * geometry::kClearanceSlack_m);
+    message = text;
   } else if (status == common::Status::kCapacityExceeded) {
     message = "a fixed capacity of the planner is too small for this scene (grid cells at --resolution " +
               std::to_string(settings.resolution) + " m, objects, grasps, plan poses or avoid list; README, Limits)";

@@ -11,6 +11,7 @@
 #include "core/common/hash.hpp"
 #include "core/planner/namo_planner.hpp"
 #include "core/planner/plan_check.hpp"
+#include "core/planner/scene_check.hpp"
 #include "tests/planner/test_scenes.hpp"
 #include "tests/support/alloc_counter.hpp"
 
@@ -77,6 +78,53 @@ TEST(NamoPlanner, Figure1PushesTheChairOutOfTheDoorway) {
   EXPECT_EQ(f.plan->steps[1].object, 2);
   EXPECT_GT(f.plan->stats.expansions, 0);
   expectValid(f);
+}
+
+// The executive replans from estimated poses that can sit a few mm inside
+// the clearance the planner keeps (radius - pathSlack) but inside what the
+// scene checker accepts (radius - kClearanceSlack_m). The start is moved
+// out first; before, 0.295 m from the chair answered no_plan.
+TEST(NamoPlanner, StartJustInsideTheRadiusIsMovedOutAndSolves) {
+  for (const double gap : {0.2901, 0.295, 0.2959}) {
+    SCOPED_TRACE(gap);
+    Fixture f;
+    test::figure1(*f.scene);
+    f.scene->robot.start = {2.25 - gap, 2.5, 0.0};  // the chair's west side is x = 2.25
+    auto sc = std::make_unique<SceneCheckWorkspace>();
+    ASSERT_EQ(checkScene(*f.scene, *sc).status, Status::kOk);
+    ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
+    EXPECT_EQ(manipulations(*f.plan), 1);
+    // The plan starts at the start, then stands clear: straight out west.
+    ASSERT_GE(f.plan->poses.size(), 2U);
+    EXPECT_EQ(f.plan->poses[0].x, f.scene->robot.start.x);
+    EXPECT_EQ(f.plan->poses[0].y, f.scene->robot.start.y);
+    const geometry::Pose2 out = f.plan->poses[1];
+    EXPECT_NEAR(out.y, 2.5, 1e-9);
+    EXPECT_GE(2.25 - out.x, 0.3 - NamoSettings{}.pathSlack);
+    EXPECT_LT(2.25 - out.x, 0.3);
+    expectValid(f);
+  }
+  // Clear at 0.30 m: planned from the start itself, no extra pose.
+  Fixture f;
+  test::figure1(*f.scene);
+  f.scene->robot.start = {1.95, 2.5, 0.0};
+  ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
+  const geometry::Pose2 next = f.plan->poses[1];
+  EXPECT_GT(geometry::norm(next.position() - f.scene->robot.start.position()), 2.0 * geometry::kClearanceSlack_m);
+}
+
+// Equally close to two footprints on opposite sides: no way out along the
+// gradient. The answer names the start (kCollision), never no_plan.
+TEST(NamoPlanner, StartWedgedInsideTheRadiusIsACollisionNotNoPlan) {
+  Fixture f;
+  test::figure1(*f.scene);
+  f.scene->robot.start = {1.0, 2.5, 0.0};
+  test::addBox(*f.scene, "shelf_n", 0.5, 2.795, 1.5, 3.2, false);
+  test::addBox(*f.scene, "shelf_s", 0.5, 1.8, 1.5, 2.205, false);
+  auto sc = std::make_unique<SceneCheckWorkspace>();
+  ASSERT_EQ(checkScene(*f.scene, *sc).status, Status::kOk);
+  EXPECT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kCollision);
+  EXPECT_TRUE(f.plan->steps.empty());
 }
 
 TEST(NamoPlanner, Figure4MovesTableWithTwoHandsThenChair) {
