@@ -158,19 +158,19 @@ TEST(Sim, SwappedMarkerEndsAtTheGoalWithoutCollision) {
 }
 
 // A 10 cm slip during the carry: the executive sees the object off plan,
-// replans and still reaches the goal.
+// replans and still reaches the goal. The slip must have happened and been
+// answered by a replan; a run that stops with the replan or time budget
+// spent fails here (seed 21 once did; it was accepted as "cannot be
+// recovered" by a test that could not fail).
 TEST(Sim, SlippedObjectIsReplannedAndTheGoalReachedWithoutCollision) {
-  const SimSummary s = expectFaultHandled(SimFault::kSlip, 2);
-  EXPECT_TRUE(s.goalReached);
-  EXPECT_GE(s.replans, 1);
-}
-
-// With seed 21 the replanned carries keep failing: the run stops with the
-// replan budget's status, without touching anything.
-TEST(Sim, SlipThatCannotBeRecoveredStopsWithAClearStatusWithoutCollision) {
-  const SimSummary s = expectFaultHandled(SimFault::kSlip, 21);
-  if (!s.goalReached) {
-    EXPECT_EQ(s.status, "budget_exhausted");
+  for (const std::uint64_t seed : {2u, 21u}) {
+    const SimSummary s = expectFaultHandled(SimFault::kSlip, seed);
+    // " fault slip at T s", T = -1 when it never happened.
+    EXPECT_NE(s.faultInfo.find("slip at"), std::string::npos) << "seed " << seed;
+    EXPECT_EQ(s.faultInfo.find("at -"), std::string::npos) << "seed " << seed << ": the slip never happened";
+    EXPECT_TRUE(s.goalReached) << "seed " << seed << ": " << s.status;
+    EXPECT_EQ(s.status, "done") << "seed " << seed;
+    EXPECT_GE(s.replans, 1) << "seed " << seed;
   }
 }
 

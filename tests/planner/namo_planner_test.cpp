@@ -69,6 +69,14 @@ void expectValid(Fixture& f) {
                          << r.limit;
 }
 
+// A push moves the object away from the torso: along torso -> contact.
+bool isPush(const Plan& p, const PlanStep& s) {
+  const geometry::Vec2 from = p.poses[s.firstPose].position();
+  const geometry::Vec2 to = p.poses[s.firstPose + s.poseCount - 1].position();
+  const geometry::Vec2 contact{s.contacts[0].x, s.contacts[0].y};
+  return geometry::dot(to - from, contact - from) > 0.0;
+}
+
 TEST(NamoPlanner, Figure1PushesTheChairOutOfTheDoorway) {
   Fixture f;
   test::figure1(*f.scene);
@@ -76,6 +84,7 @@ TEST(NamoPlanner, Figure1PushesTheChairOutOfTheDoorway) {
   EXPECT_EQ(manipulations(*f.plan), 1);
   EXPECT_EQ(f.plan->steps.size(), 3U);
   EXPECT_EQ(f.plan->steps[1].object, 2);
+  EXPECT_TRUE(isPush(*f.plan, f.plan->steps[1]));
   EXPECT_GT(f.plan->stats.expansions, 0);
   expectValid(f);
 }
@@ -127,6 +136,9 @@ TEST(NamoPlanner, StartWedgedInsideTheRadiusIsACollisionNotNoPlan) {
   EXPECT_TRUE(f.plan->steps.empty());
 }
 
+// The paper pulls the table and pushes the chair; here both are pulled
+// (the chair 0.2 m at -135 degrees, the least displacement that opens the
+// second doorway), so the test claims neither way for the chair.
 TEST(NamoPlanner, Figure4MovesTableWithTwoHandsThenChair) {
   Fixture f;
   test::figure4(*f.scene);

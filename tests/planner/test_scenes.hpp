@@ -1,6 +1,8 @@
 // Scenes built in code for the planner's tests and benchmarks (no file IO):
 // the paper's Figure 1 (a chair blocks the doorway), Figure 4 (a table to
-// pull with two hands, then a chair to push), unsolvable variants and
+// pull with two hands, then a chair; the paper pushes the chair, our
+// least-displacement search pulls it 0.2 m diagonally out of the second
+// doorway), unsolvable variants and
 // seeded clutter around a blocked doorway.
 #pragma once
 
@@ -137,7 +139,7 @@ inline void clutterScene(planner::Scene& s, int objects, double side, std::uint6
       return (cx - px) * (cx - px) + (cy - py) * (cy - py) > 0.6 * 0.6;
     };
     if (!far(s.robot.start.x, s.robot.start.y) || !far(s.goal.x, s.goal.y)) ok = false;
-    // Keep the doorway's surroundings clear so that pushing the chair can
+    // Keep the doorway's surroundings clear so that moving the chair can
     // open it: the scene stays solvable, the clutter only costs time.
     {
       const double cx = mid < x ? x : (mid > x + w ? x + w : mid);
