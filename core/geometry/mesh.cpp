@@ -1,6 +1,7 @@
 #include "core/geometry/mesh.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace namo::geometry {
 namespace {
@@ -66,9 +67,41 @@ Status projectMeshHull(const Vec3* vertices_model, std::size_t count, const Pose
                          workspace, hull_world, result);
 }
 
+Status nearestBandVertex(const Vec3* vertices_model, std::size_t count, const Pose3& T_world_model, double minHeight,
+                         double maxHeight, const Vec2& ref_world, Vec3* vertex_world) {
+  if (count > 0 && vertices_model == nullptr) return Status::kInvalidArgument;
+  bool found = false;
+  double bestD2 = 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!isFinite(vertices_model[i])) return Status::kInvalidArgument;
+    const Vec3 w = T_world_model.apply(vertices_model[i]);
+    if (!(w.z >= minHeight && w.z <= maxHeight)) continue;
+    const Vec2 d = w.xy() - ref_world;
+    const double d2 = dot(d, d);
+    if (!found || d2 < bestD2) {  // strict: ties keep the lowest index
+      found = true;
+      bestD2 = d2;
+      *vertex_world = w;
+    }
+  }
+  return found ? Status::kOk : Status::kNotFound;
+}
+
+double bandVertexDistance(const Vec3* vertices_model, std::size_t count, const Pose3& T_world_model, double minHeight,
+                          double maxHeight, const Vec3& p_world) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < count && vertices_model != nullptr; ++i) {
+    const Vec3 w = T_world_model.apply(vertices_model[i]);
+    if (!(w.z >= minHeight && w.z <= maxHeight)) continue;
+    const Vec3 d{w.x - p_world.x, w.y - p_world.y, w.z - p_world.z};
+    best = std::fmin(best, std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z));
+  }
+  return best;
+}
+
 Status contactPoints(const PolygonBase& hull_world, const Vec3* vertices_model, std::size_t count,
                      const Pose3& T_world_model, const ContactSettings& settings,
-                     MeshWorkspace& workspace, common::VectorBase<Vec3>& contacts_world) {
+                     MeshWorkspace& /*workspace*/, common::VectorBase<Vec3>& contacts_world) {
   contacts_world.clear();
   const std::size_t nh = hull_world.size();
   if (nh < 2 || settings.startVertex >= nh) return Status::kInvalidArgument;
@@ -83,18 +116,9 @@ Status contactPoints(const PolygonBase& hull_world, const Vec3* vertices_model, 
   for (std::size_t i = 0; i < nh; ++i) {
     if (!isFinite(hull_world[i])) return Status::kInvalidArgument;
   }
-  // Vertices in the height band, world x-y, with their mesh index.
-  std::size_t band = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!isFinite(vertices_model[i])) return Status::kInvalidArgument;
-    const Vec3 w = T_world_model.apply(vertices_model[i]);
-    if (w.z >= settings.minHeight && w.z <= settings.maxHeight) {
-      workspace.projected[band] = w.xy();
-      workspace.index[band] = static_cast<std::uint32_t>(i);
-      ++band;
-    }
-  }
-  if (band == 0) return Status::kNotFound;
+  // kNotFound before any reference point when no vertex is in the band.
+  Vec3 any;
+  NAMO_TRY(nearestBandVertex(vertices_model, count, T_world_model, settings.minHeight, settings.maxHeight, {}, &any));
   double perimeter = 0.0;
   for (std::size_t i = 0; i < nh; ++i) perimeter += norm(hull_world[(i + 1) % nh] - hull_world[i]);
   // Reference points at s = j * spacing, 0 <= s < perimeter.
@@ -119,18 +143,10 @@ Status contactPoints(const PolygonBase& hull_world, const Vec3* vertices_model, 
     double u = len > 0.0 ? (s - edgeStart) / len : 0.0;
     u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
     const Vec2 ref = a + (b - a) * u;
-    std::size_t best = 0;
-    Vec2 d = workspace.projected[0] - ref;
-    double bestD2 = dot(d, d);
-    for (std::size_t i = 1; i < band; ++i) {
-      d = workspace.projected[i] - ref;
-      const double d2 = dot(d, d);
-      if (d2 < bestD2) {  // strict: ties keep the lowest mesh index
-        bestD2 = d2;
-        best = i;
-      }
-    }
-    NAMO_TRY(contacts_world.pushBack(T_world_model.apply(vertices_model[workspace.index[best]])));
+    Vec3 contact;
+    NAMO_TRY(nearestBandVertex(vertices_model, count, T_world_model, settings.minHeight, settings.maxHeight, ref,
+                               &contact));
+    NAMO_TRY(contacts_world.pushBack(contact));
   }
   return Status::kOk;
 }

@@ -35,11 +35,10 @@ struct MeshProjectionResult {
   std::size_t strips = 0;  // BFP strips used (0 exact)
 };
 
-// Projected points and hull scratch (about 115 KiB), caller-owned; firmware
+// Projected points and hull scratch (about 99 KiB on the host), caller-owned; firmware
 // allocates it statically. The exact hull sorts `projected` in place.
 struct MeshWorkspace {
   Vec2 projected[limits::kMaxMeshVertices];
-  std::uint32_t index[limits::kMaxMeshVertices];  // contact search: band vertex ids
   BfpWorkspace bfp;
   common::FixedVector<Vec2, 2 * limits::kMaxBfpStrips + 8> scratch;  // hull before simplification
 };
@@ -59,6 +58,20 @@ struct MeshWorkspace {
                                              MeshWorkspace& workspace, PolygonBase& hull_world,
                                              MeshProjectionResult& result);
 
+// The paper's contact rule for one reference point (section 4.4): the mesh
+// vertex (world frame) nearest ref_world in x-y among those whose world z
+// lies in [minHeight, maxHeight]; ties keep the lowest vertex index.
+// kNotFound when no vertex is in the band (the object cannot be grasped),
+// kInvalidArgument on a non-finite vertex or count > 0 with no vertices.
+[[nodiscard]] common::Status nearestBandVertex(const Vec3* vertices_model, std::size_t count,
+                                               const Pose3& T_world_model, double minHeight, double maxHeight,
+                                               const Vec2& ref_world, Vec3* vertex_world);
+
+// Least distance [m] from p_world to a posed mesh vertex whose world z lies
+// in [minHeight, maxHeight]; +inf when none does (or count is 0).
+[[nodiscard]] double bandVertexDistance(const Vec3* vertices_model, std::size_t count, const Pose3& T_world_model,
+                                        double minHeight, double maxHeight, const Vec3& p_world);
+
 struct ContactSettings {
   double spacing = 0.2;     // [m] arc length between reference points on the hull
   double minHeight = 0.5;   // [m] world z band of graspable vertices
@@ -68,8 +81,8 @@ struct ContactSettings {
 
 // Contact candidates (paper 4.4): walk the hull perimeter CCW from
 // startVertex, a reference point every `spacing` (the first at the vertex),
-// and for each the mesh vertex (world frame) nearest in x-y among those with
-// z in [minHeight, maxHeight]. Ties keep the lowest vertex index. One contact
+// and for each nearestBandVertex (the workspace is not used: the parameter
+// stays for the callers). One contact
 // per reference point, in walk order (the same mesh vertex may repeat).
 //   kInvalidArgument  hull has < 2 vertices, a non-finite input, spacing <= 0,
 //                     minHeight > maxHeight, startVertex >= hull size

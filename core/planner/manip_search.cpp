@@ -5,6 +5,7 @@
 #include "core/common/dmath.hpp"
 #include "core/geometry/hull.hpp"
 #include "core/geometry/intersect.hpp"
+#include "core/geometry/mesh.hpp"
 
 namespace namo::planner {
 
@@ -30,6 +31,10 @@ double contactZ(const WorldObject& o, double handHeight) {
   return z;
 }
 
+// The paper's band of graspable mesh vertices [m] (spec: objects with a mesh).
+constexpr double kGraspMinZ_m = 0.5;
+constexpr double kGraspMaxZ_m = 1.0;
+
 struct GraspBuilder {
   PlannerContext& ctx;
   const NamoSettings& set;
@@ -37,6 +42,26 @@ struct GraspBuilder {
   std::int32_t object;
   std::uint16_t accLabel;
   std::size_t count = 0;
+
+  // The contact for the hand point p on the outline: on a mesh object the
+  // nearest mesh vertex 0.5 to 1.0 m high at the object's current place
+  // (false when there is none), else p at handHeight within the height.
+  bool contactFor(Vec2 p, Contact* c) const {
+    const MeshView* m = ctx.scene->meshes == nullptr ? nullptr : &ctx.scene->meshes[object];
+    if (m == nullptr || m->count == 0) {
+      *c = Contact{p.x, p.y, contactZ(ctx.objects[object], set.handHeight)};
+      return true;
+    }
+    const Vec2 at = ctx.offset[object];
+    const geometry::Pose2 T{m->T_world_model.x + at.x, m->T_world_model.y + at.y, m->T_world_model.yaw};
+    geometry::Vec3 v;
+    if (geometry::nearestBandVertex(m->vertices_model, m->count, geometry::Pose3::fromPose2(T, 0.0), kGraspMinZ_m,
+                                    kGraspMaxZ_m, p, &v) != Status::kOk) {
+      return false;
+    }
+    *c = Contact{v.x, v.y, v.z};
+    return true;
+  }
 
   // Moves the torso back from `front` (along -heading) until it keeps
   // cellInflate from the object; false when that needs more than maxBack.
@@ -74,12 +99,13 @@ struct GraspBuilder {
   // Small objects: contacts every contactSpacing along edge a-b, each
   // with every facing heading of the 8.
   Status addSmall(Vec2 a, Vec2 e, double len, Vec2 inward) {
-    const WorldObject& obj = ctx.objects[object];
     double kf = std::ceil(len / set.contactSpacing);
     if (kf < 1.0) kf = 1.0;
     const auto k = static_cast<std::int32_t>(kf);
     for (std::int32_t t = 0; t < k; ++t) {
-      const Vec2 c = a + e * ((t + 0.5) / k);
+      Contact contact;
+      if (!contactFor(a + e * ((t + 0.5) / k), &contact)) return Status::kOk;
+      const Vec2 c{contact.x, contact.y};
       for (int d = 0; d < 8; ++d) {
         if (dot(kDirs[d], inward) < 0.5) continue;
         Grasp g;
@@ -87,7 +113,7 @@ struct GraspBuilder {
         g.yaw = dirYaw(d);
         g.heading = kDirs[d];
         g.contactCount = 1;
-        g.contacts[0] = Contact{c.x, c.y, contactZ(obj, set.handHeight)};
+        g.contacts[0] = contact;
         NAMO_TRY(add(g));
       }
     }
@@ -109,11 +135,13 @@ struct GraspBuilder {
     g.yaw = common::datan2(inward.y, inward.x);
     g.heading = inward;
     g.contactCount = 2;
-    const Vec2 c1 = a + eh * (t - half);
-    const Vec2 c2 = a + eh * (t + half);
-    const double z = contactZ(obj, set.handHeight);
-    g.contacts[0] = Contact{c1.x, c1.y, z};
-    g.contacts[1] = Contact{c2.x, c2.y, z};
+    // Two hands straddling the line of action through the centroid.
+    if (!contactFor(a + eh * (t - half), &g.contacts[0]) || !contactFor(a + eh * (t + half), &g.contacts[1])) {
+      return Status::kOk;
+    }
+    const Vec2 c1{g.contacts[0].x, g.contacts[0].y};
+    const Vec2 c2{g.contacts[1].x, g.contacts[1].y};
+    if (!(dot(c1 - centroid, eh) < 0.0 && dot(c2 - centroid, eh) > 0.0)) return Status::kOk;
     return add(g);
   }
 

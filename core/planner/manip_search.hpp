@@ -10,7 +10,10 @@
 // room for both hands, two contacts handSeparation apart centred on the
 // centroid's projection; the torso faces the edge on the line through the
 // centroid along the inward normal (so the centroid is on the line of
-// action), moved back until clear. A grasp is kept when the torso pose is
+// action), moved back until clear. On an object with a mesh (Scene::meshes)
+// each contact is the mesh vertex 0.5 to 1.0 m high nearest its outline
+// point, the torso standing back from it (paper 4.4): an object with no such
+// vertex has no grasp. A grasp is kept when the torso pose is
 // exactly clear of every other footprint and the bounds and joins a free
 // cell of Acc(r).
 //

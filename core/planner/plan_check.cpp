@@ -5,6 +5,7 @@
 #include "core/common/dmath.hpp"
 #include "core/geometry/hull.hpp"
 #include "core/geometry/intersect.hpp"
+#include "core/geometry/mesh.hpp"
 #include "core/geometry/polygon.hpp"
 
 namespace namo::planner {
@@ -24,6 +25,7 @@ const char* toString(PlanViolation v) {
     case PlanViolation::kTooCloseToObject: return "torso too close to an object";
     case PlanViolation::kContactOffOutline: return "contact not on the object's outline";
     case PlanViolation::kContactOutOfReach: return "contact out of reach";
+    case PlanViolation::kContactOffMesh: return "contact not at a mesh vertex 0.5 to 1.0 m high";
     case PlanViolation::kStaticObject: return "the object is static";
     case PlanViolation::kObjectLeavesBounds: return "held object leaves the bounds";
     case PlanViolation::kObjectCollides: return "held object runs into another object";
@@ -51,6 +53,7 @@ PlanRule ruleOf(PlanViolation v) {
     case PlanViolation::kTooCloseToBounds:
     case PlanViolation::kTooCloseToObject: return PlanRule::kClearance;
     case PlanViolation::kContactOffOutline:
+    case PlanViolation::kContactOffMesh:
     case PlanViolation::kContactOutOfReach: return PlanRule::kContact;
     case PlanViolation::kStaticObject:
     case PlanViolation::kObjectLeavesBounds:
@@ -205,6 +208,22 @@ struct Checker {
     return true;
   }
 
+  // Rule 3's place of a contact: at a mesh vertex 0.5 to 1.0 m high on a
+  // mesh object (the mesh moved as the object was), else on the outline.
+  bool contactOnObject(std::int32_t sidx, std::int32_t oi, const Contact& c, const Hull& shape) {
+    const Vec2 cp{c.x, c.y};
+    const MeshView* m = scene.meshes == nullptr ? nullptr : &scene.meshes[oi];
+    if (m != nullptr && m->count > 0) {
+      const Pose2 T = ws.moved[oi].compose(m->T_world_model);
+      const double tol = s.vertexTolerance;
+      const double d = geometry::bandVertexDistance(m->vertices_model, m->count, geometry::Pose3::fromPose2(T, 0.0),
+                                                    0.5 - tol, 1.0 + tol, {c.x, c.y, c.z});
+      return d <= tol || fail(PlanViolation::kContactOffMesh, sidx, cp, d, tol);
+    }
+    const double d = std::fabs(geometry::signedDistance(shape, cp));
+    return d <= s.contactTolerance || fail(PlanViolation::kContactOffOutline, sidx, cp, d, s.contactTolerance);
+  }
+
   static void transform(const Hull& in, const Pose2& t, Hull& out) {
     out.clear();
     for (const Vec2& p : in) (void)out.pushBack(t.apply(p));  // same capacity
@@ -223,8 +242,7 @@ struct Checker {
     for (std::uint8_t c = 0; c < st.contactCount && c < 2; ++c) {
       const Vec2 cp{st.contacts[c].x, st.contacts[c].y};
       r.contact = c;
-      const double d = std::fabs(geometry::signedDistance(shape, cp));
-      if (d > s.contactTolerance) return fail(PlanViolation::kContactOffOutline, sidx, cp, d, s.contactTolerance);
+      if (!contactOnObject(sidx, oi, st.contacts[c], shape)) return false;
       const double reach = dist(cp, path[0].position());
       if (reach > scene.robot.reach) return fail(PlanViolation::kContactOutOfReach, sidx, cp, reach, scene.robot.reach);
     }
@@ -236,8 +254,10 @@ struct Checker {
     r.object = -1;
     if (!forEachSample(path, count, s.sampleStep, [&](Vec2 q) { return clear(q, sidx, -1, oi); })) return false;
     if (!heldObjectClear(sidx, oi, path, count)) return false;
-    transform(shape, path[count - 1].compose(path[0].inverse()), ws.placed);
+    const Pose2 delta = path[count - 1].compose(path[0].inverse());
+    transform(shape, delta, ws.placed);
     ws.hulls[oi] = ws.placed;
+    ws.moved[oi] = delta.compose(ws.moved[oi]);
     ++r.moved;
     return true;
   }
@@ -278,6 +298,7 @@ struct Checker {
     for (std::int32_t i = 0; i < n; ++i) {
       const auto& fp = scene.objects[static_cast<std::size_t>(i)].footprint;
       if (geometry::convexHull(fp.data(), fp.size(), ws.hulls[i]) != common::Status::kOk) ws.hulls[i].clear();
+      ws.moved[i] = Pose2{};
     }
     if (plan.steps.empty()) return fail(PlanViolation::kNoSteps, -1);
     Vec2 prev = scene.robot.start.position();

@@ -52,6 +52,7 @@ enum class PlanViolation : std::uint8_t {
   kLargeNotPerpendicular,// rule 5
   kLargeCentroidOffLine, // rule 5
   kGoalMissed,           // rule 6
+  kContactOffMesh,       // rule 3: on a mesh object, not at a vertex 0.5 to 1.0 m high (last: codes are hashed)
 };
 
 [[nodiscard]] const char* toString(PlanViolation violation);
@@ -63,6 +64,7 @@ struct PlanCheckSettings {
   double clearanceTolerance = geometry::kClearanceSlack_m;  // rule 2: allowed clearance shortfall [m]
   double sampleStep = 0.01;            // rules 2 and 4: sampling interval [m]
   double contactTolerance = 0.03;      // rule 3 [m]
+  double vertexTolerance = 1.0e-3;     // rule 3 on mesh objects: contact to mesh vertex [m]
   double lineTolerance = 1.0e-3;       // rule 5 straightness [m]
   double yawTolerance = 1.0e-3;        // rule 5 constant yaw [rad]
   double angleTolerance = 0.017453292519943295;  // rule 5: 1 degree [rad]
@@ -94,6 +96,7 @@ struct PlanCheckWorkspace {
   using Hull = common::FixedVector<geometry::Vec2, limits::kMaxFootprintVertices>;
   Hull hulls[limits::kMaxObjects];
   Hull placed;
+  geometry::Pose2 moved[limits::kMaxObjects];  // T_now_start of each object (mesh contacts)
   common::FixedVector<geometry::Vec2, 2 * limits::kMaxFootprintVertices + 2> clipA;
   common::FixedVector<geometry::Vec2, 2 * limits::kMaxFootprintVertices + 2> clipB;
 };

@@ -8,6 +8,7 @@
 #include "core/common/limits.hpp"
 #include "core/geometry/polygon.hpp"
 #include "core/geometry/vec2.hpp"
+#include "core/geometry/vec3.hpp"
 
 namespace namo::planner {
 
@@ -32,6 +33,15 @@ struct SceneObject {
   double mass = 0.0;  // [kg]; 0 when the scene gives none
 };
 
+// An object's mesh (spec/scene-plan.md, objects with a mesh): vertices in
+// the model frame, not owned, and the model's pose at the start. Contacts
+// on it follow the paper: mesh vertices 0.5 to 1.0 m high.
+struct MeshView {
+  const geometry::Vec3* vertices_model = nullptr;
+  std::uint32_t count = 0;  // 0: no mesh
+  geometry::Pose2 T_world_model;
+};
+
 struct RobotSpec {
   geometry::Pose2 start;  // T_world_torso at the start
   double radius = 0.3;    // [m] vertical cylinder enclosing the torso
@@ -47,6 +57,9 @@ struct Scene {
   double goalYaw = 0.0;         // [rad], when goalHasYaw
   double goalTolerance = 0.1;   // [m], xy
   common::FixedVector<SceneObject, limits::kMaxObjects> objects;
+  // One per object when set (the host's loader owns them), else none: every
+  // contact then lies on the footprint at NamoSettings::handHeight.
+  const MeshView* meshes = nullptr;
 };
 
 }  // namespace namo::planner

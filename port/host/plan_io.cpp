@@ -322,6 +322,11 @@ std::string describePlanCheck(const Scene& scene, const Plan& plan, const planne
     case PlanViolation::kContactOutOfReach:
       std::snprintf(buf, sizeof buf, "contact %d is %.3f m from the torso, reach is %g", r.contact, r.value, r.limit);
       break;
+    case PlanViolation::kContactOffMesh:
+      std::snprintf(buf, sizeof buf,
+                    "contact %d (%.3f, %.3f) is %.3f m from every vertex 0.5 to 1.0 m high of the mesh of '%s'", r.contact,
+                    x, y, r.value, id(r.object).c_str());
+      break;
     case PlanViolation::kStaticObject:
       std::snprintf(buf, sizeof buf, "'%s' is static", id(r.object).c_str());
       break;
@@ -360,10 +365,13 @@ PlanFileCheck checkPlanFiles(const std::string& scenePath, const std::string& pl
   PlanFileCheck out;
   auto scene = std::make_unique<Scene>();
   std::string error;
-  if (!loadSceneFile(scenePath, *scene, error)) {
+  std::vector<ObjectExtras> extras;
+  if (!loadSceneFile(scenePath, *scene, error, {}, &extras)) {
     out = {2, "unreadable", error};
     return out;
   }
+  const std::vector<planner::MeshView> meshes = meshViews(extras);
+  scene->meshes = meshes.data();
   auto plan = std::make_unique<Plan>();
   PlanReadInfo info;
   if (!loadPlanFile(planPath, *scene, *plan, error, &info)) {

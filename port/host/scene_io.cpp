@@ -8,7 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/geometry/mesh.hpp"
 #include "port/host/json_util.hpp"
+#include "port/host/obj_mesh.hpp"
 #include "port/host/text.hpp"
 
 namespace namo::port::host {
@@ -82,7 +84,101 @@ std::string str(const json& v, const std::string& where) {
   return v.get<std::string>();
 }
 
-void parseObject(const json& o, const std::string& where, SceneObject& out) {
+void parseFootprint(const json& fp, const std::string& where, SceneObject& out) {
+  const std::string fw = where + ".footprint";
+  if (!fp.is_array()) fail(fw + ": expected an array of [x, y] points, got " + typeName(fp));
+  if (fp.size() < 3) fail(fw + ": needs at least 3 points, got " + std::to_string(fp.size()));
+  if (fp.size() > limits::kMaxFootprintVertices) {
+    fail(fw + ": " + std::to_string(fp.size()) + " points exceed the capacity of " +
+         std::to_string(limits::kMaxFootprintVertices) + " (limits::kMaxFootprintVertices)");
+  }
+  out.footprint.clear();
+  for (std::size_t k = 0; k < fp.size(); ++k) {
+    const std::string pw = fw + "[" + std::to_string(k) + "]";
+    const json& p = fp[k];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+      fail(pw + ": expected [x, y] numbers");
+    }
+    const geometry::Vec2 v{number(p[0], pw + "[0]"), number(p[1], pw + "[1]")};
+    (void)out.footprint.pushBack(v);  // size checked above
+  }
+}
+
+// Largest distance [m] from a vertex of either convex polygon to the other's outline.
+double hullDisagreement(const geometry::PolygonBase& a, const geometry::PolygonBase& b) {
+  double worst = 0.0;
+  for (const geometry::Vec2& v : a) worst = std::fmax(worst, std::fabs(geometry::signedDistance(b, v)));
+  for (const geometry::Vec2& v : b) worst = std::fmax(worst, std::fabs(geometry::signedDistance(a, v)));
+  return worst;
+}
+
+// "mesh", "pose", "friction" (spec: objects with a mesh). The footprint, when
+// the file has none, is the hull of the posed vertices on the floor; when it
+// has one, the two agree within 1 cm. Height defaults to the mesh's z range.
+void parseMesh(const json& o, const json& mesh, const std::string& where, const std::string& baseDir,
+               SceneObject& out, ObjectExtras& extra) {
+  extra.mesh = str(mesh, where + ".mesh");
+  if (extra.mesh.empty()) fail(where + ".mesh: must not be empty");
+  const json* pose = optional(o, "pose");
+  if (pose == nullptr) fail(where + ".pose: required with a mesh");
+  double T[3] = {};
+  numbers(*pose, where + ".pose", 3, 3, T, "[x, y, yaw]");
+  extra.T_world_model = {T[0], T[1], T[2]};
+  const std::string path = extra.mesh[0] == '/' || baseDir.empty() ? extra.mesh : baseDir + "/" + extra.mesh;
+  try {
+    extra.vertices_model = readObjFile(path).vertices;
+  } catch (const std::exception& e) {
+    fail(where + ".mesh: " + e.what());
+  }
+  const std::vector<geometry::Vec3>& v = extra.vertices_model;
+  if (v.size() < 3) fail(where + ".mesh: " + path + ": needs at least 3 vertices, got " + std::to_string(v.size()));
+  if (v.size() > limits::kMaxMeshVertices) {
+    fail(where + ".mesh: " + path + ": " + std::to_string(v.size()) + " vertices exceed the capacity of " +
+         std::to_string(limits::kMaxMeshVertices) + " (limits::kMaxMeshVertices)");
+  }
+  double zMin = 1e300;
+  double zMax = -1e300;
+  extra.graspable = false;
+  for (const geometry::Vec3& p : v) {
+    if (!(std::fabs(p.x) <= kMaxNumber && std::fabs(p.y) <= kMaxNumber && std::fabs(p.z) <= kMaxNumber)) {
+      fail(where + ".mesh: " + path + ": a vertex is not finite or beyond |value| <= " + std::to_string(kMaxNumber));
+    }
+    zMin = std::fmin(zMin, p.z);
+    zMax = std::fmax(zMax, p.z);
+    if (p.z >= 0.5 && p.z <= 1.0) extra.graspable = true;  // planar pose: z is the world's
+  }
+  out.zMin = zMin;
+  out.zMax = zMax;
+  geometry::MeshProjectionSettings exact;
+  exact.approximate = false;
+  exact.simplifyTolerance = 0.0;
+  auto ws = std::make_unique<geometry::MeshWorkspace>();
+  geometry::MeshProjectionResult r;
+  geometry::Polygon hull;
+  const common::Status s = geometry::projectMeshHull(v.data(), v.size(), extra.T_world_model, 0.0, exact, *ws, hull, r);
+  if (s != common::Status::kOk) {
+    fail(where + ".mesh: " + path + ": no footprint from its vertices (" + common::toString(s) + ")");
+  }
+  if (out.footprint.empty()) {
+    if (hull.size() > limits::kMaxFootprintVertices) {
+      fail(where + ".mesh: " + path + ": its footprint has " + std::to_string(hull.size()) +
+           " vertices, more than " + std::to_string(limits::kMaxFootprintVertices) + " (limits::kMaxFootprintVertices)");
+    }
+    (void)out.footprint.assign(hull.data(), hull.size());
+    return;
+  }
+  geometry::Polygon given;
+  if (geometry::convexHull(out.footprint.data(), out.footprint.size(), given) != common::Status::kOk) return;
+  const double off = hullDisagreement(hull, given);
+  if (off > 0.01) {
+    std::ostringstream os;
+    os << where << ".footprint: differs from the hull of the posed mesh by " << off << " m (at most 0.01)";
+    fail(os.str());
+  }
+}
+
+void parseObject(const json& o, const std::string& where, const std::string& baseDir, SceneObject& out,
+                 ObjectExtras& extra) {
   if (!o.is_object()) fail(where + ": expected an object, got " + typeName(o));
   const std::string id = str(member(o, "id", where), where + ".id");
   if (id.empty()) fail(where + ".id: must not be empty");
@@ -104,26 +200,11 @@ void parseObject(const json& o, const std::string& where, SceneObject& out) {
       fail(where + ".class: expected \"small\" or \"large\", got \"" + printable(cls) + "\"");
     }
   }
-  const json& fp = member(o, "footprint", where);
-  const std::string fw = where + ".footprint";
-  if (!fp.is_array()) fail(fw + ": expected an array of [x, y] points, got " + typeName(fp));
-  if (fp.size() < 3) fail(fw + ": needs at least 3 points, got " + std::to_string(fp.size()));
-  if (fp.size() > limits::kMaxFootprintVertices) {
-    fail(fw + ": " + std::to_string(fp.size()) + " points exceed the capacity of " +
-         std::to_string(limits::kMaxFootprintVertices) + " (limits::kMaxFootprintVertices)");
-  }
-  out.footprint.clear();
-  for (std::size_t k = 0; k < fp.size(); ++k) {
-    const std::string pw = fw + "[" + std::to_string(k) + "]";
-    const json& p = fp[k];
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
-      fail(pw + ": expected [x, y] numbers");
-    }
-    const geometry::Vec2 v{number(p[0], pw + "[0]"), number(p[1], pw + "[1]")};
-    (void)out.footprint.pushBack(v);  // size checked above
-  }
+  const json* mesh = optional(o, "mesh");
+  if (mesh == nullptr || optional(o, "footprint") != nullptr) parseFootprint(member(o, "footprint", where), where, out);
   out.zMin = 0.0;
   out.zMax = 0.8;
+  if (mesh != nullptr) parseMesh(o, *mesh, where, baseDir, out, extra);
   if (const json* h = optional(o, "height")) {
     double z[2] = {0.0, 0.0};
     numbers(*h, where + ".height", 2, 2, z, "[zmin, zmax]");
@@ -136,9 +217,17 @@ void parseObject(const json& o, const std::string& where, SceneObject& out) {
     out.mass = number(*m, where + ".mass", kMaxMass);
     if (out.mass < 0.0) fail(where + ".mass: must not be negative");
   }
+  if (out.movable && !extra.graspable) {
+    out.movable = false;
+    extra.leftFixed = true;
+  }
+  if (const json* f = optional(o, "friction")) {
+    extra.friction = number(*f, where + ".friction", 10.0);
+    if (extra.friction < 0.0) fail(where + ".friction: must not be negative");
+  }
 }
 
-void parseSceneJson(const json& j, Scene& scene) {
+void parseSceneJson(const json& j, const std::string& baseDir, Scene& scene, std::vector<ObjectExtras>& extras) {
   if (!j.is_object()) fail("expected a JSON object at the top level, got " + typeName(j));
   const json& ver = member(j, "namo_scene", "");
   if (!ver.is_number_integer() || ver.get<long long>() != 1) {
@@ -192,7 +281,9 @@ void parseSceneJson(const json& j, Scene& scene) {
   scene.objects.clear();
   for (std::size_t i = 0; i < objs.size(); ++i) {
     SceneObject o;
-    parseObject(objs[i], "objects[" + std::to_string(i) + "]", o);
+    ObjectExtras extra;
+    parseObject(objs[i], "objects[" + std::to_string(i) + "]", baseDir, o, extra);
+    extras.push_back(std::move(extra));
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
       if (std::string_view(scene.objects[k].id.text) == o.id.text) {
         fail("objects[" + std::to_string(i) + "].id: " + inQuotes(o.id.text) + " is already used by objects[" +
@@ -275,9 +366,14 @@ std::string describeSceneIssue(const Scene& scene, const planner::SceneIssue& is
 }
 
 bool parseScene(std::string_view text, Scene& scene, std::string& error, const SceneLoadOptions& options,
-                std::string_view source) {
+                std::string_view source, std::vector<ObjectExtras>* extras) {
   const std::string prefix = source.empty() ? std::string() : std::string(source) + ": ";
   scene = Scene{};
+  std::vector<ObjectExtras> local;
+  std::vector<ObjectExtras>& out = extras != nullptr ? *extras : local;
+  out.clear();
+  const std::size_t slash = source.rfind('/');
+  const std::string baseDir = slash == std::string_view::npos ? std::string() : std::string(source.substr(0, slash));
   try {
     json j;
     std::string perr;
@@ -285,7 +381,7 @@ bool parseScene(std::string_view text, Scene& scene, std::string& error, const S
       error = prefix + perr;
       return false;
     }
-    parseSceneJson(j, scene);
+    parseSceneJson(j, baseDir, scene, out);
   } catch (const Failure& f) {
     error = prefix + f.what();
     return false;
@@ -304,10 +400,22 @@ bool parseScene(std::string_view text, Scene& scene, std::string& error, const S
   return true;
 }
 
-bool loadSceneFile(const std::string& path, Scene& scene, std::string& error, const SceneLoadOptions& options) {
+std::vector<planner::MeshView> meshViews(const std::vector<ObjectExtras>& extras) {
+  std::vector<planner::MeshView> views(extras.size());
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    if (extras[i].mesh.empty()) continue;
+    views[i].vertices_model = extras[i].vertices_model.data();
+    views[i].count = static_cast<std::uint32_t>(extras[i].vertices_model.size());
+    views[i].T_world_model = extras[i].T_world_model;
+  }
+  return views;
+}
+
+bool loadSceneFile(const std::string& path, Scene& scene, std::string& error, const SceneLoadOptions& options,
+                   std::vector<ObjectExtras>* extras) {
   std::string text;
   if (!json_util::readFile(path, text, error)) return false;
-  return parseScene(text, scene, error, options, path);
+  return parseScene(text, scene, error, options, path, extras);
 }
 
 namespace {

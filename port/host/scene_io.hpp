@@ -6,6 +6,10 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "core/geometry/vec2.hpp"
+#include "core/geometry/vec3.hpp"
 
 #include "core/planner/scene.hpp"
 #include "core/planner/scene_check.hpp"
@@ -19,14 +23,36 @@ struct SceneLoadOptions {
   planner::SceneCheckSettings check;
 };
 
+// What a scene file says about an object beyond planner::SceneObject
+// (spec/scene-plan.md, "Objects with a mesh"): its mesh, pose and friction.
+struct ObjectExtras {
+  std::string mesh;                            // OBJ path as written (relative to the scene file); empty: none
+  geometry::Pose2 T_world_model;               // with a mesh
+  std::vector<geometry::Vec3> vertices_model;  // the OBJ's vertices [m]
+  double friction = 0.1;                       // sliding friction with the floor (spec default)
+  // A mesh vertex lies 0.5 to 1.0 m high (world z): the object can be
+  // grasped by the paper's contact rule. True for objects without a mesh.
+  bool graspable = true;
+  // Movable in the file but not graspable: loaded as fixed (movable false),
+  // since no plan may manipulate it.
+  bool leftFixed = false;
+};
+
 // Parses JSON text into `scene` (which is cleared first). Returns true, or
 // false with `error` set. `source` prefixes messages (a file name).
+// Mesh paths resolve against the directory of `source`; extras, when
+// given, receives one entry per object.
 [[nodiscard]] bool parseScene(std::string_view text, planner::Scene& scene, std::string& error,
-                              const SceneLoadOptions& options = {}, std::string_view source = "");
+                              const SceneLoadOptions& options = {}, std::string_view source = "",
+                              std::vector<ObjectExtras>* extras = nullptr);
 
 // Reads and parses a file; the message starts with the path.
 [[nodiscard]] bool loadSceneFile(const std::string& path, planner::Scene& scene, std::string& error,
-                                 const SceneLoadOptions& options = {});
+                                 const SceneLoadOptions& options = {}, std::vector<ObjectExtras>* extras = nullptr);
+
+// Scene::meshes for the extras' meshes (one per object; count 0 without a
+// mesh). Valid while `extras` lives and is not changed.
+[[nodiscard]] std::vector<planner::MeshView> meshViews(const std::vector<ObjectExtras>& extras);
 
 // Readable message for a failed planner::checkScene, naming the field and
 // objects by id, e.g. "objects[2] 'chair' and objects[5] 'table' overlap at

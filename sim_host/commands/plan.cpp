@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/planner/namo_planner.hpp"
 #include "port/host/plan_io.hpp"
@@ -59,9 +60,20 @@ void runPlan(const PlanArgs& args) {
   }
   auto scene = std::make_unique<planner::Scene>();
   std::string error;
-  if (!port::host::loadSceneFile(args.scene, *scene, error)) {
+  std::vector<port::host::ObjectExtras> extras;
+  if (!port::host::loadSceneFile(args.scene, *scene, error, {}, &extras)) {
     fail("plan", kExitBadInput, error);
     return;
+  }
+  // Contacts on mesh objects at their vertices 0.5 to 1.0 m high (paper 4.4).
+  const std::vector<planner::MeshView> meshes = port::host::meshViews(extras);
+  scene->meshes = meshes.data();
+  // The paper's contact rule: a mesh object with no vertex 0.5 to 1.0 m
+  // high cannot be grasped; the loader made it fixed, say which.
+  for (std::size_t i = 0; i < scene->objects.size() && !args.quiet; ++i) {
+    if (!extras[i].leftFixed) continue;
+    std::fprintf(stderr, "namo plan: objects[%zu] '%s': no mesh vertex 0.5 to 1.0 m high, cannot be grasped: planned around\n",
+                 i, scene->objects[i].id.text);
   }
   planner::NamoSettings settings;
   settings.resolution = args.resolution;

@@ -59,7 +59,10 @@ TEST(PlannerSuite, EverySceneGetsItsExpectedAnswerAndGoldenPlan) {
     SCOPED_TRACE(file);
     auto scene = std::make_unique<Scene>();
     std::string error;
-    ASSERT_TRUE(port::host::loadSceneFile(file, *scene, error)) << error;
+    std::vector<port::host::ObjectExtras> extras;
+    ASSERT_TRUE(port::host::loadSceneFile(file, *scene, error, {}, &extras)) << error;
+    const std::vector<MeshView> meshes = port::host::meshViews(extras);
+    scene->meshes = meshes.data();  // contacts on mesh objects at their vertices
     auto plan = std::make_unique<Plan>();
     // As `namo plan` does: scenes beyond the 100 m^2 preset on a coarser grid.
     NamoSettings settings;
@@ -101,6 +104,46 @@ TEST(PlannerSuite, EverySceneGetsItsExpectedAnswerAndGoldenPlan) {
   }
   std::printf("suite: %zu scenes, %d solved (all valid), %d no_plan, %d budget exhausted\n", files.size(),
               solved, noPlan, errors);
+}
+
+// The acceptance scene: a 0.45 m stool (no mesh vertex 0.5 to 1.0 m
+// high) in one door, a chair with a back in the other. The plan moves the
+// chair, grasping it at vertices of its back, and never the stool.
+TEST(PlannerSuite, StoolInOneDoorChairWithABackInTheOther) {
+  auto scene = std::make_unique<Scene>();
+  std::string error;
+  std::vector<port::host::ObjectExtras> extras;
+  ASSERT_TRUE(port::host::loadSceneFile("data/scenes/two_doors_stool_chair_mesh.scene.json", *scene, error, {},
+                                        &extras))
+      << error;
+  const std::vector<MeshView> meshes = port::host::meshViews(extras);
+  scene->meshes = meshes.data();
+  const int stool = port::host::findObject(*scene, "stool");
+  const int chair = port::host::findObject(*scene, "chair");
+  ASSERT_TRUE(extras[static_cast<std::size_t>(stool)].leftFixed);
+  auto ws = std::make_unique<NamoWorkspace100>();  // 30 m^2
+  auto plan = std::make_unique<Plan>();
+  ASSERT_EQ(planNamo(*scene, NamoSettings{}, *ws, *plan), common::Status::kOk);
+  int moves = 0;
+  for (const PlanStep& s : plan->steps) {
+    if (s.type != StepType::kManipulate) continue;
+    ++moves;
+    EXPECT_EQ(s.object, chair);
+    for (std::uint8_t c = 0; c < s.contactCount; ++c) {
+      EXPECT_GE(s.contacts[c].z, 0.5);
+      EXPECT_LE(s.contacts[c].z, 1.0);
+    }
+  }
+  EXPECT_EQ(moves, 1);
+  auto check = std::make_unique<PlanCheckWorkspace>();
+  const PlanCheckResult r = checkPlan(*scene, *plan, *check);
+  EXPECT_TRUE(r.valid()) << port::host::describePlanCheck(*scene, *plan, r);
+  // The same plan with the chair's contact 13 mm off its mesh (a 5 cm
+  // vertex grid) is refused.
+  for (PlanStep& s : plan->steps) {
+    if (s.type == StepType::kManipulate) s.contacts[0].x += 0.013;
+  }
+  EXPECT_EQ(checkPlan(*scene, *plan, *check).violation, PlanViolation::kContactOffMesh);
 }
 
 }  // namespace

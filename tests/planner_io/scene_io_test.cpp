@@ -2,8 +2,10 @@
 // naming the field; valid scenes round-trip through sceneToJson.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/planner/scene.hpp"
 #include "port/host/json_util.hpp"
@@ -94,6 +96,78 @@ TEST(SceneIo, EveryBadFixtureIsRefusedNamingTheField) {
     EXPECT_FALSE(loadSceneFile(path, *scene, error));
     EXPECT_NE(error.find(c.expect), std::string::npos) << "message: " << error;
     EXPECT_EQ(error.rfind(path, 0), 0u) << "message should start with the file name: " << error;
+  }
+}
+
+// Objects with a mesh (spec: mesh, pose, friction): the footprint is the
+// hull of the posed mesh, the height its z range; a movable mesh object
+// with no vertex 0.5 to 1.0 m high loads as fixed. Paths are relative to
+// the scene file.
+std::string meshScene(const std::string& object) {
+  return R"({"namo_scene": 1, "name": "m", "bounds": [0, 0, 5, 5],
+    "robot": {"pose": [0.8, 2.5, 0.0], "radius": 0.3, "reach": 0.8}, "goal": [4.2, 2.5],
+    "objects": [)" + object + "]}";
+}
+
+TEST(SceneIo, MeshObjectsGetTheirFootprintHeightAndGraspability) {
+  auto scene = std::make_unique<Scene>();
+  std::string error;
+  std::vector<ObjectExtras> extras;
+  const std::string text = meshScene(
+      R"({"id": "chair", "movable": true, "mesh": "../meshes/chair.obj", "pose": [2.55, 2.5, 0.0], "friction": 0.3},
+         {"id": "stool", "movable": true, "mesh": "../meshes/stool.obj", "pose": [1.0, 1.0, 0.7853981633974483]},
+         {"id": "box", "movable": true, "footprint": [[3.5, 3.5], [4.0, 3.5], [4.0, 4.0], [3.5, 4.0]]})");
+  ASSERT_TRUE(parseScene(text, *scene, error, {}, "data/scenes/m.scene.json", &extras)) << error;
+  ASSERT_EQ(extras.size(), 3U);
+  const planner::SceneObject& chair = scene->objects[0];
+  ASSERT_EQ(chair.footprint.size(), 4U);  // the hull of a box-parts chair: its 0.5 m square
+  for (const geometry::Vec2& p : chair.footprint) {
+    EXPECT_NEAR(std::fabs(p.x - 2.55), 0.25, 1e-12);
+    EXPECT_NEAR(std::fabs(p.y - 2.5), 0.25, 1e-12);
+  }
+  EXPECT_EQ(chair.zMin, 0.0);
+  EXPECT_NEAR(chair.zMax, 0.9, 1e-12);
+  EXPECT_TRUE(chair.movable);
+  EXPECT_TRUE(extras[0].graspable);
+  EXPECT_EQ(extras[0].friction, 0.3);
+  EXPECT_FALSE(extras[0].vertices_model.empty());
+  // The stool is 0.45 m high: no contact by the paper's rule, so fixed.
+  EXPECT_FALSE(scene->objects[1].movable);
+  EXPECT_FALSE(extras[1].graspable);
+  EXPECT_TRUE(extras[1].leftFixed);
+  EXPECT_NEAR(scene->objects[1].zMax, 0.45, 1e-12);
+  EXPECT_TRUE(scene->objects[2].movable);
+  EXPECT_TRUE(extras[2].mesh.empty());
+  EXPECT_EQ(extras[2].friction, 0.1);
+  const std::vector<planner::MeshView> views = meshViews(extras);
+  EXPECT_EQ(views[0].count, extras[0].vertices_model.size());
+  EXPECT_EQ(views[2].count, 0U);
+}
+
+TEST(SceneIo, BadMeshObjectsAreRefusedNamingTheFieldAndFile) {
+  const struct {
+    const char* object;
+    const char* expect;
+  } cases[] = {
+      {R"({"id": "c", "movable": true, "mesh": "../meshes/chair.obj"})", "objects[0].pose: required with a mesh"},
+      {R"({"id": "c", "movable": true, "mesh": "../meshes/none.obj", "pose": [2, 2, 0]})",
+       "objects[0].mesh: data/scenes/../meshes/none.obj"},
+      {R"({"id": "c", "movable": true, "mesh": "../../tests/planner_io/scenes/bad/broken_vertex.obj", "pose": [2, 2, 0]})",
+       "broken_vertex.obj:4:"},
+      {R"({"id": "c", "movable": true, "mesh": "../meshes/chair.obj", "pose": [2.55, 2.5, 0],
+           "footprint": [[2.3, 2.25], [2.8, 2.25], [2.8, 2.8], [2.3, 2.8]]})",
+       "objects[0].footprint: differs from the hull of the posed mesh by 0.05"},
+      {R"({"id": "c", "movable": true, "mesh": 3, "pose": [2, 2, 0]})", "objects[0].mesh: expected a string"},
+      {R"({"id": "c", "movable": true, "mesh": "../meshes/chair.obj", "pose": [2.55, 2.5, 0], "friction": -1})",
+       "objects[0].friction: must not be negative"},
+      {R"({"id": "c", "movable": true})", "objects[0].footprint: required field is missing"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.expect);
+    auto scene = std::make_unique<Scene>();
+    std::string error;
+    EXPECT_FALSE(parseScene(meshScene(c.object), *scene, error, {}, "data/scenes/m.scene.json"));
+    EXPECT_NE(error.find(c.expect), std::string::npos) << "message: " << error;
   }
 }
 
