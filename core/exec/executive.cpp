@@ -210,6 +210,9 @@ Status Executive::perceive(const perception::MarkerFrame& frame, std::int64_t no
 void Executive::buildPlanScene() {
   planner::Scene& ps = m_ws->planScene;
   ps = m_scene;
+  // The objects stand where they are perceived, not where their meshes were
+  // posed: contacts on the footprints until the world model tracks meshes.
+  ps.meshes = nullptr;
   ps.robot.start = torsoEstimate();
   for (std::size_t i = 0; i < ps.objects.size(); ++i) {
     if (!m_scene.objects[i].movable) continue;
