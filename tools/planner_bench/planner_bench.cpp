@@ -1,5 +1,6 @@
 // Benchmarks of planNamo: the paper's Figures 1 and 4 and clutter in one
-// room (tests/planner/test_scenes.hpp), and building floors of rooms and
+// room (tests/planner/test_scenes.hpp), Figures 1 and 4 from data/scenes
+// with footprints and with meshes, and building floors of rooms and
 // corridors (tools/scene_gen/building.hpp) against floor area and number of
 // movables. Each line: CPU time and counters: expansions, manipulations,
 // solved (1) or not (0), objects (walls included), cells of the grid, the
@@ -13,8 +14,10 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/planner/namo_planner.hpp"
+#include "port/host/scene_io.hpp"
 #include "tests/planner/test_scenes.hpp"
 #include "tools/scene_gen/building.hpp"
 
@@ -65,6 +68,29 @@ void BM_Figure4(benchmark::State& state) {
   runScene(state, *scene, {});
 }
 BENCHMARK(BM_Figure4)->Unit(benchmark::kMicrosecond);
+
+// The scene files of Figures 1 and 4, footprint and mesh versions side by
+// side (run from the repository root): the mesh versions take contacts at
+// mesh vertices 0.5 to 1.0 m high, the footprint ones at hand height.
+void BM_SceneFile(benchmark::State& state, const char* path) {
+  auto scene = std::make_unique<planner::Scene>();
+  std::string error;
+  std::vector<port::host::ObjectExtras> extras;
+  if (!port::host::loadSceneFile(path, *scene, error, {}, &extras)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const std::vector<planner::MeshView> meshes = port::host::meshViews(extras);
+  scene->meshes = meshes.data();
+  runScene(state, *scene, {});
+}
+BENCHMARK_CAPTURE(BM_SceneFile, figure1_chair, "data/scenes/figure1_chair.scene.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SceneFile, figure1_chair_mesh, "data/scenes/figure1_chair_mesh.scene.json")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SceneFile, figure4_table_chair, "data/scenes/figure4_table_chair.scene.json")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SceneFile, figure4_table_chair_mesh, "data/scenes/figure4_table_chair_mesh.scene.json")
+    ->Unit(benchmark::kMicrosecond);
 
 // Movable objects in a 5 m x 5 m room (25 m^2), seeded layouts.
 void BM_Objects25m2(benchmark::State& state) {
