@@ -8,6 +8,23 @@ namespace {
 
 using common::Status;
 
+// Index of the point nearest ref (n >= 1); strict comparison: ties keep the
+// lowest index (the contact rule's tie-break).
+std::size_t nearestPoint(const Vec2* points, std::size_t n, const Vec2& ref) {
+  std::size_t best = 0;
+  Vec2 d = points[0] - ref;
+  double bestD2 = dot(d, d);
+  for (std::size_t i = 1; i < n; ++i) {
+    d = points[i] - ref;
+    const double d2 = dot(d, d);
+    if (d2 < bestD2) {
+      bestD2 = d2;
+      best = i;
+    }
+  }
+  return best;
+}
+
 inline bool isFinitePose(const Pose3& T) {
   for (const auto& row : T.r) {
     for (double x : row) {
@@ -101,7 +118,7 @@ double bandVertexDistance(const Vec3* vertices_model, std::size_t count, const P
 
 Status contactPoints(const PolygonBase& hull_world, const Vec3* vertices_model, std::size_t count,
                      const Pose3& T_world_model, const ContactSettings& settings,
-                     MeshWorkspace& /*workspace*/, common::VectorBase<Vec3>& contacts_world) {
+                     MeshWorkspace& workspace, common::VectorBase<Vec3>& contacts_world) {
   contacts_world.clear();
   const std::size_t nh = hull_world.size();
   if (nh < 2 || settings.startVertex >= nh) return Status::kInvalidArgument;
@@ -116,9 +133,18 @@ Status contactPoints(const PolygonBase& hull_world, const Vec3* vertices_model, 
   for (std::size_t i = 0; i < nh; ++i) {
     if (!isFinite(hull_world[i])) return Status::kInvalidArgument;
   }
-  // kNotFound before any reference point when no vertex is in the band.
-  Vec3 any;
-  NAMO_TRY(nearestBandVertex(vertices_model, count, T_world_model, settings.minHeight, settings.maxHeight, {}, &any));
+  // Vertices in the height band, world x-y, with their mesh index.
+  std::size_t band = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!isFinite(vertices_model[i])) return Status::kInvalidArgument;
+    const Vec3 w = T_world_model.apply(vertices_model[i]);
+    if (w.z >= settings.minHeight && w.z <= settings.maxHeight) {
+      workspace.projected[band] = w.xy();
+      workspace.index[band] = static_cast<std::uint32_t>(i);
+      ++band;
+    }
+  }
+  if (band == 0) return Status::kNotFound;
   double perimeter = 0.0;
   for (std::size_t i = 0; i < nh; ++i) perimeter += norm(hull_world[(i + 1) % nh] - hull_world[i]);
   // Reference points at s = j * spacing, 0 <= s < perimeter.
@@ -143,10 +169,8 @@ Status contactPoints(const PolygonBase& hull_world, const Vec3* vertices_model, 
     double u = len > 0.0 ? (s - edgeStart) / len : 0.0;
     u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
     const Vec2 ref = a + (b - a) * u;
-    Vec3 contact;
-    NAMO_TRY(nearestBandVertex(vertices_model, count, T_world_model, settings.minHeight, settings.maxHeight, ref,
-                               &contact));
-    NAMO_TRY(contacts_world.pushBack(contact));
+    const std::size_t best = nearestPoint(workspace.projected, band, ref);
+    NAMO_TRY(contacts_world.pushBack(T_world_model.apply(vertices_model[workspace.index[best]])));
   }
   return Status::kOk;
 }

@@ -35,10 +35,11 @@ struct MeshProjectionResult {
   std::size_t strips = 0;  // BFP strips used (0 exact)
 };
 
-// Projected points and hull scratch (about 99 KiB on the host), caller-owned; firmware
+// Projected points and hull scratch (about 115 KiB), caller-owned; firmware
 // allocates it statically. The exact hull sorts `projected` in place.
 struct MeshWorkspace {
   Vec2 projected[limits::kMaxMeshVertices];
+  std::uint32_t index[limits::kMaxMeshVertices];  // contact search: band vertex ids
   BfpWorkspace bfp;
   common::FixedVector<Vec2, 2 * limits::kMaxBfpStrips + 8> scratch;  // hull before simplification
 };
@@ -81,8 +82,9 @@ struct ContactSettings {
 
 // Contact candidates (paper 4.4): walk the hull perimeter CCW from
 // startVertex, a reference point every `spacing` (the first at the vertex),
-// and for each nearestBandVertex (the workspace is not used: the parameter
-// stays for the callers). One contact
+// and for each the mesh vertex nearest in x-y among those with z in
+// [minHeight, maxHeight], as nearestBandVertex but over the band gathered
+// once. Ties keep the lowest vertex index. One contact
 // per reference point, in walk order (the same mesh vertex may repeat).
 //   kInvalidArgument  hull has < 2 vertices, a non-finite input, spacing <= 0,
 //                     minHeight > maxHeight, startVertex >= hull size

@@ -6,9 +6,11 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/perception/marker_labeler.hpp"
 #include "core/perception/world_model.hpp"
+#include "port/host/obj_mesh.hpp"
 #include "port/host/trc_reader.hpp"
 #include "port/host/trc_writer.hpp"
 #include "tests/perception/synthetic_scene.hpp"
@@ -56,6 +58,7 @@ WorldModelUpdater g_updater;
 WorldModelWorkspace g_worldWorkspace;
 WorldModel g_world;
 geometry::Vec3 g_box[8];
+std::vector<geometry::Vec3> g_chair;  // data/meshes/chair.obj when range(1) is 1
 
 void BM_WorldModelUpdate(benchmark::State& state) {
   synth::Rng rng(777);
@@ -74,6 +77,11 @@ void BM_WorldModelUpdate(benchmark::State& state) {
     objects[k].markers = scene.templates[k];
     objects[k].mesh = g_box;
     objects[k].meshCount = 8;
+    if (state.range(1) == 1) {
+      if (g_chair.empty()) g_chair = port::host::readObjFile("data/meshes/chair.obj").vertices;
+      objects[k].mesh = g_chair.data();
+      objects[k].meshCount = g_chair.size();
+    }
   }
   RobotModel robot;
   robot.markers = scene.templates[10];
@@ -98,7 +106,9 @@ void BM_WorldModelUpdate(benchmark::State& state) {
   for (std::size_t k = 0; k < 10; ++k) seen += g_world.objects[k].seenThisFrame ? 1 : 0;
   state.counters["seen_last_frame"] = static_cast<double>(seen);
 }
-BENCHMARK(BM_WorldModelUpdate)->Arg(0)->Arg(8)->Unit(benchmark::kMicrosecond);
+// range(0): spurious markers; range(1): 1 = every object the generated
+// chair mesh (986 vertices, run from the repository root), 0 = 8-vertex boxes.
+BENCHMARK(BM_WorldModelUpdate)->Args({0, 0})->Args({8, 0})->Args({0, 1})->Unit(benchmark::kMicrosecond);
 
 std::string makeTrc(std::size_t markers, std::size_t frames) {
   std::ostringstream out;
