@@ -52,6 +52,8 @@ std::vector<LimitRow> limitRows() {
       {true, "Objects in a scene (walls included)", n(kMaxObjects), refused},
       {true, "Object id, scene name", n(kMaxIdLength - 1) + " bytes", refused},
       {true, "Footprint points of one object", n(kMaxFootprintVertices), refused},
+      {true, "Vertices of an object's OBJ mesh", n(kMaxMeshVertices), refused},
+      {true, "Vertices of the footprint taken from a mesh (its hull)", n(kMaxFootprintVertices), refused},
       {true, "Any length or coordinate (scene: bounds, poses, footprints, heights, radius, reach, tolerance; plan: "
              "poses, contacts)",
        "\\|value\\| <= " + g(sc.maxCoordinate) + " m", refused},
