@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "core/common/dmath.hpp"
-#include "core/search/convex.hpp"
+#include "core/geometry/hull.hpp"
+#include "core/geometry/intersect.hpp"
+#include "core/geometry/mesh.hpp"
 
 namespace namo::planner {
 
@@ -29,6 +31,10 @@ double contactZ(const WorldObject& o, double handHeight) {
   return z;
 }
 
+// The paper's band of graspable mesh vertices [m] (spec: objects with a mesh).
+constexpr double kGraspMinZ_m = 0.5;
+constexpr double kGraspMaxZ_m = 1.0;
+
 struct GraspBuilder {
   PlannerContext& ctx;
   const NamoSettings& set;
@@ -37,14 +43,34 @@ struct GraspBuilder {
   std::uint16_t accLabel;
   std::size_t count = 0;
 
+  // The contact for the hand point p on the outline: on a mesh object the
+  // nearest mesh vertex 0.5 to 1.0 m high at the object's current place
+  // (false when there is none), else p at handHeight within the height.
+  bool contactFor(Vec2 p, Contact* c) const {
+    const MeshView* m = ctx.scene->meshes == nullptr ? nullptr : &ctx.scene->meshes[object];
+    if (m == nullptr || m->count == 0) {
+      *c = Contact{p.x, p.y, contactZ(ctx.objects[object], set.handHeight)};
+      return true;
+    }
+    const Vec2 at = ctx.offset[object];
+    const geometry::Pose2 T{m->T_world_model.x + at.x, m->T_world_model.y + at.y, m->T_world_model.yaw};
+    geometry::Vec3 v;
+    if (geometry::nearestBandVertex(m->vertices_model, m->count, geometry::Pose3::fromPose2(T, 0.0), kGraspMinZ_m,
+                                    kGraspMaxZ_m, p, &v) != Status::kOk) {
+      return false;
+    }
+    *c = Contact{v.x, v.y, v.z};
+    return true;
+  }
+
   // Moves the torso back from `front` (along -heading) until it keeps
   // cellInflate from the object; false when that needs more than maxBack.
   bool standoff(Vec2 front, Vec2 heading, double maxBack, Vec2* torso) const {
     const double need = ctx.cellInflate;
-    const search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
+    const geometry::ConvexView ref = ctx.ref(static_cast<std::size_t>(object));
     for (double s = need; s <= maxBack + 1e-12; s += set.standoffStep) {
       const Vec2 p = front - heading * s;
-      if (search::distanceToConvex(ref, p) >= need) {
+      if (geometry::regionDistance(ref, p) >= need) {
         *torso = p;
         return true;
       }
@@ -73,12 +99,13 @@ struct GraspBuilder {
   // Small objects: contacts every contactSpacing along edge a-b, each
   // with every facing heading of the 8.
   Status addSmall(Vec2 a, Vec2 e, double len, Vec2 inward) {
-    const WorldObject& obj = ctx.objects[object];
     double kf = std::ceil(len / set.contactSpacing);
     if (kf < 1.0) kf = 1.0;
     const auto k = static_cast<std::int32_t>(kf);
     for (std::int32_t t = 0; t < k; ++t) {
-      const Vec2 c = a + e * ((t + 0.5) / k);
+      Contact contact;
+      if (!contactFor(a + e * ((t + 0.5) / k), &contact)) return Status::kOk;
+      const Vec2 c{contact.x, contact.y};
       for (int d = 0; d < 8; ++d) {
         if (dot(kDirs[d], inward) < 0.5) continue;
         Grasp g;
@@ -86,7 +113,7 @@ struct GraspBuilder {
         g.yaw = dirYaw(d);
         g.heading = kDirs[d];
         g.contactCount = 1;
-        g.contacts[0] = Contact{c.x, c.y, contactZ(obj, set.handHeight)};
+        g.contacts[0] = contact;
         NAMO_TRY(add(g));
       }
     }
@@ -108,11 +135,13 @@ struct GraspBuilder {
     g.yaw = common::datan2(inward.y, inward.x);
     g.heading = inward;
     g.contactCount = 2;
-    const Vec2 c1 = a + eh * (t - half);
-    const Vec2 c2 = a + eh * (t + half);
-    const double z = contactZ(obj, set.handHeight);
-    g.contacts[0] = Contact{c1.x, c1.y, z};
-    g.contacts[1] = Contact{c2.x, c2.y, z};
+    // Two hands straddling the line of action through the centroid.
+    if (!contactFor(a + eh * (t - half), &g.contacts[0]) || !contactFor(a + eh * (t + half), &g.contacts[1])) {
+      return Status::kOk;
+    }
+    const Vec2 c1{g.contacts[0].x, g.contacts[0].y};
+    const Vec2 c2{g.contacts[1].x, g.contacts[1].y};
+    if (!(dot(c1 - centroid, eh) < 0.0 && dot(c2 - centroid, eh) > 0.0)) return Status::kOk;
     return add(g);
   }
 
@@ -136,30 +165,27 @@ struct GraspBuilder {
 // Exact check of moving the object and the torso by dir * [d0, d1].
 bool motionClear(const PlannerContext& ctx, double clearance, std::int32_t object, Vec2 torso, Vec2 dir, double d0,
                  double d1) {
-  const search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
-  common::FixedVector<Vec2, search::kMaxHullPoints> swept;
-  if (search::sweptHull(ref, dir * d0, dir * d1, swept) != Status::kOk) return false;
+  const geometry::ConvexView ref = ctx.ref(static_cast<std::size_t>(object));
+  common::FixedVector<Vec2, limits::kMaxSmallHullInput> swept;
+  if (geometry::sweptHull(ref, dir * d0, dir * d1, swept) != Status::kOk) return false;
   const geometry::Box2& b = ctx.scene->bounds;
   for (const Vec2& v : swept) {
-    if (v.x - b.min.x < clearance || b.max.x - v.x < clearance || v.y - b.min.y < clearance ||
-        b.max.y - v.y < clearance) {
-      return false;
-    }
+    if (geometry::insideDistance(b, v) < clearance) return false;
   }
-  const search::ConvexRef sweptRef{swept.data(), swept.size(), {0.0, 0.0}};
-  const search::Aabb sweptBox = search::aabbOf(sweptRef);
+  const geometry::Box2 sweptBox = geometry::boundingBox(geometry::ConvexView(swept));
   for (std::size_t j = 0; j < ctx.objectCount; ++j) {
     if (static_cast<std::int32_t>(j) == object) continue;
-    if (!search::aabbOverlap(sweptBox, ctx.box(j), clearance)) continue;
-    if (search::convexGap(sweptRef, ctx.ref(j)) < clearance) return false;
+    if (!geometry::overlaps(sweptBox, ctx.box(j), clearance)) continue;
+    // -penetrationDepth: the largest separating-axis gap, a lower bound of the distance.
+    if (-geometry::penetrationDepth(swept, ctx.ref(j)) < clearance) return false;
   }
   return segmentClear(ctx, torso + dir * d0, torso + dir * d1, object, ctx.pathNeed);
 }
 
 bool coversCrossing(const PlannerContext& ctx, std::int32_t object, Vec2 delta, const ManipTarget& t) {
-  search::ConvexRef ref = ctx.ref(static_cast<std::size_t>(object));
+  geometry::ConvexView ref = ctx.ref(static_cast<std::size_t>(object));
   ref.offset = ref.offset + delta;
-  const search::Aabb box = search::aabbOf(ref);
+  const geometry::Box2 box = geometry::boundingBox(ref);
   const double inflate = ctx.cellInflate;
   const search::GridSpec& s = ctx.grid->spec();
   for (std::size_t i = 0; i < t.crossingCount; ++i) {
@@ -168,7 +194,7 @@ bool coversCrossing(const PlannerContext& ctx, std::int32_t object, Vec2 delta, 
         c.y > box.max.y + inflate) {
       continue;
     }
-    if (search::distanceToConvex(ref, c) <= inflate) return true;
+    if (geometry::regionDistance(ref, c) <= inflate) return true;
   }
   return false;
 }

@@ -3,7 +3,10 @@
 #include <cmath>
 
 #include "core/common/dmath.hpp"
-#include "core/planner/check_geometry.hpp"
+#include "core/geometry/hull.hpp"
+#include "core/geometry/intersect.hpp"
+#include "core/geometry/mesh.hpp"
+#include "core/geometry/polygon.hpp"
 
 namespace namo::planner {
 
@@ -22,6 +25,7 @@ const char* toString(PlanViolation v) {
     case PlanViolation::kTooCloseToObject: return "torso too close to an object";
     case PlanViolation::kContactOffOutline: return "contact not on the object's outline";
     case PlanViolation::kContactOutOfReach: return "contact out of reach";
+    case PlanViolation::kContactOffMesh: return "contact not at a mesh vertex 0.5 to 1.0 m high";
     case PlanViolation::kStaticObject: return "the object is static";
     case PlanViolation::kObjectLeavesBounds: return "held object leaves the bounds";
     case PlanViolation::kObjectCollides: return "held object runs into another object";
@@ -49,6 +53,7 @@ PlanRule ruleOf(PlanViolation v) {
     case PlanViolation::kTooCloseToBounds:
     case PlanViolation::kTooCloseToObject: return PlanRule::kClearance;
     case PlanViolation::kContactOffOutline:
+    case PlanViolation::kContactOffMesh:
     case PlanViolation::kContactOutOfReach: return PlanRule::kContact;
     case PlanViolation::kStaticObject:
     case PlanViolation::kObjectLeavesBounds:
@@ -139,10 +144,7 @@ struct Checker {
     const double need = scene.robot.radius - s.clearanceTolerance;
     const geometry::Box2& b = scene.bounds;
     const bool inside = q.x > b.min.x && q.x < b.max.x && q.y > b.min.y && q.y < b.max.y;
-    double d = q.x - b.min.x;
-    if (b.max.x - q.x < d) d = b.max.x - q.x;
-    if (q.y - b.min.y < d) d = q.y - b.min.y;
-    if (b.max.y - q.y < d) d = b.max.y - q.y;
+    const double d = geometry::insideDistance(b, q);
     if (!inside || d < need) {
       r.boundsHit = true;
       return fail(PlanViolation::kTooCloseToBounds, step, q, inside ? d : 0.0, need);
@@ -151,7 +153,7 @@ struct Checker {
     for (std::int32_t i = 0; i < n; ++i) {
       if (only >= 0 && i != only) continue;
       if (i == skip) continue;
-      const double di = detail::distanceToConvex(ws.hulls[i], q);
+      const double di = geometry::regionDistance(ws.hulls[i], q);
       if (di < need) {
         r.object = i;
         return fail(PlanViolation::kTooCloseToObject, step, q, di, need);
@@ -172,7 +174,7 @@ struct Checker {
     const double length = dist(a, b);
     if (length < 1.0e-6) return fail(PlanViolation::kNoMotion, si, a, length, 1.0e-6);
     for (std::size_t k = 0; k < count; ++k) {
-      const double d = detail::distanceToSegment(a, b, path[k].position());
+      const double d = geometry::distancePointSegment(path[k].position(), a, b);
       if (d > s.lineTolerance) return fail(PlanViolation::kNotStraight, si, path[k].position(), d, s.lineTolerance);
     }
     const double heading = common::datan2(b.y - a.y, b.x - a.x);
@@ -198,12 +200,28 @@ struct Checker {
       const double cosine = std::fabs(cx * ch + cy * sh) / len;
       const double limit = common::dsin(s.angleTolerance);
       if (cosine > limit) return fail(PlanViolation::kLargeNotPerpendicular, si, a, cosine, limit);
-      const Vec2 c = detail::centroid(shape);
+      const Vec2 c = geometry::centroid(shape);
       // Distance from the centroid to the line of action through a.
       const double d = std::fabs(geometry::cross(Vec2{ch, sh}, c - a));
       if (d > s.centroidTolerance) return fail(PlanViolation::kLargeCentroidOffLine, si, a, d, s.centroidTolerance);
     }
     return true;
+  }
+
+  // Rule 3's place of a contact: at a mesh vertex 0.5 to 1.0 m high on a
+  // mesh object (the mesh moved as the object was), else on the outline.
+  bool contactOnObject(std::int32_t sidx, std::int32_t oi, const Contact& c, const Hull& shape) {
+    const Vec2 cp{c.x, c.y};
+    const MeshView* m = scene.meshes == nullptr ? nullptr : &scene.meshes[oi];
+    if (m != nullptr && m->count > 0) {
+      const Pose2 T = ws.moved[oi].compose(m->T_world_model);
+      const double tol = s.vertexTolerance;
+      const double d = geometry::bandVertexDistance(m->vertices_model, m->count, geometry::Pose3::fromPose2(T, 0.0),
+                                                    0.5 - tol, 1.0 + tol, {c.x, c.y, c.z});
+      return d <= tol || fail(PlanViolation::kContactOffMesh, sidx, cp, d, tol);
+    }
+    const double d = std::fabs(geometry::signedDistance(shape, cp));
+    return d <= s.contactTolerance || fail(PlanViolation::kContactOffOutline, sidx, cp, d, s.contactTolerance);
   }
 
   static void transform(const Hull& in, const Pose2& t, Hull& out) {
@@ -224,8 +242,7 @@ struct Checker {
     for (std::uint8_t c = 0; c < st.contactCount && c < 2; ++c) {
       const Vec2 cp{st.contacts[c].x, st.contacts[c].y};
       r.contact = c;
-      const double d = detail::distanceToOutline(shape, cp);
-      if (d > s.contactTolerance) return fail(PlanViolation::kContactOffOutline, sidx, cp, d, s.contactTolerance);
+      if (!contactOnObject(sidx, oi, st.contacts[c], shape)) return false;
       const double reach = dist(cp, path[0].position());
       if (reach > scene.robot.reach) return fail(PlanViolation::kContactOutOfReach, sidx, cp, reach, scene.robot.reach);
     }
@@ -237,8 +254,10 @@ struct Checker {
     r.object = -1;
     if (!forEachSample(path, count, s.sampleStep, [&](Vec2 q) { return clear(q, sidx, -1, oi); })) return false;
     if (!heldObjectClear(sidx, oi, path, count)) return false;
-    transform(shape, path[count - 1].compose(path[0].inverse()), ws.placed);
+    const Pose2 delta = path[count - 1].compose(path[0].inverse());
+    transform(shape, delta, ws.placed);
     ws.hulls[oi] = ws.placed;
+    ws.moved[oi] = delta.compose(ws.moved[oi]);
     ++r.moved;
     return true;
   }
@@ -261,7 +280,7 @@ struct Checker {
       for (std::int32_t k = 0; k < n; ++k) {
         if (k == oi) continue;
         double area = 0.0;
-        if (detail::convexIntersectionArea(ws.placed, ws.hulls[k], ws.clipA, ws.clipB, &area) != common::Status::kOk) {
+        if (geometry::convexIntersectionArea(ws.placed, ws.hulls[k], ws.clipA, ws.clipB, &area) != common::Status::kOk) {
           area = 0.0;
         }
         if (area > s.overlapArea) {
@@ -278,7 +297,8 @@ struct Checker {
     const auto n = static_cast<std::int32_t>(scene.objects.size());
     for (std::int32_t i = 0; i < n; ++i) {
       const auto& fp = scene.objects[static_cast<std::size_t>(i)].footprint;
-      if (detail::convexHull(fp.data(), fp.size(), ws.hulls[i]) != common::Status::kOk) ws.hulls[i].clear();
+      if (geometry::convexHull(fp.data(), fp.size(), ws.hulls[i]) != common::Status::kOk) ws.hulls[i].clear();
+      ws.moved[i] = Pose2{};
     }
     if (plan.steps.empty()) return fail(PlanViolation::kNoSteps, -1);
     Vec2 prev = scene.robot.start.position();

@@ -13,7 +13,7 @@
 #include "core/geometry/vec2.hpp"
 #include "core/planner/namo_settings.hpp"
 #include "core/planner/scene.hpp"
-#include "core/search/convex.hpp"
+#include "core/geometry/polygon.hpp"
 #include "core/search/grid.hpp"
 #include "core/search/grid_search.hpp"
 
@@ -24,7 +24,7 @@ using geometry::Vec2;
 struct WorldObject {
   common::FixedVector<Vec2, limits::kMaxFootprintVertices> hull;  // CCW, at the start
   Vec2 centroid;           // area centroid of the hull at the start
-  search::Aabb box;        // of the hull at the start
+  geometry::Box2 box;      // of the hull at the start
   bool movable = false;
   ObjectClass objectClass = ObjectClass::kSmall;
   double mass = 0.0;       // [kg]
@@ -59,10 +59,10 @@ struct PlannerContext {
   double pathNeed = 0.0;           // radius - pathSlack: exact clearance of paths [m]
   std::int32_t attachCells = 0;    // NamoSettings::attachCells
 
-  [[nodiscard]] search::ConvexRef ref(std::size_t i) const {
+  [[nodiscard]] geometry::ConvexView ref(std::size_t i) const {
     return {objects[i].hull.data(), objects[i].hull.size(), offset[i]};
   }
-  [[nodiscard]] search::Aabb box(std::size_t i) const {
+  [[nodiscard]] geometry::Box2 box(std::size_t i) const {
     return {objects[i].box.min + offset[i], objects[i].box.max + offset[i]};
   }
 };
@@ -71,6 +71,19 @@ struct PlannerContext {
 // offsets, except `skip`; -1 skips none) and the bounds.
 [[nodiscard]] bool pointClear(const PlannerContext& ctx, Vec2 p, int skip, double need);
 [[nodiscard]] bool segmentClear(const PlannerContext& ctx, Vec2 a, Vec2 b, int skip, double need);
+
+// Distance [m] from p to the nearest footprint (objects at their offsets)
+// or side of the bounds: the torso's clearance.
+[[nodiscard]] double clearanceAt(const PlannerContext& ctx, Vec2 p);
+
+// A start closer than ctx.pathNeed to a footprint or the bounds (the scene
+// checker accepts radius - kClearanceSlack_m, and the executive replans from
+// estimates a few mm inside) moved out along the clearance gradient until
+// it keeps pathNeed. True with *out when that takes at most maxMove [m] and
+// the straight move keeps `keep` [m] (the plan checker's rule 2) all the
+// way; false when it does not (wedged between two footprints, say).
+[[nodiscard]] bool moveOutToClearance(const PlannerContext& ctx, Vec2 start, double keep, double maxMove,
+                                      Vec2* out);
 
 // A free cell near p (within attachCells) whose centre p reaches by an
 // exactly clear segment, nearest first (ties by cell index); -1 when none.

@@ -2,12 +2,14 @@
 // writes the plan (stdout by default, a file atomically). Exit 0 solved,
 // 3 no_plan, 4 budget or capacity exhausted (status error: the plan file
 // says which), 2 bad input (the message names the field, line or flag),
-// 5 an internal planner error (status error).
+// 5 an internal planner error or a start wedged inside the clearance
+// (status error).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/planner/namo_planner.hpp"
 #include "port/host/plan_io.hpp"
@@ -58,9 +60,20 @@ void runPlan(const PlanArgs& args) {
   }
   auto scene = std::make_unique<planner::Scene>();
   std::string error;
-  if (!port::host::loadSceneFile(args.scene, *scene, error)) {
+  std::vector<port::host::ObjectExtras> extras;
+  if (!port::host::loadSceneFile(args.scene, *scene, error, {}, &extras)) {
     fail("plan", kExitBadInput, error);
     return;
+  }
+  // Contacts on mesh objects at their vertices 0.5 to 1.0 m high (paper 4.4).
+  const std::vector<planner::MeshView> meshes = port::host::meshViews(extras);
+  scene->meshes = meshes.data();
+  // The paper's contact rule: a mesh object with no vertex 0.5 to 1.0 m
+  // high cannot be grasped; the loader made it fixed, say which.
+  for (std::size_t i = 0; i < scene->objects.size() && !args.quiet; ++i) {
+    if (!extras[i].leftFixed) continue;
+    std::fprintf(stderr, "namo plan: objects[%zu] '%s': no mesh vertex 0.5 to 1.0 m high, cannot be grasped: planned around\n",
+                 i, scene->objects[i].id.text);
   }
   planner::NamoSettings settings;
   settings.resolution = args.resolution;
@@ -90,6 +103,13 @@ void runPlan(const PlanArgs& args) {
   std::string message;
   if (status == common::Status::kBudgetExhausted) {
     message = "work budget of " + std::to_string(settings.maxExpansions) + " expansions exhausted (--budget)";
+  } else if (status == common::Status::kCollision) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "robot.pose: the start is closer than radius - %.3f m to an object or the bounds, and no move of "
+                  "at most %.3f m along the clearance gradient clears it",
+                  settings.pathSlack, 2.0 * geometry::kClearanceSlack_m);
+    message = text;
   } else if (status == common::Status::kCapacityExceeded) {
     message = "a fixed capacity of the planner is too small for this scene (grid cells at --resolution " +
               std::to_string(settings.resolution) + " m, objects, grasps, plan poses or avoid list; README, Limits)";
