@@ -195,6 +195,8 @@ PathResult parsePath(const char* d) {
         break;
       }
       case 'Z':
+        // Z takes no numbers: one after it would never be consumed.
+        if (sc.atNumber()) throw ImportError("a number after the path command 'Z'");
         flush();
         cur = start;
         ring.push_back(cur);  // a following command continues from the start

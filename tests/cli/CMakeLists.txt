@@ -134,6 +134,10 @@ namo_cli(import_namosim.name_too_long --stderr "^namo import-namosim: error: --n
   -- ${_namo} import-namosim data/namosim/minimal_stilman_2005.svg --name abcdefghijabcdefghijabcdefghijabcdefghij)
 namo_cli(import_namosim.output_is_input --stderr "is the input SVG" 2
   -- ${_namo} import-namosim data/namosim/minimal_stilman_2005.svg -o data/namosim/minimal_stilman_2005.svg)
+# A number after Z used to loop for ever (found by namosim_fuzz).
+namo_cli(import_namosim.number_after_z --stderr "^namo import-namosim: error: a number after the path command 'Z' \\(.*hang_number_after_z.svg\\)" 2
+  -- ${_namo} import-namosim tests/fuzz_corpus/namosim/hang_number_after_z.svg -o ${_scratch}/z.scene.json)
+set_tests_properties(namo_cli.import_namosim.number_after_z PROPERTIES TIMEOUT 20)
 namo_cli(trc.ok --stdout "^markers: " 0 -- ${_namo} trc data/trc/markers_walk.trc)
 namo_cli(trc.malformed --stderr "^namo trc: error: .*bad_number.trc:[0-9]+:[0-9]+: " --no-stdout 2
   -- ${_namo} trc tests/port_trc/fixtures/bad_number.trc)
