@@ -81,8 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Plans naming unknown objects are written with an empty id; the others
   // must read back as they were written.
   if (!info.unknownObject.empty()) return 0;
-  const std::string json = port::host::planToJson(*scene, *plan, info.errorMessage);
+  const std::string json = port::host::planToJson(*scene, *plan, info.outcome, info.errorMessage);
   if (!port::host::parsePlan(json, *scene, *again, error)) __builtin_trap();
-  if (port::host::planToJson(*scene, *again, info.errorMessage) != json) __builtin_trap();
+  if (port::host::planToJson(*scene, *again, info.outcome, info.errorMessage) != json) __builtin_trap();
   return 0;
 }

@@ -31,7 +31,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Walk straight from the start to the goal: valid or not, checking it must
   // terminate with a verdict.
   *plan = planner::Plan{};
-  plan->status = planner::PlanStatus::kSolved;
   (void)plan->poses.pushBack(scene->robot.start);
   (void)plan->poses.pushBack({scene->goal.x, scene->goal.y, 0.0});
   planner::PlanStep step;
