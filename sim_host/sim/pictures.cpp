@@ -3,10 +3,11 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <functional>
 
 #include "port/host/render.hpp"  // writePng
+#include "sim_host/sim/plot_series.hpp"
 
 namespace namo::sim_host {
 
@@ -129,108 +130,210 @@ bool writeScenePicture(const std::string& path, const planner::Scene& scene, con
   return ok;
 }
 
-// ZMP, COM and arm angles against time (paper Figure 6).
-bool writePlots(const std::string& path, const control::RobotModel& model, const std::vector<TrajRow>& rows) {
-  if (rows.empty()) return true;
-  const int w = 1400;
-  const int panelH = 260;
-  const int panels = 3;
-  const int h = panels * panelH + 40;
-  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+namespace {
+
+// Plots.png's layout [px].
+constexpr int kPlotWidth = 1400;
+constexpr double kLeft = 70.0, kRight = 20.0;
+constexpr double kHeaderH = 48.0;   // the image's title and key
+constexpr double kPanelH = 200.0;   // a panel: title line, plot, tick labels
+constexpr double kPlotH = 140.0;
+constexpr double kMinFont = 8.0;
+
+// The text's font size, from `size` down to kMinFont, that fits maxWidth.
+double fitFont(cairo_t* cr, const std::string& text, double maxWidth, double size) {
+  cairo_text_extents_t ext;
+  for (;; size -= 0.5) {
+    cairo_set_font_size(cr, size);
+    cairo_text_extents(cr, text.c_str(), &ext);
+    if (ext.x_advance <= maxWidth || size <= kMinFont) return size;
+  }
+}
+
+// Draws text at (x, baseline y), shrunk to fit maxWidth; alignRight puts its
+// end at x. Returns its width.
+double drawText(cairo_t* cr, double x, double y, const std::string& text, double size, double maxWidth,
+                bool alignRight = false) {
+  cairo_set_font_size(cr, fitFont(cr, text, maxWidth, size));
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, text.c_str(), &ext);
+  cairo_move_to(cr, alignRight ? x - ext.x_advance : x, y);
+  cairo_show_text(cr, text.c_str());
+  return ext.x_advance;
+}
+
+// One panel's plot area and its scales.
+struct Frame {
+  double left, top, width, height;
+  double t1;  // [s] at the right edge (the left is 0)
+  PlotRange y;
+  [[nodiscard]] double X(double t) const { return left + width * t / t1; }
+  [[nodiscard]] double Y(double v) const { return top + height * (y.hi - v) / (y.hi - y.lo); }
+};
+
+// Decimals enough to tell ticks `step` apart.
+int decimalsFor(const std::vector<double>& ticks) {
+  if (ticks.size() < 2) return 2;
+  return std::max(0, static_cast<int>(-std::floor(std::log10(ticks[1] - ticks[0]) + 1e-9)));
+}
+
+void drawAxes(cairo_t* cr, const Frame& f) {
+  char buf[32];
+  cairo_set_line_width(cr, 1.0);
+  const std::vector<double> yTicks = niceTicks(f.y.lo, f.y.hi, 6);
+  const int yDecimals = decimalsFor(yTicks);
+  for (const double v : yTicks) {
+    cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+    cairo_move_to(cr, f.left, f.Y(v));
+    cairo_line_to(cr, f.left + f.width, f.Y(v));
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    std::snprintf(buf, sizeof buf, "%.*f", yDecimals, v);
+    drawText(cr, f.left - 6, f.Y(v) + 4, buf, 11, kLeft - 10, true);
+  }
+  const std::vector<double> tTicks = niceTicks(0.0, f.t1, 16);
+  const int tDecimals = decimalsFor(tTicks);
+  for (const double t : tTicks) {
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, f.X(t), f.top + f.height);
+    cairo_line_to(cr, f.X(t), f.top + f.height + 4);
+    cairo_stroke(cr);
+    std::snprintf(buf, sizeof buf, "%.*f", tDecimals, t);
+    cairo_text_extents_t ext;
+    cairo_set_font_size(cr, 11);
+    cairo_text_extents(cr, buf, &ext);
+    cairo_move_to(cr, f.X(t) - ext.x_advance / 2, f.top + f.height + 16);
+    cairo_show_text(cr, buf);
+  }
+  drawText(cr, f.left - 18, f.top + f.height + 16, "t [s]", 11, kLeft - 22, true);
+  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+  cairo_rectangle(cr, f.left, f.top, f.width, f.height);
+  cairo_stroke(cr);
+}
+
+// Light shading while an object is in the hands.
+void drawHeld(cairo_t* cr, const Frame& f, const PlotData& d) {
+  cairo_set_source_rgb(cr, 1.0, 0.95, 0.8);
+  for (std::size_t i = 0; i < d.held.size();) {
+    if (d.held[i] == 0) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j + 1 < d.held.size() && d.held[j + 1] != 0) ++j;
+    cairo_rectangle(cr, f.X(d.t_s[i]), f.top, std::max(1.0, f.X(d.t_s[j]) - f.X(d.t_s[i])), f.height);
+    cairo_fill(cr);
+    i = j + 1;
+  }
+}
+
+// The support polygon: one filled strip per stretch of ticks with a foot down.
+void drawBand(cairo_t* cr, const Frame& f, const std::vector<double>& t, const PlotBand& band) {
+  cairo_set_source_rgba(cr, 0.45, 0.45, 0.45, 0.3);
+  for (std::size_t i = 0; i < band.valid.size();) {
+    if (band.valid[i] == 0) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j + 1 < band.valid.size() && band.valid[j + 1] != 0) ++j;
+    cairo_move_to(cr, f.X(t[i]), f.Y(band.hi[i]));
+    for (std::size_t k = i + 1; k <= j; ++k) cairo_line_to(cr, f.X(t[k]), f.Y(band.hi[k]));
+    for (std::size_t k = j + 1; k-- > i;) cairo_line_to(cr, f.X(t[k]), f.Y(band.lo[k]));
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    i = j + 1;
+  }
+}
+
+// A curve, broken where it has no value, clipped to the plot area.
+void drawCurve(cairo_t* cr, const Frame& f, const std::vector<double>& t, const PlotCurve& c) {
+  cairo_save(cr);
+  cairo_rectangle(cr, f.left, f.top, f.width, f.height);
+  cairo_clip(cr);
+  cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  cairo_set_line_width(cr, c.nearBandOnly ? 1.0 : 1.6);
+  bool pen = false;
+  for (std::size_t i = 0; i < c.v.size(); ++i) {
+    if (c.valid[i] == 0) {
+      pen = false;
+      continue;
+    }
+    if (pen) cairo_line_to(cr, f.X(t[i]), f.Y(c.v[i]));
+    else cairo_move_to(cr, f.X(t[i]), f.Y(c.v[i]));
+    pen = true;
+  }
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+// The key, right-aligned on the panel's title line; returns its width.
+double drawKey(cairo_t* cr, const Frame& f, const PlotPanel& p, double maxWidth) {
+  std::vector<std::string> names;
+  for (const PlotCurve& c : p.curves) {
+    const std::size_t off = c.nearBandOnly ? samplesOffRange(c, f.y) : 0;
+    names.push_back(off == 0 ? c.name : c.name + " (" + std::to_string(off) + " off scale)");
+  }
+  if (!p.band.valid.empty()) names.emplace_back("support polygon");
+  std::string all;
+  for (const std::string& n : names) all += n + "          ";  // room for each swatch
+  const double size = fitFont(cr, all, maxWidth, 12);
+  double x = f.left + f.width;
+  const double y = f.top - 7;
+  for (std::size_t k = names.size(); k-- > 0;) {
+    x -= drawText(cr, x, y, names[k], size, maxWidth, true) + 22;
+    if (k < p.curves.size()) {
+      cairo_set_source_rgb(cr, p.curves[k].r, p.curves[k].g, p.curves[k].b);
+      cairo_rectangle(cr, x + 2, y - 5, 16, 2.5);
+    } else {
+      cairo_set_source_rgba(cr, 0.45, 0.45, 0.45, 0.3);
+      cairo_rectangle(cr, x + 2, y - 9, 16, 10);
+    }
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    x -= 10;
+  }
+  return f.left + f.width - x;
+}
+
+void drawPanel(cairo_t* cr, const Frame& f, const PlotData& d, const PlotPanel& p) {
+  drawHeld(cr, f, d);
+  drawAxes(cr, f);
+  if (!p.band.valid.empty()) drawBand(cr, f, d.t_s, p.band);
+  for (const PlotCurve& c : p.curves) drawCurve(cr, f, d.t_s, c);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  const double key = drawKey(cr, f, p, 0.6 * f.width);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  drawText(cr, f.left, f.top - 7, p.title, 13, f.width - key - 16);
+}
+
+}  // namespace
+
+// ZMP, COM, torso tilt, hand forces and arm angles against time (paper
+// Figure 6), one panel each, every range fitted to its data.
+bool writePlots(const std::string& path, const std::string& sceneName, const control::RobotModel& model,
+                const std::vector<TrajRow>& rows) {
+  const PlotData d = figure6Data(model, rows);
+  if (d.t_s.empty()) return true;
+  const int h = static_cast<int>(kHeaderH + kPanelH * static_cast<double>(d.panels.size()));
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kPlotWidth, h);
   cairo_t* cr = cairo_create(surf);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  const double t0 = 1e-6 * static_cast<double>(rows.front().c.timeUs);
-  const double t1 = std::max(t0 + 1.0, 1e-6 * static_cast<double>(rows.back().c.timeUs));
-  const double left = 70, right = 20;
-  const auto X = [&](double t) { return left + (w - left - right) * (t - t0) / (t1 - t0); };
-  struct Curve {
-    const char* name;
-    double r, g, b;
-    std::function<double(const TrajRow&)> f;
-  };
-  const auto panel = [&](int k, const char* title, std::vector<Curve> curves) {
-    const double top = 30 + k * panelH;
-    const double bottom = top + panelH - 40;
-    double lo = 1e18, hi = -1e18;
-    for (const TrajRow& r : rows)
-      for (const Curve& c : curves) {
-        const double v = c.f(r);
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-    if (hi - lo < 1e-6) {
-      hi += 0.5;
-      lo -= 0.5;
-    }
-    const auto Y = [&](double v) { return bottom - (bottom - top) * (v - lo) / (hi - lo); };
-    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    cairo_set_line_width(cr, 1.0);
-    cairo_rectangle(cr, left, top, w - left - right, bottom - top);
-    cairo_stroke(cr);
-    cairo_set_font_size(cr, 12);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, left, top - 6);
-    cairo_show_text(cr, title);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3g", hi);
-    cairo_move_to(cr, 5, top + 10);
-    cairo_show_text(cr, buf);
-    std::snprintf(buf, sizeof buf, "%.3g", lo);
-    cairo_move_to(cr, 5, bottom);
-    cairo_show_text(cr, buf);
-    double lx = left + 300;
-    for (const Curve& c : curves) {
-      cairo_set_source_rgb(cr, c.r, c.g, c.b);
-      cairo_set_line_width(cr, 1.0);
-      bool first = true;
-      const std::size_t stride = std::max<std::size_t>(1, rows.size() / 4000);
-      for (std::size_t i = 0; i < rows.size(); i += stride) {
-        const double x = X(1e-6 * static_cast<double>(rows[i].c.timeUs));
-        const double y = Y(c.f(rows[i]));
-        if (first) cairo_move_to(cr, x, y);
-        else cairo_line_to(cr, x, y);
-        first = false;
-      }
-      cairo_stroke(cr);
-      cairo_move_to(cr, lx, top - 6);
-      cairo_show_text(cr, c.name);
-      lx += 120;
-    }
-    std::snprintf(buf, sizeof buf, "time %.0f .. %.0f s", t0, t1);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, w - 200, bottom + 15);
-    cairo_show_text(cr, buf);
-  };
-  // Lateral values in the torso frame make the sway visible whatever the heading.
-  const auto lateral = [](const TrajRow& r, const Vec2& p) { return r.c.T_world_torso.inverse().apply(p).y; };
-  panel(0, "lateral ZMP and COM in the torso frame [m]",
-        {{"ZMP ref", 0.1, 0.6, 0.1, [&](const TrajRow& r) { return lateral(r, r.c.zmpReference_world); }},
-         {"ZMP measured", 0.85, 0.1, 0.1, [&](const TrajRow& r) { return lateral(r, r.c.zmpMeasured_world); }},
-         {"COM", 0.1, 0.2, 0.9, [&](const TrajRow& r) { return lateral(r, r.c.com_world); }}});
-  panel(1, "balancer torso offset [m]",
-        {{"x", 0.8, 0.2, 0.2, [](const TrajRow& r) { return r.c.balancerOffset_world.x; }},
-         {"y", 0.2, 0.2, 0.8, [](const TrajRow& r) { return r.c.balancerOffset_world.y; }}});
-  // Joints by their URDF names.
-  const auto joint = [&model](const char* name) {
-    const common::Result<std::size_t> i = model.findJoint(name);
-    return static_cast<int>(i.valueOr(0));
-  };
-  const int rShoulder = joint("R_SHOULDER_P");
-  const int rElbow = joint("R_ELBOW_P");
-  const int lShoulder = joint("L_SHOULDER_P");
-  const int lElbow = joint("L_ELBOW_P");
-  const int waist = joint("WAIST_P");
-  const int rKnee = joint("R_KNEE");
-  const int lKnee = joint("L_KNEE");
-  panel(2, "joint angles [rad]",
-        {{"R shoulder P", 0.8, 0.1, 0.1, [=](const TrajRow& r) { return r.c.jointTarget(rShoulder); }},
-         {"R elbow P", 0.9, 0.5, 0.1, [=](const TrajRow& r) { return r.c.jointTarget(rElbow); }},
-         {"L shoulder P", 0.1, 0.3, 0.9, [=](const TrajRow& r) { return r.c.jointTarget(lShoulder); }},
-         {"L elbow P", 0.1, 0.7, 0.7, [=](const TrajRow& r) { return r.c.jointTarget(lElbow); }},
-         {"waist P", 0.3, 0.3, 0.3, [=](const TrajRow& r) { return r.c.jointTarget(waist); }},
-         {"R knee", 0.6, 0.2, 0.6, [=](const TrajRow& r) { return r.c.jointTarget(rKnee); }},
-         {"L knee", 0.2, 0.6, 0.2, [=](const TrajRow& r) { return r.c.jointTarget(lKnee); }}});
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const double plotW = kPlotWidth - kLeft - kRight;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  drawText(cr, kLeft, 20, sceneName + ": balance and arms against time (after Stilman et al. 2007, Figure 6)", 15,
+           plotW);
+  drawText(cr, kLeft, 38,
+           "shaded: an object in the hands; ZMP and support polygon in the torso frame; measured ZMP drawn only "
+           "while the feet carry the robot",
+           11, plotW);
+  for (std::size_t k = 0; k < d.panels.size(); ++k) {
+    const double top = kHeaderH + kPanelH * static_cast<double>(k) + 26.0;
+    const Frame f{kLeft, top, plotW, kPlotH, std::max(1.0, d.t_s.back()), panelRange(d.panels[k], 1e-3)};
+    drawPanel(cr, f, d, d.panels[k]);
+  }
   std::string error;
   const bool ok = port::host::writePng(surf, path, error);
   cairo_destroy(cr);

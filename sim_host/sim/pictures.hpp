@@ -18,7 +18,8 @@ namespace namo::sim_host {
 [[nodiscard]] bool writeScenePicture(const std::string& path, const planner::Scene& scene, const planner::Plan& plan,
                                      const std::vector<TrajRow>& rows, const std::vector<geometry::Pose2>& finalMotion,
                                      bool live);
-[[nodiscard]] bool writePlots(const std::string& path, const control::RobotModel& model,
-                              const std::vector<TrajRow>& rows);
+// Figure 6's panels (sim_host/sim/plot_series.hpp); sceneName heads it.
+[[nodiscard]] bool writePlots(const std::string& path, const std::string& sceneName,
+                              const control::RobotModel& model, const std::vector<TrajRow>& rows);
 
 }  // namespace namo::sim_host

@@ -471,7 +471,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   if (o.pictures) {
 #if NAMO_HAVE_CAIRO
     wrote(writeScenePicture(dir + "scene.png", m->scene, m->executive.plan(), rows, finalMotion, true), "scene.png");
-    wrote(writePlots(dir + "plots.png", m->executive.model(), rows), "plots.png");
+    wrote(writePlots(dir + "plots.png", m->scene.name.text, m->executive.model(), rows), "plots.png");
 #if NAMO_HAVE_MUJOCO
     if (o.plant == PlantKind::kMujoco) {
       std::string filmError;
