@@ -273,9 +273,7 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const Re
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-    cairo_set_font_size(cr, 14.0);
-    cairo_move_to(cr, 24.0, 20.0);
-    cairo_show_text(cr, t.c_str());
+    (void)drawFittedText(cr, 24.0, 20.0, t, 14.0, v.width() - 48.0);
   }
 }
 
@@ -295,6 +293,33 @@ cairo_status_t writeToAtomicFile(void* closure, const unsigned char* data, unsig
 }
 
 }  // namespace
+
+double fittedFontSize(cairo_t* cr, const std::string& text, double maxWidth, double size) {
+  cairo_text_extents_t ext;
+  for (;; size -= 0.5) {
+    cairo_set_font_size(cr, size);
+    cairo_text_extents(cr, text.c_str(), &ext);
+    if (ext.x_advance <= maxWidth || size <= kMinFontSize) return size;
+  }
+}
+
+double drawFittedText(cairo_t* cr, double x, double y, std::string text, double size, double maxWidth,
+                      bool alignRight) {
+  cairo_set_font_size(cr, fittedFontSize(cr, text, maxWidth, size));
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, text.c_str(), &ext);
+  while (ext.x_advance > maxWidth && text.size() > 3) {
+    if (text.ends_with("...")) text.resize(text.size() - 3);
+    // One UTF-8 character off (cairo refuses a cut one).
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
+    if (!text.empty()) text.pop_back();
+    text += "...";
+    cairo_text_extents(cr, text.c_str(), &ext);
+  }
+  cairo_move_to(cr, alignRight ? x - ext.x_advance : x, y);
+  cairo_show_text(cr, text.c_str());
+  return ext.x_advance;
+}
 
 bool writePng(cairo_surface_t* surface, const std::string& path, std::string& error) {
   AtomicFile f;

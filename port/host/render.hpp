@@ -32,6 +32,19 @@ struct RenderOptions {
 [[nodiscard]] bool renderToFile(const planner::Scene& scene, const planner::Plan* plan, const std::string& path,
                                 std::string& error, const RenderOptions& options = {});
 
+// Smallest size text is shrunk to before it is cut [pt].
+inline constexpr double kMinFontSize = 8.0;
+
+// The font size, from `size` down to kMinFontSize, at which text fits
+// maxWidth [px] in cr's current face (kMinFontSize when none does).
+[[nodiscard]] double fittedFontSize(cairo_t* cr, const std::string& text, double maxWidth, double size);
+
+// Draws text with its baseline at y, shrunk to fit maxWidth and, at
+// kMinFontSize, cut at a character with "..."; alignRight ends it at x
+// instead of starting it there. Returns its width [px].
+double drawFittedText(cairo_t* cr, double x, double y, std::string text, double size, double maxWidth,
+                      bool alignRight = false);
+
 // Writes an image surface as PNG, atomically (port/host/atomic_file.hpp).
 [[nodiscard]] bool writePng(cairo_surface_t* surface, const std::string& path, std::string& error);
 

@@ -23,106 +23,146 @@ void drawPolygon(cairo_t* cr, const std::vector<Vec2>& pts, const auto& X, const
   cairo_close_path(cr);
 }
 
-}  // namespace
+// The scene picture's view: the scene's bounds at a fixed size, centred in
+// an image wide enough for its title.
+struct SceneView {
+  const planner::Scene& scene;
+  double scale = 1.0;       // [px/m]
+  double left = 20.0;       // [px] of bounds.min.x
+  int width = 0, height = 0;
+  static constexpr double kTop = 56.0;  // the title's two lines above the scene [px]
+  [[nodiscard]] double X(double x) const { return left + (x - scene.bounds.min.x) * scale; }
+  [[nodiscard]] double Y(double y) const { return kTop + (scene.bounds.max.y - y) * scale; }
+};
 
-// The scene with the plan(s) and the executed traces (paper Figure 4b).
-bool writeScenePicture(const std::string& path, const planner::Scene& scene, const planner::Plan& plan,
-                       const std::vector<TrajRow>& rows, const std::vector<Pose2>& finalMotion, bool live) {
+SceneView sceneView(const planner::Scene& scene) {
+  SceneView v{scene};
   const double sx = scene.bounds.max.x - scene.bounds.min.x;
   const double sy = scene.bounds.max.y - scene.bounds.min.y;
-  const double scale = 900.0 / std::max(sx, sy);
-  const int w = static_cast<int>(sx * scale) + 40;
-  const int h = static_cast<int>(sy * scale) + 70;
-  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-  cairo_t* cr = cairo_create(surf);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  const auto X = [&](double x) { return 20.0 + (x - scene.bounds.min.x) * scale; };
-  const auto Y = [&](double y) { return 50.0 + (scene.bounds.max.y - y) * scale; };
+  v.scale = 900.0 / std::max(sx, sy);
+  v.width = std::max(640, static_cast<int>(sx * v.scale) + 40);
+  v.height = static_cast<int>(sy * v.scale + SceneView::kTop) + 20;
+  v.left = 0.5 * (v.width - sx * v.scale);
+  return v;
+}
+
+void drawPolyline(cairo_t* cr, const SceneView& v, const Pose2* p, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0) cairo_move_to(cr, v.X(p[k].x), v.Y(p[k].y));
+    else cairo_line_to(cr, v.X(p[k].x), v.Y(p[k].y));
+  }
+}
+
+// A movable object: start dashed, end (finalMotion) filled, with its id.
+void drawMovable(cairo_t* cr, const SceneView& v, const planner::SceneObject& o, const Pose2& finalMotion) {
+  const auto X = [&v](double x) { return v.X(x); };
+  const auto Y = [&v](double y) { return v.Y(y); };
+  std::vector<Vec2> start(o.footprint.begin(), o.footprint.end());
+  const double dash[] = {6.0, 4.0};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_line_width(cr, 1.5);
+  drawPolygon(cr, start, X, Y);
+  cairo_set_source_rgb(cr, 0.8, 0.5, 0.1);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  std::vector<Vec2> end;
+  for (const Vec2& p : start) end.push_back(finalMotion.apply(p));
+  drawPolygon(cr, end, X, Y);
+  cairo_set_source_rgba(cr, 0.95, 0.7, 0.3, 0.6);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.6, 0.35, 0.05);
+  cairo_stroke(cr);
+  Vec2 c;
+  for (const Vec2& p : end) c = c + p;
+  c = c * (1.0 / static_cast<double>(std::max<std::size_t>(1, end.size())));
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_font_size(cr, 12);
+  cairo_move_to(cr, v.X(c.x) - 15, v.Y(c.y) + 4);
+  cairo_show_text(cr, o.id.text);
+}
+
+void drawObjects(cairo_t* cr, const SceneView& v, const std::vector<Pose2>& finalMotion) {
+  const planner::Scene& scene = v.scene;
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 2.0);
-  cairo_rectangle(cr, X(scene.bounds.min.x), Y(scene.bounds.max.y), sx * scale, sy * scale);
+  cairo_rectangle(cr, v.X(scene.bounds.min.x), v.Y(scene.bounds.max.y),
+                  (scene.bounds.max.x - scene.bounds.min.x) * v.scale, (scene.bounds.max.y - scene.bounds.min.y) * v.scale);
   cairo_stroke(cr);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const planner::SceneObject& o = scene.objects[i];
-    std::vector<Vec2> start(o.footprint.begin(), o.footprint.end());
-    if (!o.movable) {
-      drawPolygon(cr, start, X, Y);
-      cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
-      cairo_fill(cr);
+    if (o.movable) {
+      drawMovable(cr, v, o, i < finalMotion.size() ? finalMotion[i] : Pose2{});
       continue;
     }
-    // Start: dashed outline; end: filled.
-    const double dash[] = {6.0, 4.0};
-    cairo_set_dash(cr, dash, 2, 0);
-    cairo_set_line_width(cr, 1.5);
-    drawPolygon(cr, start, X, Y);
-    cairo_set_source_rgb(cr, 0.8, 0.5, 0.1);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
-    std::vector<Vec2> end;
-    for (const Vec2& p : start) end.push_back(finalMotion[i].apply(p));
-    drawPolygon(cr, end, X, Y);
-    cairo_set_source_rgba(cr, 0.95, 0.7, 0.3, 0.6);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.6, 0.35, 0.05);
-    cairo_stroke(cr);
-    Vec2 c;
-    for (const Vec2& p : end) c = c + p;
-    c = c * (1.0 / static_cast<double>(end.size()));
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_font_size(cr, 12);
-    cairo_move_to(cr, X(c.x) - 15, Y(c.y) + 4);
-    cairo_show_text(cr, o.id.text);
+    std::vector<Vec2> fp(o.footprint.begin(), o.footprint.end());
+    drawPolygon(cr, fp, [&v](double x) { return v.X(x); }, [&v](double y) { return v.Y(y); });
+    cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+    cairo_fill(cr);
   }
-  // Plan (the last one made): navigate blue, manipulate red.
+}
+
+// The plan (the last one made): navigate blue, manipulate red, contacts.
+void drawPlan(cairo_t* cr, const SceneView& v, const planner::Plan& plan) {
   for (const planner::PlanStep& s : plan.steps) {
-    const Pose2* p = plan.poses.data() + s.firstPose;
-    if (s.type == planner::StepType::kNavigate) {
-      cairo_set_source_rgba(cr, 0.1, 0.3, 0.9, 0.7);
-    } else {
-      cairo_set_source_rgba(cr, 0.9, 0.1, 0.1, 0.8);
-    }
-    cairo_set_line_width(cr, s.type == planner::StepType::kNavigate ? 2.0 : 4.0);
-    for (std::uint32_t k = 0; k < s.poseCount; ++k) {
-      if (k == 0) cairo_move_to(cr, X(p[k].x), Y(p[k].y));
-      else cairo_line_to(cr, X(p[k].x), Y(p[k].y));
-    }
+    const bool walk = s.type == planner::StepType::kNavigate;
+    if (walk) cairo_set_source_rgba(cr, 0.1, 0.3, 0.9, 0.7);
+    else cairo_set_source_rgba(cr, 0.9, 0.1, 0.1, 0.8);
+    cairo_set_line_width(cr, walk ? 2.0 : 4.0);
+    drawPolyline(cr, v, plan.poses.data() + s.firstPose, s.poseCount);
     cairo_stroke(cr);
     for (int k = 0; k < s.contactCount; ++k) {
-      cairo_arc(cr, X(s.contacts[k].x), Y(s.contacts[k].y), 4, 0, 6.2832);
+      cairo_arc(cr, v.X(s.contacts[k].x), v.Y(s.contacts[k].y), 4, 0, 2 * common::kPi);
       cairo_set_source_rgb(cr, 0.9, 0.1, 0.1);
       cairo_fill(cr);
     }
   }
-  // Executed: estimated torso (green) and, live, the true torso (black).
+}
+
+// Executed: estimated robot (green) and, live, the true one (black); start and goal.
+void drawExecuted(cairo_t* cr, const SceneView& v, const std::vector<TrajRow>& rows, bool live) {
   for (int pass = 0; pass < (live ? 2 : 1); ++pass) {
     cairo_set_line_width(cr, 1.0);
     if (pass == 0) cairo_set_source_rgb(cr, 0.1, 0.6, 0.1);
     else cairo_set_source_rgb(cr, 0, 0, 0);
-    bool first = true;
     for (std::size_t i = 0; i < rows.size(); i += 10) {
       const Pose2 p = pass == 0 ? rows[i].estimatedRobot() : rows[i].trueRobot;
-      if (first) cairo_move_to(cr, X(p.x), Y(p.y));
-      else cairo_line_to(cr, X(p.x), Y(p.y));
-      first = false;
+      if (i == 0) cairo_move_to(cr, v.X(p.x), v.Y(p.y));
+      else cairo_line_to(cr, v.X(p.x), v.Y(p.y));
     }
     cairo_stroke(cr);
   }
-  // Start and goal.
+  const planner::Scene& scene = v.scene;
   cairo_set_source_rgb(cr, 0.1, 0.6, 0.1);
-  cairo_arc(cr, X(scene.robot.start.x), Y(scene.robot.start.y), scene.robot.radius * scale, 0, 6.2832);
+  cairo_arc(cr, v.X(scene.robot.start.x), v.Y(scene.robot.start.y), scene.robot.radius * v.scale, 0, 2 * common::kPi);
   cairo_stroke(cr);
   cairo_set_source_rgb(cr, 0.8, 0.0, 0.6);
-  cairo_arc(cr, X(scene.goal.x), Y(scene.goal.y), std::max(4.0, scene.goalTolerance * scale), 0, 6.2832);
+  cairo_arc(cr, v.X(scene.goal.x), v.Y(scene.goal.y), std::max(4.0, scene.goalTolerance * v.scale), 0,
+            2 * common::kPi);
   cairo_fill(cr);
+}
+
+}  // namespace
+
+// The scene with the plan(s) and the executed traces (paper Figure 4b),
+// titled in two lines that fit the image.
+bool writeScenePicture(const std::string& path, const planner::Scene& scene, const planner::Plan& plan,
+                       const std::vector<TrajRow>& rows, const std::vector<Pose2>& finalMotion, bool live) {
+  const SceneView v = sceneView(scene);
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, v.width, v.height);
+  cairo_t* cr = cairo_create(surf);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  drawObjects(cr, v, finalMotion);
+  drawPlan(cr, v, plan);
+  drawExecuted(cr, v, rows, live);
+  const double textW = v.width - 40.0;
   cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_font_size(cr, 14);
-  cairo_move_to(cr, 20, 20);
-  cairo_show_text(cr, (std::string(scene.name.text) +
-                       ": plan (blue walk, red manipulate), executed robot (COM) estimate (green) and true (black), "
-                       "objects start (dashed) and end (filled)")
-                          .c_str());
+  port::host::drawFittedText(cr, 20, 22, std::string(scene.name.text) + ": plan and execution", 15, textW);
+  port::host::drawFittedText(cr, 20, 42,
+           std::string("plan: walk blue, manipulate red (contacts dots); executed COM: estimate green") +
+               (live ? ", true black" : "") + "; objects: start dashed, end filled; goal magenta",
+           12, textW);
   std::string error;
   const bool ok = port::host::writePng(surf, path, error);
   cairo_destroy(cr);
@@ -138,30 +178,6 @@ constexpr double kLeft = 70.0, kRight = 20.0;
 constexpr double kHeaderH = 48.0;   // the image's title and key
 constexpr double kPanelH = 200.0;   // a panel: title line, plot, tick labels
 constexpr double kPlotH = 140.0;
-constexpr double kMinFont = 8.0;
-
-// The text's font size, from `size` down to kMinFont, that fits maxWidth.
-double fitFont(cairo_t* cr, const std::string& text, double maxWidth, double size) {
-  cairo_text_extents_t ext;
-  for (;; size -= 0.5) {
-    cairo_set_font_size(cr, size);
-    cairo_text_extents(cr, text.c_str(), &ext);
-    if (ext.x_advance <= maxWidth || size <= kMinFont) return size;
-  }
-}
-
-// Draws text at (x, baseline y), shrunk to fit maxWidth; alignRight puts its
-// end at x. Returns its width.
-double drawText(cairo_t* cr, double x, double y, const std::string& text, double size, double maxWidth,
-                bool alignRight = false) {
-  cairo_set_font_size(cr, fitFont(cr, text, maxWidth, size));
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, text.c_str(), &ext);
-  cairo_move_to(cr, alignRight ? x - ext.x_advance : x, y);
-  cairo_show_text(cr, text.c_str());
-  return ext.x_advance;
-}
-
 // One panel's plot area and its scales.
 struct Frame {
   double left, top, width, height;
@@ -189,7 +205,7 @@ void drawAxes(cairo_t* cr, const Frame& f) {
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
     std::snprintf(buf, sizeof buf, "%.*f", yDecimals, v);
-    drawText(cr, f.left - 6, f.Y(v) + 4, buf, 11, kLeft - 10, true);
+    port::host::drawFittedText(cr, f.left - 6, f.Y(v) + 4, buf, 11, kLeft - 10, true);
   }
   const std::vector<double> tTicks = niceTicks(0.0, f.t1, 16);
   const int tDecimals = decimalsFor(tTicks);
@@ -205,7 +221,7 @@ void drawAxes(cairo_t* cr, const Frame& f) {
     cairo_move_to(cr, f.X(t) - ext.x_advance / 2, f.top + f.height + 16);
     cairo_show_text(cr, buf);
   }
-  drawText(cr, f.left - 18, f.top + f.height + 16, "t [s]", 11, kLeft - 22, true);
+  port::host::drawFittedText(cr, f.left - 18, f.top + f.height + 16, "t [s]", 11, kLeft - 22, true);
   cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
   cairo_rectangle(cr, f.left, f.top, f.width, f.height);
   cairo_stroke(cr);
@@ -277,11 +293,11 @@ double drawKey(cairo_t* cr, const Frame& f, const PlotPanel& p, double maxWidth)
   if (!p.band.valid.empty()) names.emplace_back("support polygon");
   std::string all;
   for (const std::string& n : names) all += n + "          ";  // room for each swatch
-  const double size = fitFont(cr, all, maxWidth, 12);
+  const double size = port::host::fittedFontSize(cr, all, maxWidth, 12);
   double x = f.left + f.width;
   const double y = f.top - 7;
   for (std::size_t k = names.size(); k-- > 0;) {
-    x -= drawText(cr, x, y, names[k], size, maxWidth, true) + 22;
+    x -= port::host::drawFittedText(cr, x, y, names[k], size, maxWidth, true) + 22;
     if (k < p.curves.size()) {
       cairo_set_source_rgb(cr, p.curves[k].r, p.curves[k].g, p.curves[k].b);
       cairo_rectangle(cr, x + 2, y - 5, 16, 2.5);
@@ -304,7 +320,7 @@ void drawPanel(cairo_t* cr, const Frame& f, const PlotData& d, const PlotPanel& 
   cairo_set_source_rgb(cr, 0, 0, 0);
   const double key = drawKey(cr, f, p, 0.6 * f.width);
   cairo_set_source_rgb(cr, 0, 0, 0);
-  drawText(cr, f.left, f.top - 7, p.title, 13, f.width - key - 16);
+  port::host::drawFittedText(cr, f.left, f.top - 7, p.title, 13, f.width - key - 16);
 }
 
 }  // namespace
@@ -323,9 +339,9 @@ bool writePlots(const std::string& path, const std::string& sceneName, const con
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   const double plotW = kPlotWidth - kLeft - kRight;
   cairo_set_source_rgb(cr, 0, 0, 0);
-  drawText(cr, kLeft, 20, sceneName + ": balance and arms against time (after Stilman et al. 2007, Figure 6)", 15,
+  port::host::drawFittedText(cr, kLeft, 20, sceneName + ": balance and arms against time (after Stilman et al. 2007, Figure 6)", 15,
            plotW);
-  drawText(cr, kLeft, 38,
+  port::host::drawFittedText(cr, kLeft, 38,
            "shaded: an object in the hands; ZMP and support polygon in the torso frame; measured ZMP drawn only "
            "while the feet carry the robot",
            11, plotW);
