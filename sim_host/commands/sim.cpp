@@ -11,7 +11,9 @@
 //   events.log, events.csv  every executive transition
 //   trajectory.csv        the commands per 5 ms tick; truth.csv the true torso
 //   scene.png             scene, plan and executed traces (paper Figure 4b)
-//   plots.png             lateral ZMP / COM, balancer, arm angles (Figure 6)
+//   plots.png             ZMP (reference, measured, support polygon) and COM
+//                         forward and lateral, torso tilt and balancer, hand
+//                         forces, arm angles against time (Figure 6)
 //                         (no pictures in builds without cairo: it says so)
 //   hash.txt, result.txt  the determinism hash and the result line
 // Exit codes: sim_host/sim/run.hpp (0 goal reached without collision, 2 bad
