@@ -127,52 +127,48 @@ void robotDisc(cairo_t* cr, const View& v, const Pose2& p, double radius, Rgb c,
   cairo_stroke(cr);
 }
 
-void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const RenderOptions& o) {
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+constexpr double kDash[] = {6.0, 4.0};
 
-  // Bounds and, dashed, where the torso centre may go.
+Rgb colourOf(const Scene& s, std::size_t i) {
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < i; ++j) k += s.objects[j].movable ? 1 : 0;
+  return s.objects[i].movable ? kPalette[k % (sizeof kPalette / sizeof kPalette[0])] : kStatic;
+}
+
+// Bounds and, dashed, where the torso centre may go.
+void drawBounds(cairo_t* cr, const View& v, const Scene& s, const RenderOptions& o) {
   cairo_rectangle(cr, v.x(s.bounds.min.x), v.y(s.bounds.max.y), v.len(s.bounds.max.x - s.bounds.min.x),
                   v.len(s.bounds.max.y - s.bounds.min.y));
   setColour(cr, kStatic);
   cairo_set_line_width(cr, 3.0);
   cairo_stroke(cr);
   const double r = s.robot.radius;
-  const double dash[] = {6.0, 4.0};
   if (o.cspace && s.bounds.max.x - s.bounds.min.x > 2 * r && s.bounds.max.y - s.bounds.min.y > 2 * r) {
     cairo_rectangle(cr, v.x(s.bounds.min.x + r), v.y(s.bounds.max.y - r), v.len(s.bounds.max.x - s.bounds.min.x - 2 * r),
                     v.len(s.bounds.max.y - s.bounds.min.y - 2 * r));
-    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_dash(cr, kDash, 2, 0);
     cairo_set_line_width(cr, 1.0);
     setColour(cr, kStatic, 0.5);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
   }
+}
 
+// The objects, over their C-space outlines.
+void drawObjects(cairo_t* cr, const View& v, const Scene& s, const Hull* hulls, const RenderOptions& o) {
   const std::size_t n = s.objects.size();
-  auto hulls = std::make_unique<Hull[]>(n > 0 ? n : 1);
-  for (std::size_t i = 0; i < n; ++i) hulls[i] = hullOf(s.objects[i]);
-  auto colourOf = [&](std::size_t i) {
-    std::size_t k = 0;
-    for (std::size_t j = 0; j < i; ++j) k += s.objects[j].movable ? 1 : 0;
-    return s.objects[i].movable ? kPalette[k % (sizeof kPalette / sizeof kPalette[0])] : kStatic;
-  };
-
-  // C-space outlines under the objects.
   if (o.cspace) {
-    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_dash(cr, kDash, 2, 0);
     cairo_set_line_width(cr, 1.0);
     for (std::size_t i = 0; i < n; ++i) {
-      cspacePath(cr, v, hulls[i], r);
-      setColour(cr, colourOf(i), 0.6);
+      cspacePath(cr, v, hulls[i], s.robot.radius);
+      setColour(cr, colourOf(s, i), 0.6);
       cairo_stroke(cr);
     }
     cairo_set_dash(cr, nullptr, 0, 0);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const Rgb c = colourOf(i);
+    const Rgb c = colourOf(s, i);
     polygonPath(cr, v, hulls[i]);
     setColour(cr, c, s.objects[i].movable ? 0.55 : 1.0);
     cairo_fill_preserve(cr);
@@ -180,74 +176,83 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const Re
     cairo_set_line_width(cr, s.objects[i].movable && s.objects[i].objectClass == planner::ObjectClass::kLarge ? 2.5 : 1.2);
     cairo_stroke(cr);
   }
+}
 
-  // Plan: paths, contacts, final object positions and displacements.
-  if (plan && o.planOutcome == common::Status::kOk) {
-    for (const planner::PlanStep& st : plan->steps) {
-      if (st.firstPose + st.poseCount > plan->poses.size() || st.poseCount == 0) continue;
-      const Pose2* path = plan->poses.data() + st.firstPose;
-      const bool manip = st.type == planner::StepType::kManipulate;
-      cairo_new_path(cr);
-      for (std::uint32_t k = 0; k < st.poseCount; ++k) {
-        if (k == 0) {
-          cairo_move_to(cr, v.x(path[k].x), v.y(path[k].y));
-        } else {
-          cairo_line_to(cr, v.x(path[k].x), v.y(path[k].y));
-        }
-      }
-      setColour(cr, manip ? kManipulate : kNavigate);
-      cairo_set_line_width(cr, manip ? 3.0 : 2.0);
-      cairo_stroke(cr);
-      if (!manip || st.object < 0 || static_cast<std::size_t>(st.object) >= n) continue;
-      const auto oi = static_cast<std::size_t>(st.object);
-      for (std::uint8_t c = 0; c < st.contactCount && c < 2; ++c) {
-        cairo_new_path(cr);
-        cairo_arc(cr, v.x(st.contacts[c].x), v.y(st.contacts[c].y), 4.0, 0, 2 * common::kPi);
-        cairo_set_source_rgb(cr, 0.9, 0.0, 0.0);
-        cairo_fill(cr);
-        cairo_move_to(cr, v.x(path[0].x), v.y(path[0].y));
-        cairo_line_to(cr, v.x(st.contacts[c].x), v.y(st.contacts[c].y));
-        cairo_set_line_width(cr, 1.0);
-        cairo_stroke(cr);
-      }
-      const Pose2 motion = path[st.poseCount - 1].compose(path[0].inverse());
-      Hull moved;
-      if (geometry::transformPolygon(motion, hulls[oi], moved) != common::Status::kOk) continue;
-      const Vec2 c0 = geometry::centroid(hulls[oi]);
-      const Vec2 c1 = geometry::centroid(moved);
-      hulls[oi] = moved;
-      polygonPath(cr, v, moved);
-      setColour(cr, colourOf(oi));
-      cairo_set_dash(cr, dash, 2, 0);
-      cairo_set_line_width(cr, 2.0);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0);
-      // Displacement arrow, centroid to centroid.
-      cairo_move_to(cr, v.x(c0.x), v.y(c0.y));
-      cairo_line_to(cr, v.x(c1.x), v.y(c1.y));
-      cairo_set_line_width(cr, 1.5);
-      cairo_stroke(cr);
-      const double ang = std::atan2(-(c1.y - c0.y), c1.x - c0.x);
-      if (geometry::norm(c1 - c0) > 1e-6) {
-        cairo_move_to(cr, v.x(c1.x), v.y(c1.y));
-        cairo_line_to(cr, v.x(c1.x) - 9 * std::cos(ang - 0.4), v.y(c1.y) - 9 * std::sin(ang - 0.4));
-        cairo_line_to(cr, v.x(c1.x) - 9 * std::cos(ang + 0.4), v.y(c1.y) - 9 * std::sin(ang + 0.4));
-        cairo_close_path(cr);
-        cairo_fill(cr);
+// Where a manipulation leaves its object (dashed) and the displacement
+// arrow; `hull` becomes the moved one.
+void drawMoved(cairo_t* cr, const View& v, const Pose2* path, std::uint32_t poseCount, Hull& hull, Rgb colour) {
+  const Pose2 motion = path[poseCount - 1].compose(path[0].inverse());
+  Hull moved;
+  if (geometry::transformPolygon(motion, hull, moved) != common::Status::kOk) return;
+  const Vec2 c0 = geometry::centroid(hull);
+  const Vec2 c1 = geometry::centroid(moved);
+  hull = moved;
+  polygonPath(cr, v, moved);
+  setColour(cr, colour);
+  cairo_set_dash(cr, kDash, 2, 0);
+  cairo_set_line_width(cr, 2.0);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  // Displacement arrow, centroid to centroid.
+  cairo_move_to(cr, v.x(c0.x), v.y(c0.y));
+  cairo_line_to(cr, v.x(c1.x), v.y(c1.y));
+  cairo_set_line_width(cr, 1.5);
+  cairo_stroke(cr);
+  const double ang = std::atan2(-(c1.y - c0.y), c1.x - c0.x);
+  if (geometry::norm(c1 - c0) > 1e-6) {
+    cairo_move_to(cr, v.x(c1.x), v.y(c1.y));
+    cairo_line_to(cr, v.x(c1.x) - 9 * std::cos(ang - 0.4), v.y(c1.y) - 9 * std::sin(ang - 0.4));
+    cairo_line_to(cr, v.x(c1.x) - 9 * std::cos(ang + 0.4), v.y(c1.y) - 9 * std::sin(ang + 0.4));
+    cairo_close_path(cr);
+    cairo_fill(cr);
+  }
+}
+
+// Plan: paths, contacts, final object positions and displacements.
+void drawPlan(cairo_t* cr, const View& v, const Scene& s, const Plan& plan, Hull* hulls) {
+  const std::size_t n = s.objects.size();
+  for (const planner::PlanStep& st : plan.steps) {
+    if (st.firstPose + st.poseCount > plan.poses.size() || st.poseCount == 0) continue;
+    const Pose2* path = plan.poses.data() + st.firstPose;
+    const bool manip = st.type == planner::StepType::kManipulate;
+    cairo_new_path(cr);
+    for (std::uint32_t k = 0; k < st.poseCount; ++k) {
+      if (k == 0) {
+        cairo_move_to(cr, v.x(path[k].x), v.y(path[k].y));
+      } else {
+        cairo_line_to(cr, v.x(path[k].x), v.y(path[k].y));
       }
     }
+    setColour(cr, manip ? kManipulate : kNavigate);
+    cairo_set_line_width(cr, manip ? 3.0 : 2.0);
+    cairo_stroke(cr);
+    if (!manip || st.object < 0 || static_cast<std::size_t>(st.object) >= n) continue;
+    const auto oi = static_cast<std::size_t>(st.object);
+    for (std::uint8_t c = 0; c < st.contactCount && c < 2; ++c) {
+      cairo_new_path(cr);
+      cairo_arc(cr, v.x(st.contacts[c].x), v.y(st.contacts[c].y), 4.0, 0, 2 * common::kPi);
+      cairo_set_source_rgb(cr, 0.9, 0.0, 0.0);
+      cairo_fill(cr);
+      cairo_move_to(cr, v.x(path[0].x), v.y(path[0].y));
+      cairo_line_to(cr, v.x(st.contacts[c].x), v.y(st.contacts[c].y));
+      cairo_set_line_width(cr, 1.0);
+      cairo_stroke(cr);
+    }
+    drawMoved(cr, v, path, st.poseCount, hulls[oi], colourOf(s, oi));
   }
+}
 
+// Object ids, start (filled) and goal (tolerance circle and a dot).
+void drawMarks(cairo_t* cr, const View& v, const Scene& s, const RenderOptions& o) {
   if (o.labels) {
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
       const Vec2 c = geometry::centroid(hullOf(s.objects[i]));
       cairo_set_source_rgb(cr, s.objects[i].movable ? 0.0 : 1.0, s.objects[i].movable ? 0.0 : 1.0,
                            s.objects[i].movable ? 0.0 : 1.0);
       label(cr, v.x(c.x), v.y(c.y), s.objects[i].id.text, 10.0);
     }
   }
-
-  // Start (filled) and goal (tolerance circle and a cross).
+  const double r = s.robot.radius;
   robotDisc(cr, v, s.robot.start, r, kNavigate, true);
   cairo_set_source_rgb(cr, 0.0, 0.55, 0.0);
   cairo_new_path(cr);
@@ -260,21 +265,37 @@ void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const Re
   label(cr, v.x(s.goal.x), v.y(s.goal.y) - v.len(r) - 8, "goal", 11.0);
   cairo_set_source_rgb(cr, kNavigate.r, kNavigate.g, kNavigate.b);
   label(cr, v.x(s.robot.start.x), v.y(s.robot.start.y) - v.len(r) - 8, "start", 11.0);
+}
 
-  if (o.title) {
-    std::string t = s.name.text;
-    if (plan) {
-      t += std::string("  -  plan: ") + outcomeName(o.planOutcome);
-      if (o.planOutcome == common::Status::kOk) {
-        std::size_t manips = 0;
-        for (const auto& st : plan->steps) manips += st.type == planner::StepType::kManipulate ? 1 : 0;
-        t += ", " + std::to_string(plan->steps.size()) + " steps, " + std::to_string(manips) + " manipulations";
-      }
+// The scene's name and the plan's outcome, shrunk to the image's width.
+void drawTitle(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const RenderOptions& o) {
+  std::string t = s.name.text;
+  if (plan) {
+    t += std::string("  -  plan: ") + outcomeName(o.planOutcome);
+    if (o.planOutcome == common::Status::kOk) {
+      std::size_t manips = 0;
+      for (const auto& st : plan->steps) manips += st.type == planner::StepType::kManipulate ? 1 : 0;
+      t += ", " + std::to_string(plan->steps.size()) + " steps, " + std::to_string(manips) + " manipulations";
     }
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-    (void)drawFittedText(cr, 24.0, 20.0, t, 14.0, v.width() - 48.0);
   }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  (void)drawFittedText(cr, 24.0, 20.0, t, 14.0, v.width() - 48.0);
+}
+
+void draw(cairo_t* cr, const View& v, const Scene& s, const Plan* plan, const RenderOptions& o) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  drawBounds(cr, v, s, o);
+  const std::size_t n = s.objects.size();
+  auto hulls = std::make_unique<Hull[]>(n > 0 ? n : 1);
+  for (std::size_t i = 0; i < n; ++i) hulls[i] = hullOf(s.objects[i]);
+  drawObjects(cr, v, s, hulls.get(), o);
+  if (plan && o.planOutcome == common::Status::kOk) drawPlan(cr, v, s, *plan, hulls.get());
+  drawMarks(cr, v, s, o);
+  if (o.title) drawTitle(cr, v, s, plan, o);
 }
 
 bool endsWith(const std::string& s, const char* suffix) {
