@@ -227,39 +227,36 @@ void drawAxes(cairo_t* cr, const Frame& f) {
   cairo_stroke(cr);
 }
 
+// Calls f(first, last) for each stretch of ticks whose flag is set.
+void forEachStretch(const std::vector<char>& flags, const auto& f) {
+  for (std::size_t i = 0; i < flags.size(); ++i) {
+    if (flags[i] == 0) continue;
+    std::size_t j = i;
+    while (j + 1 < flags.size() && flags[j + 1] != 0) ++j;
+    f(i, j);
+    i = j;
+  }
+}
+
 // Light shading while an object is in the hands.
 void drawHeld(cairo_t* cr, const Frame& f, const PlotData& d) {
   cairo_set_source_rgb(cr, 1.0, 0.95, 0.8);
-  for (std::size_t i = 0; i < d.held.size();) {
-    if (d.held[i] == 0) {
-      ++i;
-      continue;
-    }
-    std::size_t j = i;
-    while (j + 1 < d.held.size() && d.held[j + 1] != 0) ++j;
+  forEachStretch(d.held, [&](std::size_t i, std::size_t j) {
     cairo_rectangle(cr, f.X(d.t_s[i]), f.top, std::max(1.0, f.X(d.t_s[j]) - f.X(d.t_s[i])), f.height);
     cairo_fill(cr);
-    i = j + 1;
-  }
+  });
 }
 
 // The support polygon: one filled strip per stretch of ticks with a foot down.
 void drawBand(cairo_t* cr, const Frame& f, const std::vector<double>& t, const PlotBand& band) {
   cairo_set_source_rgba(cr, 0.45, 0.45, 0.45, 0.3);
-  for (std::size_t i = 0; i < band.valid.size();) {
-    if (band.valid[i] == 0) {
-      ++i;
-      continue;
-    }
-    std::size_t j = i;
-    while (j + 1 < band.valid.size() && band.valid[j + 1] != 0) ++j;
+  forEachStretch(band.valid, [&](std::size_t i, std::size_t j) {
     cairo_move_to(cr, f.X(t[i]), f.Y(band.hi[i]));
     for (std::size_t k = i + 1; k <= j; ++k) cairo_line_to(cr, f.X(t[k]), f.Y(band.hi[k]));
     for (std::size_t k = j + 1; k-- > i;) cairo_line_to(cr, f.X(t[k]), f.Y(band.lo[k]));
     cairo_close_path(cr);
     cairo_fill(cr);
-    i = j + 1;
-  }
+  });
 }
 
 // A curve, broken where it has no value, clipped to the plot area.
