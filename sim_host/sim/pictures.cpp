@@ -13,6 +13,8 @@ namespace namo::sim_host {
 
 using geometry::Pose2;
 using geometry::Vec2;
+using port::host::drawFittedText;
+using port::host::fittedFontSize;
 
 namespace {
 
@@ -86,7 +88,8 @@ void drawObjects(cairo_t* cr, const SceneView& v, const std::vector<Pose2>& fina
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 2.0);
   cairo_rectangle(cr, v.X(scene.bounds.min.x), v.Y(scene.bounds.max.y),
-                  (scene.bounds.max.x - scene.bounds.min.x) * v.scale, (scene.bounds.max.y - scene.bounds.min.y) * v.scale);
+                  (scene.bounds.max.x - scene.bounds.min.x) * v.scale,
+                  (scene.bounds.max.y - scene.bounds.min.y) * v.scale);
   cairo_stroke(cr);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const planner::SceneObject& o = scene.objects[i];
@@ -158,11 +161,11 @@ bool writeScenePicture(const std::string& path, const planner::Scene& scene, con
   drawExecuted(cr, v, rows, live);
   const double textW = v.width - 40.0;
   cairo_set_source_rgb(cr, 0, 0, 0);
-  port::host::drawFittedText(cr, 20, 22, std::string(scene.name.text) + ": plan and execution", 15, textW);
-  port::host::drawFittedText(cr, 20, 42,
-           std::string("plan: walk blue, manipulate red (contacts dots); executed COM: estimate green") +
-               (live ? ", true black" : "") + "; objects: start dashed, end filled; goal magenta",
-           12, textW);
+  drawFittedText(cr, 20, 22, std::string(scene.name.text) + ": plan and execution", 15, textW);
+  drawFittedText(cr, 20, 42,
+                 std::string("plan: walk blue, manipulate red (contacts dots); executed COM: estimate green") +
+                     (live ? ", true black" : "") + "; objects: start dashed, end filled; goal magenta",
+                 12, textW);
   std::string error;
   const bool ok = port::host::writePng(surf, path, error);
   cairo_destroy(cr);
@@ -178,6 +181,7 @@ constexpr double kLeft = 70.0, kRight = 20.0;
 constexpr double kHeaderH = 48.0;   // the image's title and key
 constexpr double kPanelH = 200.0;   // a panel: title line, plot, tick labels
 constexpr double kPlotH = 140.0;
+
 // One panel's plot area and its scales.
 struct Frame {
   double left, top, width, height;
@@ -205,7 +209,7 @@ void drawAxes(cairo_t* cr, const Frame& f) {
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
     std::snprintf(buf, sizeof buf, "%.*f", yDecimals, v);
-    port::host::drawFittedText(cr, f.left - 6, f.Y(v) + 4, buf, 11, kLeft - 10, true);
+    drawFittedText(cr, f.left - 6, f.Y(v) + 4, buf, 11, kLeft - 10, true);
   }
   const std::vector<double> tTicks = niceTicks(0.0, f.t1, 16);
   const int tDecimals = decimalsFor(tTicks);
@@ -221,7 +225,7 @@ void drawAxes(cairo_t* cr, const Frame& f) {
     cairo_move_to(cr, f.X(t) - ext.x_advance / 2, f.top + f.height + 16);
     cairo_show_text(cr, buf);
   }
-  port::host::drawFittedText(cr, f.left - 18, f.top + f.height + 16, "t [s]", 11, kLeft - 22, true);
+  drawFittedText(cr, f.left - 18, f.top + f.height + 16, "t [s]", 11, kLeft - 22, true);
   cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
   cairo_rectangle(cr, f.left, f.top, f.width, f.height);
   cairo_stroke(cr);
@@ -290,11 +294,11 @@ double drawKey(cairo_t* cr, const Frame& f, const PlotPanel& p, double maxWidth)
   if (!p.band.valid.empty()) names.emplace_back("support polygon");
   std::string all;
   for (const std::string& n : names) all += n + "          ";  // room for each swatch
-  const double size = port::host::fittedFontSize(cr, all, maxWidth, 12);
+  const double size = fittedFontSize(cr, all, maxWidth, 12);
   double x = f.left + f.width;
   const double y = f.top - 7;
   for (std::size_t k = names.size(); k-- > 0;) {
-    x -= port::host::drawFittedText(cr, x, y, names[k], size, maxWidth, true) + 22;
+    x -= drawFittedText(cr, x, y, names[k], size, maxWidth, true) + 22;
     if (k < p.curves.size()) {
       cairo_set_source_rgb(cr, p.curves[k].r, p.curves[k].g, p.curves[k].b);
       cairo_rectangle(cr, x + 2, y - 5, 16, 2.5);
@@ -317,7 +321,7 @@ void drawPanel(cairo_t* cr, const Frame& f, const PlotData& d, const PlotPanel& 
   cairo_set_source_rgb(cr, 0, 0, 0);
   const double key = drawKey(cr, f, p, 0.6 * f.width);
   cairo_set_source_rgb(cr, 0, 0, 0);
-  port::host::drawFittedText(cr, f.left, f.top - 7, p.title, 13, f.width - key - 16);
+  drawFittedText(cr, f.left, f.top - 7, p.title, 13, f.width - key - 16);
 }
 
 }  // namespace
@@ -336,12 +340,12 @@ bool writePlots(const std::string& path, const std::string& sceneName, const con
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   const double plotW = kPlotWidth - kLeft - kRight;
   cairo_set_source_rgb(cr, 0, 0, 0);
-  port::host::drawFittedText(cr, kLeft, 20, sceneName + ": balance and arms against time (after Stilman et al. 2007, Figure 6)", 15,
-           plotW);
-  port::host::drawFittedText(cr, kLeft, 38,
-           "shaded: an object in the hands; ZMP and support polygon in the torso frame; measured ZMP drawn only "
-           "while the feet carry the robot",
-           11, plotW);
+  drawFittedText(cr, kLeft, 20, sceneName + ": balance and arms against time (after Stilman et al. 2007, Figure 6)",
+                 15, plotW);
+  drawFittedText(cr, kLeft, 38,
+                 "shaded: an object in the hands; ZMP and support polygon in the torso frame; measured ZMP drawn "
+                 "only while the feet carry the robot",
+                 11, plotW);
   for (std::size_t k = 0; k < d.panels.size(); ++k) {
     const double top = kHeaderH + kPanelH * static_cast<double>(k) + 26.0;
     const Frame f{kLeft, top, plotW, kPlotH, std::max(1.0, d.t_s.back()), panelRange(d.panels[k], 1e-3)};

@@ -31,9 +31,12 @@ PlotCurve curve(const char* name, double r, double g, double b, std::size_t n) {
   return c;
 }
 
+// A sample; one without a finite value is a gap (a plant gone wrong must
+// not put nan into cairo's paths).
 void add(PlotCurve& c, double v, bool valid = true) {
-  c.v.push_back(valid ? v : 0.0);
-  c.valid.push_back(valid ? 1 : 0);
+  const bool ok = valid && std::isfinite(v);
+  c.v.push_back(ok ? v : 0.0);
+  c.valid.push_back(ok ? 1 : 0);
 }
 
 // The support polygon (the soles of the feet on the floor) in the torso

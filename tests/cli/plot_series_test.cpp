@@ -20,7 +20,9 @@ using geometry::Pose2;
 using geometry::Vec2;
 
 struct PlotSeries : ::testing::Test {
-  void SetUp() override { ASSERT_EQ(control::RobotModel::build(control::generated::kJvrc1Model, *model), common::Status::kOk); }
+  void SetUp() override {
+    ASSERT_EQ(control::RobotModel::build(control::generated::kJvrc1Model, *model), common::Status::kOk);
+  }
   std::unique_ptr<control::RobotModel> model = std::make_unique<control::RobotModel>();
   // The robot stands at (5, 2) facing +y, both soles 0.1 m either side of
   // the pelvis; the ZMP reference 3 cm ahead of it.
