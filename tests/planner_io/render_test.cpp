@@ -78,5 +78,26 @@ TEST_F(Render, UnknownExtensionIsAnError) {
   EXPECT_NE(error.find(".svg or .png"), std::string::npos) << error;
 }
 
+// Titles of scene.png, plots.png and namo render: a title shrinks to fit
+// its width, and below the smallest size it is cut at a character with
+// "..." (a scene name cut inside a UTF-8 character would make cairo refuse
+// the text and stop drawing).
+TEST(FittedText, ATitleWiderThanItsRoomShrinksThenIsCutToFit) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 200, 40);
+  cairo_t* cr = cairo_create(surface);
+  const std::string title = "figure4_table_chair: plan and execution";
+  const double fitted = fittedFontSize(cr, title, 190.0, 15.0);
+  EXPECT_LT(fitted, 15.0);
+  EXPECT_GE(fitted, kMinFontSize);
+  EXPECT_LE(drawFittedText(cr, 5, 20, title, 15.0, 190.0), 190.0);
+  EXPECT_DOUBLE_EQ(fittedFontSize(cr, "short", 190.0, 15.0), 15.0);
+  std::string longName;
+  for (int i = 0; i < 40; ++i) longName += "\xc3\xa9t\xc3\xa9 ";  // "été ": two-byte characters
+  EXPECT_LE(drawFittedText(cr, 5, 20, longName, 15.0, 190.0), 190.0);
+  EXPECT_EQ(cairo_status(cr), CAIRO_STATUS_SUCCESS) << cairo_status_to_string(cairo_status(cr));
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+}
+
 }  // namespace
 }  // namespace namo::port::host
