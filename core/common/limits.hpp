@@ -76,6 +76,15 @@ inline constexpr std::size_t kMaxMarkersPerFrame = kEmbedded ? 160 : 256;
 // kMaxObjects, which counts every wall piece of a building; embedded: every
 // object plus the robot).
 inline constexpr std::size_t kMaxTrackedObjects = kEmbedded ? kMaxObjects + 1 : 49;
+// Mesh vertices the world model groups into x-y columns once, for all its
+// movable objects together (geometry::buildMeshColumns; a generated chair
+// has 986 vertices in 142 columns): host 48 objects of 1,024 vertices, 2 B
+// an id and 24 B a column, 96 KiB + 192 KiB; embedded 4 chairs, 8 KiB +
+// 12 KiB (the firmware does not instantiate the world model). An object
+// whose columns do not fit takes the direct path every time (its whole mesh
+// posed), never a refusal.
+inline constexpr std::size_t kMaxWorldColumnVertices = kEmbedded ? 4096 : 49152;
+inline constexpr std::size_t kMaxWorldColumns = kEmbedded ? 512 : 8192;
 // Marker pairs closer than the largest template diameter that the labeller
 // keeps per frame. 48 objects of 8 markers give 48 * 28 = 1344 pairs inside
 // objects; 8192 leaves room for clutter and spurious reflections (the

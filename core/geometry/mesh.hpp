@@ -98,4 +98,58 @@ struct ContactSettings {
                                            MeshWorkspace& workspace,
                                            common::VectorBase<Vec3>& contacts_world);
 
+// --- upright meshes: pose-independent work done once ------------------------
+// An object that stands upright (model z along world z) has a world hull
+// that is its model-frame hull placed by the planar pose, and contacts at
+// the same mesh vertices the direct computation picks; so the projection,
+// hull, BFP and the grouping of vertices by x-y are done once per mesh and a
+// frame costs O(hull + columns) instead of O(vertices) transformed.
+
+// The mesh dropped onto its model x-y plane, hulled as projectMeshHull does
+// (BFP or exact, simplified), and the mesh's extent (what a tilt can move).
+struct UprightHull {
+  Polygon hull_model;
+  MeshProjectionResult projection;
+  double radiusXy = 0.0;  // [m] max |(x, y)| of a vertex, model frame
+  double maxAbsZ = 0.0;   // [m] max |z| of a vertex, model frame
+};
+
+// projectMeshHull at the identity pose, plus the extent. Errors as
+// projectMeshHull.
+[[nodiscard]] common::Status prepareUprightHull(const Vec3* vertices_model, std::size_t count,
+                                                const MeshProjectionSettings& settings, MeshWorkspace& workspace,
+                                                UprightHull& hull);
+
+// hull_world = the hull of hull_model's vertices placed at the planar pose
+// (re-hulled, so it starts at its lowest-x vertex as projectMeshHull's does
+// and rounding cannot leave it non-convex).
+[[nodiscard]] common::Status placeUprightHull(const PolygonBase& hull_model, const Pose2& T_world_model,
+                                              PolygonBase& hull_world);
+
+// Mesh vertices with the same model x-y: whichever of them are in the band,
+// the contact rule sees one point, so the search runs over columns.
+// ids[first .. first + count) are the column's vertex ids, ascending.
+struct MeshColumn {
+  Vec2 xy_model;
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+};
+
+// The columns of every vertex, sorted by x then y, appended to ids and
+// columns. kCapacityExceeded when ids or columns run out (both then back at
+// their sizes on entry); kInvalidArgument on a non-finite vertex or a null
+// mesh; kCapacityExceeded when count > kMaxMeshVertices.
+[[nodiscard]] common::Status buildMeshColumns(const Vec3* vertices_model, std::size_t count,
+                                              common::VectorBase<std::uint16_t>& ids,
+                                              common::VectorBase<MeshColumn>& columns);
+
+// contactPoints for the mesh at Pose3::fromPose2(T_world_model, z), over its
+// buildMeshColumns: the same contacts bit for bit (per column its lowest
+// in-band vertex, ties between columns to the lowest vertex id).
+[[nodiscard]] common::Status contactPointsUpright(const PolygonBase& hull_world, const Vec3* vertices_model,
+                                                  const MeshColumn* columns, std::size_t columnCount,
+                                                  const std::uint16_t* ids, const Pose2& T_world_model, double z,
+                                                  const ContactSettings& settings, MeshWorkspace& workspace,
+                                                  common::VectorBase<Vec3>& contacts_world);
+
 }  // namespace namo::geometry

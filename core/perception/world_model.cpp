@@ -42,16 +42,17 @@ bool finiteTransform(const RigidTransform3& T) {
 }  // namespace
 
 Status WorldModelUpdater::configure(const ObjectModel* objects, std::size_t count, const RobotModel& robot,
-                                    const WorldModelSettings& settings) {
+                                    const WorldModelSettings& settings, WorldModelWorkspace& workspace) {
   m_count = 0;
-  if (count > limits::kMaxObjects) return Status::kCapacityExceeded;
+  m_columnIds.clear();
+  m_columns.clear();
+  if (count + 1 > limits::kMaxTrackedObjects) return Status::kCapacityExceeded;  // the robot is one more
   if (count > 0 && objects == nullptr) return Status::kInvalidArgument;
   if (!finiteTransform(settings.T_world_tracker) || !finiteTransform(robot.T_model_torso)) {
     return Status::kInvalidArgument;
   }
-  if (!(settings.regeometryDistance >= 0.0) || !(settings.regeometryAngle >= 0.0) ||
-      !std::isfinite(settings.regeometryDistance) || !std::isfinite(settings.regeometryAngle)) {
-    return Status::kInvalidArgument;
+  for (double v : {settings.regeometryDistance, settings.regeometryAngle, settings.uprightTolerance}) {
+    if (!(v >= 0.0) || !std::isfinite(v)) return Status::kInvalidArgument;
   }
   MarkerTemplate templates[limits::kMaxTrackedObjects];
   for (std::size_t k = 0; k < count; ++k) {
@@ -70,8 +71,23 @@ Status WorldModelUpdater::configure(const ObjectModel* objects, std::size_t coun
   NAMO_TRY(m_labeler.configure(templates, count + 1, settings.label));
   m_robot = robot;
   m_settings = settings;
+  for (std::size_t k = 0; k < count; ++k) prepareUpright(k, workspace);
   m_count = count;
   return Status::kOk;
+}
+
+void WorldModelUpdater::prepareUpright(std::size_t k, WorldModelWorkspace& ws) {
+  UprightCache& cache = m_upright[k];
+  cache.ready = false;
+  cache.firstColumn = m_columns.size();
+  cache.columnCount = 0;
+  const ObjectModel& o = m_objects[k];
+  if (geometry::prepareUprightHull(o.mesh, o.meshCount, m_settings.projection, ws.mesh, cache.hull) != Status::kOk) {
+    return;  // the direct path reports the failure per frame
+  }
+  if (o.movable && geometry::buildMeshColumns(o.mesh, o.meshCount, m_columnIds, m_columns) != Status::kOk) return;
+  cache.columnCount = m_columns.size() - cache.firstColumn;
+  cache.ready = true;
 }
 
 void WorldModelUpdater::reset(WorldModel& world) const {
@@ -94,6 +110,7 @@ void WorldModelUpdater::reset(WorldModel& world) const {
     o.framesSinceSeen = 0;
     o.geometryStatus = Status::kNotSeen;
     o.geometryPose = geometry::Pose2{};
+    o.uprightGeometry = false;
     o.hull.clear();
     o.hullBound = 0.0;
     o.cspace.clear();
@@ -101,31 +118,68 @@ void WorldModelUpdater::reset(WorldModel& world) const {
   }
 }
 
+namespace {
+
+// How far [m] (x-y) the full pose can put a mesh vertex from where the
+// planar pose puts it: the top two rows of (R - R_planar) p, split into the
+// x-y block (Frobenius norm times the largest |(x, y)|; second order in the
+// tilt) and the z column (times the largest |z|; first order).
+double uprightError(const RigidTransform3& T, const geometry::Pose3& planar, const geometry::UprightHull& hull) {
+  double xy = 0.0;
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) {
+      const double d = T.rotation(r, c) - planar.r[r][c];
+      xy += d * d;
+    }
+  }
+  const double z = T.rotation(0, 2) * T.rotation(0, 2) + T.rotation(1, 2) * T.rotation(1, 2);
+  return std::sqrt(xy) * hull.radiusXy + std::sqrt(z) * hull.maxAbsZ;
+}
+
+}  // namespace
+
 void WorldModelUpdater::computeGeometry(std::size_t k, WorldModelWorkspace& ws, WorldObject& object) const {
   const ObjectModel& model = m_objects[k];
+  const UprightCache& cache = m_upright[k];
   object.hull.clear();
   object.cspace.clear();
   object.contacts.clear();
   object.geometryPose = object.pose;
   const geometry::Pose3 T = toPose3(object.T_world_model);
-  geometry::MeshProjectionResult projection;
-  object.geometryStatus = geometry::projectMeshHull(model.mesh, model.meshCount, T, m_settings.projection, ws.mesh,
-                                                    object.hull, projection);
+  const double tilt = cache.ready ? uprightError(object.T_world_model, geometry::Pose3::fromPose2(object.pose, 0.0),
+                                                 cache.hull)
+                                  : 0.0;
+  const bool upright = cache.ready && tilt <= m_settings.uprightTolerance;
+  object.uprightGeometry = upright;
+  double bound = 0.0;
+  if (upright) {
+    object.geometryStatus = geometry::placeUprightHull(cache.hull.hull_model, object.pose, object.hull);
+    bound = cache.hull.projection.bound + tilt;
+  } else {
+    geometry::MeshProjectionResult projection;
+    object.geometryStatus = geometry::projectMeshHull(model.mesh, model.meshCount, T, m_settings.projection,
+                                                      ws.mesh, object.hull, projection);
+    bound = projection.bound;
+  }
   if (object.geometryStatus != Status::kOk) return;
-  object.hullBound = projection.bound;
+  object.hullBound = bound;
   // The hull may lie up to `bound` inside the projected mesh: grow the
   // robot disc by it so the C-space polygon still contains the exact one.
   geometry::MinkowskiSettings cspace = m_settings.cspace;
-  cspace.robotRadius += projection.bound;
+  cspace.robotRadius += bound;
   geometry::MinkowskiResult minkowski;
   object.geometryStatus = geometry::minkowskiDisc(object.hull, cspace, object.cspace, minkowski);
-  if (object.geometryStatus != Status::kOk) return;
-  if (model.movable) {
+  if (object.geometryStatus != Status::kOk || !model.movable) return;
+  if (upright) {
+    object.geometryStatus = geometry::contactPointsUpright(
+        object.hull, model.mesh, m_columns.data() + cache.firstColumn, cache.columnCount, m_columnIds.data(),
+        object.pose, object.z, m_settings.contacts, ws.mesh, object.contacts);
+  } else {
     object.geometryStatus = geometry::contactPoints(object.hull, model.mesh, model.meshCount, T,
                                                     m_settings.contacts, ws.mesh, object.contacts);
-    // An object without graspable vertices is still an obstacle.
-    if (object.geometryStatus == Status::kNotFound) object.geometryStatus = Status::kOk;
   }
+  // An object without graspable vertices is still an obstacle.
+  if (object.geometryStatus == Status::kNotFound) object.geometryStatus = Status::kOk;
 }
 
 Status WorldModelUpdater::update(const MarkerFrame& frame, WorldModelWorkspace& workspace, WorldModel& world) const {

@@ -4,7 +4,9 @@
 // Per frame: label markers and fit poses (marker_labeler.hpp), map them to
 // the world frame, and for each object seen that moved since its geometry
 // was last computed: ground hull of its mesh (BFP), C-space obstacle for the
-// robot disc (Minkowski sum) and, for movable objects, contact points.
+// robot disc (Minkowski sum) and, for movable objects, contact points. For
+// an upright object the hull and the contact columns come from configure
+// (geometry::UprightHull, MeshColumn), placed by its planar pose.
 // An object not seen keeps its last pose and geometry; its age grows.
 #pragma once
 
@@ -55,6 +57,16 @@ struct WorldModelSettings {
   // a still object keeps bit-identical geometry.
   double regeometryDistance = 0.005;
   double regeometryAngle = 0.01;
+  // Upright objects take the hull, BFP and vertex columns computed once at
+  // configure, placed by the planar pose (x, y, yaw, z), when the full pose
+  // puts no vertex more than uprightTolerance [m] (x-y) from where the
+  // planar pose puts it: marker noise tilts a fit by a few mrad (5 to 10
+  // mrad with 1 mm noise on 0.3 m templates: 5 to 9 mm at the top of a 0.9 m
+  // chair), and the hull bound grows by this amount so the C-space obstacle
+  // still contains the exact one. Contacts then are the mesh vertices in the
+  // band at the planar pose. A more tilted object poses its whole mesh (the
+  // direct path); 0: the direct path unless the planar pose is exact.
+  double uprightTolerance = 0.01;
 };
 
 using CSpacePolygon = common::FixedVector<geometry::Vec2, limits::kMaxCSpaceVertices>;
@@ -74,6 +86,7 @@ struct WorldObject {
   // computation failed (geometry then empty).
   common::Status geometryStatus = common::Status::kNotSeen;
   geometry::Pose2 geometryPose;
+  bool uprightGeometry = false;    // placed from configure's cache (else the whole mesh posed)
   geometry::Polygon hull;          // ground hull, CCW
   double hullBound = 0.0;          // [m] every projected vertex within this of hull
   CSpacePolygon cspace;            // hull (+) robot disc, contains the exact sum
@@ -111,10 +124,11 @@ class WorldModelUpdater {
  public:
   // Copies the models (the mesh pointers stay the caller's). Object k of
   // the world model is objects[k]; the robot is labelled with them.
+  // Does each mesh's pose-independent work once (workspace: scratch).
   //   kInvalidArgument   a bad template, mesh or setting
-  //   kCapacityExceeded  more than kMaxObjects objects
+  //   kCapacityExceeded  more than kMaxTrackedObjects - 1 objects
   [[nodiscard]] common::Status configure(const ObjectModel* objects, std::size_t count, const RobotModel& robot,
-                                         const WorldModelSettings& settings);
+                                         const WorldModelSettings& settings, WorldModelWorkspace& workspace);
 
   // Resets world to "nothing seen yet" for the configured objects.
   void reset(WorldModel& world) const;
@@ -130,9 +144,22 @@ class WorldModelUpdater {
   [[nodiscard]] std::size_t objectCount() const { return m_count; }
 
  private:
+  // An object's pose-independent geometry (configure); ready false: the
+  // hull or columns did not fit, the object always takes the direct path.
+  struct UprightCache {
+    bool ready = false;
+    geometry::UprightHull hull;
+    std::size_t firstColumn = 0;  // in m_columns
+    std::size_t columnCount = 0;
+  };
+
+  void prepareUpright(std::size_t k, WorldModelWorkspace& ws);
   void computeGeometry(std::size_t k, WorldModelWorkspace& ws, WorldObject& object) const;
 
-  ObjectModel m_objects[limits::kMaxObjects];
+  ObjectModel m_objects[limits::kMaxTrackedObjects];
+  UprightCache m_upright[limits::kMaxTrackedObjects];
+  common::FixedVector<std::uint16_t, limits::kMaxWorldColumnVertices> m_columnIds;
+  common::FixedVector<geometry::MeshColumn, limits::kMaxWorldColumns> m_columns;
   std::size_t m_count = 0;
   RobotModel m_robot;
   WorldModelSettings m_settings;

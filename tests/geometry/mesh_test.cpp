@@ -177,6 +177,106 @@ TEST(ContactPoints, StartVertexShiftsTheWalk) {
   EXPECT_LT(norm(contacts[0].xy() - hull[2]), 1e-9);
 }
 
+struct UprightCase {
+  Pose2 pose;
+  double z;
+};
+
+// The cached path (hull and columns prepared once in the model frame, placed
+// per pose) against the direct one (the whole mesh posed) for rotated and
+// translated poses. z = -0.35 puts two rings (0.9 and 1.2 m) in the band, so
+// a column has two in-band vertices and the lowest id must win; yaw 0 and
+// pi/2 make equal distances (ties between columns).
+TEST(UprightMesh, CachedHullAndContactsMatchTheDirectComputation) {
+  const std::vector<Vec3> mesh = boxRings();
+  auto ws = std::make_unique<MeshWorkspace>();
+  common::FixedVector<std::uint16_t, 512> ids;
+  common::FixedVector<MeshColumn, 128> columns;
+  ASSERT_EQ(buildMeshColumns(mesh.data(), mesh.size(), ids, columns), Status::kOk);
+  EXPECT_EQ(ids.size(), mesh.size());
+  EXPECT_EQ(columns.size(), mesh.size() / 5);  // five rings over the same x-y
+  const UprightCase cases[] = {{{2.0, 1.0, 0.3}, 0.0},    {{-3.5, 7.25, 2.9}, 0.0}, {{0.4, -1.2, -1.1}, -0.35},
+                               {{1.0, 1.0, 0.0}, -0.35},  {{5.0, -2.0, common::kPi / 2.0}, 0.02}};
+  for (bool approximate : {false, true}) {
+    MeshProjectionSettings settings;
+    settings.approximate = approximate;
+    settings.simplifyTolerance = approximate ? 1e-4 : 0.0;
+    UprightHull prepared;
+    ASSERT_EQ(prepareUprightHull(mesh.data(), mesh.size(), settings, *ws, prepared), Status::kOk);
+    EXPECT_NEAR(prepared.radiusXy, std::sqrt(1.25), 1e-12);
+    EXPECT_EQ(prepared.maxAbsZ, 1.2);
+    for (const UprightCase& c : cases) {
+      SCOPED_TRACE(testing::Message() << "approximate " << approximate << " yaw " << c.pose.yaw << " z " << c.z);
+      const Pose3 T = Pose3::fromPose2(c.pose, c.z);
+      Polygon direct;
+      MeshProjectionResult res;
+      ASSERT_EQ(projectMeshHull(mesh.data(), mesh.size(), T, settings, *ws, direct, res), Status::kOk);
+      Polygon placed;
+      ASSERT_EQ(placeUprightHull(prepared.hull_model, c.pose, placed), Status::kOk);
+      ASSERT_TRUE(isConvexCcw(placed));
+      if (!approximate) {
+        // The exact hull: the same corners, from the same (lowest-x) one. The
+        // direct hull also keeps vertices that rounding nudged off the
+        // rotated sides; the placed one, hulled where the sides are exact,
+        // has none.
+        ASSERT_LE(placed.size(), direct.size());
+        EXPECT_LT(norm(placed[0] - direct[0]), 1e-12);
+        for (const Vec2& p : placed) {
+          double d = 1e300;
+          for (const Vec2& q : direct) d = std::fmin(d, norm(p - q));
+          EXPECT_LT(d, 1e-12);
+        }
+        for (const Vec2& q : direct) EXPECT_LT(std::fabs(signedDistance(placed, q)), 1e-12);
+      }
+      // Every posed vertex within the cached bound of the placed hull.
+      for (const Vec3& v : mesh) EXPECT_LE(signedDistance(placed, T.apply(v).xy()), prepared.projection.bound + 1e-12);
+      for (const Polygon* hull : {&placed, &direct}) {
+        ContactPoints want;
+        ContactPoints got;
+        const Status sw = contactPoints(*hull, mesh.data(), mesh.size(), T, ContactSettings{}, *ws, want);
+        const Status sg = contactPointsUpright(*hull, mesh.data(), columns.data(), columns.size(), ids.data(), c.pose,
+                                               c.z, ContactSettings{}, *ws, got);
+        ASSERT_EQ(sw, Status::kOk);
+        ASSERT_EQ(sg, sw);
+        ASSERT_EQ(got.size(), want.size());
+        for (std::size_t i = 0; i < got.size(); ++i) {  // bit for bit
+          EXPECT_EQ(got[i].x, want[i].x);
+          EXPECT_EQ(got[i].y, want[i].y);
+          EXPECT_EQ(got[i].z, want[i].z);
+        }
+      }
+    }
+  }
+}
+
+TEST(UprightMesh, EmptyHullNoBandVertexAndFullPoolsAreReported) {
+  const std::vector<Vec3> mesh = boxRings();
+  auto ws = std::make_unique<MeshWorkspace>();
+  common::FixedVector<std::uint16_t, 512> ids;
+  common::FixedVector<MeshColumn, 128> columns;
+  ASSERT_EQ(buildMeshColumns(mesh.data(), mesh.size(), ids, columns), Status::kOk);
+  Polygon hull;
+  ASSERT_EQ(placeUprightHull(Polygon{}, Pose2{}, hull), Status::kDegenerate);
+  UprightHull prepared;
+  ASSERT_EQ(prepareUprightHull(mesh.data(), mesh.size(), MeshProjectionSettings{}, *ws, prepared), Status::kOk);
+  ASSERT_EQ(placeUprightHull(prepared.hull_model, Pose2{}, hull), Status::kOk);
+  ContactPoints contacts;
+  // Lifted 2 m: no vertex 0.5 to 1.0 m high.
+  EXPECT_EQ(contactPointsUpright(hull, mesh.data(), columns.data(), columns.size(), ids.data(), Pose2{}, 2.0,
+                                 ContactSettings{}, *ws, contacts),
+            Status::kNotFound);
+  // Pools too small: both back as they were.
+  common::FixedVector<std::uint16_t, 100> fewIds;
+  common::FixedVector<MeshColumn, 128> moreColumns;
+  EXPECT_EQ(buildMeshColumns(mesh.data(), mesh.size(), fewIds, moreColumns), Status::kCapacityExceeded);
+  EXPECT_EQ(fewIds.size(), 0u);
+  EXPECT_EQ(moreColumns.size(), 0u);
+  common::FixedVector<MeshColumn, 10> fewColumns;
+  EXPECT_EQ(buildMeshColumns(mesh.data(), mesh.size(), ids, fewColumns), Status::kCapacityExceeded);
+  EXPECT_EQ(ids.size(), mesh.size());
+  EXPECT_EQ(fewColumns.size(), 0u);
+}
+
 TEST(Mesh, NoHeapAllocation) {
   NAMO_REQUIRE_ALLOCATION_COUNTING();
   const std::vector<Vec3> mesh = boxRings();

@@ -118,7 +118,7 @@ TEST(WorldModel, PosesHullsCSpaceAndContactsFromOneFrame) {
   f.T_world_object[0] = yawPose(2.0, 1.0, 0.3);
   f.T_world_object[1] = yawPose(4.0, 2.5, -1.2);
   f.T_world_robot = yawPose(0.8, 2.5, 0.5);
-  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
+  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings, g_workspace), Status::kOk);
   g_updater.reset(g_world);
   Rng rng(41);
   makeFrame(f, rng, 0.0, 0.0, -1, &g_frame);
@@ -164,9 +164,82 @@ TEST(WorldModel, PosesHullsCSpaceAndContactsFromOneFrame) {
   }
 }
 
+// The cached path (hull and columns from configure, placed by the planar
+// pose) against the direct one (uprightTolerance 0: the whole mesh posed)
+// for rotated and translated objects: the same hulls (exact projection) and
+// contacts. A tilted object takes the direct path.
+WorldModelUpdater g_direct;
+WorldModel g_directWorld;
+
+TEST(WorldModel, UprightObjectsGetTheDirectHullsAndContactsFromTheCache) {
+  Fixture f = makeFixture();
+  f.settings.projection.approximate = false;
+  f.settings.projection.simplifyTolerance = 0.0;
+  f.T_world_object[0] = yawPose(2.0, 1.0, 0.3);
+  f.T_world_object[1] = yawPose(4.0, 2.5, -1.2);
+  f.T_world_object[2] = yawPose(3.0, 4.5, 2.0);
+  WorldModelSettings direct = f.settings;
+  direct.uprightTolerance = 0.0;
+  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings, g_workspace), Status::kOk);
+  ASSERT_EQ(g_direct.configure(f.objects, 3, f.robot, direct, g_workspace), Status::kOk);
+  g_updater.reset(g_world);
+  g_direct.reset(g_directWorld);
+  Rng rng(5);
+  makeFrame(f, rng, 0.0, 0.0, -1, &g_frame);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
+  ASSERT_EQ(g_direct.update(g_frame, g_workspace, g_directWorld), Status::kOk);
+  for (int k = 0; k < 3; ++k) {
+    const WorldObject& a = g_world.objects[k];
+    const WorldObject& b = g_directWorld.objects[k];
+    ASSERT_EQ(a.geometryStatus, Status::kOk) << k;
+    ASSERT_EQ(b.geometryStatus, Status::kOk) << k;
+    EXPECT_TRUE(a.uprightGeometry) << k;
+    EXPECT_FALSE(b.uprightGeometry) << k;
+    EXPECT_LT(a.hullBound, 1e-12) << k;
+    // The same corners from the same one; the direct hull may keep a vertex
+    // the fit's rounding tilt nudged off a side, the cached one has none.
+    ASSERT_LE(a.hull.size(), b.hull.size()) << k;
+    EXPECT_LT(geometry::norm(a.hull[0] - b.hull[0]), 1e-12) << k;
+    for (const geometry::Vec2& p : a.hull) {
+      double d = 1e300;
+      for (const geometry::Vec2& q : b.hull) d = std::fmin(d, geometry::norm(p - q));
+      EXPECT_LT(d, 1e-12) << k;
+    }
+    for (const geometry::Vec2& q : b.hull) EXPECT_LT(std::fabs(geometry::signedDistance(a.hull, q)), 1e-12) << k;
+    // The same mesh vertices. Reference points of a box fall on corners and
+    // midpoints, where two corners are equally near and the hull's rounding
+    // decides, and the table's 4 m perimeter is 20 spacings, where rounding
+    // may add a 21st: so as sets here; the geometry tests compare contacts
+    // on one hull bit for bit.
+    EXPECT_EQ(a.contacts.empty(), !f.objects[k].movable) << k;
+    auto within = [](const geometry::ContactPoints& set, const geometry::Vec3& p) {
+      for (const geometry::Vec3& q : set) {
+        const geometry::Vec3 d = q - p;
+        if (std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) < 1e-12) return true;
+      }
+      return false;
+    };
+    for (const geometry::Vec3& p : a.contacts) EXPECT_TRUE(within(b.contacts, p)) << k;
+    for (const geometry::Vec3& p : b.contacts) EXPECT_TRUE(within(a.contacts, p)) << k;
+  }
+  // Tilted 0.1 rad about x (and moved, so its geometry is redone): the
+  // chair's top moves 9 cm, beyond the 1 cm tolerance.
+  f.T_world_object[1].translation.x() += 0.1;
+  double st = 0.0, ct = 0.0;
+  common::dsincos(0.1, &st, &ct);
+  Eigen::Matrix3d tilt;
+  tilt << 1, 0, 0, 0, ct, -st, 0, st, ct;
+  f.T_world_object[1].rotation = f.T_world_object[1].rotation * tilt;
+  makeFrame(f, rng, 0.0, 1.0, -1, &g_frame);
+  ASSERT_EQ(g_updater.update(g_frame, g_workspace, g_world), Status::kOk);
+  EXPECT_FALSE(g_world.objects[1].uprightGeometry);
+  EXPECT_EQ(g_world.objects[1].geometryStatus, Status::kOk);
+  EXPECT_TRUE(g_world.objects[0].uprightGeometry);
+}
+
 TEST(WorldModel, UnseenObjectKeepsItsPoseAndAges) {
   Fixture f = makeFixture();
-  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
+  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings, g_workspace), Status::kOk);
   g_updater.reset(g_world);
   Rng rng(43);
   makeFrame(f, rng, 0.0005, 1.0, -1, &g_frame);
@@ -203,7 +276,7 @@ TEST(WorldModel, UnseenObjectKeepsItsPoseAndAges) {
 
 TEST(WorldModel, StillObjectKeepsBitIdenticalGeometryUnderNoise) {
   Fixture f = makeFixture();
-  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
+  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings, g_workspace), Status::kOk);
   g_updater.reset(g_world);
   Rng rng(47);
   makeFrame(f, rng, 0.001, 0.0, -1, &g_frame);
@@ -225,7 +298,7 @@ TEST(WorldModel, StillObjectKeepsBitIdenticalGeometryUnderNoise) {
 
 TEST(WorldModel, RefusesTimeGoingBackAndBadModels) {
   Fixture f = makeFixture();
-  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
+  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings, g_workspace), Status::kOk);
   g_updater.reset(g_world);
   Rng rng(53);
   makeFrame(f, rng, 0.0, 5.0, -1, &g_frame);
@@ -238,21 +311,21 @@ TEST(WorldModel, RefusesTimeGoingBackAndBadModels) {
 
   Fixture bad = makeFixture();
   bad.objects[1].mesh = nullptr;
-  EXPECT_EQ(g_updater.configure(bad.objects, 3, bad.robot, bad.settings), Status::kInvalidArgument);
+  EXPECT_EQ(g_updater.configure(bad.objects, 3, bad.robot, bad.settings, g_workspace), Status::kInvalidArgument);
   bad = makeFixture();
   bad.settings.T_world_tracker.rotation(0, 0) = 2.0;  // not a rotation
-  EXPECT_EQ(g_updater.configure(bad.objects, 3, bad.robot, bad.settings), Status::kInvalidArgument);
+  EXPECT_EQ(g_updater.configure(bad.objects, 3, bad.robot, bad.settings, g_workspace), Status::kInvalidArgument);
   bad = makeFixture();
   bad.objects[2].markers.count = 2;
-  EXPECT_EQ(g_updater.configure(bad.objects, 3, bad.robot, bad.settings), Status::kInvalidArgument);
-  EXPECT_EQ(g_updater.configure(bad.objects, limits::kMaxObjects + 1, bad.robot, bad.settings),
+  EXPECT_EQ(g_updater.configure(bad.objects, 3, bad.robot, bad.settings, g_workspace), Status::kInvalidArgument);
+  EXPECT_EQ(g_updater.configure(bad.objects, limits::kMaxObjects + 1, bad.robot, bad.settings, g_workspace),
             Status::kCapacityExceeded);
 }
 
 TEST(WorldModel, UpdateNeverAllocates) {
   NAMO_REQUIRE_ALLOCATION_COUNTING();
   Fixture f = makeFixture();
-  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings), Status::kOk);
+  ASSERT_EQ(g_updater.configure(f.objects, 3, f.robot, f.settings, g_workspace), Status::kOk);
   g_updater.reset(g_world);
   Rng rng(59);
   makeFrame(f, rng, 0.001, 0.0, -1, &g_frame);

@@ -85,12 +85,18 @@ void BM_WorldModelUpdate(benchmark::State& state) {
   }
   RobotModel robot;
   robot.markers = scene.templates[10];
-  if (g_updater.configure(objects, 10, robot, WorldModelSettings{}) != common::Status::kOk) std::abort();
+  WorldModelSettings settings;
+  if (state.range(3) == 1) settings.uprightTolerance = 0.0;  // every object posed whole: the direct path
+  if (g_updater.configure(objects, 10, robot, settings, g_worldWorkspace) != common::Status::kOk) std::abort();
   g_updater.reset(g_world);
   synth::FrameOptions options;
   options.maxSpurious = static_cast<std::size_t>(state.range(0));
   for (std::size_t f = 0; f < 64; ++f) {
     synth::placeObjects(rng, &scene);
+    for (std::size_t k = 0; k < 10 && state.range(2) == 1; ++k) {  // furniture: upright, on the floor
+      scene.T_world_model[k].rotation = rng.yawRotation(0.0);
+      scene.T_world_model[k].translation.z() = 0.0;
+    }
     synth::makeFrame(rng, scene, options, static_cast<std::int64_t>(f), &g_frames[f], g_truth);
   }
   std::size_t f = 0;
@@ -107,8 +113,19 @@ void BM_WorldModelUpdate(benchmark::State& state) {
   state.counters["seen_last_frame"] = static_cast<double>(seen);
 }
 // range(0): spurious markers; range(1): 1 = every object the generated
-// chair mesh (986 vertices, run from the repository root), 0 = 8-vertex boxes.
-BENCHMARK(BM_WorldModelUpdate)->Args({0, 0})->Args({8, 0})->Args({0, 1})->Unit(benchmark::kMicrosecond);
+// chair mesh (986 vertices, run from the repository root), 0 = 8-vertex
+// boxes; range(2): 1 = objects upright on the floor (furniture; the fitted
+// pose tilts by the marker noise only), 0 = tilted up to 0.2 rad and lifted
+// 0.3 to 1 m (the labeller's scene: every object takes the direct path);
+// range(3): 1 = the direct path forced (uprightTolerance 0), for comparison.
+BENCHMARK(BM_WorldModelUpdate)
+    ->Args({0, 0, 0, 0})
+    ->Args({8, 0, 0, 0})
+    ->Args({0, 1, 0, 0})
+    ->Args({0, 0, 1, 0})
+    ->Args({0, 1, 1, 0})
+    ->Args({0, 1, 1, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 std::string makeTrc(std::size_t markers, std::size_t frames) {
   std::ostringstream out;
