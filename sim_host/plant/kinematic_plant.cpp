@@ -64,7 +64,6 @@ Status KinematicPlant::configure(const planner::Scene& scene, const control::Rob
   m_manipCount = 0;
   m_carryTravel = 0.0;
   m_slipped = false;
-  m_gripGone = false;
   m_gripGoneObject = -1;
   m_faultUs = s.fault == PlantFault::kHeavy ? 0 : -1;
   m_nowUs = 0;
@@ -178,7 +177,7 @@ double KinematicPlant::railForce(int h, double* grip) const {
     // on it loads the wrist no further), or into the outline.
     if (out <= s.railPressReach_m && z < rail && z < hand.p_prev.z() - 1e-6) force += s.railStiffness_N_m * (rail - z);
     if (d < 0.0) force += s.railStiffness_N_m * -d;
-    const bool slipsOff = m_gripGone && static_cast<std::int32_t>(i) == m_gripGoneObject;
+    const bool slipsOff = static_cast<std::int32_t>(i) == m_gripGoneObject;
     if (!slipsOff && hand.closure > s.gripStartClosure && out <= s.gripReach_m &&
         std::fabs(z - rail) < s.gripHeightRange_m) {
       const double g = s.maxGripForce_N * (hand.closure - s.gripStartClosure) / (1.0 - s.gripStartClosure);
@@ -240,15 +239,14 @@ void KinematicPlant::updateHeld() {
   }
   // Held while every holding hand stays closed (and the grip holds).
   const std::size_t obj = static_cast<std::size_t>(m_held);
-  if (m_settings.fault == PlantFault::kGripSlip && !m_gripGone && m_manipCount == 1 &&
+  if (m_settings.fault == PlantFault::kGripSlip && m_gripGoneObject < 0 && m_manipCount == 1 &&
       m_carryTravel > m_settings.slipAfterTravel_m) {
-    m_gripGone = true;  // from now on the fingers slide off this object
-    m_gripGoneObject = m_held;
+    m_gripGoneObject = m_held;  // from now on the fingers slide off this object
     m_faultUs = m_nowUs;
   }
   for (int h = 0; h < 2; ++h) {
     if ((((m_heldHands >> h) & 1) != 0 && m_hand[h].closure < m_settings.holdClosure) ||
-        (m_gripGone && m_held == m_gripGoneObject)) {
+        m_held == m_gripGoneObject) {
       m_held = -1;
       m_heldHands = 0;
       for (HandState& hand : m_hand) hand.grip_N = 0.0;

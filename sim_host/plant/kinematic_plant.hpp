@@ -191,8 +191,7 @@ class KinematicPlant final : public SimPlant {
   std::int32_t m_manipCount = 0;
   double m_carryTravel = 0.0;
   bool m_slipped = false;
-  bool m_gripGone = false;            // grip slip fault: the grip has given way ...
-  std::int32_t m_gripGoneObject = -1;  // ... on this object
+  std::int32_t m_gripGoneObject = -1;  // grip slip fault: the grip has given way on this object (-1 not yet)
   std::int64_t m_faultUs = -1;
 
   SimCollisions m_collisions;
