@@ -138,6 +138,13 @@ void arcTo(Ring& ring, Vec2 p0, double rx, double ry, double phiDeg, bool large,
   double dt = angle((x1 - cxp) / rx, (y1 - cyp) / ry, (-x1 - cxp) / rx, (-y1 - cyp) / ry);
   if (!sweep && dt > 0) dt -= 2 * kPi;
   if (sweep && dt < 0) dt += 2 * kPi;
+  // Radii whose squares overflow (1e200) make the centre NaN: a straight
+  // segment then, as for a zero radius (the fuzzer found the int cast of NaN).
+  if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(t1) || !std::isfinite(dt) ||
+      !std::isfinite(rx * ry)) {
+    ring.push_back(p1);
+    return;
+  }
   const int n = std::max(2, static_cast<int>(std::ceil(std::fabs(dt) / (kPi / 16))));
   for (int i = 1; i <= n; ++i) {
     const double t = t1 + dt * i / n;

@@ -242,6 +242,23 @@ TEST(NamosimImport, OddIdsAndUnusableShapesAreNamedNeverDroppedSilently) {
   EXPECT_TRUE(parseScene(sceneToJson(*im.scene), *again, error)) << error;
 }
 
+// Arcs whose radii square to infinity put the centre at NaN (found by the
+// namosim fuzzer: the sample count was a NaN cast to int). They are straight
+// segments then, and every point stays finite.
+TEST(NamosimImport, ArcsWithOverflowingRadiiAreStraightSegments) {
+  const Imported im(std::string("<svg viewBox='0 0 1000 1000'>") + kRobotAndGoal +
+                    "<path id='arc' type='movable' d='M 400 400 A 1e200 1e200 0 0 1 450 450 L 400 450 Z'/>"
+                    "<path id='arc2' type='movable' d='M 600 400 a 1e300 1 0 1 0 50 50 l -50 0 z'/></svg>");
+  ASSERT_TRUE(im.ok) << im.error;
+  for (const char* id : {"arc", "arc2"}) {
+    const int i = findObject(*im.scene, id);
+    ASSERT_GE(i, 0) << id;
+    const auto& fp = im.scene->objects[static_cast<std::size_t>(i)].footprint;
+    EXPECT_EQ(fp.size(), 3U) << id;
+    for (const auto& p : fp) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << id;
+  }
+}
+
 TEST(NamosimImport, NamosimsLargeScenesImportWithinTheCapacities) {
   for (const char* f : {"willow_garage_center_small", "intersections_base"}) {
     SCOPED_TRACE(f);
