@@ -14,6 +14,7 @@ Status Body::configure(const locomotion::FootstepSettings& footsteps, const loco
   m_gains = gains;
   m_walk = walk;
   m_sample = locomotion::WalkSample{};
+  m_comKnown = false;
   return Status::kOk;
 }
 
@@ -70,10 +71,31 @@ bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Pose2& T_world
   out->zmpReference_world = m_sample.zmpReference_world;
   out->zmpModel_world = m_sample.zmpModel_world;
   out->balancerOffset_world = offset;
+  if (m_comKnown) m_comRate_world = (out->com_world - m_com_world) * (1.0 / m_gains->dt);
+  m_com_world = out->com_world;
+  m_comKnown = true;
   return true;
 }
 
-void Body::stand(double torsoYaw, const Pose2& T_world_odom, BodySample* out) const {
+// Critically damped second order towards the target (semi-implicit Euler at
+// the control period): position and rate stay continuous, the acceleration
+// starts at kGlide_rad_s^2 times the gap (5 mm: 0.08 m/s^2, 7 mm of ZMP).
+Vec2 Body::glide(const Vec2& target_world) {
+  constexpr double kGlide_rad_s = 4.0;  // 95 % of the gap closed in 1.2 s
+  if (!m_comKnown) {
+    m_com_world = target_world;
+    m_comRate_world = Vec2{};
+    m_comKnown = true;
+    return Vec2{};
+  }
+  const double dt = m_gains->dt;
+  const Vec2 acc = (target_world - m_com_world) * (kGlide_rad_s * kGlide_rad_s) - m_comRate_world * (2.0 * kGlide_rad_s);
+  m_comRate_world = m_comRate_world + acc * dt;
+  m_com_world = m_com_world + m_comRate_world * dt;
+  return acc;
+}
+
+void Body::stand(double torsoYaw, const Pose2& T_world_odom, BodySample* out) {
   for (std::size_t side = 0; side < 2; ++side) {
     out->feet[side].T_world_foot = T_world_odom.compose(m_planted[side]);
     out->feet[side].lift_m = 0.0;
@@ -81,12 +103,13 @@ void Body::stand(double torsoYaw, const Pose2& T_world_odom, BodySample* out) co
   // Where the walks stand: zmpForward ahead of the soles' midpoint.
   const Vec2 ahead{m_footsteps.zmpForward, 0.0};
   const Vec2 mid = (out->feet[0].T_world_foot.apply(ahead) + out->feet[1].T_world_foot.apply(ahead)) * 0.5;
+  const Vec2 acc = glide(mid);
   out->walking = false;
-  out->com_world = mid;
-  out->comPattern_world = mid;
+  out->com_world = m_com_world;
+  out->comPattern_world = m_com_world;
   out->torsoYaw = torsoYaw;
   out->zmpReference_world = mid;
-  out->zmpModel_world = mid;
+  out->zmpModel_world = m_com_world - acc * (m_gains->comHeight / m_gains->gravity);
   out->balancerOffset_world = Vec2{};
 }
 

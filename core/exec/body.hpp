@@ -56,14 +56,18 @@ class Body {
   // One walking tick; false once the walk is over (nothing is written then).
   [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
                               const geometry::Pose2& T_world_odom, BodySample* out);
-  // Standing on the planted feet, the torso heading torsoYaw.
-  void stand(double torsoYaw, const geometry::Pose2& T_world_odom, BodySample* out) const;
+  // Standing on the planted feet, the torso heading torsoYaw. Once per tick:
+  // after a walk the COM glides from where the walk left it (pattern plus
+  // balancer offset) to the stand point, critically damped, so the command
+  // never jumps (the snap was up to 5 mm in a tick: metres of ZMP).
+  void stand(double torsoYaw, const geometry::Pose2& T_world_odom, BodySample* out);
 
   [[nodiscard]] const geometry::Pose2& planted(std::size_t side) const { return m_planted[side]; }
   [[nodiscard]] const locomotion::WalkPlan& walk() const { return *m_walk; }
 
  private:
   void moveFeet(const geometry::Pose2& T_world_odom, BodySample* out);
+  geometry::Vec2 glide(const geometry::Vec2& target_world);
 
   locomotion::FootstepSettings m_footsteps;
   const locomotion::PreviewGains* m_gains = nullptr;
@@ -73,6 +77,10 @@ class Body {
   locomotion::WalkSample m_sample;
   geometry::Pose2 m_planted[2];   // odometry frame
   std::size_t m_onStep[2] = {};   // the footstep each foot is planted on (this walk)
+  // The commanded COM and its rate, carried from the walk into standing.
+  geometry::Vec2 m_com_world;
+  geometry::Vec2 m_comRate_world;  // [m/s]
+  bool m_comKnown = false;         // false until the first stand or walk tick
 };
 
 }  // namespace namo::exec

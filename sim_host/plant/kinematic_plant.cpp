@@ -76,9 +76,18 @@ Status KinematicPlant::configure(const planner::Scene& scene, const control::Rob
   for (std::size_t i = 0; i < model.dof(); ++i) first.jointTarget_rad[i] = initialJoints(static_cast<int>(i));
   setJoints(first);
   m_stance = m_T_pelvis_sole[0].p.z() <= m_T_pelvis_sole[1].p.z() ? Side::kLeft : Side::kRight;
-  const control::Pose3 pelvisFlat = flatPose(scene.robot.start);
+  // The start pose is the robot's reference point (the executive stands its
+  // feet beside it, the COM between them), not the pelvis: the pelvis stands
+  // where that puts it (7 cm behind for JVRC-1), so the first tracker frame
+  // agrees with the leg odometry and nothing jumps at t = 0.
+  const Vec2 feetMid_pelvis = (planar(m_T_pelvis_sole[0]).position() + planar(m_T_pelvis_sole[1]).position()) * 0.5;
+  const control::Pose3 pelvisFlat = flatPose(scene.robot.start.compose(Pose2{-feetMid_pelvis.x, -feetMid_pelvis.y, 0.0}));
   const control::Pose3 T_world_sole = pelvisFlat * m_T_pelvis_sole[common::index(m_stance)];
-  m_T_world_stance = flatPose(planar(T_world_sole));
+  m_T_world_anchor = flatPose(planar(T_world_sole));
+  m_anchor = m_stance;
+  m_stanceLanded = planar(m_T_world_anchor);
+  m_T_world_otherSole = pelvisFlat * m_T_pelvis_sole[common::index(common::other(m_stance))];
+  m_otherOnFloor = false;
   m_qPrev = m_q;
   placeRobot();
   m_torsoPrev = m_torso;
@@ -110,27 +119,60 @@ void KinematicPlant::setJoints(const port::RobotCommand& command) {
   for (int h = 0; h < 2; ++h) (void)model.linkPose(m_q, m_wristLink[h], m_T_pelvis_wrist[h]);
 }
 
-// The stance passes to the other sole when the old stance lifts: the
-// other is lower by more than contactHeight_m.
+// The body rests on the lower sole (the anchor), which stays where it is on
+// the floor. A sole that becomes the lower one lands where the joints put it,
+// but one that was already on the floor stays where it was at the last tick:
+// this tick's joints already move the sole that lifts, and resting on that
+// moved the whole robot with it (metres of ZMP at each lift-off). The
+// stance, where a step's slip is drawn, passes with hysteresis: once the old
+// stance is higher by more than contactHeight_m.
 void KinematicPlant::placeRobot() {
-  const std::size_t st = common::index(m_stance);
-  const std::size_t ot = common::index(common::other(m_stance));
-  if (m_T_pelvis_sole[ot].p.z() < m_T_pelvis_sole[st].p.z() - m_settings.contactHeight_m) {
-    changeStance(common::other(m_stance));
+  const Side other = common::other(m_anchor);
+  if (soleHeight(other) < soleHeight(m_anchor)) reanchor(other);
+  if (m_stance != m_anchor && soleHeight(m_stance) > soleHeight(m_anchor) + m_settings.contactHeight_m) {
+    m_stance = m_anchor;
+    slipStance();
   }
-  m_T_world_pelvis = m_T_world_stance * m_T_pelvis_sole[common::index(m_stance)].inverse();
+  m_T_world_pelvis = m_T_world_anchor * m_T_pelvis_sole[common::index(m_anchor)].inverse();
+  m_T_world_otherSole = m_T_world_pelvis * m_T_pelvis_sole[common::index(common::other(m_anchor))];
+  m_otherOnFloor = soleHeight(common::other(m_anchor)) <= soleHeight(m_anchor) + m_settings.contactHeight_m;
   m_torso = planar(m_T_world_pelvis);
   control::CenterOfMass com;
   (void)m_model->centerOfMass(m_q, control::PointLoads{}, com);
   m_com_world = m_T_world_pelvis.apply(com.p_root_m);
 }
 
-// The new stance lands where the joints put it, plus the seeded slip of its step.
-void KinematicPlant::changeStance(Side next) {
-  const control::Pose3 T_world_pelvis = m_T_world_stance * m_T_pelvis_sole[common::index(m_stance)].inverse();
-  const Pose2 from = planar(m_T_world_stance);
-  Pose2 to = planar(T_world_pelvis * m_T_pelvis_sole[common::index(next)]);
-  const Vec2 step = to.position() - from.position();
+double KinematicPlant::soleHeight(Side side) const { return m_T_pelvis_sole[common::index(side)].p.z(); }
+
+// Resting on `next`, flat where it lands (or stood at the last tick).
+void KinematicPlant::reanchor(Side next) {
+  const control::Pose3 T_pelvis_next_inv = m_T_pelvis_sole[common::index(next)].inverse();
+  const control::Pose3 T_world_next =
+      m_otherOnFloor ? m_T_world_otherSole
+                     : m_T_world_anchor * m_T_pelvis_sole[common::index(m_anchor)].inverse() * m_T_pelvis_sole[common::index(next)];
+  const control::Pose3 before = T_world_next * T_pelvis_next_inv;
+  m_T_world_anchor = flatPose(planar(T_world_next));
+  m_anchor = next;
+  carryComHistory(m_T_world_anchor * T_pelvis_next_inv * before.inverse());
+}
+
+// Moving the whole body at once (a sole's flattening, a step's slip) is no
+// acceleration of the COM: its history moves with the body, so the measured
+// ZMP's second difference sees only the joints' motion.
+void KinematicPlant::carryComHistory(const control::Pose3& T_after_before) {
+  for (Vec2& c : m_comHistory) {
+    const Eigen::Vector3d p = T_after_before.apply({c.x, c.y, m_com_world.z()});
+    c = {p.x(), p.y()};
+  }
+}
+
+// The new stance (the anchor) slips by the seeded error of its step from
+// where the old stance landed.
+void KinematicPlant::slipStance() {
+  const control::Pose3 T_pelvis_anchor_inv = m_T_pelvis_sole[common::index(m_anchor)].inverse();
+  const control::Pose3 before = m_T_world_anchor * T_pelvis_anchor_inv;
+  Pose2 to = planar(m_T_world_anchor);
+  const Vec2 step = to.position() - m_stanceLanded.position();
   const double len = geometry::norm(step);
   to.x += m_scaleError * step.x;
   to.y += m_scaleError * step.y;
@@ -141,8 +183,9 @@ void KinematicPlant::changeStance(Side next) {
     to.x += m_settings.stepSlipNoise_m * nx;
     to.y += m_settings.stepSlipNoise_m * ny;
   }
-  m_T_world_stance = flatPose(to);
-  m_stance = next;
+  m_T_world_anchor = flatPose(to);
+  m_stanceLanded = to;
+  carryComHistory(m_T_world_anchor * T_pelvis_anchor_inv * before.inverse());
 }
 
 void KinematicPlant::updateHands() {

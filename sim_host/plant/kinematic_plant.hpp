@@ -6,12 +6,12 @@
 //
 // Robot. Every write() sets the joints to their targets (clamped to their
 // limits); forward kinematics of the whole model (core/control/
-// robot_model.hpp) then places the robot as a floating base on its stance
-// foot: the stance sole stays where it is on the floor, and
-// T_world_pelvis = T_world_stance * T_pelvis_stance(q)^-1. The stance is the
-// lower sole; it passes to the other when that one is lower by more than
-// contactHeight_m (the old stance lifts). The new stance lands where the
-// joints put it, plus a seeded slip: its step is scaled by (1 + e) and
+// robot_model.hpp) then places the robot as a floating base on its lower
+// sole (the anchor): it stays where it is on the floor, and
+// T_world_pelvis = T_world_anchor * T_pelvis_anchor(q)^-1; a sole that
+// becomes the lower one is where the joints put it a tick before. The
+// stance passes to the other sole when the old one is higher by more than
+// contactHeight_m (it lifts); the new stance slips: its step is scaled by (1 + e) and
 // turned by yawPerMetre times its length, plus noise. The robot's own
 // odometry (leg odometry from the joints, in core/exec) knows no slip, so
 // odometry and truth part slowly, as on a real robot.
@@ -145,7 +145,10 @@ class KinematicPlant final : public SimPlant {
 
   void setJoints(const port::RobotCommand& command);
   void placeRobot();
-  void changeStance(common::Side next);
+  [[nodiscard]] double soleHeight(common::Side side) const;
+  void reanchor(common::Side next);
+  void carryComHistory(const control::Pose3& T_after_before);
+  void slipStance();
   void updateHands();
   [[nodiscard]] double railForce(int hand, double* grip) const;
   [[nodiscard]] geometry::Pose2 handsFrame(int mask) const;
@@ -172,7 +175,11 @@ class KinematicPlant final : public SimPlant {
   control::Pose3 m_T_pelvis_sole[2];         // by the joints
   control::Pose3 m_T_pelvis_wrist[2];
   common::Side m_stance = common::Side::kLeft;
-  control::Pose3 m_T_world_stance;            // the stance sole, flat on the floor
+  common::Side m_anchor = common::Side::kLeft;  // the sole the body rests on: the lower one
+  control::Pose3 m_T_world_anchor;            // the anchor sole, flat on the floor
+  control::Pose3 m_T_world_otherSole;         // the other sole at the last tick, where a new anchor lands
+  geometry::Pose2 m_stanceLanded;             // where the stance sole landed (its step's slip drawn)
+  bool m_otherOnFloor = false;                // the other sole was within contactHeight_m of the anchor's
   control::Pose3 m_T_world_pelvis;
   geometry::Pose2 m_torso;                    // planar pelvis
   geometry::Pose2 m_torsoPrev;

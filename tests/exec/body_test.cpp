@@ -2,6 +2,8 @@
 // planted feet, feet planted in the odometry frame and swung to the walk's
 // footsteps in the world estimate, the walk's COM starting at rest where
 // it is, standing over the middle of the feet, and the balancer's share.
+#include <cstdio>
+#include <algorithm>
 #include "core/exec/body.hpp"
 
 #include <gtest/gtest.h>
@@ -237,6 +239,47 @@ TEST(Body, BalancerOffsetMovesTheComAgainstTheZmpError) {
   const Vec2 held = s.balancerOffset_world;
   ASSERT_TRUE(g_body.tickWalk(false, {}, kWorldFromOdom, &s));
   EXPECT_EQ(s.balancerOffset_world.x, held.x);
+}
+
+// A walk ends with the COM off the stand point (the balancer's offset, the
+// pattern's last millimetres). Standing then must not jump to the stand
+// point in one tick (5 mm a tick is metres of ZMP on the robot): the COM
+// glides there with no step in position or rate.
+TEST(Body, StandingAfterAWalkGlidesToTheStandPointWithoutAJump) {
+  configure();
+  g_body.placeFeet(kFeetOdom);
+  straightPath(kWorldFromOdom, 2);
+  ASSERT_EQ(g_body.startWalk(g_path, kWorldFromOdom, kWorldFromOdom.position()), Status::kOk);
+  BodySample s;
+  // The measured ZMP 2 cm ahead all the way: the balancer leans the COM back.
+  while (g_body.tickWalk(true, s.zmpModel_world + Vec2{0.02, 0.0}, kWorldFromOdom, &s)) {
+  }
+  const Vec2 walkEnd = s.com_world;
+  Vec2 rate = Vec2{};
+  Vec2 last = walkEnd;
+  double worstStep = 0.0;
+  double worstAccel = 0.0;
+  const double dt = g_gains.dt;
+  BodySample standing;
+  for (int k = 0; k < 1000; ++k) {  // 5 s
+    g_body.stand(0.0, kWorldFromOdom, &standing);
+    const Vec2 r = (standing.com_world - last) * (1.0 / dt);
+    worstStep = std::max(worstStep, geometry::norm(standing.com_world - last));
+    worstAccel = std::max(worstAccel, geometry::norm(r - rate) / dt);
+    rate = r;
+    last = standing.com_world;
+  }
+  const Pose2 left = kWorldFromOdom.compose(g_body.planted(0));
+  const Pose2 right = kWorldFromOdom.compose(g_body.planted(1));
+  const Vec2 mid = (left.position() + right.position()) * 0.5;
+  std::printf("[body] walk ended %.4f m off the stand point; standing: at most %.2e m a tick, %.3f m/s^2\n",
+              geometry::norm(walkEnd - mid), worstStep, worstAccel);
+  EXPECT_GT(geometry::norm(walkEnd - mid), 1e-3);  // there was a gap to close
+  EXPECT_LT(worstStep, 1e-3);  // the snap moved it the whole gap at once
+  EXPECT_LT(worstAccel, 1.0);
+  EXPECT_NEAR(standing.com_world.x, mid.x, 1e-5);
+  EXPECT_NEAR(standing.com_world.y, mid.y, 1e-5);
+  EXPECT_EQ(standing.balancerOffset_world.x, 0.0);
 }
 
 TEST(Body, RefusesMissingMemory) {

@@ -22,7 +22,7 @@ namespace {
 // commands): x86-64 and aarch64 must both give it, so that the replay
 // identity below also holds across targets. After an intended change of
 // behaviour (core, firmware, sim plant), paste the value the failure prints.
-constexpr std::uint64_t kFigure1Seed11Hash = 0x370f9a47aaabe974ull;
+constexpr std::uint64_t kFigure1Seed11Hash = 0xc73830bda69bf12cull;
 
 // One directory per process: builds for several targets (or two build
 // trees) may run this test at the same time.

@@ -4,6 +4,7 @@
 // stance change (truth moves, joints do not), the foot wrenches whose
 // centre of pressure is the plant's ZMP, wrist wrenches in the wrist
 // frames, gripping and carrying an object, joint limits and collisions.
+#include <algorithm>
 #include "sim_host/plant/kinematic_plant.hpp"
 
 #include <gtest/gtest.h>
@@ -287,6 +288,37 @@ TEST(KinematicPlant, FootWrenchesCentreOfPressureIsTheZmp) {
   EXPECT_NEAR(zmp.x, want.x, 1e-9);
   EXPECT_NEAR(zmp.y, want.y, 1e-9);
   EXPECT_NEAR(total, weight, 1e-9);
+}
+
+// Walking, the stance passes to the other sole as the old one lifts. The
+// body must stay where the new stance put it: re-anchored on the lifting
+// sole first, the whole robot moved by that sole's motion in one tick, and
+// the ZMP (a second difference of the COM) jumped by metres.
+TEST(KinematicPlant, ALiftOffMovesTheZmpNoMoreThanTheLegDoes) {
+  emptyScene();
+  configure(g_plant);
+  const double dt = 1e-6 * static_cast<double>(PlantSettings{}.dtUs);
+  double total = 0.0;
+  double fz[2] = {};
+  const control::ModelJointVector still = posture({}, kLeft0, kRight0);
+  for (int k = 0; k < 4; ++k) ASSERT_EQ(g_plant.write(command(still)), Status::kOk);
+  Vec2 last = wrenchZmp(g_plant, &total, fz);
+  double worstJump = 0.0;
+  double worstOff = 0.0;
+  // The left sole lifts and swings forward at 2 m/s^2 from rest, the pelvis still.
+  for (int k = 1; k <= 20; ++k) {
+    const double d = 0.5 * 2.0 * (k * dt) * (k * dt);
+    ASSERT_EQ(g_plant.write(command(posture({}, {d, 0.09, 0.0}, kRight0, d, 0.0))), Status::kOk);
+    const Vec2 zmp = wrenchZmp(g_plant, &total, fz);
+    worstJump = std::max(worstJump, geometry::norm(zmp - last));
+    worstOff = std::max(worstOff, geometry::norm(zmp - Vec2{g_plant.trueCom().x(), g_plant.trueCom().y()}));
+    last = zmp;
+  }
+  std::printf("[plant] lift-off: ZMP moved at most %.4f m in a tick, %.4f m from the COM\n", worstJump, worstOff);
+  EXPECT_EQ(g_plant.stance(), Side::kRight);
+  expectFlatAt(truth(g_plant).sole[1], kRight0, 0.0, 1e-9);
+  EXPECT_LT(worstJump, 0.05);
+  EXPECT_LT(worstOff, 0.05);
 }
 
 TEST(KinematicPlant, NoisyZmpIsBiasedAsSet) {
