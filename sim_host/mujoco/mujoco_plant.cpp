@@ -177,15 +177,23 @@ bool MujocoPlant::mapBodies(std::string* error) {
   return true;
 }
 
-// The joints at q, the pelvis over the start pose at the height that puts
-// the lower sole on the floor.
+// The joints at q, the soles' midpoint on the start pose (the robot's
+// reference point, as the executive's leg odometry takes it; the pelvis is
+// where the joints put it from there), at the height that puts the lower
+// sole on the floor.
 void MujocoPlant::standAtStart(const control::ModelJointVector& q) {
   mj_resetData(m_m, m_d);
   for (std::size_t i = 0; i < m_joints.size(); ++i) {
     m_d->qpos[m_joints[i].qpos] = q(static_cast<int>(i));
     m_target[i] = m_prevTarget[i] = q(static_cast<int>(i));
   }
-  const Pose2 start = m_scene->robot.start;
+  control::Pose3 T_pelvis_sole[2];
+  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+    (void)m_model->solePose(q, side, T_pelvis_sole[common::index(side)]);
+  }
+  const double midX = 0.5 * (T_pelvis_sole[0].p.x() + T_pelvis_sole[1].p.x());
+  const double midY = 0.5 * (T_pelvis_sole[0].p.y() + T_pelvis_sole[1].p.y());
+  const Pose2 start = m_scene->robot.start.compose(Pose2{-midX, -midY, 0.0});
   const int root = m_m->body_jntadr[m_pelvisBody];
   mjtNum* free = m_d->qpos + m_m->jnt_qposadr[root];
   free[0] = start.x;
