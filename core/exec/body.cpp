@@ -35,7 +35,7 @@ Status Body::startWalk(const common::VectorBase<Pose2>& path, const Pose2& T_wor
   // generator starts the COM at rest over it).
   m_walk->phases[0].zmp_world = comNow;
   NAMO_TRY(m_walker.start(m_walk, m_gains));
-  m_balancer.reset();
+  if (!m_balancer.holdsAcrossPhases()) m_balancer.reset();
   m_onStep[0] = 0;  // planFootsteps: [0] the left foot, [1] the right one as they stand
   m_onStep[1] = 1;
   return Status::kOk;
@@ -59,9 +59,12 @@ void Body::moveFeet(const Pose2& T_world_odom, BodySample* out) {
   }
 }
 
-bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Pose2& T_world_odom, BodySample* out) {
+bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Vec2& comMeasured, const Pose2& T_world_odom,
+                    BodySample* out) {
   if (m_walker.done() || m_walker.tick(&m_sample) != Status::kOk) return false;
-  const Vec2 offset = zmpValid ? m_balancer.update(zmpMeasured, m_sample.zmpModel_world) : m_balancer.offset();
+  const Vec2 offset = zmpValid ? m_balancer.updateWithCom(zmpMeasured, m_sample.zmpModel_world, comMeasured,
+                                                          m_sample.com_world)
+                               : m_balancer.offset();
   moveFeet(T_world_odom, out);
   out->walking = true;
   out->com_world = m_sample.com_world + offset;
@@ -88,6 +91,15 @@ void Body::stand(double torsoYaw, const Pose2& T_world_odom, BodySample* out) co
   out->zmpReference_world = mid;
   out->zmpModel_world = mid;
   out->balancerOffset_world = Vec2{};
+}
+
+void Body::balanceStanding(bool zmpValid, const Vec2& zmpMeasured, const Vec2& comMeasured, BodySample* out) {
+  if (!m_balancer.holdsAcrossPhases()) return;
+  const Vec2 offset = zmpValid ? m_balancer.updateWithCom(zmpMeasured, out->zmpModel_world, comMeasured,
+                                                          out->comPattern_world)
+                               : m_balancer.offset();
+  out->com_world = out->comPattern_world + offset;
+  out->balancerOffset_world = offset;
 }
 
 }  // namespace namo::exec

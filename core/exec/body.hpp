@@ -55,9 +55,14 @@ class Body {
                                          const geometry::Pose2& T_world_odom, const geometry::Vec2& comNow_world);
   // One walking tick; false once the walk is over (nothing is written then).
   [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
-                              const geometry::Pose2& T_world_odom, BodySample* out);
+                              const geometry::Vec2& comMeasured_world, const geometry::Pose2& T_world_odom,
+                              BodySample* out);
   // Standing on the planted feet, the torso heading torsoYaw.
   void stand(double torsoYaw, const geometry::Pose2& T_world_odom, BodySample* out) const;
+  // A balancer whose state holds across phases (the COM-ZMP law) keeps
+  // balancing a standing body (out from stand()); otherwise nothing.
+  void balanceStanding(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
+                       const geometry::Vec2& comMeasured_world, BodySample* out);
 
   [[nodiscard]] const geometry::Pose2& planted(std::size_t side) const { return m_planted[side]; }
   [[nodiscard]] const locomotion::WalkPlan& walk() const { return *m_walk; }

@@ -508,10 +508,12 @@ Status Executive::sense(const ExecSensors& sensors) {
   control::CenterOfMass com;
   if (m_model.centerOfMass(q, control::PointLoads{}, com) == Status::kOk) {
     m_sensed.comOffset = {com.p_root_m.x(), com.p_root_m.y()};
+    m_sensed.com_root = com.p_root_m;
   }
   if (m_settings.tiltGain > 0.0) senseTilt(sensors);
-  m_sensed.zmpValid = measuredZmp(m_model, m_legOdometry.soles(), sensors.foot, m_settings.legOdometry.minLoad_N,
-                                  &m_sensed.zmp_odom);
+  const control::Pose3 planted[2] = {flatPose(m_body.planted(0)), flatPose(m_body.planted(1))};
+  m_sensed.zmpValid = measuredZmp(m_model, m_settings.zmpOnPlantedFeet ? planted : m_legOdometry.soles(), sensors.foot,
+                                  m_settings.legOdometry.minLoad_N, &m_sensed.zmp_odom);
   // Wrist forces in the world estimate.
   const Eigen::Matrix3d R_world_pelvis = flatPose(m_localiser.worldFromOdom()).R * m_legOdometry.pelvis().R;
   for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
@@ -555,6 +557,17 @@ void Executive::tiltFeet(ExecCommand* command) const {
   }
 }
 
+// The whole-body COM from the measured joints, against the feet where the
+// walk planted them (zmpOnPlantedFeet; else on leg odometry's), world.
+Vec2 Executive::comMeasured() const {
+  Eigen::Vector3d c = m_legOdometry.pelvis().apply(m_sensed.com_root);
+  if (m_settings.zmpOnPlantedFeet) {
+    const std::size_t st = common::index(m_legOdometry.stance());
+    c = (flatPose(m_body.planted(st)) * m_legOdometry.sole(m_legOdometry.stance()).inverse()).apply(c);
+  }
+  return m_localiser.worldFromOdom().apply(Vec2{c.x(), c.y()});
+}
+
 Vec2 Executive::zmpMeasured() const { return m_localiser.worldFromOdom().apply(m_sensed.zmp_odom); }
 
 // What the holding hands carry of an object's weight: the wrists' downward
@@ -578,6 +591,7 @@ void Executive::holdStand(const Pose2& T_world_torso) {
 void Executive::stand(BodySample* body) {
   const Pose2& T_world_odom = m_localiser.worldFromOdom();
   m_body.stand(T_world_odom.compose(m_standOdom).yaw, T_world_odom, body);
+  m_body.balanceStanding(m_sensed.zmpValid, zmpMeasured(), comMeasured(), body);
 }
 
 void Executive::tickSettle(BodySample* body) {
@@ -586,14 +600,14 @@ void Executive::tickSettle(BodySample* body) {
 }
 
 void Executive::tickWalk(BodySample* body) {
-  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), m_localiser.worldFromOdom(), body)) {
+  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), comMeasured(), m_localiser.worldFromOdom(), body)) {
     endWalk();
     stand(body);
   }
 }
 
 void Executive::tickCarry(BodySample* body) {
-  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), m_localiser.worldFromOdom(), body)) {
+  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), comMeasured(), m_localiser.worldFromOdom(), body)) {
     endWalk();
     stand(body);
     return;

@@ -103,6 +103,11 @@ struct ExecSettings {
   double tiltGain = 0.0;        // [-]
   double tiltDamping = 0.0;     // [s]
   double tiltTime = 1.0;        // [s] the accelerometer's pull on the integrated gyro
+  // The measured ZMP on the feet where the walk planted them (true), not
+  // where leg odometry has them: a sole that slides at lift-off (physics)
+  // moves the robot against its plan, and the ZMP against the planned feet
+  // is what the balancer can act on. false: leg odometry's soles.
+  bool zmpOnPlantedFeet = false;
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;
@@ -310,6 +315,7 @@ class Executive final : private ArmsListener {
     bool zmpValid = false;
     geometry::Vec2 zmp_odom;
     geometry::Vec2 comOffset;        // the whole-body COM in the pelvis frame (x, y) [m]
+    Eigen::Vector3d com_root = Eigen::Vector3d::Zero();  // the same in 3D [m]
     ArmsSensors arms;
     double imuRoll = 0.0;            // pelvis attitude from the IMU [rad]
     double imuPitch = 0.0;
@@ -331,6 +337,7 @@ class Executive final : private ArmsListener {
   [[nodiscard]] geometry::Pose2 torsoEstimate() const {
     return m_localiser.torso().compose({m_sensed.comOffset.x, m_sensed.comOffset.y, 0.0});
   }
+  [[nodiscard]] geometry::Vec2 comMeasured() const;
   [[nodiscard]] geometry::Vec2 objectOffset(std::size_t object) const;
   void buildPlanScene();
   [[nodiscard]] bool replan();

@@ -19,6 +19,11 @@ Status ZmpBalancer::configure(const BalancerSettings& s) {
   }
   if (s.gain >= s.filterTime * s.gravity / s.comHeight) return Status::kInvalidArgument;
   if (s.dt > s.filterTime) return Status::kInvalidArgument;  // the Euler filter would overshoot
+  // The COM-ZMP law: off (0), or comGain > zmpGain > 0 (its stability).
+  const bool comLawOff = s.comGain == 0.0 && s.zmpGain == 0.0;
+  if (!comLawOff && !(std::isfinite(s.comGain) && s.zmpGain > 0.0 && s.comGain > s.zmpGain)) {
+    return Status::kInvalidArgument;
+  }
   m_settings = s;
   m_configured = true;
   reset();
@@ -39,6 +44,21 @@ geometry::Vec2 ZmpBalancer::update(const geometry::Vec2& measured, const geometr
   const double step = m_settings.dt * m_settings.gain;
   m_offset.x = clampAbs(m_offset.x - step * m_filtered.x, m_settings.maxOffset);
   m_offset.y = clampAbs(m_offset.y - step * m_filtered.y, m_settings.maxOffset);
+  return m_offset;
+}
+
+geometry::Vec2 ZmpBalancer::updateWithCom(const geometry::Vec2& measured, const geometry::Vec2& target,
+                                          const geometry::Vec2& com, const geometry::Vec2& comPattern) {
+  if (!m_configured || !m_settings.enabled) return {};
+  if (!(m_settings.comGain > 0.0)) return update(measured, target);
+  if (!geometry::isFinite(measured) || !geometry::isFinite(target) || !geometry::isFinite(com) ||
+      !geometry::isFinite(comPattern)) {
+    return m_offset;  // hold on bad data
+  }
+  m_filtered = m_filtered + (measured - target - m_filtered) * (m_settings.dt / m_settings.filterTime);
+  const geometry::Vec2 rate = (comPattern - com) * m_settings.comGain + m_filtered * m_settings.zmpGain;
+  m_offset.x = clampAbs(m_offset.x + m_settings.dt * rate.x, m_settings.maxOffset);
+  m_offset.y = clampAbs(m_offset.y + m_settings.dt * rate.y, m_settings.maxOffset);
   return m_offset;
 }
 

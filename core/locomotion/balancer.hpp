@@ -29,6 +29,10 @@ struct BalancerSettings {
   double maxOffset = 0.05;   // [m] per axis
   double comHeight = 0.814;  // [m] for the stability check
   double gravity = 9.8;      // [m/s^2]
+  // COM-ZMP feedback (opt-in: comGain > 0 selects it; see updateWithCom).
+  // Stable for a stiff position-controlled body iff comGain > zmpGain > 0.
+  double comGain = 0.0;      // [1/s]
+  double zmpGain = 0.0;      // [1/s]
 };
 
 class ZmpBalancer {
@@ -40,6 +44,26 @@ class ZmpBalancer {
   // One control period; returns the torso offset d to add [m], world frame.
   [[nodiscard]] geometry::Vec2 update(const geometry::Vec2& zmpMeasured_world,
                                       const geometry::Vec2& zmpTarget_world);
+  // COM-ZMP feedback (comGain > 0; after Choi et al. 2007, "Posture/
+  // walking control for humanoid robot based on kinematic resolution of
+  // CoM Jacobian with embedded motion"): with c the measured whole-body COM
+  // and c_p the pattern's,
+  //   d(k+1) = clamp(d(k) + dt (comGain (c_p - c) + zmpGain e_f(k+1)), +-maxOffset)
+  // The COM term makes the body reach the pattern's COM against the servo
+  // lag and joint compliance (position-controlled joints under load hold
+  // 0.01 to 0.02 rad off their targets: 1 to 2 cm at the COM); the ZMP term
+  // moves the COM towards a ZMP that runs ahead of the model's, early,
+  // before the body lags. With a body that follows its commands
+  // (c = c_p + d + b, p = p_target + d - zc/g d'' + z) the loop is
+  //   (zmpGain zc/g) d'' + d' + (comGain - zmpGain) d = zmpGain z - comGain b,
+  // stable iff comGain > zmpGain > 0 (the low-pass adds a pole at 1/filterTime).
+  // Without comGain it is update(). Its state carries across walks and
+  // standing (holdsAcrossPhases), so the command never jumps.
+  [[nodiscard]] geometry::Vec2 updateWithCom(const geometry::Vec2& zmpMeasured_world,
+                                             const geometry::Vec2& zmpTarget_world,
+                                             const geometry::Vec2& comMeasured_world,
+                                             const geometry::Vec2& comPattern_world);
+  [[nodiscard]] bool holdsAcrossPhases() const { return m_configured && m_settings.enabled && m_settings.comGain > 0.0; }
   [[nodiscard]] geometry::Vec2 offset() const { return m_offset; }
 
  private:

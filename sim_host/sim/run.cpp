@@ -245,18 +245,29 @@ int simExitCode(const SimSummary& s, const exec::ExecResult& r, Status loopStatu
   return kExitExecutionFailed;
 }
 
-// The executive for a robot whose feet can roll over their edges (physics;
-// Figure 1, seed 1, --no-balancer, measured): JVRC-1's sole is 8.4 cm wide,
-// and 2 cm inward of its centre the ZMP left 2.2 cm to the inner edge, over
-// which the robot rolled (inward 0: later); its sole frame is under the
-// ankle, 6 cm from the heel, over which it rolled back (3 cm forward:
-// later; 5 cm no better); the ankles turn the rolled feet back (tilt gain 1:
-// 0.5 and 0.8 fell sooner, 2 at once; gyro damping 0.03 s and 0.05 s
-// sooner). Together the first fall moved from 4.0 s to 12.9 s.
+// The executive for a robot whose feet can roll over their edges and whose
+// joints give under load (physics). Measured on Figure 1 and an empty room,
+// seeds 1 to 3: JVRC-1's sole is 8.4 cm wide, and 2 cm inward of its centre
+// the ZMP left 2.2 cm to the inner edge, over which the robot rolled (inward
+// 0: later); its sole frame is under the ankle, 6 cm from the heel, over
+// which it rolled back (3 cm forward: later; 5 cm no better). The soles
+// slide back about 1.7 cm at each lift-off, so leg odometry's feet run away
+// from the planned ones (10 cm after 17 steps) while the walk goes on
+// against the planned ones: the ZMP and the COM the balancer compares with
+// the pattern are taken against the planted feet. The COM-ZMP law (comGain
+// 4 /s, zmpGain 1.5 /s) walks 28 footsteps with turns in an empty room,
+// seeds 1 to 3 (the old ZMP-only law, 1 /s: falls at 4.8 s, on the first
+// steps; without a balancer at 5.8 s); comGain 2-6 with zmpGain 1.5 all
+// walked, zmpGain 1 or 3 fell for some comGain. Foot tilt control (gain 1,
+// which had moved the first fall from 4.0 s to 12.9 s with the old law)
+// now makes it fall at 6.4 s: off.
 void forPhysics(exec::ExecSettings* es) {
   es->footsteps.zmpInward = 0.0;
   es->footsteps.zmpForward = 0.03;
-  es->tiltGain = 1.0;
+  es->tiltGain = 0.0;
+  es->zmpOnPlantedFeet = true;
+  es->balancer.comGain = 4.0;
+  es->balancer.zmpGain = 1.5;
 }
 
 // The plant the options ask for, standing in the executive's first posture.

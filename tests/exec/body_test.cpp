@@ -105,7 +105,7 @@ TEST(Body, WalksComStartsAtRestAtTheGivenPoint) {
   const Vec2 comNow = kWorldFromOdom.apply({0.03, 0.01});
   ASSERT_EQ(g_body.startWalk(g_path, kWorldFromOdom, comNow), Status::kOk);
   BodySample s;
-  ASSERT_TRUE(g_body.tickWalk(false, {}, kWorldFromOdom, &s));
+  ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s));
   EXPECT_TRUE(s.walking);
   EXPECT_NEAR(s.comPattern_world.x, comNow.x, 1e-12);
   EXPECT_NEAR(s.comPattern_world.y, comNow.y, 1e-12);
@@ -113,7 +113,7 @@ TEST(Body, WalksComStartsAtRestAtTheGivenPoint) {
   Vec2 previous = s.comPattern_world;
   // At rest: it starts to move only slowly (under 0.1 mm a tick for 0.1 s).
   for (int k = 1; k < 20; ++k) {
-    ASSERT_TRUE(g_body.tickWalk(false, {}, kWorldFromOdom, &s));
+    ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s));
     EXPECT_LT(geometry::norm(s.comPattern_world - previous), 1e-4) << "tick " << k;
     previous = s.comPattern_world;
   }
@@ -137,7 +137,7 @@ void walkWithEstimateJump(double shiftAt_s, const Pose2& shift) {
   bool shifted = false;
   std::size_t on[2] = {0, 1};
   Pose2 planted[2] = {g_body.planted(0), g_body.planted(1)};
-  while (g_body.tickWalk(false, {}, T_world_odom, &s)) {
+  while (g_body.tickWalk(false, {}, {}, T_world_odom, &s)) {
     const double t = 0.005 * ticks;
     ++ticks;
     locomotion::FootPhase ph[2];
@@ -172,7 +172,7 @@ void walkWithEstimateJump(double shiftAt_s, const Pose2& shift) {
   }
   BodySample untouched;
   untouched.com_world = {7.0, 7.0};
-  EXPECT_FALSE(g_body.tickWalk(false, {}, T_world_odom, &untouched));
+  EXPECT_FALSE(g_body.tickWalk(false, {}, {}, T_world_odom, &untouched));
   EXPECT_EQ(untouched.com_world.x, 7.0);
 }
 
@@ -201,7 +201,7 @@ TEST(Body, SwingingFootCorrectsTheDriftOnLanding) {
   int k = 0;
   for (; k < 2000; ++k) {
     const bool swinging = 0.005 * k > first.tLand - footsteps().singleSupport;
-    ASSERT_TRUE(g_body.tickWalk(false, {}, swinging ? shifted : kWorldFromOdom, &s));
+    ASSERT_TRUE(g_body.tickWalk(false, {}, {}, swinging ? shifted : kWorldFromOdom, &s));
     if (g_body.planted(side).x != before.x) break;  // it landed
   }
   EXPECT_NEAR(0.005 * k, first.tLand, 0.0051);  // the first tick at or after it
@@ -220,14 +220,14 @@ TEST(Body, BalancerOffsetMovesTheComAgainstTheZmpError) {
   ASSERT_EQ(g_body.startWalk(g_path, kWorldFromOdom, kWorldFromOdom.position()), Status::kOk);
   BodySample s;
   // No valid measurement: no correction.
-  for (int k = 0; k < 50; ++k) ASSERT_TRUE(g_body.tickWalk(false, {9.0, 9.0}, kWorldFromOdom, &s));
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(g_body.tickWalk(false, {9.0, 9.0}, {9.0, 9.0}, kWorldFromOdom, &s));
   EXPECT_EQ(s.balancerOffset_world.x, 0.0);
   EXPECT_EQ(s.balancerOffset_world.y, 0.0);
   EXPECT_EQ(s.com_world.x, s.comPattern_world.x);
   // The measured ZMP 2 cm ahead (+x world) of the model's (last tick's: the
   // y error is its motion in a tick, under 1e-5 m): the COM moves back.
   for (int k = 0; k < 100; ++k) {
-    ASSERT_TRUE(g_body.tickWalk(true, s.zmpModel_world + Vec2{0.02, 0.0}, kWorldFromOdom, &s));
+    ASSERT_TRUE(g_body.tickWalk(true, s.zmpModel_world + Vec2{0.02, 0.0}, s.comPattern_world, kWorldFromOdom, &s));
   }
   EXPECT_LT(s.balancerOffset_world.x, -1e-3);
   EXPECT_NEAR(s.balancerOffset_world.y, 0.0, 1e-5);
@@ -235,7 +235,7 @@ TEST(Body, BalancerOffsetMovesTheComAgainstTheZmpError) {
   EXPECT_NEAR(s.com_world.y, s.comPattern_world.y + s.balancerOffset_world.y, 1e-15);
   // Invalid again: the offset holds.
   const Vec2 held = s.balancerOffset_world;
-  ASSERT_TRUE(g_body.tickWalk(false, {}, kWorldFromOdom, &s));
+  ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s));
   EXPECT_EQ(s.balancerOffset_world.x, held.x);
 }
 
@@ -260,7 +260,7 @@ TEST(Body, RefusesANonFiniteStart) {
   EXPECT_EQ(g_body.startWalk(g_path, kWorldFromOdom, {nan, 0.0}), Status::kInvalidArgument);
   EXPECT_EQ(g_body.startWalk(g_path, {0.0, nan, 0.0}, {0.0, 0.0}), Status::kInvalidArgument);
   BodySample s;
-  EXPECT_FALSE(g_body.tickWalk(false, {}, kWorldFromOdom, &s)) << "no walk was started";
+  EXPECT_FALSE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s)) << "no walk was started";
 }
 
 }  // namespace

@@ -218,7 +218,7 @@ TEST(Posture, EveryTickOfAWalkPutsTheComAndTheSolesWhereTheBodyAsks) {
   int ticks = 0;
   int ok = 0;
   double maxLift = 0.0;
-  while (body.tickWalk(false, {}, Pose2{}, &sample)) {
+  while (body.tickWalk(false, {}, {}, Pose2{}, &sample)) {
     ok += posture.solve(sample, r.ready(), control::PointLoads{}, res) == Status::kOk ? 1 : 0;
     const Measured m = measure(sample, res, control::PointLoads{});
     worstSole = std::max({worstSole, m.solePosition_m, m.soleOrientation_rad});

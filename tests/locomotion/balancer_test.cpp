@@ -98,5 +98,97 @@ TEST(ZmpBalancer, OffsetIsClampedAndHoldsOnNonFiniteInput) {
   EXPECT_DOUBLE_EQ(held.x, d.x);
 }
 
+// The COM-ZMP law against a position-controlled body that gives under load:
+// the real COM follows the command (pattern + offset) through a first-order
+// servo lag and sits `sag` off it (joint compliance); the measured ZMP is the
+// cart-table ZMP of the real COM.
+struct ComOutcome {
+  double meanComErrorLate = 0.0;  // mean |c - c_pattern| over the last half [m]
+  double maxOffset = 0.0;         // largest |d| component [m]
+};
+
+ComOutcome simulateCom(bool balance, geometry::Vec2 sag, double lagTime) {
+  static PreviewGains gains;
+  EXPECT_EQ(computePreviewGains(PreviewSettings{}, &gains), Status::kOk);
+  static WalkPlan plan;
+  EXPECT_EQ(planFootsteps(test_paths::forwardPath({0.0, 0.0, 0.0}, 10, 0), FootstepSettings{}, &plan),
+            Status::kOk);
+  WalkGenerator gen;
+  EXPECT_EQ(gen.start(&plan, &gains), Status::kOk);
+  BalancerSettings settings;
+  settings.comGain = 4.0;
+  settings.zmpGain = 1.5;
+  ZmpBalancer bal;
+  EXPECT_EQ(bal.configure(settings), Status::kOk);
+  const double dt = gains.dt;
+  geometry::Vec2 d;
+  WalkSample s;
+  EXPECT_EQ(gen.tick(&s), Status::kOk);
+  geometry::Vec2 c = s.com_world + sag;  // real COM, its velocity
+  geometry::Vec2 v;
+  ComOutcome out;
+  double sum = 0.0;
+  int count = 0;
+  const std::int64_t ticks = gen.tickCount();
+  while (!gen.done()) {
+    EXPECT_EQ(gen.tick(&s), Status::kOk);
+    const geometry::Vec2 target = s.com_world + d + sag;
+    const geometry::Vec2 vNext = (target - c) * (1.0 / lagTime);
+    const geometry::Vec2 acc = (vNext - v) * (1.0 / dt);
+    v = vNext;
+    c = c + v * dt;
+    const geometry::Vec2 measured = c - acc * (0.814 / 9.8);
+    if (s.tick > ticks / 2) {
+      sum += geometry::norm(c - s.com_world);
+      ++count;
+    }
+    if (balance) d = bal.updateWithCom(measured, s.zmpModel_world, c, s.com_world);
+    out.maxOffset = std::fmax(out.maxOffset, std::fmax(std::fabs(d.x), std::fabs(d.y)));
+  }
+  out.meanComErrorLate = sum / count;
+  return out;
+}
+
+TEST(ZmpBalancer, ComLawBringsAGivingBodyOntoThePattern) {
+  const geometry::Vec2 sag{-0.015, 0.01};
+  const ComOutcome off = simulateCom(false, sag, 0.02);
+  const ComOutcome on = simulateCom(true, sag, 0.02);
+  std::printf("body 1.8 cm off its commands, 20 ms servo lag: mean late COM error %.4f m without, %.4f m with\n",
+              off.meanComErrorLate, on.meanComErrorLate);
+  EXPECT_GT(off.meanComErrorLate, 0.015);
+  EXPECT_LT(on.meanComErrorLate, 0.2 * off.meanComErrorLate);
+  EXPECT_LT(on.maxOffset, 0.03);  // it settles near -sag, never runs to the clamp
+}
+
+TEST(ZmpBalancer, ComLawStaysStableWithASlowServo) {
+  const ComOutcome on = simulateCom(true, {0.0, 0.02}, 0.06);
+  EXPECT_LT(on.meanComErrorLate, 0.01);
+  EXPECT_LT(on.maxOffset, 0.04);
+}
+
+TEST(ZmpBalancer, ComLawRefusesGainsOutsideItsStableRange) {
+  ZmpBalancer bal;
+  BalancerSettings s;
+  s.comGain = 1.0;
+  s.zmpGain = 1.5;  // comGain must exceed zmpGain
+  EXPECT_EQ(bal.configure(s), Status::kInvalidArgument);
+  s.zmpGain = 0.0;  // and zmpGain must be > 0 with the law on
+  EXPECT_EQ(bal.configure(s), Status::kInvalidArgument);
+  s.comGain = NAN;
+  s.zmpGain = 1.0;
+  EXPECT_EQ(bal.configure(s), Status::kInvalidArgument);
+  s.comGain = 4.0;
+  s.zmpGain = 1.5;
+  ASSERT_EQ(bal.configure(s), Status::kOk);
+  EXPECT_TRUE(bal.holdsAcrossPhases());
+  const geometry::Vec2 d = bal.updateWithCom({0.0, 0.0}, {0.0, 0.0}, {0.01, 0.0}, {0.0, 0.0});
+  EXPECT_LT(d.x, 0.0);  // the COM ahead of the pattern: the command goes back
+  const geometry::Vec2 held = bal.updateWithCom({0.0, 0.0}, {0.0, 0.0}, {NAN, 0.0}, {0.0, 0.0});
+  EXPECT_DOUBLE_EQ(held.x, d.x);
+  ZmpBalancer plain;
+  ASSERT_EQ(plain.configure(BalancerSettings{}), Status::kOk);
+  EXPECT_FALSE(plain.holdsAcrossPhases());
+}
+
 }  // namespace
 }  // namespace namo::locomotion
