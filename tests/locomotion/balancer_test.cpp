@@ -21,14 +21,20 @@ struct Outcome {
   geometry::Vec2 finalOffset;
 };
 
-Outcome simulate(bool balance, geometry::Vec2 bias, double realComHeight) {
+// A 10-step straight walk's pattern (its memory static: the plan is large).
+const PreviewGains& startTenStepWalk(WalkGenerator* gen) {
   static PreviewGains gains;
   EXPECT_EQ(computePreviewGains(PreviewSettings{}, &gains), Status::kOk);
   static WalkPlan plan;
   EXPECT_EQ(planFootsteps(test_paths::forwardPath({0.0, 0.0, 0.0}, 10, 0), FootstepSettings{}, &plan),
             Status::kOk);
+  EXPECT_EQ(gen->start(&plan, &gains), Status::kOk);
+  return gains;
+}
+
+Outcome simulate(bool balance, geometry::Vec2 bias, double realComHeight) {
   WalkGenerator gen;
-  EXPECT_EQ(gen.start(&plan, &gains), Status::kOk);
+  const PreviewGains& gains = startTenStepWalk(&gen);
   ZmpBalancer bal;
   EXPECT_EQ(bal.configure(BalancerSettings{}), Status::kOk);
   const double dt = gains.dt;
@@ -108,13 +114,8 @@ struct ComOutcome {
 };
 
 ComOutcome simulateCom(bool balance, geometry::Vec2 sag, double lagTime) {
-  static PreviewGains gains;
-  EXPECT_EQ(computePreviewGains(PreviewSettings{}, &gains), Status::kOk);
-  static WalkPlan plan;
-  EXPECT_EQ(planFootsteps(test_paths::forwardPath({0.0, 0.0, 0.0}, 10, 0), FootstepSettings{}, &plan),
-            Status::kOk);
   WalkGenerator gen;
-  EXPECT_EQ(gen.start(&plan, &gains), Status::kOk);
+  const PreviewGains& gains = startTenStepWalk(&gen);
   BalancerSettings settings;
   settings.comGain = 4.0;
   settings.zmpGain = 1.5;
