@@ -36,7 +36,7 @@ Status Body::startWalk(const common::VectorBase<Pose2>& path, const Pose2& T_wor
   // generator starts the COM at rest over it).
   m_walk->phases[0].zmp_world = comNow;
   NAMO_TRY(m_walker.start(m_walk, m_gains));
-  m_balancer.reset();
+  if (!m_balancer.holdsAcrossPhases()) m_balancer.reset();
   m_onStep[0] = 0;  // planFootsteps: [0] the left foot, [1] the right one as they stand
   m_onStep[1] = 1;
   return Status::kOk;
@@ -60,9 +60,12 @@ void Body::moveFeet(const Pose2& T_world_odom, BodySample* out) {
   }
 }
 
-bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Pose2& T_world_odom, BodySample* out) {
+bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Vec2& comMeasured, const Pose2& T_world_odom,
+                    BodySample* out) {
   if (m_walker.done() || m_walker.tick(&m_sample) != Status::kOk) return false;
-  const Vec2 offset = zmpValid ? m_balancer.update(zmpMeasured, m_sample.zmpModel_world) : m_balancer.offset();
+  const Vec2 offset = zmpValid ? m_balancer.updateWithCom(zmpMeasured, m_sample.zmpModel_world, comMeasured,
+                                                          m_sample.com_world)
+                               : m_balancer.offset();
   moveFeet(T_world_odom, out);
   out->walking = true;
   out->com_world = m_sample.com_world + offset;
@@ -71,8 +74,9 @@ bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Pose2& T_world
   out->zmpReference_world = m_sample.zmpReference_world;
   out->zmpModel_world = m_sample.zmpModel_world;
   out->balancerOffset_world = offset;
-  if (m_comKnown) m_comRate_world = (out->com_world - m_com_world) * (1.0 / m_gains->dt);
-  m_com_world = out->com_world;
+  const Vec2 carried = m_balancer.holdsAcrossPhases() ? out->comPattern_world : out->com_world;
+  if (m_comKnown) m_comRate_world = (carried - m_com_world) * (1.0 / m_gains->dt);
+  m_com_world = carried;
   m_comKnown = true;
   return true;
 }
@@ -111,6 +115,15 @@ void Body::stand(double torsoYaw, const Pose2& T_world_odom, BodySample* out) {
   out->zmpReference_world = mid;
   out->zmpModel_world = m_com_world - acc * (m_gains->comHeight / m_gains->gravity);
   out->balancerOffset_world = Vec2{};
+}
+
+void Body::balanceStanding(bool zmpValid, const Vec2& zmpMeasured, const Vec2& comMeasured, BodySample* out) {
+  if (!m_balancer.holdsAcrossPhases()) return;
+  const Vec2 offset = zmpValid ? m_balancer.updateWithCom(zmpMeasured, out->zmpModel_world, comMeasured,
+                                                          out->comPattern_world)
+                               : m_balancer.offset();
+  out->com_world = out->comPattern_world + offset;
+  out->balancerOffset_world = offset;
 }
 
 }  // namespace namo::exec
