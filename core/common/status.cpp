@@ -19,6 +19,7 @@ const char* toString(Status status) {
     case Status::kCollision: return "collision";
     case Status::kInternal: return "internal";
     case Status::kJointLimit: return "joint_limit";
+    case Status::kWedged: return "wedged";
   }
   return "unknown";
 }

@@ -23,9 +23,11 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kCollision = 12,        // a motion or placement collides
   kInternal = 13,         // an invariant broke (also reported via the assert hook)
   kJointLimit = 14,       // the answer needs a joint beyond its limit
+  kWedged = 15,           // a start inside an obstacle's clearance margin that cannot be moved out
+                          // (nothing touched: a collision is kCollision)
 };
 // The highest value above (toString names every one up to it).
-inline constexpr Status kLastStatus = Status::kJointLimit;
+inline constexpr Status kLastStatus = Status::kWedged;
 
 // Short, stable snake_case name, e.g. "capacity_exceeded"; never null.
 [[nodiscard]] const char* toString(Status status);

@@ -73,6 +73,18 @@ bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Pose2& T_world
   return true;
 }
 
+Status Body::stopWalk(bool noNewSwing) {
+  NAMO_TRY(locomotion::stopWalk(m_sample.t, noNewSwing, m_footsteps, m_walk));
+  return m_walker.planChanged();
+}
+
+// Footsteps [0], [1] are the feet at the start; footstep i + 1 stands beside path pose i.
+std::size_t Body::nextPathPose() const {
+  std::size_t landed = 0;
+  while (landed < m_walk->footsteps.size() && m_walk->footsteps[landed].tLand <= m_sample.t) ++landed;
+  return landed > 2 ? landed - 1 : 1;
+}
+
 void Body::stand(double torsoYaw, const Pose2& T_world_odom, BodySample* out) const {
   for (std::size_t side = 0; side < 2; ++side) {
     out->feet[side].T_world_foot = T_world_odom.compose(m_planted[side]);

@@ -56,6 +56,13 @@ class Body {
   // One walking tick; false once the walk is over (nothing is written then).
   [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
                               const geometry::Pose2& T_world_odom, BodySample* out);
+  // Ends the walk under way at its next footstep (locomotion::stopWalk:
+  // noNewSwing, none after a foot now swinging); tickWalk then stops when
+  // the COM has come to rest over the feet.
+  [[nodiscard]] common::Status stopWalk(bool noNewSwing);
+  // The torso path poses still ahead: the walk's footsteps that have not
+  // landed belong to path poses from this index on.
+  [[nodiscard]] std::size_t nextPathPose() const;
   // Standing on the planted feet, the torso heading torsoYaw.
   void stand(double torsoYaw, const geometry::Pose2& T_world_odom, BodySample* out) const;
 

@@ -118,6 +118,29 @@ Status planFootsteps(const common::VectorBase<Pose2>& path, const Pose2 (&startF
   return planFrom(path, startFeet, s, walk);
 }
 
+Status stopWalk(double t, bool noNewSwing, const FootstepSettings& s, WalkPlan* plan) {
+  if (plan == nullptr || plan->footsteps.size() < 2 || plan->phases.size() + 1 < plan->footsteps.size()) {
+    return Status::kInvalidArgument;
+  }
+  const std::size_t n = plan->footsteps.size();
+  // Footstep k >= 2 swings during phases[k - 1]'s hold and lands at its end.
+  std::size_t k = 2;
+  while (k < n && plan->footsteps[k].tLand <= t) ++k;
+  const bool swinging = k < n && t > plan->phases[k - 1].tHoldStart;
+  const std::size_t last = noNewSwing && !swinging ? k - 1 : k;
+  if (last + 1 >= n) return Status::kOk;  // the walk ends with that footstep anyway
+  const ZmpPhase before = plan->phases[last - 1];
+  const Vec2 ahead{s.zmpForward, 0.0};
+  const Vec2 end = (plan->footsteps[last].T_world_foot.apply(ahead) +
+                    plan->footsteps[last - 1].T_world_foot.apply(ahead)) * 0.5;
+  NAMO_TRY(plan->footsteps.resize(last + 1));
+  NAMO_TRY(plan->phases.resize(last));
+  const double t0 = before.tHoldEnd + s.doubleSupport;
+  NAMO_TRY(plan->phases.pushBack(phaseAtZmp(end, t0, t0 + s.finalHold, before.torsoYawEnd, before.torsoYawEnd)));
+  plan->duration = t0 + s.finalHold;
+  return Status::kOk;
+}
+
 namespace {
 
 // Index of the last phase with tHoldStart <= t (0 if none).

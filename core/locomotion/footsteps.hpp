@@ -80,6 +80,16 @@ struct WalkPlan {
                                            const geometry::Pose2 (&startFeet_world)[2],
                                            const FootstepSettings& settings, WalkPlan* plan);
 
+// Ends a walk under way early (a walk that must not finish, t [s] from its
+// start): the swinging foot lands (or, when none swings, the next one to
+// swing takes its step, unless noNewSwing), then the ZMP moves to the
+// midpoint of the last two feet for finalHold, as at a walk's end. Nothing
+// before the first footstep landing after t changes (with noNewSwing, a ZMP
+// transition under way turns towards the new end).
+// kOk and no change when the walk would end with that footstep anyway;
+// kInvalidArgument for a plan with no footsteps.
+[[nodiscard]] common::Status stopWalk(double t, bool noNewSwing, const FootstepSettings& settings, WalkPlan* plan);
+
 // Where one foot is at a moment of a walk.
 struct FootState {
   geometry::Pose2 T_world_foot;  // sole centre, heading

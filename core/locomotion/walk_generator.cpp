@@ -26,6 +26,18 @@ Status WalkGenerator::start(const WalkPlan* plan, const PreviewGains* gains) {
   return Status::kOk;
 }
 
+Status WalkGenerator::planChanged() {
+  if (m_plan == nullptr || m_gains == nullptr || m_done) return Status::kInvalidArgument;
+  // The ring holds r(k + i) for the next tick k = m_tick.
+  for (std::size_t i = 1; i <= m_gains->count; ++i) {
+    const double t = static_cast<double>(m_tick + static_cast<std::int64_t>(i)) * m_gains->dt;
+    NAMO_TRY(m_controller.setReference(i, zmpReferenceAt(*m_plan, t) - m_origin_world));
+  }
+  const std::int64_t last = static_cast<std::int64_t>(std::ceil(m_plan->duration / m_gains->dt));
+  m_lastTick = last > m_tick ? last : m_tick;
+  return Status::kOk;
+}
+
 std::int64_t WalkGenerator::tickCount() const { return m_lastTick + 1; }
 
 Status WalkGenerator::tick(WalkSample* sample) {

@@ -33,6 +33,9 @@ class WalkGenerator {
   // The COM starts at rest over the initial ZMP point. Both pointers must
   // outlive the generator. kInvalidArgument for an empty plan or gains.
   [[nodiscard]] common::Status start(const WalkPlan* plan, const PreviewGains* gains);
+  // The plan changed from the next tick on (stopWalk): the preview takes
+  // its new future and the walk its new end. kInvalidArgument when not started.
+  [[nodiscard]] common::Status planChanged();
   // True once the tick at or past plan->duration has been produced.
   [[nodiscard]] bool done() const { return m_done; }
   // The state at the current tick, then advances one period.

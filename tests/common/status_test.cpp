@@ -19,6 +19,7 @@ TEST(Status, EveryStatusHasADistinctName) {
   }
   EXPECT_EQ(names.size(), static_cast<std::size_t>(kLastStatus) + 1);
   EXPECT_STREQ(toString(Status::kJointLimit), "joint_limit");
+  EXPECT_STREQ(toString(Status::kWedged), "wedged");
   // One past the last is not a status: toString still gives a name.
   EXPECT_STREQ(toString(static_cast<Status>(static_cast<int>(kLastStatus) + 1)), "unknown");
 }

@@ -239,6 +239,45 @@ TEST(Body, BalancerOffsetMovesTheComAgainstTheZmpError) {
   EXPECT_EQ(s.balancerOffset_world.x, held.x);
 }
 
+// A walk stopped in its second swing (a slip, an object on the path):
+// the swinging foot lands, no other foot leaves the floor, the COM comes to
+// rest over the middle of the last two feet without a jump, and the walk is
+// over seconds before the whole one would have been.
+TEST(Body, StoppedWalkEndsAtItsNextFootstepWithTheComAtRest) {
+  configure();
+  g_body.placeFeet(kFeetOdom);
+  straightPath(kWorldFromOdom, 8);
+  ASSERT_EQ(g_body.startWalk(g_path, kWorldFromOdom, kWorldFromOdom.position()), Status::kOk);
+  const double fullDuration = g_body.walk().duration;
+  const double stopAt = g_body.walk().footsteps[3].tLand - 0.3;  // footstep 3 in the air
+  BodySample s;
+  Vec2 previous;
+  double t = 0.0;
+  bool stopped = false;
+  int ticks = 0;
+  double maxStep = 0.0;
+  while (g_body.tickWalk(false, {}, kWorldFromOdom, &s)) {
+    if (ticks > 0) maxStep = std::fmax(maxStep, geometry::norm(s.comPattern_world - previous));
+    previous = s.comPattern_world;
+    t = 0.005 * ticks++;
+    EXPECT_EQ(g_body.nextPathPose(), t < g_body.walk().footsteps[2].tLand ? 1u : (t < g_body.walk().footsteps[3].tLand ? 2u : 3u)) << t;
+    if (!stopped && t >= stopAt) {
+      ASSERT_EQ(g_body.stopWalk(false), Status::kOk);
+      stopped = true;
+    }
+  }
+  const locomotion::WalkPlan& w = g_body.walk();
+  ASSERT_EQ(w.footsteps.size(), 4u);
+  EXPECT_LT(t, fullDuration - 3.0);
+  EXPECT_LT(maxStep, 0.002) << "the COM moves smoothly through the stop (m per 5 ms tick)";
+  const Vec2 mid = (w.footsteps[3].T_world_foot.position() + w.footsteps[2].T_world_foot.position()) * 0.5;
+  EXPECT_LT(geometry::norm(s.comPattern_world - mid), 0.01);
+  for (std::size_t k = 2; k < 4; ++k) {
+    const std::size_t side = w.footsteps[k].foot == locomotion::Foot::kLeft ? 0 : 1;
+    expectPose(kWorldFromOdom.compose(g_body.planted(side)), w.footsteps[k].T_world_foot, 1e-12);
+  }
+}
+
 TEST(Body, RefusesMissingMemory) {
   Body b;
   EXPECT_EQ(b.configure(footsteps(), locomotion::BalancerSettings{}, nullptr, &g_walk), Status::kInvalidArgument);

@@ -248,3 +248,73 @@ TEST(Footsteps, WalkStartsFromTheGivenFeet) {
 
 }  // namespace
 }  // namespace namo::locomotion
+
+namespace namo::locomotion {
+namespace {
+
+// A walk stopped while its third footstep swings ends with that footstep:
+// nothing before its landing changes, then the ZMP goes to the midpoint of
+// the last two feet and holds there for finalHold.
+TEST(Footsteps, StopWalkEndsWithTheSwingingFootstep) {
+  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 8, 0);
+  FootstepSettings s;
+  s.zmpInward = 0.02;
+  WalkPlan full;
+  ASSERT_EQ(planFootsteps(path, s, &full), Status::kOk);
+  WalkPlan stopped = full;
+  const double t = full.footsteps[4].tLand - 0.3;  // footstep 4 is in the air
+  ASSERT_EQ(stopWalk(t, false, s, &stopped), Status::kOk);
+  ASSERT_EQ(stopped.footsteps.size(), 5u);
+  ASSERT_EQ(stopped.phases.size(), 5u);
+  for (double u = 0.0; u <= full.footsteps[4].tLand; u += 0.01) {
+    EXPECT_EQ(zmpReferenceAt(stopped, u).x, zmpReferenceAt(full, u).x) << u;
+    EXPECT_EQ(zmpReferenceAt(stopped, u).y, zmpReferenceAt(full, u).y) << u;
+  }
+  const geometry::Vec2 mid =
+      (stopped.footsteps[4].T_world_foot.position() + stopped.footsteps[3].T_world_foot.position()) * 0.5;
+  const ZmpPhase& end = stopped.phases[4];
+  EXPECT_NEAR(end.zmp_world.x, mid.x, 1e-12);
+  EXPECT_NEAR(end.zmp_world.y, mid.y, 1e-12);
+  EXPECT_NEAR(end.tHoldStart, full.footsteps[4].tLand + s.doubleSupport, 1e-12);
+  EXPECT_NEAR(stopped.duration, end.tHoldStart + s.finalHold, 1e-12);
+  EXPECT_LT(stopped.duration, full.duration - 3.0);
+  // No foot swings after footstep 4 has landed.
+  FootPhase ph[2];
+  footPhasesAt(stopped, full.footsteps[4].tLand + 0.5, s, ph);
+  EXPECT_FALSE(ph[0].swinging || ph[1].swinging);
+}
+
+TEST(Footsteps, StopWalkInDoubleSupportTakesTheNextStepUnlessNoNewSwing) {
+  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 8, 0);
+  FootstepSettings s;
+  WalkPlan full;
+  ASSERT_EQ(planFootsteps(path, s, &full), Status::kOk);
+  // In the initial hold: no foot has left the floor.
+  WalkPlan next = full;
+  ASSERT_EQ(stopWalk(0.5, false, s, &next), Status::kOk);
+  EXPECT_EQ(next.footsteps.size(), 3u);
+  WalkPlan none = full;
+  ASSERT_EQ(stopWalk(0.5, true, s, &none), Status::kOk);
+  ASSERT_EQ(none.footsteps.size(), 2u);
+  EXPECT_EQ(none.phases[1].zmp_world.x, full.phases[0].zmp_world.x);  // where it stands
+  EXPECT_EQ(none.phases[1].zmp_world.y, full.phases[0].zmp_world.y);
+  EXPECT_NEAR(none.duration, s.initialHold + s.doubleSupport + s.finalHold, 1e-12);
+}
+
+TEST(Footsteps, StopWalkLeavesAWalkThatEndsAnywayAndRefusesNoPlan) {
+  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 3, 0);
+  FootstepSettings s;
+  WalkPlan full;
+  ASSERT_EQ(planFootsteps(path, s, &full), Status::kOk);
+  WalkPlan late = full;
+  const std::size_t n = full.footsteps.size();
+  ASSERT_EQ(stopWalk(full.footsteps[n - 1].tLand - 0.1, false, s, &late), Status::kOk);  // the closing step
+  EXPECT_EQ(late.footsteps.size(), n);
+  EXPECT_EQ(late.duration, full.duration);
+  WalkPlan empty;
+  EXPECT_EQ(stopWalk(0.0, false, s, &empty), Status::kInvalidArgument);
+  EXPECT_EQ(stopWalk(0.0, false, s, nullptr), Status::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace namo::locomotion
