@@ -24,6 +24,8 @@ const char* toString(EventType type) {
     case EventType::kIkWarning: return "ik_warning";
     case EventType::kObjectLost: return "object_lost";
     case EventType::kGripLost: return "grip_lost";
+    case EventType::kHeldSlipped: return "held_slipped";
+    case EventType::kWalkStopped: return "walk_stopped";
   }
   return "?";
 }

@@ -32,6 +32,10 @@ enum class EventType : std::uint8_t {
   kIkWarning = 17,     // an arm solve did not converge (status; a = error [m])
   kObjectLost = 18,    // an object needed by the next step has not been seen recently (a = age [s])
   kGripLost = 19,      // a holding hand lost its grip during a carry: stop, release, replan
+  kHeldSlipped = 20,   // the held object left the grasp (a = offset [m]; value 1: inside the margin):
+                       // the carry stops at the next footstep, releases, replans
+  kWalkStopped = 21,   // a walk under way stops at its next footstep (value: the object now on
+                       // its path), then NAMO replans
 };
 
 [[nodiscard]] const char* toString(EventType type);

@@ -40,7 +40,8 @@ bool validSettings(const ExecSettings& s) {
          s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
          s.preferredExtraClearance >= 0.0 && s.preferredExtraClearance <= 0.5 && s.escapeShrink >= 0.0 &&
-         s.gripLossFraction >= 0.0 && s.gripLossTicks >= 0 && s.robot != nullptr && s.legJoints != nullptr;
+         s.gripLossFraction >= 0.0 && s.gripLossTicks >= 0 && std::isfinite(s.heldSlipDistance) &&
+         s.heldSlipDistance > 0.0 && s.heldCorrectionTime > 0.0 && s.robot != nullptr && s.legJoints != nullptr;
 }
 
 }  // namespace
@@ -110,6 +111,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_carry = Carry{};
   m_sensed = Sensed{};
   m_finalWalks = 0;
+  m_gripLostObject = -1;
   m_nowUs = 0;
   m_phaseStartUs = 0;
   m_postureWarned = false;
@@ -221,6 +223,7 @@ void Executive::buildPlanScene() {
     const Pose2 T = m_world.object(i).pose;
     planner::SceneObject& o = ps.objects[i];
     for (std::size_t k = 0; k < o.footprint.size(); ++k) o.footprint[k] = T.apply(m_scene.objects[i].footprint[k]);
+    if (static_cast<std::int32_t>(i) == m_gripLostObject) o.movable = false;
   }
 }
 
@@ -239,7 +242,8 @@ bool Executive::replan() {
   ++m_result.plans;
   m_result.planExpansions += m_ws->plan.stats.expansions;
   m_progress.havePlan = false;
-  const Status reported = s;
+  // A start the planner cannot move out of the margin touched nothing: not a collision.
+  const Status reported = s == Status::kCollision ? Status::kWedged : s;
   emit(EventType::kPlanEnd, reported, static_cast<double>(m_ws->plan.steps.size()),
        static_cast<double>(m_ws->plan.stats.expansions));
   if (reported != Status::kOk) {
@@ -326,6 +330,7 @@ void Executive::finishPlan() {
 }
 
 void Executive::nextAction() {
+  if (m_progress.forceReplan && retreatBeforeReplan()) return;
   if (!m_progress.havePlan || m_progress.forceReplan) {
     m_progress.forceReplan = false;
     if (!replan()) return;
@@ -366,9 +371,7 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
     target.x += delta.x;
     target.y += delta.y;
   }
-  Pose2 motion[limits::kMaxObjects];
-  for (std::size_t i = 0; i < m_scene.objects.size(); ++i) motion[i] = m_world.object(i).pose;
-  (void)buildNavObstacles(m_scene, motion, -1, m_ws->obstacles);
+  buildWorldObstacles();
   WalkInput in;
   in.obstacles = &m_ws->obstacles;
   in.start_world = torsoEstimate();
@@ -397,6 +400,33 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
     return true;
   }
   return startWalk(Phase::kWalk);
+}
+
+// The lattice's obstacles: every object where it is estimated now.
+void Executive::buildWorldObstacles() {
+  Pose2 motion[limits::kMaxObjects];
+  for (std::size_t i = 0; i < m_scene.objects.size(); ++i) motion[i] = m_world.object(i).pose;
+  (void)buildNavObstacles(m_scene, motion, -1, m_ws->obstacles);
+}
+
+// A carry that ended early (slip, grip lost) left the torso at the object
+// just released, maybe inside its margin: back steps first (walk_policy.hpp
+// retreatWalk), then NAMO replans. False when there is no step to take.
+bool Executive::retreatBeforeReplan() {
+  if (!m_carry.active) return false;
+  m_carry.active = false;
+  buildWorldObstacles();
+  WalkInput in;
+  in.obstacles = &m_ws->obstacles;
+  in.start_world = torsoEstimate();
+  in.target_world = in.start_world;
+  in.robotRadius_m = m_scene.robot.radius;
+  if (retreatWalk(in, m_walkSettings, m_ws->walkResult) != Status::kOk || m_ws->walkResult.path_world.size() < 2) {
+    return false;
+  }
+  if (!startWalk(Phase::kWalk)) return true;  // failed
+  m_progress.walkStopping = true;  // ends in kSettle, not as a step; forceReplan stays
+  return true;
 }
 
 bool Executive::startWalk(Phase phase) {
@@ -448,6 +478,7 @@ void Executive::startCarry(const BodySample& body) {
   m_carry.yaw = a.yaw;
   m_carry.comStart = body.com_world;
   m_carry.pelvisStart = m_posture.lastPelvis();
+  m_carry.objectStart = m_world.object(static_cast<std::size_t>(step.object)).pose;
   m_carry.active = true;
   const Pose2 torso = torsoEstimate();
   const Status s = straightWalk({torso.x, torso.y, a.yaw}, d, m_ws->walkResult.path_world);
@@ -478,10 +509,14 @@ void Executive::endWalk() {
   emit(EventType::kWalkEnd, Status::kOk, t.x, t.y, t.yaw);
   holdStand(t);
   if (m_phase != Phase::kCarry) {
-    finishStep();
+    if (m_progress.walkStopping) {
+      enter(Phase::kSettle);  // the step is not done: replan (forceReplan)
+    } else {
+      finishStep();
+    }
     return;
   }
-  if (m_progress.heldObject >= 0) {
+  if (m_progress.heldObject >= 0 && !m_progress.walkStopping) {
     Pose2& e = m_expected[static_cast<std::size_t>(m_progress.heldObject)];
     e.x += m_carry.direction.x * m_carry.length;
     e.y += m_carry.direction.y * m_carry.length;
@@ -589,6 +624,68 @@ void Executive::tickWalk(BodySample* body) {
   if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), m_localiser.worldFromOdom(), body)) {
     endWalk();
     stand(body);
+    return;
+  }
+  watchWalk(0.0);
+}
+
+// The walk under way ends at its next footstep, then NAMO replans.
+void Executive::stopWalk(bool noNewSwing) {
+  const Status s = m_body.stopWalk(noNewSwing);
+  if (s != Status::kOk) {
+    fail(s);
+    return;
+  }
+  m_progress.walkStopping = true;
+  m_progress.forceReplan = true;
+}
+
+// Is the rest of the walk still safe? Carrying (carried_m along the carry),
+// the held object where the grasp carries it; any walk, no object that has
+// moved since the plan (replanDistance) on the path ahead.
+void Executive::watchWalk(double carried_m) {
+  if (m_progress.walkStopping) return;
+  const double disc = m_scene.robot.radius - locomotion::kClearanceSlack_m + m_settings.nav.clearanceMargin;
+  const Vec2 torso = torsoEstimate().position();
+  const std::int32_t held = m_phase == Phase::kCarry ? m_progress.heldObject : -1;
+  geometry::Polygon hull;
+  if (held >= 0) {
+    const std::size_t h = static_cast<std::size_t>(held);
+    HeldWatchInput in;
+    in.T_world_object = m_world.object(h).pose;
+    in.T_world_carried = m_carry.objectStart;
+    in.T_world_carried.x += carried_m * m_carry.direction.x;
+    in.T_world_carried.y += carried_m * m_carry.direction.y;
+    in.reference_object = vertexMean(m_scene.objects[h].footprint);
+    in.torso_world = torso;
+    if (footprintHull(m_scene.objects[h].footprint, in.T_world_object, hull) == Status::kOk) {
+      in.hull_world = hull;
+      Vec2 slip;
+      const HeldVerdict v = checkHeld(in, {m_settings.heldSlipDistance, disc}, &slip);
+      if (v != HeldVerdict::kHeld) {
+        emit(EventType::kHeldSlipped, Status::kOk, geometry::norm(slip), slip.x, slip.y,
+             v == HeldVerdict::kInside ? 1 : 0);
+        // The hands take the object back where the grasp held it (it would
+        // stand inside the robot's margin once let go), while the walk stops.
+        m_carry.correction = slip * -1.0;
+        m_carry.correctionStartUs = m_nowUs;
+        stopWalk(v == HeldVerdict::kInside);
+        return;
+      }
+    }
+  }
+  const std::size_t first = m_body.nextPathPose();
+  for (std::size_t i = 0; i < m_scene.objects.size(); ++i) {
+    const std::int32_t id = static_cast<std::int32_t>(i);
+    if (!m_scene.objects[i].movable || id == held || !(geometry::norm(objectOffset(i)) > m_settings.replanDistance)) {
+      continue;
+    }
+    if (footprintHull(m_scene.objects[i].footprint, m_world.object(i).pose, hull) != Status::kOk) continue;
+    if (pathBlocked(hull, torso, m_ws->walkResult.path_world, first, disc)) {
+      emit(EventType::kWalkStopped, Status::kOk, geometry::norm(objectOffset(i)), 0.0, 0.0, id);
+      stopWalk(false);
+      return;
+    }
   }
 }
 
@@ -605,13 +702,22 @@ void Executive::tickCarry(BodySample* body) {
   control::Pose3 nominal = m_carry.pelvisStart;
   nominal.p.x() += s * m_carry.direction.x;
   nominal.p.y() += s * m_carry.direction.y;
+  if (m_carry.correctionStartUs >= 0) {  // over correctionTime, smoothly for the arms
+    double k = 1e-6 * static_cast<double>(m_nowUs - m_carry.correctionStartUs) / m_settings.heldCorrectionTime;
+    k = k > 1.0 ? 1.0 : k;
+    nominal.p.x() += k * m_carry.correction.x;
+    nominal.p.y() += k * m_carry.correction.y;
+  }
   const ArmsProgress p =
       m_arms.tickCarry(nominal, m_posture.predictPelvis(body->com_world, body->torsoYaw), m_sensed.arms);
   if (p == ArmsProgress::kGripLost) {
+    m_gripLostObject = m_progress.heldObject;
     m_progress.forceReplan = true;
     startRelease();
     stand(body);
+    return;
   }
+  watchWalk(s);
 }
 
 void Executive::tickGrasp(BodySample* body) {

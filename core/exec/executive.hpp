@@ -58,6 +58,7 @@
 #include "core/exec/planning_memory.hpp"
 #include "core/exec/posture.hpp"
 #include "core/exec/walk_policy.hpp"
+#include "core/exec/walk_watch.hpp"
 #include "core/exec/world_estimate.hpp"
 #include "core/geometry/vec2.hpp"
 #include "core/locomotion/balancer.hpp"
@@ -156,6 +157,13 @@ struct ExecSettings {
   // lost its object: the carry stops, the hands open and NAMO replans.
   double gripLossFraction = 0.5;
   int gripLossTicks = 10;
+  // [m] a held object this far from where the grasp carries it has slipped:
+  // the carry stops at its next footstep, releases and replans
+  // (HeldWatchSettings::slipDistance_m says why 5 cm).
+  double heldSlipDistance = 0.05;
+  // [s] the hands then take the object back by its slip over this long
+  // (smoothly: the arms' joints follow at the tick rate).
+  double heldCorrectionTime = 0.5;
 
   static locomotion::FootstepSettings footstepDefaults() {
     locomotion::FootstepSettings s;
@@ -292,7 +300,8 @@ class Executive final : private ArmsListener {
     bool havePlan = false;
     std::size_t stepIndex = 0;
     std::int32_t heldObject = -1;    // scene object in the hands, -1 none
-    bool forceReplan = false;        // a carry lost its object
+    bool forceReplan = false;        // a carry lost its object, or a walk stopped
+    bool walkStopping = false;       // the walk under way ends at its next footstep (walk_watch.hpp)
     std::int64_t waitStartUs = -1;   // waiting for an object to be seen again
   };
   // The straight path of the current carry (world); reset per carry.
@@ -303,6 +312,9 @@ class Executive final : private ArmsListener {
     geometry::Vec2 direction;        // unit
     double length = 0.0;             // [m]
     double yaw = 0.0;                // [rad]
+    geometry::Pose2 objectStart;     // the held object's tracked pose when the carry started
+    geometry::Vec2 correction;       // the hands move the slipped object back by this [m] ...
+    std::int64_t correctionStartUs = -1;  // ... from then on (-1: no slip)
   };
   // What the executive senses this tick (from the joints and force sensors).
   struct Sensed {
@@ -347,6 +359,10 @@ class Executive final : private ArmsListener {
   void startRelease();
   void finishStep();
   void endWalk();
+  void watchWalk(double carried_m);
+  [[nodiscard]] bool retreatBeforeReplan();
+  void buildWorldObstacles();
+  void stopWalk(bool noNewSwing);
 
   // One handler per phase.
   void tickSettle(BodySample* body);
@@ -393,6 +409,9 @@ class Executive final : private ArmsListener {
   geometry::Pose2 m_expected[limits::kMaxObjects];  // object motion the plan expects now
   geometry::Pose2 m_standOdom;     // standing: the torso's heading (odometry frame)
   int m_finalWalks = 0;
+  // The object a grip gave way on: replans treat it as fixed (a grip that
+  // slipped off once would again), -1 none.
+  std::int32_t m_gripLostObject = -1;
 };
 
 }  // namespace namo::exec

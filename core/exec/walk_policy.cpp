@@ -36,12 +36,13 @@ Status query(const WalkInput& in, const Pose2& start, double radius_m, double ma
 
 // Step 1: back steps while they gain room. Returns the clearance [m] of the
 // path's last pose.
-double retreat(const WalkInput& in, const WalkSettings& s, WalkResult& result) {
+double retreat(const WalkInput& in, const WalkSettings& s, bool fromInside, WalkResult& result) {
   const locomotion::NavObstacles& obs = *in.obstacles;
   Pose2 at = in.start_world;
   double clearance = locomotion::pointClearance(obs, at.position());
   if (!in.retreatFirst) return clearance;
-  const double backClear = clearDisc(in.robotRadius_m - s.escapeShrink_m, s.nav.clearanceMargin);
+  double backClear = clearDisc(in.robotRadius_m - s.escapeShrink_m, s.nav.clearanceMargin);
+  if (fromInside) backClear = std::fmin(backClear, clearance - 0.001);
   const int steps = static_cast<int>(std::floor(s.retreat_m / locomotion::kBackwardStep + 1e-9));
   const locomotion::NavAction back = locomotion::navAction(0);
   for (int k = 0; k < steps; ++k) {
@@ -94,6 +95,13 @@ bool validSettings(const WalkSettings& s, const WalkInput& in) {
 
 }  // namespace
 
+Status footprintHull(const common::VectorBase<Vec2>& footprint, const Pose2& T, geometry::Polygon& hull) {
+  Vec2 pts[limits::kMaxFootprintVertices];
+  if (footprint.size() > limits::kMaxFootprintVertices) return Status::kCapacityExceeded;
+  for (std::size_t k = 0; k < footprint.size(); ++k) pts[k] = T.apply(footprint[k]);
+  return geometry::convexHull(pts, footprint.size(), hull);
+}
+
 Status buildNavObstacles(const planner::Scene& scene, const Pose2* motion, std::int32_t skip,
                          locomotion::NavObstacles& out) {
   out.obstacles.clear();
@@ -103,11 +111,8 @@ Status buildNavObstacles(const planner::Scene& scene, const Pose2* motion, std::
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     if (static_cast<std::int32_t>(i) == skip) continue;
     const planner::SceneObject& o = scene.objects[i];
-    Vec2 pts[limits::kMaxFootprintVertices];
-    const Pose2 T = o.movable && motion != nullptr ? motion[i] : Pose2{};
-    for (std::size_t k = 0; k < o.footprint.size(); ++k) pts[k] = T.apply(o.footprint[k]);
     geometry::Polygon hull;
-    Status s = geometry::convexHull(pts, o.footprint.size(), hull);
+    Status s = footprintHull(o.footprint, o.movable && motion != nullptr ? motion[i] : Pose2{}, hull);
     if (s == Status::kOk) s = locomotion::addConvexObstacle(&out, hull);
     if (s != Status::kOk && first == Status::kOk) first = s;
   }
@@ -136,11 +141,21 @@ Status straightWalk(const Pose2& from, const Vec2& d, common::VectorBase<Pose2>&
   return Status::kOk;
 }
 
+Status retreatWalk(const WalkInput& in_given, const WalkSettings& s, WalkResult& result) {
+  result = WalkResult{};
+  WalkInput in = in_given;
+  in.retreatFirst = true;
+  if (!validSettings(s, in)) return Status::kInvalidArgument;
+  NAMO_TRY(result.path_world.pushBack(in.start_world));
+  (void)retreat(in, s, true, result);
+  return Status::kOk;
+}
+
 Status solveWalk(const WalkInput& in, const WalkSettings& s, WalkWorkspace& ws, WalkResult& result) {
   result = WalkResult{};
   if (!validSettings(s, in)) return Status::kInvalidArgument;
   NAMO_TRY(result.path_world.pushBack(in.start_world));
-  const double clearance = retreat(in, s, result);
+  const double clearance = retreat(in, s, false, result);
   NAMO_TRY(latticeWalk(in, clearance, s, ws, result));
   const locomotion::NavPath& lattice = ws.navResult.path;
   // poses_world[0] is the lattice's start, already the path's last pose.

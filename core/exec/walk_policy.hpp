@@ -33,6 +33,11 @@ namespace namo::exec {
 
 using WalkPath = common::FixedVector<geometry::Pose2, limits::kMaxNavPathPoses>;
 
+// The convex hull of a footprint placed at T_world_object (errors as
+// geometry::convexHull).
+[[nodiscard]] common::Status footprintHull(const common::VectorBase<geometry::Vec2>& footprint_object,
+                                           const geometry::Pose2& T_world_object, geometry::Polygon& hull_world);
+
 // The obstacles of a world state: every scene object except `skip` (-1:
 // none), movable ones moved by motion[i] (nullptr: as in the scene), and the
 // bounds. Objects whose hull cannot be made are left out; the first such
@@ -78,6 +83,15 @@ struct WalkResult {
   std::int32_t queries = 0;   // lattice queries made
   std::int64_t expansions = 0;  // over all queries
 };
+
+// Step 1 alone (the start and its back steps, as retreatFirst), also from a
+// start deeper inside the margin than the escape disc: then each back step
+// only has to keep the clearance it gains. A carry that ended early (the
+// object slipped, the grip gave way) leaves the torso inside the margin of
+// the object just released, where NAMO cannot start (kWedged). kOk with a
+// path of the start alone when no back step gains room; kInvalidArgument as
+// solveWalk.
+[[nodiscard]] common::Status retreatWalk(const WalkInput& in, const WalkSettings& settings, WalkResult& result);
 
 // kOk with the path; else the last lattice query's status (kNoSolution,
 // kBudgetExhausted, kCapacityExceeded, kCollision) or kInvalidArgument for

@@ -269,7 +269,8 @@ TEST(Body, StoppedWalkEndsAtItsNextFootstepWithTheComAtRest) {
   const locomotion::WalkPlan& w = g_body.walk();
   ASSERT_EQ(w.footsteps.size(), 4u);
   EXPECT_LT(t, fullDuration - 3.0);
-  EXPECT_LT(maxStep, 0.002) << "the COM moves smoothly through the stop (m per 5 ms tick)";
+  // At most walking speed (0.2 m steps: about 2 mm a tick), no jump at the stop.
+  EXPECT_LT(maxStep, 0.003) << "m per 5 ms tick";
   const Vec2 mid = (w.footsteps[3].T_world_foot.position() + w.footsteps[2].T_world_foot.position()) * 0.5;
   EXPECT_LT(geometry::norm(s.comPattern_world - mid), 0.01);
   for (std::size_t k = 2; k < 4; ++k) {

@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "sim_host/sim/run.hpp"
@@ -171,6 +173,59 @@ TEST(Sim, SlippedObjectIsReplannedAndTheGoalReachedWithoutCollision) {
     EXPECT_TRUE(s.goalReached) << "seed " << seed << ": " << s.status;
     EXPECT_EQ(s.status, "done") << "seed " << seed;
     EXPECT_GE(s.replans, 1) << "seed " << seed;
+  }
+}
+
+// The events of a kept run directory, one line each.
+std::string eventsOf(const std::string& name) {
+  std::ifstream in(runDirFor(name) + "/events.log");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::filesystem::remove_all(runDirFor(name));
+  return ss.str();
+}
+
+// Figure 4, seed 1: the table slips 10 cm towards the robot pulling it,
+// into its margin (before the walk watch: 235 contact ticks at the release
+// and a wedged replan). The executive sees it within a tracker frame, the
+// hands take the table back while the walk stops, and the goal is reached.
+TEST(Sim, HeldObjectSlippingIntoTheRobotIsTakenBackAndTheGoalReached) {
+  int code = -1;
+  const SimSummary s = simulate("data/scenes/figure4_table_chair.scene.json", "fig4_slip", 1, SimFault::kSlip, &code, true);
+  const std::string events = eventsOf("fig4_slip");
+  EXPECT_NE(events.find("held_slipped"), std::string::npos);
+  EXPECT_TRUE(s.goalReached) << s.status;
+  EXPECT_EQ(s.robotCollisionTicks, 0);
+  EXPECT_EQ(s.objectCollisionTicks, 0);
+  EXPECT_EQ(code, 0);
+}
+
+// Suite scene gen_000, seed 3: at 10 s box_0 is pushed onto the path of the
+// walk under way (before: 43 contact ticks, then a wedged replan). The walk
+// stops at its next footstep, NAMO replans around it, the goal is reached.
+TEST(Sim, ObjectBumpedOntoTheWalkStopsItAndTheGoalIsReached) {
+  int code = -1;
+  const SimSummary s = simulate("data/scenes/gen_000_m01.scene.json", "gen0_bump", 3, SimFault::kBump, &code, true);
+  const std::string events = eventsOf("gen0_bump");
+  EXPECT_NE(events.find("walk_stopped"), std::string::npos);
+  EXPECT_TRUE(s.goalReached) << s.status;
+  EXPECT_EQ(s.robotCollisionTicks, 0);
+  EXPECT_EQ(s.objectCollisionTicks, 0);
+  EXPECT_EQ(code, 0);
+}
+
+// Figure 1: the grip gives way on the chair, the only object in the way,
+// and cannot be taken again. The run ends with a status that says so
+// (no plan without it), exit 5, never `collision` with nothing touched.
+TEST(Sim, GripThatGaveWayEndsWithAClearStatusNotCollision) {
+  for (const std::uint64_t seed : {1u, 2u}) {
+    int code = -1;
+    const SimSummary s = simulate("data/scenes/figure1_chair.scene.json", "grip_slip", seed, SimFault::kGripSlip, &code);
+    EXPECT_FALSE(s.goalReached) << "seed " << seed;
+    EXPECT_EQ(s.status, "no_solution") << "seed " << seed;
+    EXPECT_EQ(s.robotCollisionTicks, 0) << "seed " << seed;
+    EXPECT_EQ(s.objectCollisionTicks, 0) << "seed " << seed;
+    EXPECT_EQ(code, 5) << "seed " << seed;
   }
 }
 

@@ -252,15 +252,20 @@ TEST(Footsteps, WalkStartsFromTheGivenFeet) {
 namespace namo::locomotion {
 namespace {
 
+// A straight walk of `steps` poses from the origin.
+WalkPlan straightWalk(int steps, const FootstepSettings& s) {
+  WalkPlan plan;
+  EXPECT_EQ(planFootsteps(test_paths::forwardPath({0.0, 0.0, 0.0}, steps, 0), s, &plan), Status::kOk);
+  return plan;
+}
+
 // A walk stopped while its third footstep swings ends with that footstep:
 // nothing before its landing changes, then the ZMP goes to the midpoint of
 // the last two feet and holds there for finalHold.
 TEST(Footsteps, StopWalkEndsWithTheSwingingFootstep) {
-  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 8, 0);
   FootstepSettings s;
   s.zmpInward = 0.02;
-  WalkPlan full;
-  ASSERT_EQ(planFootsteps(path, s, &full), Status::kOk);
+  const WalkPlan full = straightWalk(8, s);
   WalkPlan stopped = full;
   const double t = full.footsteps[4].tLand - 0.3;  // footstep 4 is in the air
   ASSERT_EQ(stopWalk(t, false, s, &stopped), Status::kOk);
@@ -285,10 +290,8 @@ TEST(Footsteps, StopWalkEndsWithTheSwingingFootstep) {
 }
 
 TEST(Footsteps, StopWalkInDoubleSupportTakesTheNextStepUnlessNoNewSwing) {
-  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 8, 0);
-  FootstepSettings s;
-  WalkPlan full;
-  ASSERT_EQ(planFootsteps(path, s, &full), Status::kOk);
+  const FootstepSettings s;
+  const WalkPlan full = straightWalk(8, s);
   // In the initial hold: no foot has left the floor.
   WalkPlan next = full;
   ASSERT_EQ(stopWalk(0.5, false, s, &next), Status::kOk);
@@ -302,10 +305,8 @@ TEST(Footsteps, StopWalkInDoubleSupportTakesTheNextStepUnlessNoNewSwing) {
 }
 
 TEST(Footsteps, StopWalkLeavesAWalkThatEndsAnywayAndRefusesNoPlan) {
-  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 3, 0);
-  FootstepSettings s;
-  WalkPlan full;
-  ASSERT_EQ(planFootsteps(path, s, &full), Status::kOk);
+  const FootstepSettings s;
+  const WalkPlan full = straightWalk(3, s);
   WalkPlan late = full;
   const std::size_t n = full.footsteps.size();
   ASSERT_EQ(stopWalk(full.footsteps[n - 1].tLand - 0.1, false, s, &late), Status::kOk);  // the closing step

@@ -1,0 +1,55 @@
+// Watches a walk under way for what would make finishing it unsafe (issue
+// 14, faults): during a carry, the held object leaving the grasp; during any
+// walk, an object whose obstacle now meets the rest of the path. The
+// executive stops such a walk at its next footstep (Body::stopWalk) and
+// replans. Pure checks on what the caller passes: no state, no heap.
+// World frame (the executive's estimate), [m].
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/common/fixed_vector.hpp"
+#include "core/geometry/polygon.hpp"
+#include "core/geometry/vec2.hpp"
+
+namespace namo::exec {
+
+enum class HeldVerdict : std::uint8_t {
+  kHeld = 0,     // where the grasp carries it
+  kSlipped = 1,  // farther than the limit: stop at the next footstep
+  kInside = 2,   // slipped, and already inside the robot's margin: stop before another swing
+};
+
+struct HeldWatchInput {
+  geometry::Pose2 T_world_object;   // tracked now
+  // Where the grasp carries it now: its tracked pose when the carry began,
+  // moved as far along the carry as the hands are.
+  geometry::Pose2 T_world_carried;
+  geometry::Vec2 reference_object;  // the point whose offset counts (the footprint's vertex mean)
+  geometry::ConvexView hull_world;  // its footprint hull where it is tracked now
+  geometry::Vec2 torso_world;       // the robot's reference point
+};
+
+struct HeldWatchSettings {
+  // [m] A held object this far from where the grasp carries it has slipped.
+  // The same 5 cm after which an object not held invalidates the plan
+  // (ExecSettings::replanDistance): above a fault-free carry's offset
+  // (tracker lag, the hands' compliance: no fault-free run of
+  // tools/fault_table.sh's scenes crosses it) and half the 10 cm slip fault.
+  double slipDistance_m = 0.05;
+  double disc_m = 0.0;              // [m] the robot's margin: what the lattice keeps the torso from obstacles
+};
+
+// *slip_world: the reference point's offset from where it is carried.
+[[nodiscard]] HeldVerdict checkHeld(const HeldWatchInput& in, const HeldWatchSettings& settings,
+                                    geometry::Vec2* slip_world);
+
+// True when an obstacle (an object's footprint hull where it is now) comes
+// within clearance_m of the torso path still ahead: from from_world to
+// path_world[first], then along the path to its end.
+[[nodiscard]] bool pathBlocked(const geometry::ConvexView& hull_world, const geometry::Vec2& from_world,
+                               const common::VectorBase<geometry::Pose2>& path_world, std::size_t first,
+                               double clearance_m);
+
+}  // namespace namo::exec
