@@ -4,17 +4,19 @@
 # reached the goal, how many were collision-free, how the others stopped
 # (status: count), and how many run directories lack a file a run writes.
 # Figures, not pass/fail.
-# Usage: tools/fault_table.sh [--seeds N] [--bin PATH] [--plant NAME] [SCENE.json ...]
+# Usage: tools/fault_table.sh [--seeds N] [--bin PATH] [--plant NAME] [--faults "slip bump ..."] [SCENE.json ...]
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seeds=12
 bin="$root/build/host/bin/namo"
 plant=()
+faults=(slip occlude swap heavy grip-slip bump)
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --plant) plant=(--plant "$2"); shift 2 ;;
+    --faults) read -r -a faults <<<"$2"; shift 2 ;;
     *) break ;;
   esac
 done
@@ -25,7 +27,6 @@ if [ ${#scenes[@]} -eq 0 ]; then
   done
 fi
 [ -x "$bin" ] || { echo "fault_table: no $bin (build the host preset first)" >&2; exit 2; }
-faults=(slip occlude swap heavy grip-slip bump)
 files=(scene.json run.txt plan.json run.trc events.log events.csv walks.csv sensors.log trajectory.csv joints.csv
        truth.csv hash.txt result.txt)
 out=$(mktemp -d)

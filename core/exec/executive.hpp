@@ -159,8 +159,8 @@ struct ExecSettings {
   int gripLossTicks = 10;
   // [m] a held object this far from where the grasp carries it has slipped:
   // the carry stops at its next footstep, releases and replans
-  // (HeldWatchSettings::slipDistance_m says why 5 cm).
-  double heldSlipDistance = 0.05;
+  // (HeldWatchSettings::slipDistance_m says why 7 cm).
+  double heldSlipDistance = 0.07;
   // [s] the hands then take the object back by its slip over this long
   // (smoothly: the arms' joints follow at the tick rate).
   double heldCorrectionTime = 0.5;

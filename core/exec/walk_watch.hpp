@@ -33,11 +33,11 @@ struct HeldWatchInput {
 
 struct HeldWatchSettings {
   // [m] A held object this far from where the grasp carries it has slipped.
-  // The same 5 cm after which an object not held invalidates the plan
-  // (ExecSettings::replanDistance): above a fault-free carry's offset
-  // (tracker lag, the hands' compliance: no fault-free run of
-  // tools/fault_table.sh's scenes crosses it) and half the 10 cm slip fault.
-  double slipDistance_m = 0.05;
+  // Fault-free carries reach 5.0 cm (tracker lag, the hands' compliance, a
+  // two-hand carry turning the object a little: trap_avoidlist seed 1, the
+  // most over tools/fault_table.sh's seven scenes, seeds 1-3); 7 cm keeps
+  // 2 cm above that and stays well under the 10 cm slip fault.
+  double slipDistance_m = 0.07;
   double disc_m = 0.0;              // [m] the robot's margin: what the lattice keeps the torso from obstacles
 };
 

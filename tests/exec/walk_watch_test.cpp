@@ -41,16 +41,16 @@ HeldVerdict check(const Pose2& tracked, Vec2* slip, const Vec2& torso = {0.0, 0.
 
 TEST(HeldWatch, AnObjectWithinTheLimitIsHeld) {
   Vec2 slip{9.0, 9.0};
-  EXPECT_EQ(check({0.8 - 0.03, 0.02, 0.0}, &slip), HeldVerdict::kHeld);  // tracker lag, compliance
+  EXPECT_EQ(check({0.8 - 0.04, 0.03, 0.0}, &slip), HeldVerdict::kHeld);  // 5 cm: as fault-free carries reach
   EXPECT_EQ(slip.x, 0.0);
   EXPECT_EQ(slip.y, 0.0);
 }
 
 TEST(HeldWatch, AnObjectBeyondTheLimitHasSlippedByItsOffset) {
   Vec2 slip;
-  // 6 cm along the carry, its near side still 0.44 m from the torso.
-  EXPECT_EQ(check({0.8 - 0.06, 0.0, 0.0}, &slip), HeldVerdict::kSlipped);
-  EXPECT_NEAR(slip.x, -0.06, 1e-12);
+  // 8 cm along the carry, its near side still 0.42 m from the torso.
+  EXPECT_EQ(check({0.8 - 0.08, 0.0, 0.0}, &slip), HeldVerdict::kSlipped);
+  EXPECT_NEAR(slip.x, -0.08, 1e-12);
   EXPECT_NEAR(slip.y, 0.0, 1e-12);
 }
 
