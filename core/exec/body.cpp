@@ -81,6 +81,18 @@ bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Vec2& comMeasu
   return true;
 }
 
+Status Body::stopWalk(bool noNewSwing) {
+  NAMO_TRY(locomotion::stopWalk(m_sample.t, noNewSwing, m_footsteps, m_walk));
+  return m_walker.planChanged();
+}
+
+// Footsteps [0], [1] are the feet at the start; footstep i + 1 stands beside path pose i.
+std::size_t Body::nextPathPose() const {
+  std::size_t landed = 0;
+  while (landed < m_walk->footsteps.size() && m_walk->footsteps[landed].tLand <= m_sample.t) ++landed;
+  return landed > 2 ? landed - 1 : 1;
+}
+
 // Critically damped second order towards the target (semi-implicit Euler at
 // the control period): position and rate stay continuous, the acceleration
 // starts at kGlide_rad_s^2 times the gap (5 mm: 0.08 m/s^2, 7 mm of ZMP).

@@ -57,6 +57,13 @@ class Body {
   [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
                               const geometry::Vec2& comMeasured_world, const geometry::Pose2& T_world_odom,
                               BodySample* out);
+  // Ends the walk under way at its next footstep (locomotion::stopWalk:
+  // noNewSwing, none after a foot now swinging); tickWalk then stops when
+  // the COM has come to rest over the feet.
+  [[nodiscard]] common::Status stopWalk(bool noNewSwing);
+  // The torso path poses still ahead: the walk's footsteps that have not
+  // landed belong to path poses from this index on.
+  [[nodiscard]] std::size_t nextPathPose() const;
   // Standing on the planted feet, the torso heading torsoYaw. Once per tick:
   // after a walk the COM glides from where the walk left it to the stand
   // point, critically damped, so the command never jumps (the snap was up to
