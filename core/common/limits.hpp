@@ -85,6 +85,12 @@ inline constexpr std::size_t kMaxTrackedObjects = kEmbedded ? kMaxObjects + 1 : 
 // posed), never a refusal.
 inline constexpr std::size_t kMaxWorldColumnVertices = kEmbedded ? 4096 : 49152;
 inline constexpr std::size_t kMaxWorldColumns = kEmbedded ? 512 : 8192;
+// Objects whose mesh the executive poses at a replan (ExecWorkspace::
+// planMeshes, 40 B a view of the caller's vertices and its pose): host, one
+// per object (40 KiB); embedded 1, since the firmware's scenes are
+// footprints (posing a mesh takes a 115 KiB geometry::MeshWorkspace) and a
+// scene with meshes is refused there (kCapacityExceeded).
+inline constexpr std::size_t kMaxPlanMeshes = kEmbedded ? 1 : kMaxObjects;
 // Marker pairs closer than the largest template diameter that the labeller
 // keeps per frame. 48 objects of 8 markers give 48 * 28 = 1344 pairs inside
 // objects; 8192 leaves room for clutter and spurious reflections (the

@@ -13,7 +13,7 @@ namespace namo::exec {
 
 enum class EventType : std::uint8_t {
   kStart = 0,          // executive started (a = robot x, b = y, c = yaw)
-  kPlanBegin = 1,      // NAMO planning starts (value: replan count)
+  kPlanBegin = 1,      // NAMO planning starts (value: plans before; a: mesh objects posed, b: of them on a moved footprint)
   kPlanEnd = 2,        // NAMO planning done (status; a = steps, b = expansions)
   kNavBegin = 3,       // lattice query starts (step)
   kNavEnd = 4,         // lattice query done (status; a = poses, b = expansions)

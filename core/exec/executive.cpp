@@ -95,6 +95,8 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
     return Status::kInvalidArgument;
   }
   if (templates.objectCount != scene.objects.size()) return Status::kInvalidArgument;
+  if (hasMeshes(scene) && scene.objects.size() > limits::kMaxPlanMeshes) return Status::kCapacityExceeded;
+  if (hasMeshes(scene) && workspace->mesh == nullptr) return Status::kInvalidArgument;
   m_settings = settings;
   // A scene whose grid at the set resolution exceeds the workspace is
   // planned on a coarser one (as `namo plan` does) rather than refused.
@@ -209,19 +211,18 @@ Status Executive::perceive(const perception::MarkerFrame& frame, std::int64_t no
 
 // --- planning --------------------------------------------------------------
 
-void Executive::buildPlanScene() {
-  planner::Scene& ps = m_ws->planScene;
-  ps = m_scene;
-  // The objects stand where they are perceived, not where their meshes were
-  // posed: contacts on the footprints until the world model tracks meshes.
-  ps.meshes = nullptr;
-  ps.robot.start = torsoEstimate();
-  for (std::size_t i = 0; i < ps.objects.size(); ++i) {
-    if (!m_scene.objects[i].movable) continue;
-    const Pose2 T = m_world.object(i).pose;
-    planner::SceneObject& o = ps.objects[i];
-    for (std::size_t k = 0; k < o.footprint.size(); ++k) o.footprint[k] = T.apply(m_scene.objects[i].footprint[k]);
-  }
+// a, b of kPlanBegin: mesh objects posed, of them on their moved start footprint.
+Status Executive::buildPlanScene(double* posed, double* fallbacks) {
+  Pose2 motion[limits::kMaxObjects];
+  for (std::size_t i = 0; i < m_scene.objects.size(); ++i) motion[i] = m_world.object(i).pose;
+  PlanSceneWorkspace ws{m_ws->mesh};
+  PlanSceneResult r;
+  r.scene = &m_ws->planScene;
+  r.meshes = m_ws->planMeshes;
+  const Status s = solvePlanScene({&m_scene, motion, torsoEstimate()}, ws, r);
+  *posed = static_cast<double>(r.meshesPosed);
+  *fallbacks = static_cast<double>(r.hullFallbacks);
+  return s;
 }
 
 bool Executive::replan() {
@@ -233,8 +234,14 @@ bool Executive::replan() {
       return false;
     }
   }
-  buildPlanScene();
-  emit(EventType::kPlanBegin, Status::kOk, 0.0, 0.0, 0.0, m_result.plans);
+  double posed = 0.0;
+  double fallbacks = 0.0;
+  const Status built = buildPlanScene(&posed, &fallbacks);
+  emit(EventType::kPlanBegin, built, posed, fallbacks, 0.0, m_result.plans);
+  if (built != Status::kOk) {
+    fail(built);
+    return false;
+  }
   const Status s = planner::planNamo(m_ws->planScene, m_settings.namo, m_ws->planning.namo(), m_ws->plan);
   ++m_result.plans;
   m_result.planExpansions += m_ws->plan.stats.expansions;

@@ -18,9 +18,10 @@
 //               small measured offset; the robot then walks the step's
 //               straight path with the hands fixed to the object, and
 //               releases.
-// NAMO replanning (core/planner planNamo) builds a scene from the belief:
-// movable footprints moved by their estimated motion, the robot at its
-// estimated pose.
+// NAMO replanning (core/planner planNamo) builds a scene from the belief
+// (plan_scene.hpp): movable footprints moved by their estimated motion, mesh
+// objects posed there with their hulls and contacts from the posed mesh as
+// `namo plan` has them, the robot at its estimated pose.
 //
 // Frames. The robot executes torso and foot commands in its odometry frame
 // (T_odom_torso); the tracker measures the true T_world_torso. The executive
@@ -55,6 +56,7 @@
 #include "core/exec/event.hpp"
 #include "core/exec/leg_odometry.hpp"
 #include "core/exec/localiser.hpp"
+#include "core/exec/plan_scene.hpp"
 #include "core/exec/planning_memory.hpp"
 #include "core/exec/posture.hpp"
 #include "core/exec/walk_policy.hpp"
@@ -247,7 +249,10 @@ struct ExecWorkspace {
   explicit ExecWorkspace(PlanningMemory& memory) : planning(memory) {}
   PlanningMemory& planning;
   perception::LabelWorkspace label;
-  planner::Scene planScene;       // the belief as a scene, for replanning
+  planner::Scene planScene;       // the belief as a scene, for replanning (plan_scene.hpp)
+  planner::MeshView planMeshes[limits::kMaxPlanMeshes];  // its meshes, posed at the estimates
+  // Needed for a scene with meshes (host only: 115 KiB), caller-owned.
+  geometry::MeshWorkspace* mesh = nullptr;
   planner::Plan plan;
   locomotion::NavObstacles obstacles;
   locomotion::NavResult navResult;  // the last lattice query
@@ -260,8 +265,10 @@ struct ExecWorkspace {
 class Executive final : private ArmsListener {
  public:
   // Validates and prepares (gains, chains, labeller). scene and templates
-  // are copied; the workspace and sink must outlive the executive.
-  // kInvalidArgument for inconsistent settings or templates.
+  // are copied; the workspace, sink and the scene's meshes (Scene::meshes,
+  // the caller's) must outlive the executive. kInvalidArgument for
+  // inconsistent settings or templates, or a scene with meshes and no
+  // workspace->mesh; kCapacityExceeded for meshes beyond kMaxPlanMeshes.
   [[nodiscard]] common::Status configure(const planner::Scene& scene, const TrackingTemplates& templates,
                                          const ExecSettings& settings, ExecWorkspace* workspace, EventSink* sink);
 
@@ -332,7 +339,7 @@ class Executive final : private ArmsListener {
     return m_localiser.torso().compose({m_sensed.comOffset.x, m_sensed.comOffset.y, 0.0});
   }
   [[nodiscard]] geometry::Vec2 objectOffset(std::size_t object) const;
-  void buildPlanScene();
+  [[nodiscard]] common::Status buildPlanScene(double* posed, double* fallbacks);
   [[nodiscard]] bool replan();
   [[nodiscard]] bool objectDrifted(std::int32_t object, double* distance) const;
   [[nodiscard]] bool objectStale(std::int32_t object) const;

@@ -220,6 +220,18 @@ Status placeUprightHull(const PolygonBase& hull_model, const Pose2& T_world_mode
   return convexHull(placed, n, hull_world);
 }
 
+Status uprightFootprint(const Vec3* vertices_model, std::size_t count, const Pose2& T_world_model,
+                        MeshWorkspace& workspace, PolygonBase& hull_world) {
+  hull_world.clear();
+  MeshProjectionSettings exact;
+  exact.approximate = false;
+  exact.simplifyTolerance = 0.0;
+  Polygon hull_model;
+  MeshProjectionResult r;
+  NAMO_TRY(projectMeshHull(vertices_model, count, Pose3{}, exact, workspace, hull_model, r));
+  return placeUprightHull(hull_model, T_world_model, hull_world);
+}
+
 Status buildMeshColumns(const Vec3* vertices_model, std::size_t count, common::VectorBase<std::uint16_t>& ids,
                         common::VectorBase<MeshColumn>& columns) {
   static_assert(limits::kMaxMeshVertices <= 65536, "vertex ids are 16-bit");

@@ -126,6 +126,17 @@ struct UprightHull {
 [[nodiscard]] common::Status placeUprightHull(const PolygonBase& hull_model, const Pose2& T_world_model,
                                               PolygonBase& hull_world);
 
+// The footprint of a mesh standing upright at a planar pose: its exact
+// (unsimplified) model-frame ground hull, placed by the pose. Scene files'
+// objects with a mesh and the executive's replans take it, so both have the
+// same bits for the same pose; unlike the exact hull of the placed vertices,
+// a turn by a few mrad (tracker noise) leaves the straight sides of a box-part
+// mesh straight instead of splitting them at the vertices along them.
+// Errors as projectMeshHull and placeUprightHull.
+[[nodiscard]] common::Status uprightFootprint(const Vec3* vertices_model, std::size_t count,
+                                              const Pose2& T_world_model, MeshWorkspace& workspace,
+                                              PolygonBase& hull_world);
+
 // Mesh vertices with the same model x-y: whichever of them are in the band,
 // the contact rule sees one point, so the search runs over columns.
 // ids[first .. first + count) are the column's vertex ids, ascending.

@@ -113,7 +113,8 @@ double hullDisagreement(const geometry::PolygonBase& a, const geometry::PolygonB
 }
 
 // "mesh", "pose", "friction" (spec: objects with a mesh). The footprint, when
-// the file has none, is the hull of the posed vertices on the floor; when it
+// the file has none, is the hull of the posed vertices on the floor (the
+// model-frame hull placed by the pose: geometry::uprightFootprint); when it
 // has one, the two agree within 1 cm. Height defaults to the mesh's z range.
 void parseMesh(const json& o, const json& mesh, const std::string& where, const std::string& baseDir,
                SceneObject& out, ObjectExtras& extra) {
@@ -125,6 +126,7 @@ void parseMesh(const json& o, const json& mesh, const std::string& where, const 
   numbers(*pose, where + ".pose", 3, 3, T, "[x, y, yaw]");
   extra.T_world_model = {T[0], T[1], T[2]};
   const std::string path = extra.mesh[0] == '/' || baseDir.empty() ? extra.mesh : baseDir + "/" + extra.mesh;
+  extra.meshPath = path;
   try {
     extra.vertices_model = readObjFile(path).vertices;
   } catch (const std::exception& e) {
@@ -149,13 +151,9 @@ void parseMesh(const json& o, const json& mesh, const std::string& where, const 
   }
   out.zMin = zMin;
   out.zMax = zMax;
-  geometry::MeshProjectionSettings exact;
-  exact.approximate = false;
-  exact.simplifyTolerance = 0.0;
   auto ws = std::make_unique<geometry::MeshWorkspace>();
-  geometry::MeshProjectionResult r;
   geometry::Polygon hull;
-  const common::Status s = geometry::projectMeshHull(v.data(), v.size(), extra.T_world_model, 0.0, exact, *ws, hull, r);
+  const common::Status s = geometry::uprightFootprint(v.data(), v.size(), extra.T_world_model, *ws, hull);
   if (s != common::Status::kOk) {
     fail(where + ".mesh: " + path + ": no footprint from its vertices (" + common::toString(s) + ")");
   }
@@ -434,7 +432,9 @@ std::string point(const geometry::Vec2& p) {
 
 }  // namespace
 
-std::string sceneToJson(const Scene& scene) {
+std::string sceneToJson(const Scene& scene) { return sceneToJson(scene, {}); }
+
+std::string sceneToJson(const Scene& scene, const std::vector<ObjectExtras>& extras) {
   std::ostringstream os;
   os << "{\n";
   os << "  \"namo_scene\": 1,\n";
@@ -451,10 +451,18 @@ std::string sceneToJson(const Scene& scene) {
   os << "  \"objects\": [";
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
+    const ObjectExtras* x = i < extras.size() ? &extras[i] : nullptr;
+    const bool movable = o.movable || (x != nullptr && x->leftFixed);
     os << (i == 0 ? "\n" : ",\n");
     os << "    { \"id\": " << jsonString(o.id.text)
-       << ", \"movable\": " << (o.movable ? "true" : "false");
-    if (o.movable) os << ", \"class\": \"" << (o.objectClass == planner::ObjectClass::kLarge ? "large" : "small") << "\"";
+       << ", \"movable\": " << (movable ? "true" : "false");
+    if (movable) os << ", \"class\": \"" << (o.objectClass == planner::ObjectClass::kLarge ? "large" : "small") << "\"";
+    if (x != nullptr && !x->mesh.empty()) {
+      const geometry::Pose2& T = x->T_world_model;
+      os << ", \"mesh\": " << jsonString(x->mesh) << ", \"pose\": [" << num(T.x) << ", " << num(T.y) << ", "
+         << num(T.yaw) << "]";
+    }
+    if (x != nullptr && x->friction != ObjectExtras{}.friction) os << ", \"friction\": " << num(x->friction);
     os << ",\n      \"footprint\": [";
     for (std::size_t k = 0; k < o.footprint.size(); ++k) os << (k ? ", " : "") << point(o.footprint[k]);
     os << "]";

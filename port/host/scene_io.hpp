@@ -27,6 +27,7 @@ struct SceneLoadOptions {
 // (spec/scene-plan.md, "Objects with a mesh"): its mesh, pose and friction.
 struct ObjectExtras {
   std::string mesh;                            // OBJ path as written (relative to the scene file); empty: none
+  std::string meshPath;                        // the OBJ as opened (mesh resolved against the scene file's folder)
   geometry::Pose2 T_world_model;               // with a mesh
   std::vector<geometry::Vec3> vertices_model;  // the OBJ's vertices [m]
   double friction = 0.1;                       // sliding friction with the floor (spec default)
@@ -62,6 +63,10 @@ struct ObjectExtras {
 // Scene to JSON text (one object per line, numbers in shortest round-trip
 // form). Optional fields are written when they differ from the defaults.
 [[nodiscard]] std::string sceneToJson(const planner::Scene& scene);
+// The same with each object's extras (one per object, as loaded): its mesh
+// path as given there, pose and friction, and "movable": true for an object
+// the loader left fixed; read back, it loads as the scene it came from did.
+[[nodiscard]] std::string sceneToJson(const planner::Scene& scene, const std::vector<ObjectExtras>& extras);
 [[nodiscard]] bool saveSceneFile(const std::string& path, const planner::Scene& scene, std::string& error);
 
 // Index of the object with this id, or -1.

@@ -155,6 +155,23 @@ void KinematicPlant::updateHands() {
 
 // --- objects ---------------------------------------------------------------
 
+// The rail's height [m] on object i near p_world; NaN: no rail there.
+double KinematicPlant::railHeight(std::size_t i, const Vec2& p_world) const {
+  const planner::SceneObject& o = m_scene->objects[i];
+  const planner::MeshView* mesh = m_scene->meshes == nullptr ? nullptr : &m_scene->meshes[i];
+  if (mesh == nullptr || mesh->count == 0) return clamp(m_settings.railHeight_m, o.zMin, o.zMax);
+  const geometry::Pose3 T = geometry::Pose3::fromPose2(m_motion[i].compose(mesh->T_world_model), 0.0);
+  const double reach2 = m_settings.railReach_m * m_settings.railReach_m;
+  double top = std::nan("");
+  for (std::uint32_t k = 0; k < mesh->count; ++k) {
+    const geometry::Vec3 v = T.apply(mesh->vertices_model[k]);
+    const Vec2 d = v.xy() - p_world;
+    if (v.z < 0.5 || v.z > 1.0 || geometry::dot(d, d) > reach2) continue;
+    if (!(v.z <= top)) top = v.z;
+  }
+  return top;
+}
+
 // Contact force of the rails on a hand [N, world] (z: pressing down; the
 // rest: pushing into an outline) and the grip it could close on.
 double KinematicPlant::railForce(int h, double* grip) const {
@@ -171,8 +188,12 @@ double KinematicPlant::railForce(int h, double* grip) const {
     const double d = geometry::signedDistance(hull, p);
     const double out = d > 0.0 ? d : 0.0;
     if (out > s.railReach_m) continue;
-    const double rail = clamp(s.railHeight_m, o.zMin, o.zMax);
+    const double rail = railHeight(i, p);
     const double z = hand.p_world.z();
+    if (std::isnan(rail)) {  // no rail here: only the outline pushes
+      if (d < 0.0) force += s.railStiffness_N_m * -d;
+      continue;
+    }
     // Pressing down on the rail (while the hand still moves down; resting
     // on it loads the wrist no further), or into the outline.
     if (out <= s.railPressReach_m && z < rail && z < hand.p_prev.z() - 1e-6) force += s.railStiffness_N_m * (rail - z);

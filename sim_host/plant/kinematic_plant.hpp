@@ -18,7 +18,10 @@
 // Objects. A grasped object moves with the hand(s) as a planar rigid body on
 // casters (one hand: translation; two hands: the pose of the hand pair).
 // Grasping: each movable object has a rail at railHeight_m around its
-// outline; a hand pressing down on it or into the outline feels
+// outline (an object with a mesh, Scene::meshes: at the highest mesh vertex
+// 0.5 to 1.0 m high within railReach_m of the hand, the paper's contact
+// band, and none where there is no such vertex; the top of the chair's back
+// a plan grasps); a hand pressing down on it or into the outline feels
 // railStiffness_N_m; a closing hand on the rail grips (grip force grows with
 // closure) and holds the object while the grip lasts.
 // Sensors. Joint angles and velocities as commanded; the ZMP is the
@@ -148,6 +151,7 @@ class KinematicPlant final : public SimPlant {
   void changeStance(common::Side next);
   void updateHands();
   [[nodiscard]] double railForce(int hand, double* grip) const;
+  [[nodiscard]] double railHeight(std::size_t object, const geometry::Vec2& p_world) const;
   [[nodiscard]] geometry::Pose2 handsFrame(int mask) const;
   void attach();
   void updateHeld();

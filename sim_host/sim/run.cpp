@@ -58,8 +58,23 @@ struct Machine {
   SimTracker tracker;
   exec::TrackingTemplates templates;
   planner::Scene scene;
+  // The scene's meshes (scene.meshes points at `meshes`, their vertices in
+  // `extras`) and the executive's scratch for posing them.
+  std::vector<port::host::ObjectExtras> extras;
+  std::vector<planner::MeshView> meshes;
+  std::unique_ptr<geometry::MeshWorkspace> meshWorkspace;
   control::LinkPoses checkPoses;  // scratch of the posture check
 };
+
+// Hands the loaded meshes to the scene and the executive's workspace.
+void attachMeshes(Machine* m) {
+  m->meshes = port::host::meshViews(m->extras);
+  m->scene.meshes = m->meshes.data();
+  if (exec::hasMeshes(m->scene)) {
+    m->meshWorkspace = std::make_unique<geometry::MeshWorkspace>();
+    m->ws.mesh = m->meshWorkspace.get();
+  }
+}
 
 class FileLog final : public port::LogSink {
  public:
@@ -161,15 +176,6 @@ bool closeOk(std::FILE* f) {
 // Pictures need cairo (NAMO_HAVE_CAIRO, set by sim_host/CMakeLists.txt):
 // cross builds (aarch64) write every other file and say they skip these.
 constexpr bool kPicturesAvailable = NAMO_HAVE_CAIRO != 0;
-
-bool readFile(const std::string& path, std::string* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  *out = ss.str();
-  return true;
-}
 
 PlantFault plantFault(SimFault f) {
   switch (f) {
@@ -326,10 +332,11 @@ void captureKeyFrames(const std::vector<exec::Event>& events, std::size_t* seen,
 int runSimulation(const SimOptions& o, SimSummary* summary) {
   auto m = std::make_unique<Machine>();
   std::string error;
-  if (!port::host::loadSceneFile(o.scenePath, m->scene, error)) {
+  if (!port::host::loadSceneFile(o.scenePath, m->scene, error, {}, &m->extras)) {
     reportError("sim", error);
     return kExitBadInput;
   }
+  attachMeshes(m.get());
   // Everything is written into a temporary sibling of RUN_DIR, which
   // becomes RUN_DIR only once the run and all its files are complete.
   port::host::StagedDirectory staged;
@@ -339,8 +346,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   }
   const std::string dir = staged.path();
   const std::string runDirShown = o.runDir + (o.runDir.empty() || o.runDir.back() == '/' ? "" : "/");
-  std::string sceneText;
-  if (!readFile(o.scenePath, &sceneText) || !port::host::writeFileAtomically(dir + "scene.json", sceneText, error) ||
+  if (!writeRunScene(dir, m->scene, m->extras, &error) ||
       !port::host::writeFileAtomically(dir + "run.txt", formatRunInfo({o.seed, o.noise, toString(o.fault), o.balancer, toString(o.plant)}),
                                        error)) {
     reportError("sim", "cannot write the run directory: " + error);
@@ -580,6 +586,8 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
     return kExitBadInput;
   }
   m->scene = *run.scene;
+  m->extras = std::move(run.extras);
+  attachMeshes(m.get());
   const std::uint64_t seed = run.info.seed;
   const std::uint64_t live = run.liveHash;
   if (generateTemplates(m->scene, seed, &m->templates) != Status::kOk) {

@@ -3,10 +3,14 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "core/perception/marker_frame.hpp"
+#include "port/host/atomic_file.hpp"
 #include "port/host/scene_io.hpp"
 #include "port/host/text.hpp"
 #include "port/host/trc_reader.hpp"
@@ -209,7 +213,7 @@ common::Status parseSensorLine(std::string_view line, port::RobotSensors* s) {
 
 bool checkRunFiles(const RunFiles& files, const std::string& dir, RunDirectory* out, std::string* error) {
   const std::string d = dir.empty() || dir.back() == '/' ? dir : dir + "/";
-  if (!port::host::parseScene(files.scene, *out->scene, *error, {}, d + "scene.json")) return false;
+  if (!port::host::parseScene(files.scene, *out->scene, *error, {}, d + "scene.json", &out->extras)) return false;
   std::string why;
   if (!parseRunInfo(files.runText, &out->info, &why)) {
     *error = d + "run.txt:" + why;
@@ -249,6 +253,30 @@ bool checkRunFiles(const RunFiles& files, const std::string& dir, RunDirectory* 
     }
   }
   return true;
+}
+
+bool writeRunScene(const std::string& dir, const planner::Scene& scene,
+                   const std::vector<port::host::ObjectExtras>& extras, std::string* error) {
+  std::vector<port::host::ObjectExtras> written = extras;
+  std::map<std::string, std::string> copyOf;  // source path -> name in meshes/
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    port::host::ObjectExtras& x = written[i];
+    if (x.mesh.empty()) continue;
+    auto it = copyOf.find(x.meshPath);
+    if (it == copyOf.end()) {
+      std::string name = std::filesystem::path(x.meshPath).filename().string();
+      while (!names.insert(name).second) name = std::to_string(i) + "_" + name;
+      std::string bytes;
+      if (!readWhole(x.meshPath, &bytes, error)) return false;
+      std::error_code ec;
+      std::filesystem::create_directories(dir + "meshes", ec);
+      if (!port::host::writeFileAtomically(dir + "meshes/" + name, bytes, *error)) return false;
+      it = copyOf.emplace(x.meshPath, name).first;
+    }
+    x.mesh = "meshes/" + it->second;
+  }
+  return port::host::writeFileAtomically(dir + "scene.json", port::host::sceneToJson(scene, written), *error);
 }
 
 bool loadRunDirectory(const std::string& dir, RunDirectory* out, std::string* error) {

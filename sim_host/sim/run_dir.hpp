@@ -12,9 +12,11 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/common/status.hpp"
 #include "core/planner/scene.hpp"
+#include "port/host/scene_io.hpp"
 #include "port/robot_io.hpp"
 
 namespace namo::sim_host {
@@ -47,6 +49,7 @@ struct RunInfo {
 // What a run directory holds, read and checked whole before a replay.
 struct RunDirectory {
   std::unique_ptr<planner::Scene> scene = std::make_unique<planner::Scene>();
+  std::vector<port::host::ObjectExtras> extras;  // one per object: meshes (scene.json's meshes/ copies)
   RunInfo info;
   std::uint64_t liveHash = 0;
   std::size_t sensorLines = 0;
@@ -64,6 +67,13 @@ struct RunFiles {
 };
 [[nodiscard]] bool checkRunFiles(const RunFiles& files, const std::string& dir, RunDirectory* out,
                                  std::string* error);
+// RUN_DIR/scene.json for the scene as loaded with its extras: every mesh
+// copied byte for byte into RUN_DIR/meshes/ (one file per distinct source,
+// named as it was, an object index in front when two sources share a name)
+// and referred to there, so the run directory plans and replays as the
+// input did wherever it is moved. dir ends in '/'.
+[[nodiscard]] bool writeRunScene(const std::string& dir, const planner::Scene& scene,
+                                 const std::vector<port::host::ObjectExtras>& extras, std::string* error);
 // Reads RUN_DIR's files and checks them with checkRunFiles.
 [[nodiscard]] bool loadRunDirectory(const std::string& dir, RunDirectory* out, std::string* error);
 

@@ -18,6 +18,8 @@ if(NAMO_SIM_HOST)
     set(_sim_filter "Sim.Figure1ReachesTheGoalAndReplaysBitIdentically")
   endif()
   namo_add_test(exec_sim_test FILTER ${_sim_filter} SOURCES sim_test.cpp LIBS namo_sim)
+  # The replan input on mesh scenes against the scene files `namo plan` loads.
+  namo_add_test(exec_plan_scene_test HOST_ONLY SOURCES plan_scene_test.cpp LIBS namo_sim)
 
   # The acceptance line of `namo replay` through the program itself: `namo
   # sim` writes a run directory, `namo replay` exits 0 only when its hash

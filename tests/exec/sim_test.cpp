@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "sim_host/sim/run.hpp"
@@ -70,6 +71,40 @@ TEST(Sim, Figure1ReachesTheGoalAndReplaysBitIdentically) {
   EXPECT_EQ(live, s.hash);
   EXPECT_EQ(s.hash, kFigure1Seed11Hash) << "actual live hash: 0x" << std::hex << s.hash;
   if (!HasFailure()) std::filesystem::remove_all(dir);  // kept for a look when it failed
+}
+
+// Mesh scenes (issue 16 item 2): every NAMO plan of the run is made on the
+// meshes posed where they are tracked (kPlanBegin's a), the grasps close on
+// mesh contacts (the chair's back, 0.5 to 1.0 m high), the goal is reached
+// without contact, and the run directory (scene.json with its meshes/
+// copies) replays to the same bits.
+TEST(Sim, MeshScenesReachTheGoalOnTheirMeshesAndReplay) {
+  for (const char* name : {"figure1_chair_mesh", "figure4_table_chair_mesh", "two_doors_stool_chair_mesh"}) {
+    SCOPED_TRACE(name);
+    int code = -1;
+    const SimSummary s =
+        simulate(std::string("data/scenes/") + name + ".scene.json", name, 3, SimFault::kNone, &code, true);
+    EXPECT_EQ(code, 0);
+    EXPECT_TRUE(s.goalReached) << s.status;
+    EXPECT_EQ(s.robotCollisionTicks, 0);
+    EXPECT_EQ(s.objectCollisionTicks, 0);
+    const std::string dir = runDirFor(name);
+    std::ifstream log(dir + "/events.log");
+    std::string line;
+    int plans = 0;
+    while (std::getline(log, line)) {
+      if (line.find(" plan_begin ") == std::string::npos) continue;
+      ++plans;
+      EXPECT_EQ(line.find(" a=0.000000"), std::string::npos) << line;  // meshes posed
+    }
+    EXPECT_GE(plans, 1);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/meshes/chair.obj"));
+    std::uint64_t replay = 0;
+    std::uint64_t live = 0;
+    EXPECT_EQ(runReplay(dir, false, &replay, &live), 0);
+    EXPECT_EQ(replay, s.hash);
+    if (!HasFailure()) std::filesystem::remove_all(dir);
+  }
 }
 
 // Figure 4 with drift and noise (seed 1, the main job's), driven by joint

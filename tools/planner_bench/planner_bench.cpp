@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/exec/plan_scene.hpp"
 #include "core/planner/namo_planner.hpp"
 #include "port/host/scene_io.hpp"
 #include "tests/planner/test_scenes.hpp"
@@ -90,6 +91,45 @@ BENCHMARK_CAPTURE(BM_SceneFile, figure1_chair_mesh, "data/scenes/figure1_chair_m
 BENCHMARK_CAPTURE(BM_SceneFile, figure4_table_chair, "data/scenes/figure4_table_chair.scene.json")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SceneFile, figure4_table_chair_mesh, "data/scenes/figure4_table_chair_mesh.scene.json")
+    ->Unit(benchmark::kMicrosecond);
+
+// The executive's replan input (core/exec/plan_scene.hpp) for the same
+// files, every movable object moved 1 cm and turned 5 mrad about the world
+// origin (tracker noise): footprints moved, meshes posed and their upright
+// footprints placed. Planning itself is BM_SceneFile.
+void BM_ReplanScene(benchmark::State& state, const char* path) {
+  auto scene = std::make_unique<planner::Scene>();
+  std::string error;
+  std::vector<port::host::ObjectExtras> extras;
+  if (!port::host::loadSceneFile(path, *scene, error, {}, &extras)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const std::vector<planner::MeshView> meshes = port::host::meshViews(extras);
+  scene->meshes = meshes.data();
+  const std::vector<geometry::Pose2> motion(scene->objects.size(), geometry::Pose2{0.01, 0.0, 0.005});
+  auto out = std::make_unique<planner::Scene>();
+  std::vector<planner::MeshView> posed(limits::kMaxPlanMeshes);
+  auto meshWs = std::make_unique<geometry::MeshWorkspace>();
+  exec::PlanSceneWorkspace ws{meshWs.get()};
+  exec::PlanSceneResult r;
+  r.scene = out.get();
+  r.meshes = posed.data();
+  for (auto _ : state) {
+    if (exec::solvePlanScene({scene.get(), motion.data(), scene->robot.start}, ws, r) != common::Status::kOk) {
+      state.SkipWithError("solvePlanScene failed");
+      return;
+    }
+    benchmark::DoNotOptimize(out->objects[0].footprint.data());
+  }
+  state.counters["meshes"] = static_cast<double>(r.meshesPosed);
+}
+BENCHMARK_CAPTURE(BM_ReplanScene, figure1_chair, "data/scenes/figure1_chair.scene.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanScene, figure1_chair_mesh, "data/scenes/figure1_chair_mesh.scene.json")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanScene, figure4_table_chair, "data/scenes/figure4_table_chair.scene.json")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanScene, figure4_table_chair_mesh, "data/scenes/figure4_table_chair_mesh.scene.json")
     ->Unit(benchmark::kMicrosecond);
 
 // Movable objects in a 5 m x 5 m room (25 m^2), seeded layouts.
