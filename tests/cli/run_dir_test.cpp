@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdint>
+#include <filesystem>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace namo::sim_host {
 namespace {
@@ -29,6 +34,43 @@ TEST(RunDir, RunInfoRoundTripsAndRefusesWhatItDoesNotKnow) {
   EXPECT_EQ(error, "2: noise: expected 0 or 1, got '2'");
   EXPECT_FALSE(parseRunInfo("seed 1 2\n", &back, &error));
   EXPECT_FALSE(parseRunInfo("seed 1\ncolour red\n", &back, &error));
+}
+
+// The run directory's scene.json keeps the input's meshes (copied into
+// meshes/), poses, friction and the stool the loader left fixed: read back
+// from the directory, it is the scene the run loaded.
+TEST(RunDir, SceneWithMeshesLoadsFromTheRunDirectoryAsItsInputDid) {
+  const std::string input = "data/scenes/two_doors_stool_chair_mesh.scene.json";
+  auto scene = std::make_unique<planner::Scene>();
+  std::vector<port::host::ObjectExtras> extras;
+  std::string error;
+  ASSERT_TRUE(port::host::loadSceneFile(input, *scene, error, {}, &extras)) << error;
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("namo_run_dir_test_" + std::to_string(static_cast<long>(::getpid())) + "/"))
+                              .string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(writeRunScene(dir, *scene, extras, &error)) << error;
+  auto back = std::make_unique<planner::Scene>();
+  std::vector<port::host::ObjectExtras> backExtras;
+  ASSERT_TRUE(port::host::loadSceneFile(dir + "scene.json", *back, error, {}, &backExtras)) << error;
+  EXPECT_EQ(port::host::sceneToJson(*back), port::host::sceneToJson(*scene));
+  ASSERT_EQ(backExtras.size(), extras.size());
+  int meshes = 0;
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    SCOPED_TRACE(scene->objects[i].id.text);
+    EXPECT_EQ(backExtras[i].mesh.empty(), extras[i].mesh.empty());
+    EXPECT_EQ(backExtras[i].leftFixed, extras[i].leftFixed);
+    EXPECT_EQ(backExtras[i].friction, extras[i].friction);
+    EXPECT_EQ(backExtras[i].T_world_model.x, extras[i].T_world_model.x);
+    EXPECT_EQ(backExtras[i].T_world_model.yaw, extras[i].T_world_model.yaw);
+    ASSERT_EQ(backExtras[i].vertices_model.size(), extras[i].vertices_model.size());
+    if (extras[i].mesh.empty()) continue;
+    ++meshes;
+    EXPECT_EQ(backExtras[i].meshPath.rfind(dir + "meshes/", 0), 0u) << backExtras[i].meshPath;
+  }
+  EXPECT_GE(meshes, 2);  // the chair and the stool
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RunDir, HashIsSixteenHexDigits) {
