@@ -70,19 +70,30 @@ void BM_Figure4(benchmark::State& state) {
 }
 BENCHMARK(BM_Figure4)->Unit(benchmark::kMicrosecond);
 
+// A scene file with its meshes (Scene::meshes set); false: skipped with the error.
+struct SceneFile {
+  std::unique_ptr<planner::Scene> scene = std::make_unique<planner::Scene>();
+  std::vector<port::host::ObjectExtras> extras;
+  std::vector<planner::MeshView> meshes;
+};
+bool loadSceneFile(benchmark::State& state, const char* path, SceneFile* f) {
+  std::string error;
+  if (!port::host::loadSceneFile(path, *f->scene, error, {}, &f->extras)) {
+    state.SkipWithError(error.c_str());
+    return false;
+  }
+  f->meshes = port::host::meshViews(f->extras);
+  f->scene->meshes = f->meshes.data();
+  return true;
+}
+
 // The scene files of Figures 1 and 4, footprint and mesh versions side by
 // side (run from the repository root): the mesh versions take contacts at
 // mesh vertices 0.5 to 1.0 m high, the footprint ones at hand height.
 void BM_SceneFile(benchmark::State& state, const char* path) {
-  auto scene = std::make_unique<planner::Scene>();
-  std::string error;
-  std::vector<port::host::ObjectExtras> extras;
-  if (!port::host::loadSceneFile(path, *scene, error, {}, &extras)) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
-  const std::vector<planner::MeshView> meshes = port::host::meshViews(extras);
-  scene->meshes = meshes.data();
+  SceneFile file;
+  if (!loadSceneFile(state, path, &file)) return;
+  const planner::Scene* scene = file.scene.get();
   runScene(state, *scene, {});
 }
 BENCHMARK_CAPTURE(BM_SceneFile, figure1_chair, "data/scenes/figure1_chair.scene.json")->Unit(benchmark::kMicrosecond);
@@ -98,15 +109,9 @@ BENCHMARK_CAPTURE(BM_SceneFile, figure4_table_chair_mesh, "data/scenes/figure4_t
 // origin (tracker noise): footprints moved, meshes posed and their upright
 // footprints placed. Planning itself is BM_SceneFile.
 void BM_ReplanScene(benchmark::State& state, const char* path) {
-  auto scene = std::make_unique<planner::Scene>();
-  std::string error;
-  std::vector<port::host::ObjectExtras> extras;
-  if (!port::host::loadSceneFile(path, *scene, error, {}, &extras)) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
-  const std::vector<planner::MeshView> meshes = port::host::meshViews(extras);
-  scene->meshes = meshes.data();
+  SceneFile file;
+  if (!loadSceneFile(state, path, &file)) return;
+  const planner::Scene* scene = file.scene.get();
   const std::vector<geometry::Pose2> motion(scene->objects.size(), geometry::Pose2{0.01, 0.0, 0.005});
   auto out = std::make_unique<planner::Scene>();
   std::vector<planner::MeshView> posed(limits::kMaxPlanMeshes);
@@ -116,7 +121,7 @@ void BM_ReplanScene(benchmark::State& state, const char* path) {
   r.scene = out.get();
   r.meshes = posed.data();
   for (auto _ : state) {
-    if (exec::solvePlanScene({scene.get(), motion.data(), scene->robot.start}, ws, r) != common::Status::kOk) {
+    if (exec::solvePlanScene({scene, motion.data(), scene->robot.start}, ws, r) != common::Status::kOk) {
       state.SkipWithError("solvePlanScene failed");
       return;
     }
