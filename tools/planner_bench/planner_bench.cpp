@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/exec/plan_scene.hpp"
 #include "core/planner/namo_planner.hpp"
 #include "port/host/scene_io.hpp"
 #include "tests/planner/test_scenes.hpp"
@@ -69,19 +70,30 @@ void BM_Figure4(benchmark::State& state) {
 }
 BENCHMARK(BM_Figure4)->Unit(benchmark::kMicrosecond);
 
+// A scene file with its meshes (Scene::meshes set); false: skipped with the error.
+struct SceneFile {
+  std::unique_ptr<planner::Scene> scene = std::make_unique<planner::Scene>();
+  std::vector<port::host::ObjectExtras> extras;
+  std::vector<planner::MeshView> meshes;
+};
+bool loadSceneFile(benchmark::State& state, const char* path, SceneFile* f) {
+  std::string error;
+  if (!port::host::loadSceneFile(path, *f->scene, error, {}, &f->extras)) {
+    state.SkipWithError(error.c_str());
+    return false;
+  }
+  f->meshes = port::host::meshViews(f->extras);
+  f->scene->meshes = f->meshes.data();
+  return true;
+}
+
 // The scene files of Figures 1 and 4, footprint and mesh versions side by
 // side (run from the repository root): the mesh versions take contacts at
 // mesh vertices 0.5 to 1.0 m high, the footprint ones at hand height.
 void BM_SceneFile(benchmark::State& state, const char* path) {
-  auto scene = std::make_unique<planner::Scene>();
-  std::string error;
-  std::vector<port::host::ObjectExtras> extras;
-  if (!port::host::loadSceneFile(path, *scene, error, {}, &extras)) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
-  const std::vector<planner::MeshView> meshes = port::host::meshViews(extras);
-  scene->meshes = meshes.data();
+  SceneFile file;
+  if (!loadSceneFile(state, path, &file)) return;
+  const planner::Scene* scene = file.scene.get();
   runScene(state, *scene, {});
 }
 BENCHMARK_CAPTURE(BM_SceneFile, figure1_chair, "data/scenes/figure1_chair.scene.json")->Unit(benchmark::kMicrosecond);
@@ -90,6 +102,39 @@ BENCHMARK_CAPTURE(BM_SceneFile, figure1_chair_mesh, "data/scenes/figure1_chair_m
 BENCHMARK_CAPTURE(BM_SceneFile, figure4_table_chair, "data/scenes/figure4_table_chair.scene.json")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SceneFile, figure4_table_chair_mesh, "data/scenes/figure4_table_chair_mesh.scene.json")
+    ->Unit(benchmark::kMicrosecond);
+
+// The executive's replan input (core/exec/plan_scene.hpp) for the same
+// files, every movable object moved 1 cm and turned 5 mrad about the world
+// origin (tracker noise): footprints moved, meshes posed and their upright
+// footprints placed. Planning itself is BM_SceneFile.
+void BM_ReplanScene(benchmark::State& state, const char* path) {
+  SceneFile file;
+  if (!loadSceneFile(state, path, &file)) return;
+  const planner::Scene* scene = file.scene.get();
+  const std::vector<geometry::Pose2> motion(scene->objects.size(), geometry::Pose2{0.01, 0.0, 0.005});
+  auto out = std::make_unique<planner::Scene>();
+  std::vector<planner::MeshView> posed(limits::kMaxPlanMeshes);
+  auto meshWs = std::make_unique<geometry::MeshWorkspace>();
+  exec::PlanSceneWorkspace ws{meshWs.get()};
+  exec::PlanSceneResult r;
+  r.scene = out.get();
+  r.meshes = posed.data();
+  for (auto _ : state) {
+    if (exec::solvePlanScene({scene, motion.data(), scene->robot.start}, ws, r) != common::Status::kOk) {
+      state.SkipWithError("solvePlanScene failed");
+      return;
+    }
+    benchmark::DoNotOptimize(out->objects[0].footprint.data());
+  }
+  state.counters["meshes"] = static_cast<double>(r.meshesPosed);
+}
+BENCHMARK_CAPTURE(BM_ReplanScene, figure1_chair, "data/scenes/figure1_chair.scene.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanScene, figure1_chair_mesh, "data/scenes/figure1_chair_mesh.scene.json")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanScene, figure4_table_chair, "data/scenes/figure4_table_chair.scene.json")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanScene, figure4_table_chair_mesh, "data/scenes/figure4_table_chair_mesh.scene.json")
     ->Unit(benchmark::kMicrosecond);
 
 // Movable objects in a 5 m x 5 m room (25 m^2), seeded layouts.
