@@ -353,6 +353,15 @@ Status RobotModel::solePose(const ModelJointVector& q, common::Side side, Pose3&
   return Status::kOk;
 }
 
+Status RobotModel::feetMidpoint(const ModelJointVector& q, Eigen::Vector2d& mid) const {
+  Pose3 left;
+  Pose3 right;
+  NAMO_TRY(solePose(q, common::Side::kLeft, left));
+  NAMO_TRY(solePose(q, common::Side::kRight, right));
+  mid = Eigen::Vector2d((left.p.x() + right.p.x()) * 0.5, (left.p.y() + right.p.y()) * 0.5);
+  return Status::kOk;
+}
+
 std::size_t RobotModel::ancestry(std::size_t link, std::uint8_t* path) const {
   std::size_t n = 0;
   path[n++] = static_cast<std::uint8_t>(link);

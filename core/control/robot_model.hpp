@@ -146,6 +146,10 @@ class RobotModel {
   [[nodiscard]] common::Status linkPose(const ModelJointVector& q, std::size_t link, Pose3& T_root_link) const;
   // The sole frame in the root frame for q.
   [[nodiscard]] common::Status solePose(const ModelJointVector& q, common::Side side, Pose3& T_root_sole) const;
+  // The midpoint of the two soles (x, y in the root frame) for q: the robot's
+  // reference point when it stands, where a scene's start pose puts it (the
+  // pelvis stands where the joints put it from there).
+  [[nodiscard]] common::Status feetMidpoint(const ModelJointVector& q, Eigen::Vector2d& mid_root) const;
 
   // The chain from baseLink to tipLink (up the tree, then down, as in
   // chain_spec.hpp) with its model joint indices. kNotFound for an unknown

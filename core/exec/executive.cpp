@@ -543,10 +543,9 @@ Status Executive::sense(const ExecSensors& sensors) {
     // The start pose is the robot's reference point between the feet (where
     // standingStart stood them), not the pelvis: the pelvis is where the
     // joints put it from there.
-    NAMO_TRY(m_legOdometry.reset(Pose2{}, q));
-    const Vec2 feetMid_pelvis = (planarPose(m_legOdometry.sole(common::Side::kLeft)).position() +
-                                 planarPose(m_legOdometry.sole(common::Side::kRight)).position()) * 0.5;
-    NAMO_TRY(m_legOdometry.reset(m_scene.robot.start.compose(Pose2{-feetMid_pelvis.x, -feetMid_pelvis.y, 0.0}), q));
+    Eigen::Vector2d feetMid_pelvis;
+    NAMO_TRY(m_model.feetMidpoint(q, feetMid_pelvis));
+    NAMO_TRY(m_legOdometry.reset(m_scene.robot.start.compose(Pose2{-feetMid_pelvis.x(), -feetMid_pelvis.y(), 0.0}), q));
     const Pose2 feet[2] = {planarPose(m_legOdometry.sole(common::Side::kLeft)),
                            planarPose(m_legOdometry.sole(common::Side::kRight))};
     m_body.placeFeet(feet);

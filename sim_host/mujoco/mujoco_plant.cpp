@@ -187,13 +187,9 @@ void MujocoPlant::standAtStart(const control::ModelJointVector& q) {
     m_d->qpos[m_joints[i].qpos] = q(static_cast<int>(i));
     m_target[i] = m_prevTarget[i] = q(static_cast<int>(i));
   }
-  control::Pose3 T_pelvis_sole[2];
-  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
-    (void)m_model->solePose(q, side, T_pelvis_sole[common::index(side)]);
-  }
-  const double midX = 0.5 * (T_pelvis_sole[0].p.x() + T_pelvis_sole[1].p.x());
-  const double midY = 0.5 * (T_pelvis_sole[0].p.y() + T_pelvis_sole[1].p.y());
-  const Pose2 start = m_scene->robot.start.compose(Pose2{-midX, -midY, 0.0});
+  Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+  (void)m_model->feetMidpoint(q, mid);
+  const Pose2 start = m_scene->robot.start.compose(Pose2{-mid.x(), -mid.y(), 0.0});
   const int root = m_m->body_jntadr[m_pelvisBody];
   mjtNum* free = m_d->qpos + m_m->jnt_qposadr[root];
   free[0] = start.x;

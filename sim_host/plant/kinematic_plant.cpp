@@ -80,8 +80,10 @@ Status KinematicPlant::configure(const planner::Scene& scene, const control::Rob
   // feet beside it, the COM between them), not the pelvis: the pelvis stands
   // where that puts it (7 cm behind for JVRC-1), so the first tracker frame
   // agrees with the leg odometry and nothing jumps at t = 0.
-  const Vec2 feetMid_pelvis = (planar(m_T_pelvis_sole[0]).position() + planar(m_T_pelvis_sole[1]).position()) * 0.5;
-  const control::Pose3 pelvisFlat = flatPose(scene.robot.start.compose(Pose2{-feetMid_pelvis.x, -feetMid_pelvis.y, 0.0}));
+  Eigen::Vector2d feetMid_pelvis;
+  NAMO_TRY(model.feetMidpoint(m_q, feetMid_pelvis));
+  const control::Pose3 pelvisFlat =
+      flatPose(scene.robot.start.compose(Pose2{-feetMid_pelvis.x(), -feetMid_pelvis.y(), 0.0}));
   const control::Pose3 T_world_sole = pelvisFlat * m_T_pelvis_sole[common::index(m_stance)];
   m_T_world_anchor = flatPose(planar(T_world_sole));
   m_anchor = m_stance;
