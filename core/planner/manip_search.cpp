@@ -182,23 +182,6 @@ bool motionClear(const PlannerContext& ctx, double clearance, std::int32_t objec
   return segmentClear(ctx, torso + dir * d0, torso + dir * d1, object, ctx.pathNeed);
 }
 
-bool coversCrossing(const PlannerContext& ctx, std::int32_t object, Vec2 delta, const ManipTarget& t) {
-  geometry::ConvexView ref = ctx.ref(static_cast<std::size_t>(object));
-  ref.offset = ref.offset + delta;
-  const geometry::Box2 box = geometry::boundingBox(ref);
-  const double inflate = ctx.cellInflate;
-  const search::GridSpec& s = ctx.grid->spec();
-  for (std::size_t i = 0; i < t.crossingCount; ++i) {
-    const Vec2 c = s.centre(t.crossing[i]);
-    if (c.x < box.min.x - inflate || c.x > box.max.x + inflate || c.y < box.min.y - inflate ||
-        c.y > box.max.y + inflate) {
-      continue;
-    }
-    if (geometry::regionDistance(ref, c) <= inflate) return true;
-  }
-  return false;
-}
-
 // Connectivity of q.start and q.goal (or its region): a short A* dive first
 // (open space: a few times the straight-line cells), then the bidirectional
 // flood, which refutes at the cost of the smaller side. kOk when connected,
@@ -212,14 +195,16 @@ Status connectedFast(PlannerContext& ctx, search::FreePathQuery q) {
   return search::cellsConnected(q, *ctx.grid, ctx.buffers.memory, ctx.budget);
 }
 
-// With the object moved by delta: does the torso's end pose join a free cell
-// connected to the target cell? kOk yes, kNoSolution no.
-Status placementConnects(PlannerContext& ctx, std::int32_t object, Vec2 delta, Vec2 endTorso,
+// With the object moved by delta and its C-space region grown by
+// walkMargin more: does the torso's end pose join a free cell connected to
+// the target cell? kOk yes, kNoSolution no.
+Status placementConnects(PlannerContext& ctx, double walkMargin, std::int32_t object, Vec2 delta, Vec2 endTorso,
                          const ManipTarget& target) {
   const auto o = static_cast<std::size_t>(object);
   const Vec2 saved = ctx.offset[o];
   ctx.offset[o] = saved + delta;
-  addToGrid(ctx, o);
+  const double inflate = ctx.cellInflate + walkMargin;
+  ctx.grid->addMovable(ctx.ref(o), inflate, object);
   Status status = Status::kNoSolution;
   if (target.targetLabel != 0 || ctx.grid->isFree(target.targetCell)) {
     const std::int32_t endCell = attachPoint(ctx, endTorso, 0);
@@ -232,9 +217,73 @@ Status placementConnects(PlannerContext& ctx, std::int32_t object, Vec2 delta, V
       status = connectedFast(ctx, q);
     }
   }
-  removeFromGrid(ctx, o);
+  ctx.grid->removeMovable(ctx.ref(o), inflate, object);
   ctx.offset[o] = saved;
   return status;
+}
+
+constexpr double kGravity_mps2 = 9.80665;
+
+// Force [N] of sliding the object: mu m g (defaultMass when the scene gives none).
+double slideForce(const WorldObject& o, const NamoSettings& set) {
+  const double m = o.mass > 0.0 ? o.mass : set.defaultMass;
+  return o.friction * m * kGravity_mps2;
+}
+
+// Walking work [J] to every grasp: Dijkstra from the robot's cell through
+// the free cells of Acc(r) (the object's own cells are free but unlabelled:
+// the walk goes round it), until every grasp's attach cell is closed, plus
+// the straight segment from the attach cell's centre to the torso pose.
+Status walkWorks(PlannerContext& ctx, const NamoSettings& set, std::int32_t robotCell, std::uint16_t acc,
+                 ManipWorkspace& ws) {
+  const search::GridSpec& s = ctx.grid->spec();
+  search::CellRange box{s.width, -1, s.height, -1};  // of the attach cells: closing elsewhere ends nothing
+  for (std::size_t g = 0; g < ws.graspCount; ++g) {
+    const std::int32_t c = ws.grasps[g].attachCell;
+    const std::int32_t i = c % s.width;
+    const std::int32_t j = c / s.width;
+    if (i < box.i0) box.i0 = i;
+    if (j < box.j0) box.j0 = j;
+    if (i > box.i1) box.i1 = i;
+    if (j > box.j1) box.j1 = j;
+    ws.walkWork[g] = -1.0;
+  }
+  search::SearchMemory& m = ctx.buffers.memory;
+  NAMO_TRY(m.begin(static_cast<std::size_t>(s.cellCount())));
+  search::OpenList open(m);
+  m.setWord(robotCell, search::SearchMemory::pack(0, 0));
+  NAMO_TRY(open.push({0, 0, robotCell}));
+  const search::Move* moves = search::kingMoves();
+  const double metresPerCost = s.resolution / search::kStraightCost;
+  std::size_t pending = ws.graspCount;
+  search::OpenList::Entry top;
+  while (pending > 0 && open.popLive(&top)) {
+    if (!ctx.budget.spend()) return Status::kBudgetExhausted;
+    const std::int32_t c = top.state;
+    m.setWord(c, m.word(c) | search::SearchMemory::kClosedBit);
+    const std::int32_t ci = c % s.width;
+    const std::int32_t cj = c / s.width;
+    if (ci >= box.i0 && ci <= box.i1 && cj >= box.j0 && cj <= box.j1) {
+      for (std::size_t g = 0; g < ws.graspCount; ++g) {
+        if (ws.grasps[g].attachCell != c) continue;
+        const double walk = top.g * metresPerCost + norm(ws.grasps[g].torso - s.centre(c));
+        ws.walkWork[g] = set.walkWorkPerMetre * walk;
+        --pending;
+      }
+    }
+    Status pushed = Status::kOk;
+    (void)search::forEachNeighbour(s, c, [&](std::int32_t k, std::int32_t nb) {
+      const std::uint32_t wn = m.word(nb);
+      const std::int32_t ng = top.g + moves[k].cost;
+      if (search::SearchMemory::closed(wn) || ng >= search::SearchMemory::costOf(wn)) return true;
+      if (!ctx.grid->isFree(nb) || ctx.buffers.labels[nb] != acc) return true;
+      m.setWord(nb, search::SearchMemory::pack(ng, 0));
+      pushed = open.push({ng, ng, nb});
+      return pushed == Status::kOk;
+    });
+    NAMO_TRY(pushed);
+  }
+  return pending == 0 ? Status::kOk : Status::kInternal;  // every attach cell lies in Acc(r)
 }
 
 struct Placements {
@@ -244,128 +293,179 @@ struct Placements {
   ManipWorkspace& ws;
   std::size_t pairs = 0;     // (grasp, push or pull)
   std::int32_t steps = 0;    // manipStep increments up to maxManipDistance
-  double mass = 1.0;
+  double force = 0.0;        // [N] mu m g
   std::int32_t tried = 0;
+  std::size_t queued = 0;    // entries of ws.queue
 
   [[nodiscard]] Vec2 dir(std::size_t p) const {
     const Grasp& g = ws.grasps[p / 2];
     return p % 2 == 0 ? g.heading : -g.heading;
   }
-  void init(std::size_t grasps) {
-    pairs = 2 * grasps;
-    for (std::size_t p = 0; p < pairs; ++p) {
-      ws.reachedStep[p] = 0;
-      for (std::size_t e = 0; e < target.excludedCount; ++e) {
-        if (dot(dir(p), target.excludedDirections[e]) > 0.9999) ws.reachedStep[p] = -1;  // never alive
-      }
-    }
-    const double stepsF = std::floor(set.maxManipDistance / set.manipStep + 1e-9);
-    steps = stepsF > 30000.0 ? 30000 : static_cast<std::int32_t>(stepsF);
-    mass = ctx.objects[target.object].mass < 1.0 ? 1.0 : ctx.objects[target.object].mass;
+  [[nodiscard]] double moveWork(std::int32_t k) const { return force * (k * set.manipStep); }
+  [[nodiscard]] double work(std::size_t p, std::int32_t k) const { return ws.walkWork[p / 2] + moveWork(k); }
+  // The queue's order of pairs by their next placement: work, then the
+  // displacement, then the pair index (grasp, push before pull).
+  [[nodiscard]] bool before(std::size_t a, std::size_t b) const {
+    const std::int32_t ka = ws.reachedStep[a] + 1;
+    const std::int32_t kb = ws.reachedStep[b] + 1;
+    const double wa = work(a, ka);
+    const double wb = work(b, kb);
+    if (wa != wb) return wa < wb;
+    if (ka != kb) return ka < kb;
+    return a < b;
   }
+  void siftDown(std::size_t i);
+  void init(std::size_t grasps);
   void finish(std::size_t p, std::int32_t k, Manipulation& out) const {
     out.object = target.object;
     out.grasp = ws.grasps[p / 2];
     out.delta = dir(p) * (k * set.manipStep);
-    out.work = k * set.manipStep * mass;
+    out.walkWork = ws.walkWork[p / 2];
+    out.moveWork = moveWork(k);
+    out.work = out.walkWork + out.moveWork;
     out.placementsTried = tried;
+  }
+  [[nodiscard]] bool clear(std::size_t p, std::int32_t k) const {
+    return motionClear(ctx, set.objectClearance, target.object, ws.grasps[p / 2].torso, dir(p),
+                       (k - 1) * set.manipStep, k * set.manipStep);
   }
   // Tries placement (p, k): kOk when it opens the way.
   Status test(std::size_t p, std::int32_t k) {
     ++tried;
     const Vec2 delta = dir(p) * (k * set.manipStep);
-    return placementConnects(ctx, target.object, delta, ws.grasps[p / 2].torso + delta, target);
+    return placementConnects(ctx, set.walkMargin, target.object, delta, ws.grasps[p / 2].torso + delta, target);
   }
-  Status firstPass(Manipulation& out);
-  Status secondPass(Manipulation& out);
+  Status run(Manipulation& out);
 };
 
-// Placements clear of the crossing, in order of work; each step of each
-// pair's motion is checked exactly before the next.
-Status Placements::firstPass(Manipulation& out) {
-  for (std::int32_t k = 1; k <= steps; ++k) {
-    bool any = false;
-    for (std::size_t p = 0; p < pairs; ++p) {
-      if (ws.reachedStep[p] != k - 1) continue;
-      if (!ctx.budget.spend()) return Status::kBudgetExhausted;
-      if (!motionClear(ctx, set.objectClearance, target.object, ws.grasps[p / 2].torso, dir(p),
-                       (k - 1) * set.manipStep, k * set.manipStep)) {
-        continue;
-      }
-      ws.reachedStep[p] = static_cast<std::int16_t>(k);
-      any = true;
-      if (coversCrossing(ctx, target.object, dir(p) * (k * set.manipStep), target)) continue;
-      const Status s = test(p, k);
-      if (s == Status::kOk) {
-        finish(p, k, out);
-        return Status::kOk;
-      }
-      if (s != Status::kNoSolution) return s;
-    }
-    if (!any) break;
+void Placements::siftDown(std::size_t i) {
+  for (;;) {
+    std::size_t best = i;
+    const std::size_t l = 2 * i + 1;
+    if (l < queued && before(ws.queue[l], ws.queue[best])) best = l;
+    if (l + 1 < queued && before(ws.queue[l + 1], ws.queue[best])) best = l + 1;
+    if (best == i) return;
+    const std::uint16_t t = ws.queue[i];
+    ws.queue[i] = ws.queue[best];
+    ws.queue[best] = t;
+    i = best;
   }
-  return Status::kNoSolution;
 }
 
-// The placements that still cover the crossing (they rarely open the way).
-Status Placements::secondPass(Manipulation& out) {
-  for (std::int32_t k = 1; k <= steps; ++k) {
-    bool any = false;
-    for (std::size_t p = 0; p < pairs; ++p) {
-      if (ws.reachedStep[p] < k) continue;
-      any = true;
-      if (!coversCrossing(ctx, target.object, dir(p) * (k * set.manipStep), target)) continue;
+void Placements::init(std::size_t grasps) {
+  pairs = 2 * grasps;
+  const double stepsF = std::floor(set.maxManipDistance / set.manipStep + 1e-9);
+  steps = stepsF > 30000.0 ? 30000 : static_cast<std::int32_t>(stepsF);
+  force = slideForce(ctx.objects[target.object], set);
+  queued = 0;
+  for (std::size_t p = 0; p < pairs; ++p) {
+    ws.reachedStep[p] = 0;
+    for (std::size_t e = 0; e < target.excludedCount; ++e) {
+      if (dot(dir(p), target.excludedDirections[e]) > 0.9999) ws.reachedStep[p] = -1;  // never alive
+    }
+    if (ws.reachedStep[p] == 0 && steps > 0) ws.queue[queued++] = static_cast<std::uint16_t>(p);
+  }
+  for (std::size_t i = queued / 2; i-- > 0;) siftDown(i);
+}
+
+// Pops placements in order of work; the first that opens the way is the
+// answer. A pair leaves the queue when its next step is blocked or it has
+// reached maxManipDistance; otherwise its key grows and it sinks.
+Status Placements::run(Manipulation& out) {
+  while (queued > 0) {
+    const std::size_t p = ws.queue[0];
+    const std::int32_t k = ws.reachedStep[p] + 1;
+    if (!ctx.budget.spend()) return Status::kBudgetExhausted;
+    bool alive = clear(p, k);
+    if (alive) {
+      ws.reachedStep[p] = static_cast<std::int16_t>(k);
       const Status s = test(p, k);
       if (s == Status::kOk) {
         finish(p, k, out);
         return Status::kOk;
       }
       if (s != Status::kNoSolution) return s;
+      alive = k < steps;
     }
-    if (!any) break;
+    if (!alive) ws.queue[0] = ws.queue[--queued];
+    siftDown(0);
   }
   return Status::kNoSolution;
 }
 
 // MANIP-SEARCH with the object (and alsoIgnore) out of the grid.
 Status searchOutOfGrid(const ManipTarget& t, const NamoSettings& set, PlannerContext& ctx, Manipulation& out) {
+  ctx.manip->graspCount = 0;
   // No placement helps unless the target is reachable with the object gone.
   search::FreePathQuery q;
   q.start = t.robotCell;
   q.goal = t.targetCell;
   NAMO_TRY(connectedFast(ctx, q));
-  GraspBuilder builder{ctx, set, *ctx.manip, t.object, ctx.buffers.labels[t.robotCell]};
+  const std::uint16_t acc = ctx.buffers.labels[t.robotCell];
+  GraspBuilder builder{ctx, set, *ctx.manip, t.object, acc};
   NAMO_TRY(builder.buildAll());
+  ctx.manip->graspCount = builder.count;
   if (builder.count == 0) return Status::kNoSolution;
+  NAMO_TRY(walkWorks(ctx, set, t.robotCell, acc, *ctx.manip));
   Placements pl{ctx, set, t, *ctx.manip};
   pl.init(builder.count);
-  const Status first = pl.firstPass(out);
-  if (first != Status::kNoSolution) return first;
-  return pl.secondPass(out);
+  return pl.run(out);
 }
 
-}  // namespace
+// Object (and alsoIgnore) out of the grid around fn, as manipSearch runs.
+template <class Fn>
+Status withObjectsOut(const ManipTarget& t, PlannerContext& ctx, Fn&& fn) {
+  removeFromGrid(ctx, static_cast<std::size_t>(t.object));
+  for (std::size_t i = 0; i < t.alsoIgnoreCount; ++i) removeFromGrid(ctx, static_cast<std::size_t>(t.alsoIgnore[i]));
+  const Status s = fn();
+  for (std::size_t i = t.alsoIgnoreCount; i-- > 0;) addToGrid(ctx, static_cast<std::size_t>(t.alsoIgnore[i]));
+  addToGrid(ctx, static_cast<std::size_t>(t.object));
+  return s;
+}
 
-Status manipSearch(const ManipTarget& t, const NamoSettings& set, PlannerContext& ctx, Manipulation& out) {
-  out = Manipulation{};
+Status validTarget(const ManipTarget& t, const PlannerContext& ctx) {
   const std::int32_t n = ctx.grid->spec().cellCount();
   if (t.object < 0 || static_cast<std::size_t>(t.object) >= ctx.objectCount || t.robotCell < 0 ||
       t.robotCell >= n || t.targetCell < 0 || t.targetCell >= n || ctx.manip == nullptr) {
     return Status::kInvalidArgument;
   }
-  if (!ctx.objects[t.object].movable) return Status::kNoSolution;
   for (std::size_t i = 0; i < t.alsoIgnoreCount; ++i) {
     const std::int32_t o = t.alsoIgnore[i];
     if (o < 0 || static_cast<std::size_t>(o) >= ctx.objectCount || o == t.object || !ctx.objects[o].movable) {
       return Status::kInvalidArgument;
     }
   }
-  removeFromGrid(ctx, static_cast<std::size_t>(t.object));
-  for (std::size_t i = 0; i < t.alsoIgnoreCount; ++i) removeFromGrid(ctx, static_cast<std::size_t>(t.alsoIgnore[i]));
-  const Status s = searchOutOfGrid(t, set, ctx, out);
-  for (std::size_t i = t.alsoIgnoreCount; i-- > 0;) addToGrid(ctx, static_cast<std::size_t>(t.alsoIgnore[i]));
-  addToGrid(ctx, static_cast<std::size_t>(t.object));
-  return s;
+  return Status::kOk;
+}
+
+}  // namespace
+
+Status manipSearch(const ManipTarget& t, const NamoSettings& set, PlannerContext& ctx, Manipulation& out) {
+  out = Manipulation{};
+  NAMO_TRY(validTarget(t, ctx));
+  if (!ctx.objects[t.object].movable) return Status::kNoSolution;
+  return withObjectsOut(t, ctx, [&] { return searchOutOfGrid(t, set, ctx, out); });
+}
+
+Status checkPlacement(const ManipTarget& t, const NamoSettings& set, PlannerContext& ctx, std::size_t grasp,
+                      bool pull, std::int32_t steps, PlacementCheck& out) {
+  out = PlacementCheck{};
+  NAMO_TRY(validTarget(t, ctx));
+  if (grasp >= ctx.manip->graspCount || steps < 1) return Status::kInvalidArgument;
+  return withObjectsOut(t, ctx, [&]() -> Status {
+    Placements pl{ctx, set, t, *ctx.manip};
+    const std::size_t p = 2 * grasp + (pull ? 1 : 0);
+    pl.force = slideForce(ctx.objects[t.object], set);
+    out.work = pl.work(p, steps);
+    for (std::int32_t k = 1; k <= steps; ++k) {
+      if (!pl.clear(p, k)) return Status::kOk;
+    }
+    out.motionClear = true;
+    const Status s = pl.test(p, steps);
+    if (s != Status::kOk && s != Status::kNoSolution) return s;
+    out.opens = s == Status::kOk;
+    return Status::kOk;
+  });
 }
 
 }  // namespace namo::planner

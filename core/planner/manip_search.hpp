@@ -24,16 +24,21 @@
 // footprint and stays inside the bounds; the torso's segment keeps radius -
 // pathSlack from every other footprint and the bounds.
 //
-// Order and goal test. Work = the object's displacement [m] (times its
-// mass, the same for every candidate of one call, so the order is by
-// displacement), ties by grasp index then push before pull. A placement
-// succeeds when, in the grid with the object at its new place, the torso's
-// end pose joins a free cell connected to a cell of C_j that stays free
-// (or to the goal cell). Placements whose
-// C-space region still covers the cells where the heuristic path crossed the
-// object are tested in a second pass, after all others (they rarely open the
-// way and cost a full flood to refute). Before any of that, the target must
-// be reachable with the object removed altogether, or no placement can work.
+// Order and goal test. Placements are taken from one priority queue in
+// order of work [J] = walkWorkPerMetre x the walk to the grasp (the grid's
+// shortest path through Acc(r) from the robot's cell to the grasp's attach
+// cell, then the straight segment to the torso pose) + mu m g x the
+// object's displacement (friction and mass from the scene, defaultMass when
+// it gives none); ties by the displacement, then grasp index, then push
+// before pull: a total order. A pair's placement k is queued once its step
+// k - 1 is clear, so each increment is checked exactly before the next. A
+// placement succeeds when, in the grid with the object at its new place and
+// its C-space region grown by walkMargin more, the torso's end pose joins a
+// free cell connected to a cell of C_j that stays free (or to the goal
+// cell): the first such one is the least-work placement that opens the way
+// with a corridor walkMargin wider than the robot. Before any of that, the
+// target must be reachable with the object removed altogether, or no
+// placement can work.
 #pragma once
 
 #include <cstdint>
@@ -76,15 +81,34 @@ struct Manipulation {
   std::int32_t object = -1;
   Grasp grasp;
   Vec2 delta;                 // translation of object and torso [m]
-  double work = 0.0;          // displacement [m] x max(mass, 1 kg)
+  double work = 0.0;          // [J] walkWork + moveWork, the queue's key
+  double walkWork = 0.0;      // [J] walking from the robot's cell to the grasp
+  double moveWork = 0.0;      // [J] mu m g x |delta|
   std::int32_t placementsTried = 0;
 };
 
-// Workspace of MANIP-SEARCH (part of the planner workspace).
+// Workspace of MANIP-SEARCH (part of the planner workspace; on the M7 it
+// shares the lattice's larger storage, so the 1.5 KiB of walkWork and queue
+// cost no RAM there: NAMO 263.5 KiB against the lattice's 279.4 KiB).
 struct ManipWorkspace {
   Grasp grasps[limits::kMaxGrasps];
+  std::size_t graspCount = 0;                        // of the last call
+  double walkWork[limits::kMaxGrasps];               // [J] per grasp, of the last call
   std::int16_t reachedStep[2 * limits::kMaxGrasps];  // largest clear step per (grasp, direction)
+  std::uint16_t queue[2 * limits::kMaxGrasps];       // binary heap of (grasp, direction) pairs by work
 };
+
+// One placement of the last manipSearch call (its grasps and walks, still in
+// context.manip): grasp `grasp`, pushed (pull false) or pulled by `steps` x
+// manipStep. For tests that check the order against every other placement.
+struct PlacementCheck {
+  bool motionClear = false;  // every increment up to steps is clear
+  bool opens = false;        // motionClear and it opens the way (the search's goal test)
+  double work = 0.0;         // [J] the search's key
+};
+[[nodiscard]] common::Status checkPlacement(const ManipTarget& target, const NamoSettings& settings,
+                                            PlannerContext& context, std::size_t grasp, bool pull,
+                                            std::int32_t steps, PlacementCheck& out);
 
 // kOk with the least-work manipulation in out; kNoSolution when no
 // placement works (a normal outcome, also for a static object). Errors:

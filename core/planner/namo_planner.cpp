@@ -30,7 +30,9 @@ bool settingsValid(const NamoSettings& s, double radius) {
          s.cellMargin >= 0.0 && s.pathSlack >= 0.0 && s.pathSlack < radius && s.maxDepth >= 0 &&
          static_cast<std::size_t>(s.maxDepth) <= limits::kMaxPlanDepth && s.maxExpansions >= 0 &&
          std::isfinite(s.obstacleWeight) && s.obstacleWeight >= 0.0 && s.obstacleWeight <= kMaxObstacleWeight &&
-         std::isfinite(s.cellMargin) && std::isfinite(s.pathSlack) && std::isfinite(s.objectClearance);
+         std::isfinite(s.cellMargin) && std::isfinite(s.pathSlack) && std::isfinite(s.objectClearance) &&
+         std::isfinite(s.walkWorkPerMetre) && s.walkWorkPerMetre >= 0.0 && std::isfinite(s.defaultMass) &&
+         s.defaultMass >= 0.0 && std::isfinite(s.walkMargin) && s.walkMargin >= 0.0;
 }
 
 Status setUpObjects(const Scene& scene, NamoFixedState& fx) {
@@ -43,6 +45,7 @@ Status setUpObjects(const Scene& scene, NamoFixedState& fx) {
     wo.movable = so.movable;
     wo.objectClass = so.objectClass;
     wo.mass = std::isfinite(so.mass) ? so.mass : 0.0;
+    wo.friction = std::isfinite(so.friction) && so.friction >= 0.0F ? static_cast<double>(so.friction) : 0.1;
     wo.zMin = so.zMin;
     wo.zMax = so.zMax;
     fx.offset[i] = Vec2{0.0, 0.0};

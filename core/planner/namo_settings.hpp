@@ -42,6 +42,20 @@ struct NamoSettings {
   double standoffStep = 0.01;    // [m] grasp torso moved back from the contact until clear
   double manipStep = 0.1;        // [m] placements are tried every manipStep
   double maxManipDistance = 3.0; // [m] longest push or pull
+  // Work of walking [J/m], the first term of a placement's work: JVRC-1's
+  // weight (62.4 kg in its URDF x 9.80665 m/s^2 = 612 N) times a humanoid's
+  // mechanical cost of transport, 1.6 (Honda's ASIMO, Collins, Ruina,
+  // Tedrake and Wisse, Science 307, 2005; its energetic one is 3.2): 979 J/m.
+  double walkWorkPerMetre = 979.0;
+  // Mass [kg] of an object whose scene gives none: a chair or a small table,
+  // the middle of the suite's movable objects (4 to 60 kg).
+  double defaultMass = 10.0;
+  // A placement opens the way when the torso's end pose joins the target
+  // with the moved object's C-space region grown by this much more [m]: one
+  // 5 cm lattice cell of corridor beyond the bare radius, so that the least
+  // work placement (only just far enough) still leaves the footstep lattice
+  // room to walk through.
+  double walkMargin = 0.05;
 
   // --- NAMO-PLAN ---
   // Manipulations per plan (<= kMaxPlanDepth): 16, what the generated

@@ -27,7 +27,8 @@ struct WorldObject {
   geometry::Box2 box;      // of the hull at the start
   bool movable = false;
   ObjectClass objectClass = ObjectClass::kSmall;
-  double mass = 0.0;       // [kg]
+  double mass = 0.0;       // [kg]; 0 when the scene gives none
+  double friction = 0.1;   // sliding friction with the floor (SceneObject::friction)
   double zMin = 0.0;
   double zMax = 0.8;
 };

@@ -26,6 +26,11 @@ struct SceneObject {
   Name id;
   bool movable = false;
   ObjectClass objectClass = ObjectClass::kSmall;
+  // Coefficient of sliding friction with the floor (spec default 0.1): the
+  // work of moving the object (MANIP-SEARCH). A float so that it sits in the
+  // padding after the flags: no SceneObject grows (the M7 image holds three
+  // scenes); 7 digits are far below any friction measurement.
+  float friction = 0.1F;
   // Footprint polygon as given (any order); the planner uses its convex hull.
   common::FixedVector<geometry::Vec2, limits::kMaxFootprintVertices> footprint;
   double zMin = 0.0;  // [m]

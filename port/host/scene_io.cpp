@@ -223,6 +223,7 @@ void parseObject(const json& o, const std::string& where, const std::string& bas
     extra.friction = number(*f, where + ".friction", 10.0);
     if (extra.friction < 0.0) fail(where + ".friction: must not be negative");
   }
+  out.friction = static_cast<float>(extra.friction);  // the planner's work (planner::SceneObject)
 }
 
 void parseSceneJson(const json& j, const std::string& baseDir, Scene& scene, std::vector<ObjectExtras>& extras) {
@@ -462,7 +463,11 @@ std::string sceneToJson(const Scene& scene, const std::vector<ObjectExtras>& ext
       os << ", \"mesh\": " << jsonString(x->mesh) << ", \"pose\": [" << num(T.x) << ", " << num(T.y) << ", "
          << num(T.yaw) << "]";
     }
-    if (x != nullptr && x->friction != ObjectExtras{}.friction) os << ", \"friction\": " << num(x->friction);
+    if (x != nullptr && x->friction != ObjectExtras{}.friction) {
+      os << ", \"friction\": " << num(x->friction);
+    } else if (x == nullptr && o.friction != SceneObject{}.friction) {
+      os << ", \"friction\": " << num(static_cast<double>(o.friction));  // reads back as the same float
+    }
     os << ",\n      \"footprint\": [";
     for (std::size_t k = 0; k < o.footprint.size(); ++k) os << (k ? ", " : "") << point(o.footprint[k]);
     os << "]";

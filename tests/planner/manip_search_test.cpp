@@ -1,8 +1,10 @@
 // MANIP-SEARCH: the chair is pushed through the doorway and the table
-// pulled, with grasps and motions inside the action space.
+// pulled, with grasps and motions inside the action space, and the answer
+// is the least-work placement that opens the way.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "core/planner/manip_search.hpp"
@@ -57,6 +59,125 @@ bool goalReachableAfter(World& w, const Manipulation& m, Vec2 offset) {
   return end >= 0 && labels[end] == labels[goal];
 }
 
+// The index of m's grasp among the last call's grasps.
+std::size_t graspIndex(const World& w, const Manipulation& m) {
+  const ManipWorkspace& ws = *w.ctx.manip;
+  for (std::size_t g = 0; g < ws.graspCount; ++g) {
+    const Grasp& a = ws.grasps[g];
+    if (a.torso.x == m.grasp.torso.x && a.torso.y == m.grasp.torso.y && a.yaw == m.grasp.yaw &&
+        a.contacts[0].x == m.grasp.contacts[0].x && a.contacts[0].y == m.grasp.contacts[0].y) {
+      return g;
+    }
+  }
+  ADD_FAILURE() << "the answer's grasp is not among the grasps";
+  return 0;
+}
+
+// Brute force over every grasp, direction and step of the object's search:
+// no placement that opens the way costs less than the answer, the answer's
+// work is walking plus mu m g |delta| with the scene's mass and friction,
+// and one step less along its direction does not open the way.
+void expectLeastWork(World& w, double mass, double friction) {
+  Manipulation m;
+  ASSERT_EQ(manipSearch(w.target(), w.settings, w.ctx, m), Status::kOk);
+  const double d = norm(m.delta);
+  EXPECT_NEAR(m.moveWork, friction * mass * 9.80665 * d, 1e-12 * m.moveWork);
+  EXPECT_EQ(m.work, m.walkWork + m.moveWork);
+  // Walking is at least the straight line from the robot's cell centre.
+  const Vec2 from = w.ctx.grid->spec().centre(w.start);
+  EXPECT_GE(m.walkWork, w.settings.walkWorkPerMetre * norm(m.grasp.torso - from) - 1e-9);
+  const std::size_t answer = graspIndex(w, m);
+  const bool answerPull = dot(m.delta, m.grasp.heading) < 0.0;
+  const auto answerK = static_cast<std::int32_t>(std::lround(d / w.settings.manipStep));
+  const auto steps = static_cast<std::int32_t>(std::floor(w.settings.maxManipDistance / w.settings.manipStep + 1e-9));
+  const std::size_t grasps = w.ctx.manip->graspCount;
+  std::int32_t opening = 0;
+  std::int32_t checked = 0;
+  for (std::size_t g = 0; g < grasps; ++g) {
+    for (const bool pull : {false, true}) {
+      for (std::int32_t k = 1; k <= steps; ++k) {
+        PlacementCheck c;
+        ASSERT_EQ(checkPlacement(w.target(), w.settings, w.ctx, g, pull, k, c), Status::kOk);
+        if (!c.motionClear) break;  // blocked at k: every longer move too
+        ++checked;
+        if (g == answer && pull == answerPull && k == answerK) {
+          EXPECT_TRUE(c.opens);
+          EXPECT_EQ(c.work, m.work);
+        }
+        if (!c.opens) continue;
+        ++opening;
+        EXPECT_GE(c.work, m.work) << "grasp " << g << (pull ? " pull " : " push ") << k;
+      }
+    }
+  }
+  EXPECT_GT(opening, 1);  // the answer is not the only one: the order chose it
+  EXPECT_GT(checked, opening);
+  if (answerK > 1) {
+    PlacementCheck less;
+    ASSERT_EQ(checkPlacement(w.target(), w.settings, w.ctx, answer, answerPull, answerK - 1, less), Status::kOk);
+    EXPECT_FALSE(less.opens);
+  }
+  std::printf("%s: %d placements clear, %d open the way; least work %.1f J (walk %.1f J, move %.3f m)\n",
+              w.scene->name.text, checked, opening, m.work, m.walkWork, d);
+}
+
+TEST(ManipSearch, NoPlacementThatOpensTheWayCostsLess) {
+  {
+    World w;
+    test::figure1(*w.scene);
+    ASSERT_EQ(w.heuristic(), Status::kOk);
+    expectLeastWork(w, 6.0, static_cast<double>(0.1F));  // the chair: 6 kg, the spec's default friction
+  }
+  {
+    World w;
+    test::figure4(*w.scene);
+    w.scene->objects[2].friction = 0.5F;  // the table, 25 kg
+    ASSERT_EQ(w.heuristic(), Status::kOk);
+    ASSERT_EQ(w.h->object, 2);
+    expectLeastWork(w, 25.0, 0.5);
+  }
+  {
+    World w;
+    test::figure4(*w.scene);
+    w.scene->objects[2].mass = 0.0;  // none given: defaultMass
+    ASSERT_EQ(w.heuristic(), Status::kOk);
+    expectLeastWork(w, w.settings.defaultMass, static_cast<double>(0.1F));
+  }
+}
+
+// Heavy or high-friction objects trade walking for displacement. Figure 1
+// with a 1.4 m doorway: a 30 kg chair (mu 0.1) is pushed 0.9 m east from
+// the grasp straight ahead; at 300 kg, or with mu 1, moving costs more
+// than the 1.7 cm (17 J) of extra walk to a grasp that pushes it 0.4 m diagonally.
+TEST(ManipSearch, MassAndFrictionTradeDisplacementForWalking) {
+  auto solve = [](double mass, float friction, Manipulation* m) {
+    World w;
+    test::figure1(*w.scene);
+    w.scene->objects[0].footprint[2].y = 1.8;  // wall_s: y 0 .. 1.8
+    w.scene->objects[0].footprint[3].y = 1.8;
+    w.scene->objects[1].footprint[0].y = 3.2;  // wall_n: y 3.2 .. 5
+    w.scene->objects[1].footprint[1].y = 3.2;
+    w.scene->objects[2].mass = mass;
+    w.scene->objects[2].friction = friction;
+    ASSERT_EQ(w.heuristic(), Status::kOk);
+    ASSERT_EQ(w.h->object, 2);
+    ASSERT_EQ(manipSearch(w.target(), w.settings, w.ctx, *m), Status::kOk);
+  };
+  Manipulation light;
+  Manipulation heavy;
+  Manipulation sticky;
+  solve(30.0, 0.1F, &light);
+  solve(300.0, 0.1F, &heavy);
+  solve(30.0, 1.0F, &sticky);
+  std::printf("30 kg mu 0.1: %.2f m, walk %.1f J; 300 kg: %.2f m, walk %.1f J; mu 1: %.2f m, walk %.1f J\n",
+              norm(light.delta), light.walkWork, norm(heavy.delta), heavy.walkWork, norm(sticky.delta),
+              sticky.walkWork);
+  EXPECT_LT(norm(heavy.delta), norm(light.delta));
+  EXPECT_GT(heavy.walkWork, light.walkWork);
+  EXPECT_LT(norm(sticky.delta), norm(light.delta));
+  EXPECT_GT(sticky.walkWork, light.walkWork);
+}
+
 TEST(ManipSearch, ChairIsPushedThroughTheDoorway) {
   World w;
   test::figure1(*w.scene);
@@ -83,12 +204,14 @@ TEST(ManipSearch, ChairIsPushedThroughTheDoorway) {
   EXPECT_LT(geometry::regionDistance(w.ctx.ref(2), c), 1e-9);
   // A push: the chair moves away from the torso, towards the contact.
   EXPECT_GT(dot(m.delta, c - m.grasp.torso), 0.0);
-  // After the push the robot walks on to the goal. Not the least move: one
-  // manipStep less (1.0 m) opens the way too, but its C-space region still
-  // covers the heuristic's crossing, so the second pass would reach it only
-  // after every other placement (least work is issue 16, item 4).
+  // After the push the robot walks on to the goal; one manipStep less
+  // (0.9 m) leaves no corridor walkMargin wider than the robot.
+  const std::int32_t steps = static_cast<std::int32_t>(std::lround(d / w.settings.manipStep));
+  PlacementCheck less;
+  ASSERT_EQ(checkPlacement(w.target(), w.settings, w.ctx, graspIndex(w, m), false, steps - 1, less), Status::kOk);
+  EXPECT_TRUE(less.motionClear);
+  EXPECT_FALSE(less.opens);
   EXPECT_TRUE(goalReachableAfter(w, m, m.delta));
-  EXPECT_TRUE(goalReachableAfter(w, m, m.delta - m.delta * (w.settings.manipStep / d)));
   EXPECT_GT(m.placementsTried, 0);
 }
 

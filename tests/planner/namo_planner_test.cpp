@@ -113,13 +113,15 @@ TEST(NamoPlanner, StartJustInsideTheRadiusIsMovedOutAndSolves) {
     EXPECT_LT(2.25 - out.x, 0.3);
     expectValid(f);
   }
-  // Clear at 0.30 m: planned from the start itself, no extra pose.
+  // Clear at 0.30 m: planned from the start itself, no moved-out pose (one
+  // would sit inside 0.30 m of the chair; the least-work grasp is 1.5 cm
+  // behind the start, clear).
   Fixture f;
   test::figure1(*f.scene);
   f.scene->robot.start = {1.95, 2.5, 0.0};
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
   const geometry::Pose2 next = f.plan->poses[1];
-  EXPECT_GT(geometry::norm(next.position() - f.scene->robot.start.position()), 2.0 * geometry::kClearanceSlack_m);
+  EXPECT_GE(2.25 - next.x, 0.3);
 }
 
 // Equally close to two footprints on opposite sides: no way out along the
@@ -257,8 +259,8 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
     std::uint64_t golden;
   };
   const Case cases[] = {
-      {"figure1", test::figure1, Status::kOk, 0x4c039abde2bc0554ULL},
-      {"figure4", test::figure4, Status::kOk, 0x796a3e1392424099ULL},
+      {"figure1", test::figure1, Status::kOk, 0x94e7f26760f00000ULL},
+      {"figure4", test::figure4, Status::kOk, 0xa69dc9a9f59fa006ULL},
       {"sealed", test::sealedRoom, Status::kNoSolution, 0x0f0897ee5b002018ULL},
   };
   for (const Case& c : cases) {
@@ -274,7 +276,7 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
   const std::uint64_t h = hashPlan(*f.plan, Status::kOk);
   std::printf("clutter10 seed 7 plan hash 0x%016" PRIx64 "\n", h);
-  EXPECT_EQ(h, 0xe55e72330f79fefcULL);
+  EXPECT_EQ(h, 0xeb57d8916e3c6cedULL);
 }
 
 // Seeded property test: whatever the clutter, a solved plan is valid and

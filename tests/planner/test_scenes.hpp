@@ -1,8 +1,7 @@
 // Scenes built in code for the planner's tests and benchmarks (no file IO):
 // the paper's Figure 1 (a chair blocks the doorway), Figure 4 (a table to
-// pull with two hands, then a chair; the paper pushes the chair, our
-// least-displacement search pulls it 0.2 m diagonally out of the second
-// doorway), unsolvable variants and
+// pull with two hands, then a chair to push 0.2 m diagonally out of the
+// second doorway, as the paper does), unsolvable variants and
 // seeded clutter around a blocked doorway.
 #pragma once
 
