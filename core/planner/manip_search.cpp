@@ -6,6 +6,7 @@
 #include "core/geometry/hull.hpp"
 #include "core/geometry/intersect.hpp"
 #include "core/geometry/mesh.hpp"
+#include "core/search/components.hpp"
 
 namespace namo::planner {
 
@@ -195,12 +196,59 @@ Status connectedFast(PlannerContext& ctx, search::FreePathQuery q) {
   return search::cellsConnected(q, *ctx.grid, ctx.buffers.memory, ctx.budget);
 }
 
+// Whether some cell of `range` that was covered before the move (label
+// kNoComponent) and is free now neighbours a free cell of component comp.
+bool freedCellBorders(const PlannerContext& ctx, const search::CellRange& range, std::uint16_t comp) {
+  const search::GridSpec& s = ctx.grid->spec();
+  const std::uint16_t* labels = ctx.buffers.labels;
+  for (std::int32_t j = range.j0; j <= range.j1; ++j) {
+    for (std::int32_t i = range.i0; i <= range.i1; ++i) {
+      const std::int32_t c = j * s.width + i;
+      if (labels[c] != search::kNoComponent || !ctx.grid->isFree(c)) continue;
+      const bool borders = !search::forEachNeighbour(s, c, [&](std::int32_t, std::int32_t nb) {
+        return !(labels[nb] == comp && ctx.grid->isFree(nb));
+      });
+      if (borders) return true;
+    }
+  }
+  return false;
+}
+
+// Whether a cell of the object's old place or an ignored object's that
+// was covered before the move and is free now neighbours component comp.
+bool freedBorders(const PlannerContext& ctx, const ManipTarget& t, const search::CellRange& oldPlace,
+                  std::uint16_t comp) {
+  if (freedCellBorders(ctx, oldPlace, comp)) return true;
+  for (std::size_t i = 0; i < t.alsoIgnoreCount; ++i) {
+    if (freedCellBorders(ctx, regionCells(ctx, static_cast<std::size_t>(t.alsoIgnore[i])), comp)) return true;
+  }
+  return false;
+}
+
+// A necessary condition of connecting endCell to the target, exact and
+// cheap (a few hundred cells against a flood of the smaller side). The
+// target's component C and endCell's component A were components before
+// the move, so a path from A to C leaves A into, and enters C from, cells
+// that were covered then (the object's old place, an ignored object's) and
+// are free now: every 8-neighbour of a component's cell that was free is in
+// it. Placements that have not yet cleared the doorway fail here.
+bool mayConnect(const PlannerContext& ctx, const ManipTarget& t, std::int32_t endCell,
+                const search::CellRange& oldPlace) {
+  const std::uint16_t* labels = ctx.buffers.labels;
+  const std::uint16_t comp = t.targetLabel != 0 ? t.targetLabel : labels[t.targetCell];
+  const std::uint16_t from = labels[endCell];
+  if (comp == search::kNoComponent || from == comp) return true;
+  if (!freedBorders(ctx, t, oldPlace, comp)) return false;
+  return from == search::kNoComponent || freedBorders(ctx, t, oldPlace, from);
+}
+
 // With the object moved by delta and its C-space region grown by
 // walkMargin more: does the torso's end pose join a free cell connected to
 // the target cell? kOk yes, kNoSolution no.
 Status placementConnects(PlannerContext& ctx, double walkMargin, std::int32_t object, Vec2 delta, Vec2 endTorso,
                          const ManipTarget& target) {
   const auto o = static_cast<std::size_t>(object);
+  const search::CellRange oldPlace = regionCells(ctx, o);
   const Vec2 saved = ctx.offset[o];
   ctx.offset[o] = saved + delta;
   const double inflate = ctx.cellInflate + walkMargin;
@@ -208,7 +256,7 @@ Status placementConnects(PlannerContext& ctx, double walkMargin, std::int32_t ob
   Status status = Status::kNoSolution;
   if (target.targetLabel != 0 || ctx.grid->isFree(target.targetCell)) {
     const std::int32_t endCell = attachPoint(ctx, endTorso, 0);
-    if (endCell >= 0) {
+    if (endCell >= 0 && mayConnect(ctx, target, endCell, oldPlace)) {
       search::FreePathQuery q;
       q.start = endCell;
       q.goal = target.targetCell;
@@ -230,47 +278,39 @@ double slideForce(const WorldObject& o, const NamoSettings& set) {
   return o.friction * m * kGravity_mps2;
 }
 
-// Walking work [J] to every grasp: Dijkstra from the robot's cell through
-// the free cells of Acc(r) (the object's own cells are free but unlabelled:
-// the walk goes round it), until every grasp's attach cell is closed, plus
-// the straight segment from the attach cell's centre to the torso pose.
-Status walkWorks(PlannerContext& ctx, const NamoSettings& set, std::int32_t robotCell, std::uint16_t acc,
-                 ManipWorkspace& ws) {
+// Walking work [J] to grasp g for a walk of `cost` grid units from the
+// robot's cell to its attach cell: the grid path, then the straight segment
+// from the attach cell's centre to the torso pose.
+double walkWorkOf(const PlannerContext& ctx, const NamoSettings& set, const Grasp& g, std::int32_t cost) {
   const search::GridSpec& s = ctx.grid->spec();
-  search::CellRange box{s.width, -1, s.height, -1};  // of the attach cells: closing elsewhere ends nothing
-  for (std::size_t g = 0; g < ws.graspCount; ++g) {
-    const std::int32_t c = ws.grasps[g].attachCell;
-    const std::int32_t i = c % s.width;
-    const std::int32_t j = c / s.width;
-    if (i < box.i0) box.i0 = i;
-    if (j < box.j0) box.j0 = j;
-    if (i > box.i1) box.i1 = i;
-    if (j > box.j1) box.j1 = j;
-    ws.walkWork[g] = -1.0;
-  }
+  const double metres = cost * (s.resolution / search::kStraightCost) + norm(g.torso - s.centre(g.attachCell));
+  return set.walkWorkPerMetre * metres;
+}
+
+// The walk to grasp g exactly: A* from the robot's cell through the free
+// cells of Acc(r) (the object's own cells are free but unlabelled: the walk
+// goes round it) to the grasp's attach cell. Each grasp's walk is computed
+// once, when its lower bound (the octile distance) reaches the queue's top.
+Status exactWalk(PlannerContext& ctx, const NamoSettings& set, std::int32_t robotCell, ManipWorkspace& ws,
+                 std::size_t g) {
+  const search::GridSpec& s = ctx.grid->spec();
+  const std::uint16_t acc = ctx.buffers.labels[robotCell];
+  const std::int32_t goal = ws.grasps[g].attachCell;
   search::SearchMemory& m = ctx.buffers.memory;
   NAMO_TRY(m.begin(static_cast<std::size_t>(s.cellCount())));
   search::OpenList open(m);
   m.setWord(robotCell, search::SearchMemory::pack(0, 0));
-  NAMO_TRY(open.push({0, 0, robotCell}));
+  NAMO_TRY(open.push({search::octileCost(s, robotCell, goal), 0, robotCell}));
   const search::Move* moves = search::kingMoves();
-  const double metresPerCost = s.resolution / search::kStraightCost;
-  std::size_t pending = ws.graspCount;
   search::OpenList::Entry top;
-  while (pending > 0 && open.popLive(&top)) {
+  while (open.popLive(&top)) {
     if (!ctx.budget.spend()) return Status::kBudgetExhausted;
     const std::int32_t c = top.state;
-    m.setWord(c, m.word(c) | search::SearchMemory::kClosedBit);
-    const std::int32_t ci = c % s.width;
-    const std::int32_t cj = c / s.width;
-    if (ci >= box.i0 && ci <= box.i1 && cj >= box.j0 && cj <= box.j1) {
-      for (std::size_t g = 0; g < ws.graspCount; ++g) {
-        if (ws.grasps[g].attachCell != c) continue;
-        const double walk = top.g * metresPerCost + norm(ws.grasps[g].torso - s.centre(c));
-        ws.walkWork[g] = set.walkWorkPerMetre * walk;
-        --pending;
-      }
+    if (c == goal) {
+      ws.walkWork[g] = walkWorkOf(ctx, set, ws.grasps[g], top.g);
+      return Status::kOk;
     }
+    m.setWord(c, m.word(c) | search::SearchMemory::kClosedBit);
     Status pushed = Status::kOk;
     (void)search::forEachNeighbour(s, c, [&](std::int32_t k, std::int32_t nb) {
       const std::uint32_t wn = m.word(nb);
@@ -278,12 +318,12 @@ Status walkWorks(PlannerContext& ctx, const NamoSettings& set, std::int32_t robo
       if (search::SearchMemory::closed(wn) || ng >= search::SearchMemory::costOf(wn)) return true;
       if (!ctx.grid->isFree(nb) || ctx.buffers.labels[nb] != acc) return true;
       m.setWord(nb, search::SearchMemory::pack(ng, 0));
-      pushed = open.push({ng, ng, nb});
+      pushed = open.push({ng + search::octileCost(s, nb, goal), ng, nb});
       return pushed == Status::kOk;
     });
     NAMO_TRY(pushed);
   }
-  return pending == 0 ? Status::kOk : Status::kInternal;  // every attach cell lies in Acc(r)
+  return Status::kInternal;  // every attach cell lies in Acc(r)
 }
 
 struct Placements {
@@ -296,13 +336,18 @@ struct Placements {
   double force = 0.0;        // [N] mu m g
   std::int32_t tried = 0;
   std::size_t queued = 0;    // entries of ws.queue
+  double margin = 0.0;       // [m] the opening test's walkMargin
 
   [[nodiscard]] Vec2 dir(std::size_t p) const {
     const Grasp& g = ws.grasps[p / 2];
     return p % 2 == 0 ? g.heading : -g.heading;
   }
   [[nodiscard]] double moveWork(std::int32_t k) const { return force * (k * set.manipStep); }
-  [[nodiscard]] double work(std::size_t p, std::int32_t k) const { return ws.walkWork[p / 2] + moveWork(k); }
+  // The pair's walk: exact once it has been at the queue's top, else the bound.
+  [[nodiscard]] double walk(std::size_t p) const {
+    return ws.walkExact[p] != 0 ? ws.walkWork[p / 2] : ws.walkBound[p / 2];
+  }
+  [[nodiscard]] double work(std::size_t p, std::int32_t k) const { return walk(p) + moveWork(k); }
   // The queue's order of pairs by their next placement: work, then the
   // displacement, then the pair index (grasp, push before pull).
   [[nodiscard]] bool before(std::size_t a, std::size_t b) const {
@@ -333,7 +378,7 @@ struct Placements {
   Status test(std::size_t p, std::int32_t k) {
     ++tried;
     const Vec2 delta = dir(p) * (k * set.manipStep);
-    return placementConnects(ctx, set.walkMargin, target.object, delta, ws.grasps[p / 2].torso + delta, target);
+    return placementConnects(ctx, margin, target.object, delta, ws.grasps[p / 2].torso + delta, target);
   }
   Status run(Manipulation& out);
 };
@@ -358,7 +403,14 @@ void Placements::init(std::size_t grasps) {
   steps = stepsF > 30000.0 ? 30000 : static_cast<std::int32_t>(stepsF);
   force = slideForce(ctx.objects[target.object], set);
   queued = 0;
+  const search::GridSpec& s = ctx.grid->spec();
+  for (std::size_t g = 0; g < grasps; ++g) {
+    ws.walkWork[g] = -1.0;
+    const std::int32_t octile = search::octileCost(s, target.robotCell, ws.grasps[g].attachCell);
+    ws.walkBound[g] = walkWorkOf(ctx, set, ws.grasps[g], octile);
+  }
   for (std::size_t p = 0; p < pairs; ++p) {
+    ws.walkExact[p] = 0;
     ws.reachedStep[p] = 0;
     for (std::size_t e = 0; e < target.excludedCount; ++e) {
       if (dot(dir(p), target.excludedDirections[e]) > 0.9999) ws.reachedStep[p] = -1;  // never alive
@@ -374,6 +426,12 @@ void Placements::init(std::size_t grasps) {
 Status Placements::run(Manipulation& out) {
   while (queued > 0) {
     const std::size_t p = ws.queue[0];
+    if (ws.walkExact[p] == 0) {  // its key grows from the bound to the walk
+      if (ws.walkWork[p / 2] < 0.0) NAMO_TRY(exactWalk(ctx, set, target.robotCell, ws, p / 2));
+      ws.walkExact[p] = 1;
+      siftDown(0);
+      continue;
+    }
     const std::int32_t k = ws.reachedStep[p] + 1;
     if (!ctx.budget.spend()) return Status::kBudgetExhausted;
     bool alive = clear(p, k);
@@ -406,10 +464,17 @@ Status searchOutOfGrid(const ManipTarget& t, const NamoSettings& set, PlannerCon
   NAMO_TRY(builder.buildAll());
   ctx.manip->graspCount = builder.count;
   if (builder.count == 0) return Status::kNoSolution;
-  NAMO_TRY(walkWorks(ctx, set, t.robotCell, acc, *ctx.manip));
-  Placements pl{ctx, set, t, *ctx.manip};
-  pl.init(builder.count);
-  return pl.run(out);
+  // With the walking margin first; when no placement leaves that much room
+  // (a tight scene), the least work that opens the way at all.
+  const double margins[2] = {set.walkMargin, 0.0};
+  Status s = Status::kNoSolution;
+  for (int i = 0; i < (set.walkMargin > 0.0 ? 2 : 1) && s == Status::kNoSolution; ++i) {
+    Placements pl{ctx, set, t, *ctx.manip};
+    pl.margin = margins[i];
+    pl.init(builder.count);
+    s = pl.run(out);
+  }
+  return s;
 }
 
 // Object (and alsoIgnore) out of the grid around fn, as manipSearch runs.
@@ -454,7 +519,10 @@ Status checkPlacement(const ManipTarget& t, const NamoSettings& set, PlannerCont
   if (grasp >= ctx.manip->graspCount || steps < 1) return Status::kInvalidArgument;
   return withObjectsOut(t, ctx, [&]() -> Status {
     Placements pl{ctx, set, t, *ctx.manip};
+    pl.margin = set.walkMargin;
     const std::size_t p = 2 * grasp + (pull ? 1 : 0);
+    NAMO_TRY(exactWalk(ctx, set, t.robotCell, *ctx.manip, grasp));
+    ctx.manip->walkExact[p] = 1;
     pl.force = slideForce(ctx.objects[t.object], set);
     out.work = pl.work(p, steps);
     for (std::int32_t k = 1; k <= steps; ++k) {

@@ -93,7 +93,9 @@ struct Manipulation {
 struct ManipWorkspace {
   Grasp grasps[limits::kMaxGrasps];
   std::size_t graspCount = 0;                        // of the last call
-  double walkWork[limits::kMaxGrasps];               // [J] per grasp, of the last call
+  double walkWork[limits::kMaxGrasps];               // [J] per grasp, exact (-1 until computed)
+  double walkBound[limits::kMaxGrasps];              // [J] per grasp, its lower bound (octile)
+  std::uint8_t walkExact[2 * limits::kMaxGrasps];    // per pair: its key uses walkWork
   std::int16_t reachedStep[2 * limits::kMaxGrasps];  // largest clear step per (grasp, direction)
   std::uint16_t queue[2 * limits::kMaxGrasps];       // binary heap of (grasp, direction) pairs by work
 };

@@ -24,7 +24,7 @@ namespace {
 // commands): x86-64 and aarch64 must both give it, so that the replay
 // identity below also holds across targets. After an intended change of
 // behaviour (core, firmware, sim plant), paste the value the failure prints.
-constexpr std::uint64_t kFigure1Seed11Hash = 0xc73830bda69bf12cull;
+constexpr std::uint64_t kFigure1Seed11Hash = 0x37ee81a0f29f28a7ull;
 
 // One directory per process: builds for several targets (or two build
 // trees) may run this test at the same time.
@@ -234,13 +234,15 @@ TEST(Sim, HeldObjectSlippingIntoTheRobotIsTakenBackAndTheGoalReached) {
   EXPECT_EQ(code, 0);
 }
 
-// Suite scene gen_000, seed 3: at 10 s box_0 is pushed onto the path of the
-// walk under way (before: 43 contact ticks, then a wedged replan). The walk
-// stops at its next footstep, NAMO replans around it, the goal is reached.
+// Suite scene gen_014, seed 3: at 10 s an object (objects[6]) is pushed
+// onto the path of the walk under way. The walk stops at its next footstep,
+// NAMO replans around it, the goal is reached. (gen_000 seed 3 was the
+// scene until MANIP-SEARCH ordered by least work: the robot now walks
+// straight to box_0, so the bump pushes box_0 away from it, onto no walk.)
 TEST(Sim, ObjectBumpedOntoTheWalkStopsItAndTheGoalIsReached) {
   int code = -1;
-  const SimSummary s = simulate("data/scenes/gen_000_m01.scene.json", "gen0_bump", 3, SimFault::kBump, &code, true);
-  const std::string events = eventsOf("gen0_bump");
+  const SimSummary s = simulate("data/scenes/gen_014_m07.scene.json", "gen14_bump", 3, SimFault::kBump, &code, true);
+  const std::string events = eventsOf("gen14_bump");
   EXPECT_NE(events.find("walk_stopped"), std::string::npos);
   EXPECT_TRUE(s.goalReached) << s.status;
   EXPECT_EQ(s.robotCollisionTicks, 0);

@@ -259,8 +259,8 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
     std::uint64_t golden;
   };
   const Case cases[] = {
-      {"figure1", test::figure1, Status::kOk, 0x94e7f26760f00000ULL},
-      {"figure4", test::figure4, Status::kOk, 0xa69dc9a9f59fa006ULL},
+      {"figure1", test::figure1, Status::kOk, 0x6f6d8a206237c87bULL},
+      {"figure4", test::figure4, Status::kOk, 0x5bf901358341b2e5ULL},
       {"sealed", test::sealedRoom, Status::kNoSolution, 0x0f0897ee5b002018ULL},
   };
   for (const Case& c : cases) {
@@ -276,7 +276,7 @@ TEST(NamoPlanner, PlansHashToGoldenConstants) {
   ASSERT_EQ(planNamo(*f.scene, NamoSettings{}, *f.ws, *f.plan), Status::kOk);
   const std::uint64_t h = hashPlan(*f.plan, Status::kOk);
   std::printf("clutter10 seed 7 plan hash 0x%016" PRIx64 "\n", h);
-  EXPECT_EQ(h, 0xeb57d8916e3c6cedULL);
+  EXPECT_EQ(h, 0x4f9e3016df3432d8ULL);
 }
 
 // Seeded property test: whatever the clutter, a solved plan is valid and
