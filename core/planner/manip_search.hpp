@@ -36,9 +36,14 @@
 // its C-space region grown by walkMargin more, the torso's end pose joins a
 // free cell connected to a cell of C_j that stays free (or to the goal
 // cell): the first such one is the least-work placement that opens the way
-// with a corridor walkMargin wider than the robot. Before any of that, the
-// target must be reachable with the object removed altogether, or no
-// placement can work.
+// with a corridor walkMargin wider than the robot. When none does (a tight
+// scene), the queue runs again with no margin: the least work that opens
+// the way at all. A walk is computed (A*) when its pair first reaches the
+// queue's top, keyed until then by its octile lower bound, which keeps the
+// order exact. Before each connectivity flood, an exact necessary test: a
+// path between two components of the world before the move crosses a cell
+// the move freed. Before any of that, the target must be reachable with the
+// object removed altogether, or no placement can work.
 #pragma once
 
 #include <cstdint>
@@ -88,8 +93,8 @@ struct Manipulation {
 };
 
 // Workspace of MANIP-SEARCH (part of the planner workspace; on the M7 it
-// shares the lattice's larger storage, so the 1.5 KiB of walkWork and queue
-// cost no RAM there: NAMO 263.5 KiB against the lattice's 279.4 KiB).
+// shares the lattice's larger storage, so the 2.9 KiB of walks and queue
+// cost no RAM there: the NAMO workspace is 264,912 B, the lattice's 286,104 B).
 struct ManipWorkspace {
   Grasp grasps[limits::kMaxGrasps];
   std::size_t graspCount = 0;                        // of the last call
