@@ -26,6 +26,7 @@ const char* toString(EventType type) {
     case EventType::kGripLost: return "grip_lost";
     case EventType::kHeldSlipped: return "held_slipped";
     case EventType::kWalkStopped: return "walk_stopped";
+    case EventType::kGraspAdjust: return "grasp_adjust";
   }
   return "?";
 }

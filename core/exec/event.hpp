@@ -36,6 +36,9 @@ enum class EventType : std::uint8_t {
                        // the carry stops at the next footstep, releases, replans
   kWalkStopped = 21,   // a walk under way stops at its next footstep (value: the object now on
                        // its path), then NAMO replans
+  kGraspAdjust = 22,   // grasp positioning (grasp_positioning.hpp) before a grasp: value = adjusting walks
+                       // before this check, a = contact's distance from the region centre [m], b = heading
+                       // error [rad], c = GraspAdjust (1: a walk of that many steps follows)
 };
 
 [[nodiscard]] const char* toString(EventType type);

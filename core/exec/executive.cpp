@@ -114,6 +114,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_sensed = Sensed{};
   m_finalWalks = 0;
   m_gripLostObject = -1;
+  m_graspView = GraspView{};
   m_nowUs = 0;
   m_phaseStartUs = 0;
   m_postureWarned = false;
@@ -208,6 +209,7 @@ Status Executive::perceive(const perception::MarkerFrame& frame, std::int64_t no
   // A frame the labeller refuses (pathological clutter) just sees nothing.
   if (s != Status::kOk && s != Status::kCapacityExceeded && s != Status::kInvalidArgument) return s;
   if (m_world.robotSeenThisFrame()) m_localiser.observe(frameUs, m_world.robot().pose);
+  viewGraspObject(frameUs);
   return Status::kOk;
 }
 
@@ -360,6 +362,7 @@ void Executive::nextAction() {
     if (replan()) m_phaseStartUs = m_nowUs;  // settle again, then start the new plan
     return;
   }
+  if (step.type == planner::StepType::kManipulate && positionForGrasp(step)) return;  // an adjusting walk
   emit(EventType::kStepBegin);
   if (step.type == planner::StepType::kManipulate) {
     (void)startGrasp(step);
@@ -451,8 +454,67 @@ bool Executive::startWalk(Phase phase) {
   return true;
 }
 
+// Grasp positioning (grasp_positioning.hpp), from the estimates after the
+// settle: true when an adjusting walk has started (it ends in kSettle, and
+// this looks again), false to grasp from here.
+bool Executive::positionForGrasp(const planner::PlanStep& step) {
+  GraspPositioningInput in;
+  in.T_world_torsoPlanned = m_ws->plan.poses[step.firstPose];
+  const std::size_t count = step.contactCount < 2 ? step.contactCount : 2;
+  if (count == 0) return false;
+  for (std::size_t k = 0; k < count; ++k) {
+    in.p_world_contactPlanned = in.p_world_contactPlanned + Vec2{step.contacts[k].x, step.contacts[k].y};
+  }
+  in.p_world_contactPlanned = in.p_world_contactPlanned * (1.0 / static_cast<double>(count));
+  in.p_world_contact = in.p_world_contactPlanned + graspOffset(static_cast<std::size_t>(step.object));
+  in.T_world_torso = torsoEstimate();
+  buildWorldObstacles();
+  in.obstacles = &m_ws->obstacles;
+  in.robotRadius_m = m_scene.robot.radius;
+  in.clearanceMargin_m = m_settings.nav.clearanceMargin;
+  in.stepsTaken = m_progress.graspSteps;
+  GraspPositioningWorkspace ws{m_ws->walkResult.path_world};
+  GraspPositioningResult r;
+  const Status s = solveGraspPositioning(in, m_settings.graspPositioning, ws, r);
+  const bool step2 = s == Status::kOk && r.adjust == GraspAdjust::kStep;
+  if (s != Status::kOk || r.adjust != GraspAdjust::kInRegion || m_progress.graspSteps > 0) {
+    emit(EventType::kGraspAdjust, s, geometry::norm(r.error_torso), r.yawError_rad, static_cast<double>(r.adjust),
+         m_progress.graspSteps);
+  }
+  if (!step2) {
+    m_progress.graspSteps = 0;
+    return false;
+  }
+  ++m_progress.graspSteps;
+  m_progress.graspAdjusting = true;
+  (void)startWalk(Phase::kWalk);  // a failure has failed the run
+  return true;
+}
+
+// Standing before a grasp, every frame that sees its object adds to the mean
+// (any other phase or step starts it again).
+void Executive::viewGraspObject(std::int64_t frameUs) {
+  std::int32_t object = -1;
+  if (m_phase == Phase::kSettle && m_progress.havePlan && m_progress.stepIndex < m_ws->plan.steps.size()) {
+    const planner::PlanStep& step = m_ws->plan.steps[m_progress.stepIndex];
+    if (step.type == planner::StepType::kManipulate) object = step.object;
+  }
+  if (object != m_graspView.object) m_graspView = GraspView{object, 0, {}};
+  if (object < 0 || m_world.object(static_cast<std::size_t>(object)).lastSeenUs != frameUs) return;
+  const std::size_t i = static_cast<std::size_t>(object);
+  m_graspView.pointSum_world = m_graspView.pointSum_world + m_world.object(i).pose.apply(vertexMean(m_scene.objects[i].footprint));
+  ++m_graspView.frames;
+}
+
+// The object's offset from where the plan expects it, as the grasp sees it.
+Vec2 Executive::graspOffset(std::size_t i) const {
+  if (m_graspView.object != static_cast<std::int32_t>(i) || m_graspView.frames == 0) return objectOffset(i);
+  const Vec2 mean = m_graspView.pointSum_world * (1.0 / static_cast<double>(m_graspView.frames));
+  return mean - m_expected[i].apply(vertexMean(m_scene.objects[i].footprint));
+}
+
 bool Executive::startGrasp(const planner::PlanStep& step) {
-  const Vec2 delta = objectOffset(static_cast<std::size_t>(step.object));
+  const Vec2 delta = graspOffset(static_cast<std::size_t>(step.object));
   Eigen::Vector3d contacts[2];
   const std::size_t count = step.contactCount < 2 ? step.contactCount : 2;
   for (std::size_t k = 0; k < count; ++k) {
@@ -519,8 +581,9 @@ void Executive::endWalk() {
   emit(EventType::kWalkEnd, Status::kOk, t.x, t.y, t.yaw);
   holdStand(t);
   if (m_phase != Phase::kCarry) {
-    if (m_progress.walkStopping) {
-      enter(Phase::kSettle);  // the step is not done: replan (forceReplan)
+    if (m_progress.walkStopping || m_progress.graspAdjusting) {
+      m_progress.graspAdjusting = false;
+      enter(Phase::kSettle);  // the step is not done: replan (forceReplan) or look again
     } else {
       finishStep();
     }

@@ -54,6 +54,7 @@
 #include "core/exec/arms.hpp"
 #include "core/exec/body.hpp"
 #include "core/exec/event.hpp"
+#include "core/exec/grasp_positioning.hpp"
 #include "core/exec/leg_odometry.hpp"
 #include "core/exec/localiser.hpp"
 #include "core/exec/plan_scene.hpp"
@@ -114,6 +115,9 @@ struct ExecSettings {
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;
+  // Before each grasp, up to maxSteps short walks that bring the contact
+  // into the plan's grasp region (paper 6.5.1; maxSteps 0: none).
+  GraspPositioningSettings graspPositioning;
   perception::LabelSettings label;
   LegOdometrySettings legOdometry;
   control::WholeBodySettings wholeBody;
@@ -315,6 +319,8 @@ class Executive final : private ArmsListener {
     bool forceReplan = false;        // a carry lost its object, or a walk stopped
     bool walkStopping = false;       // the walk under way ends at its next footstep (walk_watch.hpp)
     std::int64_t waitStartUs = -1;   // waiting for an object to be seen again
+    std::int32_t graspSteps = 0;     // grasp positioning: adjusting walks made for the next grasp
+    bool graspAdjusting = false;     // the walk under way is one of them (ends in kSettle)
   };
   // The straight path of the current carry (world); reset per carry.
   struct Carry {
@@ -368,6 +374,9 @@ class Executive final : private ArmsListener {
   void nextAction();
   [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
   [[nodiscard]] bool startWalk(Phase phase);
+  [[nodiscard]] bool positionForGrasp(const planner::PlanStep& step);
+  void viewGraspObject(std::int64_t frameUs);
+  [[nodiscard]] geometry::Vec2 graspOffset(std::size_t object) const;
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
   void startCarry(const BodySample& body);
   void startRelease();
@@ -426,6 +435,17 @@ class Executive final : private ArmsListener {
   // The object a grip gave way on: replans treat it as fixed (a grip that
   // slipped off once would again), -1 none.
   std::int32_t m_gripLostObject = -1;
+  // The object of the grasp step, seen while the robot stands before it
+  // (kSettle): the sum of its reference point over the frames that saw it.
+  // A single frame near the robot, whose body hides some of its markers, is
+  // off by up to 4 cm (trap_avoidlist seed 1: 3.6 cm, and the grasp missed);
+  // the grasp positions the torso and aims the hands at the mean. 24 B.
+  struct GraspView {
+    std::int32_t object = -1;
+    std::int32_t frames = 0;
+    geometry::Vec2 pointSum_world;
+  };
+  GraspView m_graspView;
 };
 
 }  // namespace namo::exec

@@ -38,7 +38,7 @@
 namespace namo::sim_host {
 
 // The hash every target must produce for the built-in run.
-inline constexpr std::uint64_t kBuiltinRunHash = 0x3dacc76ef32fc28eULL;
+inline constexpr std::uint64_t kBuiltinRunHash = 0xbcc875f76ae705e9ULL;
 
 inline constexpr std::uint64_t kBuiltinRunSeed = 1;            // `namo sim`'s default seed
 inline constexpr std::int64_t kBuiltinMaxTicks = 200 * 300;     // 300 s at 200 Hz, then "timeout"

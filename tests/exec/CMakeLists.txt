@@ -4,7 +4,7 @@ namo_add_test(exec_test SOURCES executive_test.cpp planning_memory_test.cpp LIBS
 # The executive's parts one by one, without the plant (portable, fast).
 namo_add_test(exec_parts_test
   SOURCES localiser_test.cpp walk_policy_test.cpp body_test.cpp posture_test.cpp leg_odometry_test.cpp
-          arms_test.cpp walk_watch_test.cpp
+          arms_test.cpp walk_watch_test.cpp grasp_positioning_test.cpp
   LIBS namo_exec)
 
 if(NAMO_SIM_HOST)

@@ -19,7 +19,7 @@ using common::Status;
 
 // Hash of the executive's events and commands on the compiled-in Figure 1
 // scene with seed 7 (drift and noise on). The same on every target.
-constexpr std::uint64_t kGoldenFigure1Hash = 0x2cd730ef54e26c06ull;  // same on x86-64 and aarch64
+constexpr std::uint64_t kGoldenFigure1Hash = 0x867f394a40d25261ull;  // same on x86-64 and aarch64
 
 class CountingSink final : public EventSink {
  public:

@@ -24,7 +24,7 @@ namespace {
 // commands): x86-64 and aarch64 must both give it, so that the replay
 // identity below also holds across targets. After an intended change of
 // behaviour (core, firmware, sim plant), paste the value the failure prints.
-constexpr std::uint64_t kFigure1Seed11Hash = 0xc73830bda69bf12cull;
+constexpr std::uint64_t kFigure1Seed11Hash = 0x6f515d7f79d820d9ull;
 
 // One directory per process: builds for several targets (or two build
 // trees) may run this test at the same time.
@@ -219,15 +219,21 @@ std::string eventsOf(const std::string& name) {
   return ss.str();
 }
 
-// Figure 4, seed 1: the table slips 10 cm towards the robot pulling it,
+// Figure 4, seed 2: the table slips 10 cm towards the robot pulling it,
 // into its margin (before the walk watch: 235 contact ticks at the release
 // and a wedged replan). The executive sees it within a tracker frame, the
 // hands take the table back while the walk stops, and the goal is reached.
+// (The slip goes along the table's motion in the tick it fires; since the
+// grasp aims at the settle's mean estimate, seed 1's fires 80 ms later,
+// sideways into the chair, and no longer tests this.)
 TEST(Sim, HeldObjectSlippingIntoTheRobotIsTakenBackAndTheGoalReached) {
   int code = -1;
-  const SimSummary s = simulate("data/scenes/figure4_table_chair.scene.json", "fig4_slip", 1, SimFault::kSlip, &code, true);
+  const SimSummary s = simulate("data/scenes/figure4_table_chair.scene.json", "fig4_slip", 2, SimFault::kSlip, &code, true);
   const std::string events = eventsOf("fig4_slip");
-  EXPECT_NE(events.find("held_slipped"), std::string::npos);
+  const std::size_t at = events.find("held_slipped");
+  ASSERT_NE(at, std::string::npos);
+  const std::string slipped = events.substr(at, events.find('\n', at) - at);
+  EXPECT_NE(slipped.find("value=1"), std::string::npos) << slipped;  // into the robot's margin
   EXPECT_TRUE(s.goalReached) << s.status;
   EXPECT_EQ(s.robotCollisionTicks, 0);
   EXPECT_EQ(s.objectCollisionTicks, 0);
