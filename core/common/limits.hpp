@@ -190,9 +190,6 @@ inline constexpr std::size_t kMaxChainSegments = 16;
 // Moving joints of one chain: 10 for waist + arm; 12 keeps the solver's
 // fixed-size matrices small (6 x 12 Jacobian) yet allows a 12-DOF chain.
 inline constexpr std::size_t kMaxChainDof = 12;
-// Knots of one cubic spline: a grasp or hand path has a handful of via
-// points; 32 knots of 12 joints are 6 KiB of values and second derivatives.
-inline constexpr std::size_t kMaxSplineKnots = 32;
 // Links of the whole-robot model (RobotModel): JVRC-1 has 60, of which 15
 // are massless sensor or virtual frames; 64 leaves a few for tools. The model
 // keeps 72 B per link (4.5 KiB); one set of link poses (LinkPoses) is 96 B

@@ -1,5 +1,5 @@
 # namo_control: whole-body control (kinematics, the robot model, IK, leg IK,
-# whole-body placement, splines, grasping, fixed-hand walking, compliance).
+# whole-body placement, grasping, fixed-hand walking, compliance).
 # Add sources to this list (one per line).
 set(NAMO_CONTROL_SOURCES
   kinematics.cpp

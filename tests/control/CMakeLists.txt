@@ -1,6 +1,6 @@
 # Portable control tests (also run on aarch64 under qemu; each is small).
 namo_add_test(control_test
-  SOURCES kinematics_test.cpp ik_test.cpp spline_test.cpp compliance_test.cpp
+  SOURCES kinematics_test.cpp ik_test.cpp compliance_test.cpp
           grasp_test.cpp torso_positioning_test.cpp fixed_hands_test.cpp
           determinism_test.cpp robot_model_test.cpp leg_ik_test.cpp
           whole_body_test.cpp

@@ -14,7 +14,6 @@
 #include "core/control/leg_ik.hpp"
 #include "core/control/whole_body.hpp"
 #include "core/control/generated/jvrc1_model.hpp"
-#include "core/control/spline.hpp"
 #include "core/control/generated/jvrc1_chains.hpp"
 
 namespace namo::control {
@@ -23,7 +22,7 @@ namespace {
 using common::Status;
 
 // Golden values; update only for an intended change of control numerics.
-constexpr std::uint64_t kGoldenHash = 0x396977e0c3d7a4b9ULL;
+constexpr std::uint64_t kGoldenHash = 0x4bc988574e5f9812ULL;
 constexpr std::uint64_t kModelGoldenHash = 0xaee18478401f0ec8ULL;
 
 void addPose(common::Hash64* h, const Pose3& T) {
@@ -77,21 +76,6 @@ TEST(ControlDeterminism, HashOfFixedScenarioMatchesGolden) {
       h.add(static_cast<std::int64_t>(st));
       h.add(static_cast<std::int64_t>(r.iterations));
       addJoints(&h, r.q);
-    }
-  }
-
-  // Spline samples.
-  PositionSpline sp;
-  const double t[3] = {0.0, 0.7, 2.0};
-  const PositionSpline::Point y[3] = {{0.1, 0.2, 0.3}, {0.4, -0.1, 0.2}, {0.0, 0.0, 0.5}};
-  ASSERT_EQ(sp.build(t, y, 3, PositionSpline::Point::Zero(), PositionSpline::Point::Zero()), Status::kOk);
-  for (double s = 0.0; s <= 2.0; s += 0.05) {
-    PositionSpline::Point p, v, a;
-    sp.evaluate(s, p, &v, &a);
-    for (int i = 0; i < 3; ++i) {
-      h.add(p(i));
-      h.add(v(i));
-      h.add(a(i));
     }
   }
 
