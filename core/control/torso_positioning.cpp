@@ -26,23 +26,6 @@ Pose2 poseForContact(const Vec2& contact, double yaw, const Vec2& centre) {
 
 }  // namespace
 
-Status planTorsoPlacement(const TorsoPlacementInput& in, const TorsoPositioningSettings& settings,
-                          TorsoPlacement& placement) {
-  if (!geometry::isFinite(in.p_world_contact) || !geometry::isFinite(in.approachDir_world) ||
-      !validRegion(settings.region) || !std::isfinite(settings.standoff_m) || settings.standoff_m < 0.0) {
-    return Status::kInvalidArgument;
-  }
-  const double n = geometry::norm(in.approachDir_world);
-  if (!(n > 1e-9)) return Status::kDegenerate;
-  const Vec2 dir = in.approachDir_world * (1.0 / n);
-  const double yaw = common::datan2(dir.y, dir.x);
-  placement.T_world_final = poseForContact(in.p_world_contact, yaw, settings.region.centre());
-  placement.T_world_approach = placement.T_world_final;
-  placement.T_world_approach.x -= settings.standoff_m * dir.x;
-  placement.T_world_approach.y -= settings.standoff_m * dir.y;
-  return Status::kOk;
-}
-
 Status planSecondStep(const SecondStepInput& in, const TorsoPositioningSettings& settings, SecondStep& step) {
   const Pose2& T_world_torso = in.T_world_torso;
   if (!std::isfinite(T_world_torso.x) || !std::isfinite(T_world_torso.y) || !std::isfinite(T_world_torso.yaw) ||

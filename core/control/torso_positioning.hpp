@@ -1,12 +1,12 @@
 // Torso positioning before a grasp (paper 6.5.1). The hand can only reach a
 // small region in front of the torso with a good arm posture, so the robot
 // places its torso relative to the contact point in two steps:
-//   1. an approach pose that faces the contact along the approach direction
-//      and keeps standoff_m of extra distance (safe to walk to with a coarse
-//      estimate of the contact);
+//   1. an approach pose (in the executive: the plan's grasp pose, which the
+//      planner stands back from the contact, manip_search.cpp);
 //   2. the final pose, computed from the torso pose actually reached (after
 //      step 1 and a new measurement of the contact), that puts the contact
-//      at the centre of the chosen grasp region.
+//      at the centre of the chosen grasp region (core/exec/
+//      grasp_positioning.hpp uses it before every grasp).
 // Planar (ground plane, z up): torso poses T_world_torso as geometry::Pose2,
 // the grasp region an axis-aligned box in the torso frame [m].
 #pragma once
@@ -27,29 +27,11 @@ struct GraspRegion {
 
 struct TorsoPositioningSettings {
   GraspRegion region;
-  double standoff_m = 0.20;        // extra distance of the step-1 pose along -approach
   double yawTolerance_rad = 0.05;  // step 2 re-aligns when the heading error exceeds this
 };
 
-// A contact point and the approach direction (from the robot towards the
-// object; normalised here) in the world.
-struct TorsoPlacementInput {
-  geometry::Vec2 p_world_contact;
-  geometry::Vec2 approachDir_world;
-};
-
-struct TorsoPlacement {
-  geometry::Pose2 T_world_approach;  // step 1 target
-  geometry::Pose2 T_world_final;     // step 2 target (for the given contact)
-};
-
-// Step 1 and the nominal step 2. Closed form (no workspace). kDegenerate for
-// a zero approach direction.
-[[nodiscard]] common::Status planTorsoPlacement(const TorsoPlacementInput& input,
-                                                const TorsoPositioningSettings& settings,
-                                                TorsoPlacement& placement);
-
-// Step 2 from the reached torso pose and the re-measured contact.
+// Step 2 from the reached torso pose and the re-measured contact; the
+// approach direction goes from the robot towards the object (normalised here).
 struct SecondStepInput {
   geometry::Pose2 T_world_torso;  // reached after step 1
   geometry::Vec2 p_world_contact;
@@ -65,6 +47,8 @@ struct SecondStep {
   geometry::Pose2 T_torso_step;
 };
 
+// Closed form (no workspace). kDegenerate for a zero approach direction,
+// kInvalidArgument for non-finite input or an empty region.
 [[nodiscard]] common::Status planSecondStep(const SecondStepInput& input, const TorsoPositioningSettings& settings,
                                             SecondStep& step);
 
