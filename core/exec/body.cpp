@@ -29,9 +29,11 @@ void Body::placeFeetBeside(const Pose2& torso) {
   placeFeet(feet);
 }
 
-Status Body::startWalk(const common::VectorBase<Pose2>& path, const Pose2& T_world_odom, const Vec2& comNow) {
+Status Body::startWalk(const common::VectorBase<Pose2>& path, const Pose2& T_world_odom, const Vec2& comNow,
+                       const locomotion::Foot* firstSwing) {
   const Pose2 feet[2] = {T_world_odom.compose(m_planted[0]), T_world_odom.compose(m_planted[1])};
-  NAMO_TRY(locomotion::planFootsteps(path, feet, m_footsteps, m_walk));
+  NAMO_TRY(firstSwing != nullptr ? locomotion::planFootsteps(path, feet, *firstSwing, m_footsteps, m_walk)
+                                 : locomotion::planFootsteps(path, feet, m_footsteps, m_walk));
   // The pattern's first ZMP point is where the COM stands now (the walk
   // generator starts the COM at rest over it).
   m_walk->phases[0].zmp_world = comNow;

@@ -51,8 +51,10 @@ class Body {
 
   // Footsteps along the path (of the COM, with the torso's heading) from
   // the planted feet, then walking. The walk's COM starts at rest at comNow_world.
+  // firstSwing: the foot that swings first (nullptr: planFootsteps' choice).
   [[nodiscard]] common::Status startWalk(const common::VectorBase<geometry::Pose2>& path_world,
-                                         const geometry::Pose2& T_world_odom, const geometry::Vec2& comNow_world);
+                                         const geometry::Pose2& T_world_odom, const geometry::Vec2& comNow_world,
+                                         const locomotion::Foot* firstSwing = nullptr);
   // One walking tick; false once the walk is over (nothing is written then).
   [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
                               const geometry::Vec2& comMeasured_world, const geometry::Pose2& T_world_odom,

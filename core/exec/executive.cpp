@@ -434,14 +434,19 @@ bool Executive::retreatBeforeReplan() {
   if (retreatWalk(in, m_walkSettings, m_ws->walkResult) != Status::kOk || m_ws->walkResult.path_world.size() < 2) {
     return false;
   }
-  if (!startWalk(Phase::kWalk)) return true;  // failed
+  // The first single support shifts the COM 4 to 6 cm onto the stance foot:
+  // from inside the margin that shift must go away from what is near.
+  const Pose2& T_world_odom = m_localiser.worldFromOdom();
+  const locomotion::Foot lead = firstSwingTowards(m_ws->obstacles, {T_world_odom.compose(m_body.planted(0)).position(),
+                                                                    T_world_odom.compose(m_body.planted(1)).position()});
+  if (!startWalk(Phase::kWalk, &lead)) return true;  // failed
   m_progress.walkStopping = true;  // ends in kSettle, not as a step; forceReplan stays
   return true;
 }
 
-bool Executive::startWalk(Phase phase) {
+bool Executive::startWalk(Phase phase, const locomotion::Foot* firstSwing) {
   const Vec2 comNow{m_postureResult.com_world.x(), m_postureResult.com_world.y()};
-  const Status s = m_body.startWalk(m_ws->walkResult.path_world, m_localiser.worldFromOdom(), comNow);
+  const Status s = m_body.startWalk(m_ws->walkResult.path_world, m_localiser.worldFromOdom(), comNow, firstSwing);
   if (s != Status::kOk) {
     fail(s);
     return false;

@@ -367,7 +367,7 @@ class Executive final : private ArmsListener {
   void finishPlan();
   void nextAction();
   [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
-  [[nodiscard]] bool startWalk(Phase phase);
+  [[nodiscard]] bool startWalk(Phase phase, const locomotion::Foot* firstSwing = nullptr);
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
   void startCarry(const BodySample& body);
   void startRelease();

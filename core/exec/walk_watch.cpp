@@ -27,4 +27,10 @@ bool pathBlocked(const geometry::ConvexView& hull, const Vec2& from, const commo
   return false;
 }
 
+locomotion::Foot firstSwingTowards(const locomotion::NavObstacles& obstacles, const Vec2 (&sole)[2]) {
+  const double left = locomotion::pointClearance(obstacles, sole[0]);
+  const double right = locomotion::pointClearance(obstacles, sole[1]);
+  return right < left ? locomotion::Foot::kRight : locomotion::Foot::kLeft;
+}
+
 }  // namespace namo::exec

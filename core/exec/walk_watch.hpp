@@ -10,6 +10,8 @@
 #include <cstdint>
 
 #include "core/common/fixed_vector.hpp"
+#include "core/locomotion/clearance.hpp"
+#include "core/locomotion/footsteps.hpp"
 #include "core/geometry/polygon.hpp"
 #include "core/geometry/vec2.hpp"
 
@@ -51,5 +53,11 @@ struct HeldWatchSettings {
 [[nodiscard]] bool pathBlocked(const geometry::ConvexView& hull_world, const geometry::Vec2& from_world,
                                const common::VectorBase<geometry::Pose2>& path_world, std::size_t first,
                                double clearance_m);
+
+// The foot to swing first when a walk (a retreat) starts near obstacles: the
+// one nearer to them (sole centres, [0] left), so the first single support
+// shifts the COM onto the other foot, away from them; ties: the left.
+[[nodiscard]] locomotion::Foot firstSwingTowards(const locomotion::NavObstacles& obstacles,
+                                                 const geometry::Vec2 (&sole_world)[2]);
 
 }  // namespace namo::exec

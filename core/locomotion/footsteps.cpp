@@ -72,8 +72,8 @@ Status planSwings(const common::VectorBase<Pose2>& path, const FootstepSettings&
   return Status::kOk;
 }
 
-Status planFrom(const common::VectorBase<Pose2>& path, const Pose2* startFeet, const FootstepSettings& s,
-                WalkPlan* plan) {
+Status planFrom(const common::VectorBase<Pose2>& path, const Pose2* startFeet, const Foot* firstSwing,
+                const FootstepSettings& s, WalkPlan* plan) {
   if (plan == nullptr) return Status::kInvalidArgument;
   plan->footsteps.clear();
   plan->phases.clear();
@@ -84,6 +84,7 @@ Status planFrom(const common::VectorBase<Pose2>& path, const Pose2* startFeet, c
   double yaw = path[0].yaw;
   Foot swing = Foot::kLeft;
   if (n > 1 && common::wrapAngle(path[1].yaw - path[0].yaw) < 0.0) swing = Foot::kRight;
+  if (firstSwing != nullptr) swing = *firstSwing;
   const Footstep left{startFeet != nullptr ? startFeet[0] : footBeside(path[0], Foot::kLeft, s.footOffset), Foot::kLeft,
                       0.0};
   const Footstep right{startFeet != nullptr ? startFeet[1] : footBeside(path[0], Foot::kRight, s.footOffset),
@@ -107,15 +108,30 @@ Status planFrom(const common::VectorBase<Pose2>& path, const Pose2* startFeet, c
 }  // namespace
 
 Status planFootsteps(const common::VectorBase<Pose2>& path, const FootstepSettings& s, WalkPlan* walk) {
-  return planFrom(path, nullptr, s, walk);
+  return planFrom(path, nullptr, nullptr, s, walk);
 }
 
-Status planFootsteps(const common::VectorBase<Pose2>& path, const Pose2 (&startFeet)[2], const FootstepSettings& s,
-                     WalkPlan* walk) {
+namespace {
+
+Status planFromFeet(const common::VectorBase<Pose2>& path, const Pose2 (&startFeet)[2], const Foot* firstSwing,
+                    const FootstepSettings& s, WalkPlan* walk) {
   for (const Pose2& f : startFeet) {
     if (!std::isfinite(f.x) || !std::isfinite(f.y) || !std::isfinite(f.yaw)) return Status::kInvalidArgument;
   }
-  return planFrom(path, startFeet, s, walk);
+  return planFrom(path, startFeet, firstSwing, s, walk);
+}
+
+}  // namespace
+
+Status planFootsteps(const common::VectorBase<Pose2>& path, const Pose2 (&startFeet)[2], const FootstepSettings& s,
+                     WalkPlan* walk) {
+  return planFromFeet(path, startFeet, nullptr, s, walk);
+}
+
+Status planFootsteps(const common::VectorBase<Pose2>& path, const Pose2 (&startFeet)[2], Foot firstSwing,
+                     const FootstepSettings& s, WalkPlan* walk) {
+  if (firstSwing != Foot::kLeft && firstSwing != Foot::kRight) return Status::kInvalidArgument;
+  return planFromFeet(path, startFeet, &firstSwing, s, walk);
 }
 
 Status stopWalk(double t, bool noNewSwing, const FootstepSettings& s, WalkPlan* plan) {

@@ -79,6 +79,12 @@ struct WalkPlan {
 [[nodiscard]] common::Status planFootsteps(const common::VectorBase<geometry::Pose2>& torsoPath_world,
                                            const geometry::Pose2 (&startFeet_world)[2],
                                            const FootstepSettings& settings, WalkPlan* plan);
+// The same with the first swing foot given: the first single support shifts
+// the COM onto the other one (a walk starting next to an obstacle swings the
+// foot on its side first, so that shift goes away from it).
+[[nodiscard]] common::Status planFootsteps(const common::VectorBase<geometry::Pose2>& torsoPath_world,
+                                           const geometry::Pose2 (&startFeet_world)[2], Foot firstSwing,
+                                           const FootstepSettings& settings, WalkPlan* plan);
 
 // Ends a walk under way early (a walk that must not finish, t [s] from its
 // start): the swinging foot lands (or, when none swings, the next one to

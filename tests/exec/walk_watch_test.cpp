@@ -105,5 +105,20 @@ TEST(PathWatch, AtTheEndOfThePathTheRobotsOwnPlaceCounts) {
   EXPECT_FALSE(pathBlocked(away.view(), {2.0, 0.0}, path, path.size(), 0.305));
 }
 
+// A robot facing +x with its soles 0.09 m either side of the origin and
+// the box 0.45 m ahead, 0.45 m to one side: the sole on the box's side swings
+// first, so the first shift of the COM goes to the other sole, away from it.
+TEST(RetreatLead, TheSoleNearerTheObstaclesSwingsFirst) {
+  const Vec2 soles[2] = {{0.0, 0.09}, {0.0, -0.09}};
+  for (const double side : {-0.45, 0.45}) {
+    const Placed box(Pose2{0.75, side, 0.0});
+    locomotion::NavObstacles obstacles;
+    geometry::Polygon hull;
+    for (const Vec2& v : box.v) ASSERT_EQ(hull.pushBack(v), common::Status::kOk);
+    ASSERT_EQ(locomotion::addConvexObstacle(&obstacles, hull), common::Status::kOk);
+    EXPECT_EQ(firstSwingTowards(obstacles, soles), side < 0.0 ? locomotion::Foot::kRight : locomotion::Foot::kLeft);
+  }
+}
+
 }  // namespace
 }  // namespace namo::exec

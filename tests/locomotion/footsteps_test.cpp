@@ -210,6 +210,21 @@ TEST(Footsteps, FeetAtMovesEachFootAsFootPhasesAtSays) {
   }
 }
 
+TEST(Footsteps, AGivenFirstSwingFootLeadsAndTheCOMShiftsOntoTheOther) {
+  const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 3, 0);
+  const geometry::Pose2 start[2] = {{0.0, 0.09, 0.0}, {0.0, -0.09, 0.0}};
+  WalkPlan plan;
+  // A straight walk leads with the left foot unless told otherwise.
+  ASSERT_EQ(planFootsteps(path, start, FootstepSettings{}, &plan), Status::kOk);
+  EXPECT_EQ(plan.footsteps[2].foot, Foot::kLeft);
+  EXPECT_LT(plan.phases[1].zmp_world.y, 0.0);
+  ASSERT_EQ(planFootsteps(path, start, Foot::kRight, FootstepSettings{}, &plan), Status::kOk);
+  EXPECT_EQ(plan.footsteps[2].foot, Foot::kRight);
+  EXPECT_EQ(plan.footsteps[3].foot, Foot::kLeft);
+  EXPECT_GT(plan.phases[1].zmp_world.y, 0.0);  // the first single support stands on the left foot
+  EXPECT_EQ(planFootsteps(path, start, static_cast<Foot>(7), FootstepSettings{}, &plan), Status::kInvalidArgument);
+}
+
 TEST(Footsteps, WalkStartsFromTheGivenFeet) {
   const auto path = test_paths::forwardPath({0.0, 0.0, 0.0}, 3, 0);
   FootstepSettings s;
