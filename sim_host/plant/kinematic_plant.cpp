@@ -348,8 +348,34 @@ void KinematicPlant::updateHeld() {
   }
 }
 
+// Would object i moved by d keep bumpStandoff_m from every other object and
+// the bounds, and stay out of the robot's cylinder?
+bool KinematicPlant::bumpLeavesRoom(std::size_t i, const Vec2& d) const {
+  Pose2 motion = m_motion[i];
+  motion.x += d.x;
+  motion.y += d.y;
+  geometry::Polygon moved;
+  movedHull(m_hull[i], motion, &moved);
+  const double standoff = m_settings.bumpStandoff_m;
+  if (geometry::signedDistance(moved, trueRobot().position()) < m_scene->robot.radius) return false;
+  const geometry::Box2& b = m_scene->bounds;
+  for (std::size_t k = 0; k < moved.size(); ++k) {
+    const Vec2 v = moved[k];
+    if (v.x < b.min.x + standoff || v.x > b.max.x - standoff || v.y < b.min.y + standoff || v.y > b.max.y - standoff) {
+      return false;
+    }
+  }
+  for (std::size_t j = 0; j < m_scene->objects.size(); ++j) {
+    if (j == i) continue;
+    geometry::Polygon other;
+    movedHull(m_hull[j], m_motion[j], &other);
+    if (!(geometry::convexDistance(moved, other) >= standoff)) return false;
+  }
+  return true;
+}
+
 // Fault: a movable object not held, the one nearest the robot, is pushed
-// away from it, once.
+// away from it, once, as far as bumpLeavesRoom allows (in 1 cm steps).
 void KinematicPlant::bump() {
   if (m_settings.fault != PlantFault::kBump || m_faultUs >= 0 ||
       static_cast<double>(m_nowUs) < m_settings.bumpAt_s * 1e6) {
@@ -369,7 +395,10 @@ void KinematicPlant::bump() {
   const Vec2 away = objectCentroid(static_cast<std::size_t>(nearest)) - m_torso.position();
   const double len = geometry::norm(away);
   const Vec2 dir = len > 1e-9 ? away * (1.0 / len) : Vec2{1.0, 0.0};
-  displaceObject(static_cast<std::size_t>(nearest), dir * m_settings.bumpDistance_m);
+  const std::size_t i = static_cast<std::size_t>(nearest);
+  double far = m_settings.bumpDistance_m;
+  while (far > 0.0 && !bumpLeavesRoom(i, dir * far)) far -= 0.01;
+  if (far > 0.0) displaceObject(i, dir * far);
   m_faultUs = m_nowUs;
 }
 

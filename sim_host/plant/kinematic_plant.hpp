@@ -57,7 +57,7 @@ enum class PlantFault : std::uint8_t {
   kSlip = 1,      // the held object slips slipDistance_m along the carry, once, late in the first one
   kHeavy = 2,     // every object is heavyFactor times as heavy as the scene says
   kGripSlip = 3,  // the grip gives way late in the first carry: the hands lose the object
-  kBump = 4,      // at bumpAt_s a movable object not held is pushed bumpDistance_m away from the robot
+  kBump = 4,      // at bumpAt_s a movable object not held is pushed up to bumpDistance_m away from the robot
 };
 
 struct PlantSettings {
@@ -95,7 +95,10 @@ struct PlantSettings {
   double slipAfterTravel_m = 0.15;    // ... once it has travelled this far (also when a slipping grip gives way)
   double heavyFactor = 1.5;           // heavy fault: true mass / the scene's
   double bumpAt_s = 10.0;             // bump fault: when ...
-  double bumpDistance_m = 0.20;       // ... and how far
+  double bumpDistance_m = 0.20;       // ... and how far, at most: a bump (a person walking by)
+  // stops this short of what is in its way (another object, the bounds) and
+  // never enters the robot's cylinder (scene radius); it is not aimed at the robot.
+  double bumpStandoff_m = 0.05;
 };
 
 class KinematicPlant final : public SimPlant {
@@ -159,6 +162,7 @@ class KinematicPlant final : public SimPlant {
   void attach();
   void updateHeld();
   void bump();
+  [[nodiscard]] bool bumpLeavesRoom(std::size_t object, const geometry::Vec2& displacement_world) const;
   void updateZmp();
   void checkCollisions();
   void fillFoot(common::Side side, double share, port::Wrench* wrench) const;

@@ -473,5 +473,28 @@ TEST(KinematicPlant, CountsTicksWithTheRobotBodyInAnObject) {
   EXPECT_EQ(g_plant.collisions().firstUs, -1);
 }
 
+// The bump fault pushes the nearest movable object away from the robot, 20
+// cm, but not against what is in its way: it stops 5 cm short of a wall (a
+// table bumped flush against one could not be pulled out without touching it).
+TEST(KinematicPlant, ABumpStopsShortOfWhatIsInItsWay) {
+  PlantSettings s = quiet();
+  s.fault = PlantFault::kBump;
+  s.bumpAt_s = 0.0;
+  for (const bool wall : {false, true}) {
+    emptyScene();
+    addBox(true, 1.0, -0.2, 1.4, 0.2);
+    if (wall) addBox(false, 1.5, -1.0, 1.6, 1.0);  // 10 cm behind the box
+    configure(g_plant, s);
+    ASSERT_EQ(g_plant.write(command(standing())), Status::kOk);
+    EXPECT_EQ(g_plant.faultUs(), 0);
+    const Pose2 moved = g_plant.objectMotion(0);
+    EXPECT_NEAR(moved.x, wall ? 0.05 : 0.20, 0.011);
+    EXPECT_NEAR(moved.y, 0.0, 1e-3);
+    if (wall) {
+      EXPECT_GE(1.5 - (1.4 + moved.x), 0.05 - 1e-9);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace namo::sim_host
