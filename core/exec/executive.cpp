@@ -376,17 +376,10 @@ void Executive::nextAction() {
 bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t nextObject) {
   Pose2 target = target_in;
   if (nextObject >= 0) {
-    // Follow the object's small measured offset from where the plan put it,
-    // unless that takes the target nearer to the other obstacles, inside the
-    // robot's margin (an estimate off by 1.3 cm took a plan's pose 0.294 m
-    // from a wall to 0.282 m, and the last sway touched it).
+    // Follow the object's small measured offset from where the plan put it.
     const Vec2 delta = objectOffset(static_cast<std::size_t>(nextObject));
-    const double disc = m_scene.robot.radius - locomotion::kClearanceSlack_m + m_settings.nav.clearanceMargin;
-    const double moved = clearanceOfOthers(target.position() + delta, nextObject);
-    if (moved >= disc || moved >= clearanceOfOthers(target.position(), nextObject)) {
-      target.x += delta.x;
-      target.y += delta.y;
-    }
+    target.x += delta.x;
+    target.y += delta.y;
   }
   buildWorldObstacles();
   WalkInput in;
@@ -417,20 +410,6 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
     return true;
   }
   return startWalk(Phase::kWalk);
-}
-
-// [m] from p to the nearest object other than skip, where it is estimated now.
-double Executive::clearanceOfOthers(const Vec2& p, std::int32_t skip) const {
-  double nearest = 1e9;
-  geometry::Polygon hull;
-  for (std::size_t i = 0; i < m_scene.objects.size(); ++i) {
-    if (static_cast<std::int32_t>(i) == skip) continue;
-    const Pose2 motion = m_scene.objects[i].movable ? m_world.object(i).pose : Pose2{};
-    if (footprintHull(m_scene.objects[i].footprint, motion, hull) != Status::kOk) continue;
-    const double d = geometry::regionDistance(hull, p);
-    nearest = d < nearest ? d : nearest;
-  }
-  return nearest;
 }
 
 // The lattice's obstacles: every object where it is estimated now.

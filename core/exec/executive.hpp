@@ -376,7 +376,6 @@ class Executive final : private ArmsListener {
   void watchWalk(double carried_m);
   [[nodiscard]] bool retreatBeforeReplan();
   void buildWorldObstacles();
-  [[nodiscard]] double clearanceOfOthers(const geometry::Vec2& p_world, std::int32_t skip) const;
   void stopWalk(bool noNewSwing);
 
   // One handler per phase.
