@@ -248,6 +248,19 @@ TEST(Sim, ObjectBumpedOntoTheWalkStopsItAndTheGoalIsReached) {
   EXPECT_EQ(code, 0);
 }
 
+// Suite scene gen_000, seed 1: the box slips 10 cm towards the robot in the
+// pull; the hands take back what they can reach, the robot lets go 0.295 m
+// from it and steps back. Leading with the sole on the box's side keeps the
+// first shift of the COM away from it (before: 88 contact ticks).
+TEST(Sim, RetreatAfterASlipIntoTheRobotLeadsAwayFromTheObject) {
+  int code = -1;
+  const SimSummary s = simulate("data/scenes/gen_000_m01.scene.json", "gen0_slip", 1, SimFault::kSlip, &code);
+  EXPECT_TRUE(s.goalReached) << s.status;
+  EXPECT_EQ(s.robotCollisionTicks, 0);
+  EXPECT_EQ(s.objectCollisionTicks, 0);
+  EXPECT_EQ(code, 0);
+}
+
 // Figure 1: the grip gives way on the chair, the only object in the way,
 // and cannot be taken again. The run ends with a status that says so
 // (no plan without it), exit 5, never `collision` with nothing touched.
