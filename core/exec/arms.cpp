@@ -19,7 +19,8 @@ constexpr Side kBoth[2] = {Side::kLeft, Side::kRight};
 double clampUnit(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
 
 bool validSettings(const ArmsSettings& s) {
-  return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.gripLossTicks >= 0 && s.gripLossFraction >= 0.0;
+  return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.graspPelvisTime_s >= 0.0 && s.gripLossTicks >= 0 &&
+         s.gripLossFraction >= 0.0;
 }
 
 }  // namespace
@@ -219,8 +220,19 @@ Status Arms::tickHand(Side side, const ArmsSensors& sensors, bool* done) {
   return Status::kOk;
 }
 
-ArmsProgress Arms::tickGrasp(const ArmsSensors& sensors, const control::Pose3& T_world_pelvis, Status* status) {
+// The pelvis the grasp follows this tick: the posture's, or filtered towards it
+// (graspPelvisTime_s; the position only: the standing pelvis turns only with the feet).
+control::Pose3 Arms::followPelvis(const control::Pose3& T_world_pelvis) const {
+  if (!(m_settings.graspPelvisTime_s > 0.0)) return T_world_pelvis;
+  const double k = m_settings.dt_s / (m_settings.graspPelvisTime_s + m_settings.dt_s);
+  control::Pose3 T = T_world_pelvis;
+  T.p = m_graspPelvis.p + k * (T_world_pelvis.p - m_graspPelvis.p);
+  return T;
+}
+
+ArmsProgress Arms::tickGrasp(const ArmsSensors& sensors, const control::Pose3& T_world_pelvisNow, Status* status) {
   *status = Status::kOk;
+  const control::Pose3 T_world_pelvis = followPelvis(T_world_pelvisNow);
   const control::Pose3 T_new_old = T_world_pelvis.inverse() * m_graspPelvis;
   for (std::size_t h = 0; h < 2; ++h) {
     if (m_hand[h].active) m_grasp[h].rebase(T_new_old);

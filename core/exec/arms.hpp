@@ -42,6 +42,13 @@ struct ArmsSettings {
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;
   double releaseTime_s = 1.0;   // opening the hands and returning the arms, > 0
+  // The pelvis the grasp keeps its world course against follows the
+  // posture's through a first-order filter of this time constant (0: it is
+  // the posture's, every tick). On a body whose balancer moves the pelvis
+  // every tick, following it at once closes a loop arms -> COM -> pelvis ->
+  // arms that rings at half the tick rate (physics: arm targets alternating
+  // 0.001 -> 0.02 rad within 0.06 s, then a fall).
+  double graspPelvisTime_s = 0.0;  // [s], >= 0
   double dt_s = 0.005;          // the control tick
   // A holding hand whose grip force stays below gripLossFraction of the
   // grasp's finger-force threshold for more than gripLossTicks ticks has
@@ -145,6 +152,7 @@ class Arms {
   [[nodiscard]] common::Status startHand(common::Side side);
   [[nodiscard]] common::Status tickHand(common::Side side, const ArmsSensors& sensors, bool* done);
   void holdRightHand();
+  [[nodiscard]] control::Pose3 followPelvis(const control::Pose3& T_world_pelvis) const;
   void setFingers();
   void fixedHandTargets(const control::Pose3& nominal, const control::Pose3& actual,
                         control::FixedHandsTargets* targets) const;

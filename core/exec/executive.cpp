@@ -139,6 +139,7 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   arms.fixedHands = settings.fixedHands;
   arms.compliance = settings.compliance;
   arms.releaseTime_s = settings.releaseTime;
+  arms.graspPelvisTime_s = settings.graspPelvisTime;
   arms.dt_s = settings.preview.dt;
   arms.gripLossFraction = settings.gripLossFraction;
   arms.gripLossTicks = settings.gripLossTicks;

@@ -166,6 +166,14 @@ bool MujocoPlant::mapBodies(std::string* error) {
     m_handBody[b] = static_cast<std::int8_t>(bodySide(b, true));
     if (m_handBody[b] >= 0 && b != m_wristBody[m_handBody[b]]) m_fingerBody[b] = m_handBody[b];
   }
+  // The hands' geoms report contacts graspReach_m before they touch (margin
+  // and gap alike: such a contact exerts no force), so the grasp sees what is
+  // within reach.
+  for (int g = 0; g < m_m->ngeom; ++g) {
+    if (m_handBody[m_m->geom_bodyid[g]] < 0) continue;
+    m_m->geom_margin[g] = m_settings.graspReach_m;
+    m_m->geom_gap[g] = m_settings.graspReach_m;
+  }
   m_geomObject.assign(static_cast<std::size_t>(m_m->ngeom), -1);
   for (std::size_t i = 0; i < m_ids.objectGeom.size(); ++i) {
     m_geomObject[m_ids.objectGeom[i]] = static_cast<std::int32_t>(i);
@@ -226,7 +234,7 @@ void MujocoPlant::servo(double alpha) {
     const Joint& j = m_joints[i];
     if (j.actuator < 0) continue;
     const double qRef = m_prevTarget[i] + alpha * (m_target[i] - m_prevTarget[i]);
-    const double vRef = (m_target[i] - m_prevTarget[i]) / dt;
+    const double vRef = m_settings.velocityFeedForward ? (m_target[i] - m_prevTarget[i]) / dt : 0.0;
     m_d->ctrl[j.actuator] = j.kp * (qRef - m_d->qpos[j.qpos]) + j.kd * vRef;  // - kd qd: the joint damping
   }
 }
@@ -244,6 +252,7 @@ Status MujocoPlant::write(const port::RobotCommand& command) {
   }
   for (int k = 0; k < m_substeps; ++k) {
     servo(static_cast<double>(k + 1) / m_substeps);
+    holdPlanar();
     mj_step(m_m, m_d);
   }
   // Positions of the state the steps ended in (mj_step leaves those of the step before).
@@ -322,20 +331,26 @@ Status MujocoPlant::read(port::RobotSensors* s) {
 
 std::int32_t MujocoPlant::objectOfGeom(int geom) const { return geom >= 0 ? m_geomObject[geom] : -1; }
 
-// Finger forces per hand on the objects; welds on and off.
+// Contact forces per hand on the objects (the fingers', and the whole
+// hand's); welds on and off; the grip force the hand reads.
 void MujocoPlant::updateGrasp() {
   const std::size_t n = m_scene->objects.size();
-  std::vector<double> press(2 * n, 0.0);
+  std::vector<double> fingers(2 * n, 0.0);
+  std::vector<double> hand(2 * n, 0.0);
+  std::vector<std::uint8_t> near(2 * n, 0);  // within graspReach_m
   for (int c = 0; c < m_d->ncon; ++c) {
     const mjContact& con = m_d->contact[c];
     const int g[2] = {con.geom1, con.geom2};
     for (int k = 0; k < 2; ++k) {
-      const int finger = m_fingerBody[m_m->geom_bodyid[g[k]]];
+      const int body = m_m->geom_bodyid[g[k]];
+      const int side = m_handBody[body];
       const std::int32_t object = objectOfGeom(g[1 - k]);
-      if (finger < 0 || object < 0 || !m_scene->objects[object].movable) continue;
+      if (side < 0 || object < 0 || !m_scene->objects[object].movable) continue;
       mjtNum f[6];
       mj_contactForce(m_m, m_d, c, f);
-      press[static_cast<std::size_t>(finger) * n + object] += f[0];
+      near[static_cast<std::size_t>(side) * n + object] = 1;
+      hand[static_cast<std::size_t>(side) * n + object] += f[0];
+      if (m_fingerBody[body] >= 0) fingers[static_cast<std::size_t>(side) * n + object] += f[0];
     }
   }
   for (int h = 0; h < 2; ++h) {
@@ -343,15 +358,15 @@ void MujocoPlant::updateGrasp() {
       m_m->eq_active[m_ids.weld[h][m_held[h]]] = 0;
       m_held[h] = -1;
     }
-    std::int32_t best = -1;
+    std::int32_t best = -1;  // the object pressed hardest, else the first within reach
     for (std::size_t i = 0; i < n; ++i) {
-      if (best < 0 || press[h * n + i] > press[h * n + best]) best = static_cast<std::int32_t>(i);
+      const bool better = best < 0 ? near[h * n + i] != 0 : hand[h * n + i] > hand[h * n + best];
+      if (better) best = static_cast<std::int32_t>(i);
     }
-    m_gripForce[h] = m_held[h] >= 0 ? press[h * n + m_held[h]] : (best >= 0 ? press[h * n + best] : 0.0);
-    if (m_held[h] < 0 && best >= 0 && m_closure[h] >= m_settings.gripClosure &&
-        press[h * n + best] > m_settings.attachForce_N) {
-      attach(h, best);
-    }
+    if (m_held[h] < 0 && best >= 0 && m_closure[h] >= m_settings.gripClosure) attach(h, best);
+    const double closing = (m_closure[h] - m_settings.gripClosure) / (1.0 - m_settings.gripClosure);
+    m_gripForce[h] = m_held[h] >= 0 ? std::fmax(fingers[h * n + m_held[h]], m_settings.heldGripForce_N * closing)
+                                    : (best >= 0 && closing >= 0.0 ? fingers[h * n + best] : 0.0);
   }
 }
 
@@ -373,8 +388,58 @@ void MujocoPlant::attach(int h, std::int32_t object) {
   data[0] = data[1] = data[2] = 0.0;            // anchor: the object's origin
   mju_rotVecQuat(data + 3, dp, q1inv);          // the object's position in the wrist frame
   mju_mulQuat(data + 6, q1inv, m_d->xquat + 4 * b2);  // and orientation
-  m_m->eq_active[eq] = 1;
+  m_m->eq_active[eq] = m_settings.planarGrip ? 0 : 1;  // planar: the pose is holdPlanar's target
   m_held[h] = object;
+}
+
+// Planar grip: a spring-damper in x, y and yaw pulls each held object to the
+// pose the grasp took it in relative to the wrist (the weld's data), and
+// pushes the wrist back as hard; height, roll and pitch stay the casters'.
+void MujocoPlant::holdPlanar() {
+  if (!m_settings.planarGrip) return;
+  const MujocoPlantSettings& s = m_settings;
+  for (int h = 0; h < 2; ++h) {
+    const int w = m_wristBody[h];
+    const int b = m_held[h] >= 0 ? m_ids.objectBody[m_held[h]] : -1;
+    if (w >= 0) mju_zero(m_d->xfrc_applied + 6 * w, 6);
+    if (b < 0) continue;
+    mju_zero(m_d->xfrc_applied + 6 * b, 6);
+    const mjtNum* data = m_m->eq_data + mjNEQDATA * m_ids.weld[h][m_held[h]];
+    mjtNum target[3];
+    mju_rotVecQuat(target, data + 3, m_d->xquat + 4 * w);
+    mju_addTo3(target, m_d->xpos + 3 * w);
+    mjtNum qTarget[4];
+    mju_mulQuat(qTarget, m_d->xquat + 4 * w, data + 6);
+    mjtNum vObj[6], vHand[6];
+    mj_objectVelocity(m_m, m_d, mjOBJ_BODY, b, vObj, 0);   // [angular, linear], world frame
+    mj_objectVelocity(m_m, m_d, mjOBJ_BODY, w, vHand, 0);
+    const double yawErr = std::remainder(std::atan2(2.0 * (qTarget[0] * qTarget[3] + qTarget[1] * qTarget[2]),
+                                                    1.0 - 2.0 * (qTarget[2] * qTarget[2] + qTarget[3] * qTarget[3])) -
+                                             yawOfMat(m_d->xmat + 9 * b),
+                                         2.0 * M_PI);
+    mjtNum f[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < 2; ++k) {
+      f[k] = s.gripStiffness_N_m * (target[k] - m_d->xpos[3 * b + k]) -
+             s.gripDamping_Ns_m * (vObj[3 + k] - vHand[3 + k]);
+    }
+    const double norm = std::hypot(f[0], f[1]);
+    if (norm > s.gripMaxForce_N) mju_scl3(f, f, s.gripMaxForce_N / norm);
+    const double tz = s.gripStiffness_Nm_rad * yawErr - s.gripDamping_Nms_rad * (vObj[2] - vHand[2]);
+    // The force acts at the object's origin; at its COM that adds a torque.
+    mjtNum arm[3];
+    mju_sub3(arm, m_d->xpos + 3 * b, m_d->xipos + 3 * b);
+    mjtNum t[3];
+    mju_cross(t, arm, f);
+    t[2] += tz;
+    mju_addTo3(m_d->xfrc_applied + 6 * b, f);
+    mju_addTo3(m_d->xfrc_applied + 6 * b + 3, t);
+    // The reaction on the wrist, at the same point.
+    mju_sub3(arm, m_d->xpos + 3 * b, m_d->xipos + 3 * w);
+    mju_cross(t, arm, f);
+    t[2] += tz;
+    mju_subFrom3(m_d->xfrc_applied + 6 * w, f);
+    mju_subFrom3(m_d->xfrc_applied + 6 * w + 3, t);
+  }
 }
 
 // Fault: the held object slips slipDistance_m along the carry, once.
@@ -463,6 +528,7 @@ void MujocoPlant::checkContacts() {
   std::int32_t hitWhat = -2;
   for (int c = 0; c < m_d->ncon; ++c) {
     const mjContact& con = m_d->contact[c];
+    if (con.dist > 0.0) continue;  // a hand within reach, not touching
     const int g[2] = {con.geom1, con.geom2};
     const int b[2] = {m_m->geom_bodyid[g[0]], m_m->geom_bodyid[g[1]]};
     const std::int32_t o[2] = {objectOfGeom(g[0]), objectOfGeom(g[1])};

@@ -5,7 +5,8 @@
 // joint at every physics step (the model's 1 ms), as the position-controlled
 // robot's servo amplifiers do: tau = kp (q_ref - q) + kd (qd_ref - qd). The
 // port's 200 Hz targets are interpolated linearly over the control period
-// (q_ref), their difference is the velocity reference (qd_ref). The -kd qd
+// (q_ref), their difference is the velocity reference (qd_ref, off by
+// default: velocityFeedForward). The -kd qd
 // part is MuJoCo joint damping (integrated implicitly), the rest motor torque. The gains
 // are the published ones for JVRC-1 (PdGains). Model joints map to MJCF
 // joints by name. The fingers other than the thumbs follow the thumbs
@@ -27,9 +28,11 @@
 // Optional noise (seeded) on the force/torque sensors.
 //
 // Grasp model: when a closing hand (closure above gripClosure) presses an
-// object with its fingers harder than attachForce_N, a weld equality
-// constraint holds the object to the wrist link in the pose it has then;
-// it is released as soon as the hand opens below releaseClosure. The object
+// object with its palm or fingers, or has one within graspReach_m, it holds
+// the object in the pose it has then relative to the wrist link: by a
+// spring-damper in x, y and yaw (planarGrip; the casters keep height, roll
+// and pitch) or a weld equality constraint; it lets go as soon as the hand
+// opens below releaseClosure. The object
 // otherwise only feels contacts: a hand pushing it, a carried one pressing
 // the others.
 //
@@ -83,10 +86,39 @@ struct MujocoPlantSettings {
                      {"_HIP", 5000.0, 30.0},     {"WAIST", 5000.0, 32.0},     {"NECK", 1000.0, 21.0},
                      {"_SHOULDER", 1100.0, 70.0}, {"_ELBOW", 1200.0, 80.0},   {"_WRIST", 500.0, 24.0}};
   PdGain fingerGain = {"", 501.0, 25.0};  // thumbs (the other fingers mimic them)
-  // Grasp model.
-  double gripClosure = 0.3;          // a hand closed this far is closing on what it touches ...
-  double attachForce_N = 3.0;        // ... and holds it once its fingers press harder than this
+  // The servo's velocity reference (qd_ref, the 200 Hz target's step / dt):
+  // off, tau = kp (q_ref - q) - kd qd. With it, a target step of 0.01 rad in
+  // one tick is 2 rad/s x kd (140 N m at a shoulder, 11 N m from kp): any
+  // IK jitter becomes force (Figure 1 seed 1's carry: 0.16 rad arm steps,
+  // 200 -> 14,000 N at the wrist in 60 ms). Walking needs none of it (Figure
+  // 1's 13- and 4-footstep approaches stand without it).
+  bool velocityFeedForward = false;
+  // Grasp model. JVRC-1's fingertips reach 13 to 16 cm ahead of the wrist
+  // link the grasp places, so at the contact the fingers meet the object's
+  // face rather than close around it (the scene's objects are solid
+  // extrusions, with no rail or handle to curl around): the hand, palm or
+  // fingers, pressing the object is what counts.
+  // A light touch slides an object on casters away (Figure 1: the approach
+  // met the chair's face and pushed it off before the hand closed), so the
+  // hand takes what is within graspReach_m of its palm or fingers.
+  double gripClosure = 0.3;          // a hand closed this far holds the object it presses hardest ...
+  double graspReach_m = 0.03;        // ... or, touching none, the first within this distance
   double releaseClosure = 0.35;      // a holding hand opened below this lets go
+  // Grip force read while the weld holds: the fingers' contact force, or the
+  // closing hand's grip, this force at full closure from 0 at gripClosure
+  // (as the kinematic plant's grip grows with closure), whichever is larger.
+  double heldGripForce_N = 40.0;
+  // How the grasp holds: planarGrip, a spring-damper in x, y and yaw between
+  // the wrist and the object (a rigid weld also fixes height, roll and pitch
+  // to the wrist, which fights the casters: Figure 1 seed 1's carry read
+  // 200 to 580 N at the wrist from its first 0.1 s and the robot was shoved
+  // back 0.35 m and fell); false, the weld.
+  bool planarGrip = true;
+  double gripStiffness_N_m = 3000.0;    // the 25 kg table: 11 rad/s
+  double gripDamping_Ns_m = 300.0;
+  double gripMaxForce_N = 300.0;        // beyond it the grip slides
+  double gripStiffness_Nm_rad = 300.0;
+  double gripDamping_Nms_rad = 30.0;
   // Force/torque sensor noise (per axis, when noise is on).
   double forceNoise_N = 0.5;
   double torqueNoise_Nm = 0.05;
@@ -167,6 +199,7 @@ class MujocoPlant final : public SimPlant {
   void updateGrasp();
   void attach(int side, std::int32_t object);
   void slip();
+  void holdPlanar();
   void checkContacts();
   void checkDisc();
   void setFall(const char* what);

@@ -274,6 +274,10 @@ void forPhysics(exec::ExecSettings* es) {
   es->zmpOnPlantedFeet = true;
   es->balancer.comGain = 4.0;
   es->balancer.zmpGain = 1.5;
+  // The grasp follows the balancing pelvis over 0.2 s, not each tick: at once,
+  // arm targets rang at 100 Hz from the first grasp tick (0.001 to 0.02 rad in
+  // 0.06 s) and the robot fell 0.5 s in (Figure 1 seed 1).
+  es->graspPelvisTime = 0.2;
 }
 
 // The plant the options ask for, standing in the executive's first posture.

@@ -187,6 +187,51 @@ TEST(Arms, GraspKeepsItsWorldCourseWhileThePelvisMoves) {
   EXPECT_EQ(g_arms.handTarget(Side::kRight), c) << "the target stays the contact in the world";
 }
 
+TEST(Arms, AFilteredGraspPelvisDoesNotPassTickJitterToTheArmButFollowsADrift) {
+  // The balancing pelvis in physics steps back and forth every tick; a grasp
+  // that follows it at once passes each step to the arm's joints (the loop
+  // arms -> COM -> pelvis -> arms then rings). With graspPelvisTime_s the
+  // grasp follows a filtered pelvis: the jitter is damped, a steady 2 cm
+  // drift is still taken up.
+  const control::Pose3 still = pelvisAt(0.0, 0.0, 0.0);
+  const Eigen::Vector3d c = contact(still, Side::kRight);
+  configure(g_arms, g_events);
+  ArmsSettings filtered;
+  filtered.graspPelvisTime_s = 0.2;
+  g_otherEvents = Recorder{};
+  ASSERT_EQ(g_other.configure(robot().model, filtered, &g_otherEvents), Status::kOk);
+  ASSERT_EQ(g_arms.startGrasp(still, &c, 1), Status::kOk);
+  ASSERT_EQ(g_other.startGrasp(still, &c, 1), Status::kOk);
+  const ArmsSensors none;
+  Status status = Status::kOk;
+  double stepRaw = 0.0;
+  double stepFiltered = 0.0;
+  control::ModelJointVector lastRaw = g_arms.joints();
+  control::ModelJointVector lastFiltered = g_other.joints();
+  for (int k = 1; k <= 200; ++k) {  // 1 s: +-2 mm each tick about a 2 cm drift
+    const double drift = 0.02 * std::min(1.0, k / 40.0);
+    const control::Pose3 p = pelvisAt(drift + ((k % 2) != 0 ? 0.002 : -0.002), 0.0, 0.0);
+    ASSERT_EQ(g_arms.tickGrasp(none, p, &status), ArmsProgress::kRunning);
+    ASSERT_EQ(g_other.tickGrasp(none, p, &status), ArmsProgress::kRunning);
+    if (k > 100) {  // the preshape move is slow there; the jitter dominates a tick's step
+      stepRaw = std::max(stepRaw, (g_arms.joints() - lastRaw).cwiseAbs().maxCoeff());
+      stepFiltered = std::max(stepFiltered, (g_other.joints() - lastFiltered).cwiseAbs().maxCoeff());
+    }
+    lastRaw = g_arms.joints();
+    lastFiltered = g_other.joints();
+  }
+  // Where the filtered grasp puts the hand against the steady pelvis (the
+  // jitter averaged out): within a few mm of where the unfiltered one does.
+  const control::Pose3 mean = pelvisAt(0.02, 0.0, 0.0);
+  const double apart = (hand(g_arms, mean, Side::kRight).p - hand(g_other, mean, Side::kRight).p).norm();
+  std::printf("[arms] pelvis jitter +-2 mm a tick: largest joint step %.4f rad unfiltered, %.4f rad filtered; "
+              "hands %.4f m apart after a 2 cm drift\n",
+              stepRaw, stepFiltered, apart);
+  EXPECT_GT(stepRaw, 0.004) << "the unfiltered grasp passes the jitter on";
+  EXPECT_LT(stepFiltered, 0.3 * stepRaw);
+  EXPECT_LT(apart, 0.006);
+}
+
 // Runs a two-hand grasp to its end with the scripted sensors; *rightClosed:
 // the right hand when it closed (as the left one starts).
 void graspBoth(const control::Pose3& pelvis, int* ticks, control::Pose3* rightClosed = nullptr) {
