@@ -278,6 +278,12 @@ void forPhysics(exec::ExecSettings* es) {
   // arm targets rang at 100 Hz from the first grasp tick (0.001 to 0.02 rad in
   // 0.06 s) and the robot fell 0.5 s in (Figure 1 seed 1).
   es->graspPelvisTime = 0.2;
+  // Hand compliance 10x slower (time constants 1 s planar, 2 s vertical):
+  // at 0.1 s the wrist forces of the held chair moved the hands, the waist
+  // and the COM within a tick or two, and the feet's total load swung
+  // -30 to 1,740 N over the carry's first 1.5 s (fall 4.5 s in); at 1 s,
+  // 340 to 776 N and the carry goes on (Figure 1 seed 1).
+  es->compliance.damping_Ns_per_m = Eigen::Vector3d(1000.0, 1000.0, 400.0);
 }
 
 // The plant the options ask for, standing in the executive's first posture.
