@@ -284,6 +284,14 @@ void forPhysics(exec::ExecSettings* es) {
   // -30 to 1,740 N over the carry's first 1.5 s (fall 4.5 s in); at 1 s,
   // 340 to 776 N and the carry goes on (Figure 1 seed 1).
   es->compliance.damping_Ns_per_m = Eigen::Vector3d(1000.0, 1000.0, 400.0);
+  // The arms readier with the elbows at 0.3 rad, not 1.2: JVRC-1's
+  // fingertips stand 13 to 16 cm past the wrist link, and with the forearms
+  // forward they met the object's face at the end of the approach walk and
+  // pushed it on its casters (Figure 1 seeds 1-12: 16 replans or stops for
+  // an object moved before the first grasp; with 0.3 rad, none).
+  static const exec::JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", -0.15}, {"R_ELBOW_P", -0.3},
+                                            {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.15},  {"L_ELBOW_P", -0.3}};
+  es->armsReady = ready;
 }
 
 // The plant the options ask for, standing in the executive's first posture.
