@@ -19,7 +19,8 @@ constexpr Side kBoth[2] = {Side::kLeft, Side::kRight};
 double clampUnit(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
 
 bool validSettings(const ArmsSettings& s) {
-  return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.graspPelvisTime_s >= 0.0 && s.gripLossTicks >= 0 &&
+  return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.graspPelvisTime_s >= 0.0 && s.carryReach_m >= 0.0 &&
+         s.carryReachTime_s > 0.0 && s.gripLossTicks >= 0 &&
          s.gripLossFraction >= 0.0;
 }
 
@@ -275,6 +276,7 @@ Status Arms::startCarry() {
   m_torsoToLeft.gather(m_q, qLeftArm);
   for (control::Compliance& c : m_compliance) c.reset();
   m_gripLostTicks = 0;
+  m_carryTicks = 0;
   return m_fixedHands.init(m_pelvisToHand[common::index(Side::kRight)].chain, m_pelvisToTorso.chain,
                            m_torsoToLeft.chain, q[common::index(Side::kRight)], qLeftArm, m_settings.fixedHands) ==
                  Status::kOk
@@ -312,6 +314,13 @@ ArmsProgress Arms::tickCarry(const control::Pose3& nominal, const control::Pose3
   }
   control::FixedHandsTargets targets;
   fixedHandTargets(nominal, actual, &targets);
+  if (m_settings.carryReach_m > 0.0) {
+    ++m_carryTicks;
+    const double ramp = clampUnit(m_carryTicks * m_settings.dt_s / m_settings.carryReachTime_s);
+    const Eigen::Vector3d reach = nominal.R.col(0) * (ramp * m_settings.carryReach_m);
+    if (hand(Side::kRight).active) targets.rightOffset_world_m += reach;
+    if (hand(Side::kLeft).active) targets.leftOffset_world_m += reach;
+  }
   const Status s = m_fixedHands.tick(actual, targets, m_fixedWs, m_fixedOut);
   m_pelvisToHand[common::index(Side::kRight)].scatter(m_fixedOut.qRight, m_q);
   m_torsoToLeft.scatter(m_fixedOut.qLeft, m_q);

@@ -49,6 +49,12 @@ struct ArmsSettings {
   // arms that rings at half the tick rate (physics: arm targets alternating
   // 0.001 -> 0.02 rad within 0.06 s, then a fall).
   double graspPelvisTime_s = 0.0;  // [s], >= 0
+  // Holding hands move this far forward (pelvis x) over carryReachTime_s
+  // from the carry's start, the object with them (0: where the grasp
+  // closed). In physics the legs are solid: the grasp leaves the object's
+  // face 0.3 m before the COM and a knee swinging forward touched it.
+  double carryReach_m = 0.0;        // [m], >= 0
+  double carryReachTime_s = 1.0;    // [s], > 0
   double dt_s = 0.005;          // the control tick
   // A holding hand whose grip force stays below gripLossFraction of the
   // grasp's finger-force threshold for more than gripLossTicks ticks has
@@ -182,6 +188,7 @@ class Arms {
   control::IkWorkspace m_ikWs;
   control::IkResult m_ikResult;
   int m_gripLostTicks = 0;
+  int m_carryTicks = 0;
   bool m_ikWarned = false;
   bool m_handsOpen = false;
   std::int32_t m_ikWarnings = 0;

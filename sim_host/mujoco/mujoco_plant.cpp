@@ -173,6 +173,7 @@ bool MujocoPlant::mapBodies(std::string* error) {
     if (m_handBody[m_m->geom_bodyid[g]] < 0) continue;
     m_m->geom_margin[g] = m_settings.graspReach_m;
     m_m->geom_gap[g] = m_settings.graspReach_m;
+    if (m_m->geom_contype[g] != 0) m_m->geom_conaffinity[g] |= kRailContype;  // the hands feel the grasp rails
   }
   m_geomObject.assign(static_cast<std::size_t>(m_m->ngeom), -1);
   for (std::size_t i = 0; i < m_ids.objectGeom.size(); ++i) {

@@ -102,7 +102,10 @@ struct MujocoPlantSettings {
   // met the chair's face and pushed it off before the hand closed), so the
   // hand takes what is within graspReach_m of its palm or fingers.
   double gripClosure = 0.3;          // a hand closed this far holds the object it presses hardest ...
-  double graspReach_m = 0.03;        // ... or, touching none, the first within this distance
+  // ... or, touching none, the first within this distance (6 cm, not 3: on the
+  // grasp rail the closing fingers curl up off it, and at 3 cm 5 of 12 Figure 1
+  // grasps timed out touching nothing)
+  double graspReach_m = 0.06;
   double releaseClosure = 0.35;      // a holding hand opened below this lets go
   // Grip force read while the weld holds: the fingers' contact force, or the
   // closing hand's grip, this force at full closure from 0 at gripClosure

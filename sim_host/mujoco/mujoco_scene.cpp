@@ -54,6 +54,34 @@ void appendStatic(std::ostringstream& x, std::size_t i, const planner::SceneObje
   (void)hull;
 }
 
+// The grasp rail: one box per hull edge (CCW: outward is the edge's right),
+// reaching railWidth_m out from the outline and 1 cm in, in the body frame at c.
+void appendRail(std::ostringstream& x, std::size_t i, const geometry::Polygon& hull, const Vec2& c, const planner::SceneObject& o,
+                const SceneModelSettings& s) {
+  if (!(s.railWidth_m > 0.0)) return;
+  double top = s.railContactHeight_m;
+  top = top < o.zMin ? o.zMin : (top > o.zMax ? o.zMax : top);
+  top -= s.railHandDepth_m;
+  if (top - s.railThickness_m < o.zMin) return;
+  const double inset = 0.01;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Vec2 a = hull[k];
+    const Vec2 b = hull[(k + 1) % hull.size()];
+    const Vec2 e = b - a;
+    const double len = geometry::norm(e);
+    if (len < 1e-6) continue;
+    const Vec2 out{e.y / len, -e.x / len};
+    const double mid = 0.5 * (s.railWidth_m - inset);
+    const Vec2 p = (a + b) * 0.5 + out * mid - c;
+    const double yaw = std::atan2(e.y, e.x);
+    x << "      <geom name=\"rail_" << i << "_" << k << "\" type=\"box\" size=\"" << num(0.5 * len) << " "
+      << num(0.5 * (s.railWidth_m + inset)) << " " << num(0.5 * s.railThickness_m) << "\" pos=\"" << num(p.x) << " "
+      << num(p.y) << " " << num(top - 0.5 * s.railThickness_m) << "\" euler=\"0 0 " << num(yaw)
+      << "\" contype=\"" << kRailContype << "\" conaffinity=\"0\" mass=\"0\" friction=\"" << num(s.objectFriction)
+      << " 0.005 0.0001\" rgba=\"0.6 0.45 0.3 1\"/>\n";
+  }
+}
+
 // A free body at the hull's centroid: its mass, the extrusion, the casters.
 void appendMovable(std::ostringstream& x, std::size_t i, const planner::SceneObject& o, const geometry::Polygon& hull,
                    const SceneModelSettings& s) {
@@ -86,6 +114,7 @@ void appendMovable(std::ostringstream& x, std::size_t i, const planner::SceneObj
       << "\" contype=\"8\" conaffinity=\"0\" priority=\"1\" friction=\"" << num(s.casterFriction)
       << " 0.005 0.0001\" mass=\"0\" rgba=\"0.2 0.2 0.2 1\"/>\n";
   }
+  appendRail(x, i, hull, c, o, s);
   x << "    </body>\n";
 }
 

@@ -39,7 +39,20 @@ struct SceneModelSettings {
   double casterInset_m = 0.04;      // caster centres this far inside the hull's corners
   double defaultMass_kg = 5.0;      // for movable objects whose scene mass is 0 (as the kinematic plant)
   double objectFriction = 0.5;      // hands, feet and objects against objects
+  // A grasp rail around each movable object, felt by the hands only (the
+  // kinematic plant's rail at the planner's 0.7 m contact height): a ledge
+  // along each hull edge, its top the contact height less the hand's depth
+  // below the wrist frame the grasp places (JVRC-1's fingers at the grasp
+  // pose: 0.12-0.15 m below the wrist origin, measured), so the wrist comes
+  // to rest on the contact height. railWidth_m 0: no rail.
+  double railContactHeight_m = 0.7;
+  double railHandDepth_m = 0.15;
+  double railWidth_m = 0.06;        // out from the outline
+  double railThickness_m = 0.02;
 };
+
+// The collision bit of the rails; only the hands' geoms have it in their affinity.
+constexpr int kRailContype = 16;
 
 // Ids of what the plant reads and switches, from a built model.
 struct SceneIds {

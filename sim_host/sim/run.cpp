@@ -289,9 +289,20 @@ void forPhysics(exec::ExecSettings* es) {
   // forward they met the object's face at the end of the approach walk and
   // pushed it on its casters (Figure 1 seeds 1-12: 16 replans or stops for
   // an object moved before the first grasp; with 0.3 rad, none).
+  // The left shoulder not rolled out (0, not 0.15 rad): the free left hand
+  // touched wall_door_n as the one-hand carry of the chair went through the
+  // 1 m door (Figure 1 seeds 1-12, robot at y 2.6-2.7: 12 falls, none at the
+  // goal; with 0: 3 at the goal, 8 falls).
   static const exec::JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", -0.15}, {"R_ELBOW_P", -0.3},
-                                            {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.15},  {"L_ELBOW_P", -0.3}};
+                                            {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.0},   {"L_ELBOW_P", -0.3}};
   es->armsReady = ready;
+  // The holding hands reach 8 cm forward over the carry's first second:
+  // the grasp leaves the object's face 0.3 m before the COM, and a knee
+  // swinging forward touched the chair 2-3 s into the carry (Figure 1 with
+  // the grasp rail: 11 of 12 such falls). The held-object check allows the
+  // reach on top of its 7 cm (it compares with the grasp-time offset).
+  es->carryReach = 0.08;
+  es->heldSlipDistance = 0.07 + es->carryReach;
 }
 
 // The plant the options ask for, standing in the executive's first posture.
