@@ -369,6 +369,35 @@ TEST(Arms, OneHandCarryIgnoresTheFreeHandsGrip) {
   EXPECT_EQ(g_arms.handTarget(Side::kLeft), Eigen::Vector3d::Zero()) << "a free hand has no target";
 }
 
+// Physics: the holding hand reaches forward (the pelvis's heading) by
+// carryReach_m over carryReachTime_s, so the object moves off the knees;
+// a free hand does not.
+TEST(Arms, CarryReachMovesTheHoldingHandForwardOverItsRampTime) {
+  const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.3);
+  ArmsSettings settings;
+  settings.carryReach_m = 0.08;
+  settings.carryReachTime_s = 1.0;
+  g_events = Recorder{};
+  ASSERT_EQ(g_arms.configure(robot().model, settings, &g_events), Status::kOk);
+  const Eigen::Vector3d c = contact(pelvis, Side::kRight);
+  ASSERT_EQ(g_arms.startGrasp(pelvis, &c, 1), Status::kOk);
+  Status status = Status::kOk;
+  ArmsProgress p = ArmsProgress::kRunning;
+  for (int k = 0; k < 2000 && p == ArmsProgress::kRunning; ++k) p = g_arms.tickGrasp(touching(g_arms), pelvis, &status);
+  ASSERT_EQ(p, ArmsProgress::kDone);
+  ASSERT_EQ(g_arms.startCarry(), Status::kOk);
+  const Eigen::Vector3d closed = hand(g_arms, pelvis, Side::kRight).p;
+  const Eigen::Vector3d forward(common::dcos(0.3), common::dsin(0.3), 0.0);
+  ArmsSensors sensors;
+  sensors.gripForce_N[common::index(Side::kRight)] = 10.0;
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(g_arms.tickCarry(pelvis, pelvis, sensors), ArmsProgress::kRunning);
+  expectNear(g_arms.handTarget(Side::kRight), closed + 0.04 * forward, 1e-4);  // half way at 0.5 s
+  for (int k = 0; k < 200; ++k) ASSERT_EQ(g_arms.tickCarry(pelvis, pelvis, sensors), ArmsProgress::kRunning);
+  expectNear(g_arms.handTarget(Side::kRight), closed + 0.08 * forward, 1e-4);  // then it stays at the reach
+  expectNear(hand(g_arms, pelvis, Side::kRight).p, closed + 0.08 * forward, 1e-3);
+  EXPECT_EQ(g_arms.handTarget(Side::kLeft), Eigen::Vector3d::Zero());
+}
+
 TEST(Arms, ReleaseOpensTheHandsThenReturnsTheArmsToTheReadyPosture) {
   const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
   int ticks = 0;
