@@ -274,6 +274,35 @@ void forPhysics(exec::ExecSettings* es) {
   es->zmpOnPlantedFeet = true;
   es->balancer.comGain = 4.0;
   es->balancer.zmpGain = 1.5;
+  // The grasp follows the balancing pelvis over 0.2 s, not each tick: at once,
+  // arm targets rang at 100 Hz from the first grasp tick (0.001 to 0.02 rad in
+  // 0.06 s) and the robot fell 0.5 s in (Figure 1 seed 1).
+  es->graspPelvisTime = 0.2;
+  // Hand compliance 10x slower (time constants 1 s planar, 2 s vertical):
+  // at 0.1 s the wrist forces of the held chair moved the hands, the waist
+  // and the COM within a tick or two, and the feet's total load swung
+  // -30 to 1,740 N over the carry's first 1.5 s (fall 4.5 s in); at 1 s,
+  // 340 to 776 N and the carry goes on (Figure 1 seed 1).
+  es->compliance.damping_Ns_per_m = Eigen::Vector3d(1000.0, 1000.0, 400.0);
+  // The arms readier with the elbows at 0.3 rad, not 1.2: JVRC-1's
+  // fingertips stand 13 to 16 cm past the wrist link, and with the forearms
+  // forward they met the object's face at the end of the approach walk and
+  // pushed it on its casters (Figure 1 seeds 1-12: 16 replans or stops for
+  // an object moved before the first grasp; with 0.3 rad, none).
+  // The left shoulder not rolled out (0, not 0.15 rad): the free left hand
+  // touched wall_door_n as the one-hand carry of the chair went through the
+  // 1 m door (Figure 1 seeds 1-12, robot at y 2.6-2.7: 12 falls, none at the
+  // goal; with 0: 3 at the goal, 8 falls).
+  static const exec::JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", -0.15}, {"R_ELBOW_P", -0.3},
+                                            {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.0},   {"L_ELBOW_P", -0.3}};
+  es->armsReady = ready;
+  // The holding hands reach 8 cm forward over the carry's first second:
+  // the grasp leaves the object's face 0.3 m before the COM, and a knee
+  // swinging forward touched the chair 2-3 s into the carry (Figure 1 with
+  // the grasp rail: 11 of 12 such falls). The held-object check allows the
+  // reach on top of its 7 cm (it compares with the grasp-time offset).
+  es->carryReach = 0.08;
+  es->heldSlipDistance = 0.07 + es->carryReach;
 }
 
 // The plant the options ask for, standing in the executive's first posture.
