@@ -303,6 +303,11 @@ void forPhysics(exec::ExecSettings* es) {
   // reach on top of its 7 cm (it compares with the grasp-time offset).
   es->carryReach = 0.08;
   es->heldSlipDistance = 0.07 + es->carryReach;
+  // No adjusting walks before a grasp: in physics a 4-footstep adjusting
+  // walk of 3 cm took 4.9 s and moved the robot 2-5 mm (the soles slide
+  // as much as the step asks), so the contact error stayed (Figure 1 seed 1:
+  // 30.5 mm before, 31.6 mm after two walks).
+  es->graspPositioning.maxSteps = 0;
 }
 
 // The plant the options ask for, standing in the executive's first posture.

@@ -89,6 +89,16 @@ ArmsSensors touching(const Arms& arms) {
   return s;
 }
 
+// A one-hand grasp at c with the scripted hands, ticked until it ends
+// (2,000 ticks at most): how it ended.
+ArmsProgress graspRightHand(const control::Pose3& pelvis, const Eigen::Vector3d& c) {
+  if (g_arms.startGrasp(pelvis, &c, 1) != Status::kOk) return ArmsProgress::kFailed;
+  Status status = Status::kOk;
+  ArmsProgress p = ArmsProgress::kRunning;
+  for (int k = 0; k < 2000 && p == ArmsProgress::kRunning; ++k) p = g_arms.tickGrasp(touching(g_arms), pelvis, &status);
+  return p;
+}
+
 void expectNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tol) {
   EXPECT_LT((a - b).norm(), tol) << "(" << a.transpose() << ") vs (" << b.transpose() << ")";
 }
@@ -354,11 +364,7 @@ TEST(Arms, OneHandCarryIgnoresTheFreeHandsGrip) {
   const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
   configure(g_arms, g_events);
   const Eigen::Vector3d c = contact(pelvis, Side::kRight);
-  ASSERT_EQ(g_arms.startGrasp(pelvis, &c, 1), Status::kOk);
-  Status status = Status::kOk;
-  ArmsProgress p = ArmsProgress::kRunning;
-  for (int k = 0; k < 2000 && p == ArmsProgress::kRunning; ++k) p = g_arms.tickGrasp(touching(g_arms), pelvis, &status);
-  ASSERT_EQ(p, ArmsProgress::kDone);
+  ASSERT_EQ(graspRightHand(pelvis, c), ArmsProgress::kDone);
   EXPECT_TRUE(g_arms.holding(Side::kRight));
   EXPECT_FALSE(g_arms.holding(Side::kLeft));
   EXPECT_EQ(g_arms.handClose(Side::kLeft), 0.0);
@@ -380,11 +386,7 @@ TEST(Arms, CarryReachMovesTheHoldingHandForwardOverItsRampTime) {
   g_events = Recorder{};
   ASSERT_EQ(g_arms.configure(robot().model, settings, &g_events), Status::kOk);
   const Eigen::Vector3d c = contact(pelvis, Side::kRight);
-  ASSERT_EQ(g_arms.startGrasp(pelvis, &c, 1), Status::kOk);
-  Status status = Status::kOk;
-  ArmsProgress p = ArmsProgress::kRunning;
-  for (int k = 0; k < 2000 && p == ArmsProgress::kRunning; ++k) p = g_arms.tickGrasp(touching(g_arms), pelvis, &status);
-  ASSERT_EQ(p, ArmsProgress::kDone);
+  ASSERT_EQ(graspRightHand(pelvis, c), ArmsProgress::kDone);
   ASSERT_EQ(g_arms.startCarry(), Status::kOk);
   const Eigen::Vector3d closed = hand(g_arms, pelvis, Side::kRight).p;
   const Eigen::Vector3d forward(common::dcos(0.3), common::dsin(0.3), 0.0);
