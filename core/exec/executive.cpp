@@ -823,9 +823,28 @@ void Executive::tickCarry(BodySample* body) {
 void Executive::tickGrasp(BodySample* body) {
   Status status = Status::kOk;
   const ArmsProgress p = m_arms.tickGrasp(m_sensed.arms, m_posture.lastPelvis(), &status);
+  if (p == ArmsProgress::kFailed && graspObjectMoved(status)) {
+    // Bumped off its contacts while the hands came down: they found
+    // nothing there. Open them and replan from where the object is now.
+    m_progress.forceReplan = true;
+    startRelease();
+    stand(body);
+    return;
+  }
   if (p == ArmsProgress::kFailed) fail(status);
   stand(body);
   if (p == ArmsProgress::kDone) startCarry(*body);
+}
+
+bool Executive::graspObjectMoved(Status status) const {
+  if (status != Status::kTimeout || !m_progress.havePlan || m_progress.stepIndex >= m_ws->plan.steps.size()) {
+    return false;
+  }
+  // Farther than grasp positioning lets a contact be from its planned spot:
+  // the hands came down where the object no longer was.
+  double moved = 0.0;
+  (void)objectDrifted(m_ws->plan.steps[m_progress.stepIndex].object, &moved);
+  return moved > m_settings.graspPositioning.regionHalf_m;
 }
 
 void Executive::tickRelease(BodySample* body) {

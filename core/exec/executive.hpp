@@ -381,6 +381,9 @@ class Executive final : private ArmsListener {
   void viewGraspObject(std::int64_t frameUs);
   [[nodiscard]] geometry::Vec2 graspOffset(std::size_t object) const;
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
+  // A grasp that timed out (kTimeout) on an object tracked farther from
+  // where the plan expects it than graspPositioning.regionHalf_m.
+  [[nodiscard]] bool graspObjectMoved(common::Status status) const;
   void startCarry(const BodySample& body);
   void startRelease();
   void finishStep();

@@ -256,6 +256,22 @@ TEST(Sim, ObjectBumpedOntoTheWalkStopsItAndTheGoalIsReached) {
   EXPECT_EQ(code, 0);
 }
 
+// Figure 4, seed 2: the table is bumped 4.7 cm away just as the hands come
+// down on it, so they find nothing and the grasp times out. The executive
+// opens them, replans from where the table is now and reaches the goal
+// (before: the run ended there, status timeout, exit 5).
+TEST(Sim, AGraspOnAnObjectBumpedOffItsContactsReplansAndTheGoalIsReached) {
+  int code = -1;
+  const SimSummary s = simulate("data/scenes/figure4_table_chair.scene.json", "fig4_bump", 2, SimFault::kBump, &code, true);
+  const std::string events = eventsOf("fig4_bump");
+  EXPECT_NE(events.find("status=timeout"), std::string::npos) << "the bump must meet the grasp";
+  EXPECT_NE(events.find("replan"), std::string::npos);
+  EXPECT_TRUE(s.goalReached) << s.status;
+  EXPECT_EQ(s.robotCollisionTicks, 0);
+  EXPECT_EQ(s.objectCollisionTicks, 0);
+  EXPECT_EQ(code, 0);
+}
+
 // Suite scene gen_000, seed 1: the box slips 10 cm towards the robot in the
 // pull; the hands take back what they can reach, the robot lets go 0.295 m
 // from it and steps back. Leading with the sole on the box's side keeps the
