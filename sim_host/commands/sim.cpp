@@ -15,7 +15,10 @@
 //                         forward and lateral, torso tilt and balancer, hand
 //                         forces, arm angles against time (Figure 6)
 //                         (no pictures in builds without cairo: it says so)
-//   hash.txt, result.txt  the determinism hash and the result line
+//   hash.txt, result.txt  the determinism hash and the result lines (the
+//                         outcome, the posture check, the speed, the ZMP
+//                         margin and error, torso tilt, each moved object's
+//                         final pose against the plan: README)
 // Exit codes: sim_host/sim/run.hpp (0 goal reached without collision, 2 bad
 // input, 3 no plan, 4 budget or --max-time, 5 execution failed).
 #include <unistd.h>

@@ -32,6 +32,7 @@
 #include "sim_host/command.hpp"
 #include "sim_host/plant/templates.hpp"
 #include "sim_host/sim/run_dir.hpp"
+#include "sim_host/sim/run_metrics.hpp"
 #include "sim_host/sim/trajectory.hpp"
 
 namespace namo::sim_host {
@@ -102,15 +103,40 @@ class Recorder final : public exec::EventSink {
       const exec::WalkPath& p = m_ws->walkResult.path_world;
       walks.push_back({e.timeUs, e.step, std::vector<Pose2>(p.begin(), p.end())});
     }
+    recordPlacements(e);
   }
   std::vector<exec::Event> events;
   std::vector<WalkRecord> walks;
+  // Per scene object, where the plan of its last manipulation begun put it
+  // (object -1: never manipulated). Needs `executive` (live runs).
+  std::vector<PlannedPlacement> placements;
+  const exec::Executive* executive = nullptr;
   double planS = 0.0;
   double navS = 0.0;
   Clock::time_point t0 = Clock::now();
 
  private:
+  // A new plan's placements (from the estimates it was made on), taken up
+  // step by step as its manipulations begin and end.
+  void recordPlacements(const exec::Event& e) {
+    if (executive == nullptr || m_ws == nullptr) return;
+    const std::size_t n = executive->scene().objects.size();
+    if (placements.size() != n) placements.assign(n, PlannedPlacement{});
+    if (e.type == exec::EventType::kPlanEnd && e.status == Status::kOk) {
+      std::vector<Pose2> estimates;
+      for (std::size_t i = 0; i < n; ++i) estimates.push_back(executive->world().object(i).pose);
+      m_planPlacements = planPlacements(m_ws->plan, estimates);
+    }
+    const bool stepEvent = e.type == exec::EventType::kStepBegin || e.type == exec::EventType::kStepEnd;
+    if (!stepEvent || e.step < 0 || static_cast<std::size_t>(e.step) >= m_planPlacements.size()) return;
+    const PlannedPlacement& p = m_planPlacements[static_cast<std::size_t>(e.step)];
+    if (p.object < 0 || static_cast<std::size_t>(p.object) >= n) return;
+    PlannedPlacement& q = placements[static_cast<std::size_t>(p.object)];
+    if (e.type == exec::EventType::kStepBegin) q = p;
+    if (e.type == exec::EventType::kStepEnd) q.stepEnded = true;
+  }
   const exec::ExecWorkspace* m_ws;
+  std::vector<PlannedPlacement> m_planPlacements;  // one per step of the current plan
 };
 
 double quantize6(double v) {
@@ -412,6 +438,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   }
   FileLog log(logFile);
   Recorder recorder(&m->ws);
+  recorder.executive = &m->executive;
   firmware::LogEventSink events(log, &recorder);
   exec::ExecSettings es;
   if (!o.balancer) es.balancer.enabled = false;
@@ -596,8 +623,16 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   std::snprintf(speed, sizeof speed, "plant %s: %.1f s simulated in %.1f s wall (%.1fx real time)", toString(o.plant),
                 s.simTimeS, s.wallTimeS, s.wallTimeS > 0.0 ? s.simTimeS / s.wallTimeS : 0.0);
   const std::string resultLine = std::string(line) + fallText;
+  s.metrics = runMetrics(m->executive.model(), rows);
+  std::string metricLines = describeZmp(s.metrics) + "\n" + describeTilt(s.metrics) + "\n";
+  for (std::size_t i = 0; i < recorder.placements.size(); ++i) {
+    if (recorder.placements[i].object < 0) continue;
+    s.placements.push_back(placementError(m->scene.objects[i], recorder.placements[i], finalMotion[i]));
+    metricLines += describePlacement(m->scene, s.placements.back()) + "\n";
+  }
   wrote(port::host::writeFileAtomically(dir + "result.txt",
-                                        resultLine + "\n" + describe(posture) + "\n" + speed + "\n", planError),
+                                        resultLine + "\n" + describe(posture) + "\n" + speed + "\n" + metricLines,
+                                        planError),
         "result.txt");
   if (summary != nullptr) *summary = s;
   if (!failed.empty()) {
@@ -615,7 +650,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
               "%shash.txt,result.txt}\n",
               runDirShown.c_str(),
               !wrotePictures ? "" : (o.plant == PlantKind::kMujoco ? "scene.png,plots.png,filmstrip.png," : "scene.png,plots.png,"));
-  std::printf("%s\n%s\n%s\n", resultLine.c_str(), describe(posture).c_str(), speed);
+  std::printf("%s\n%s\n%s\n%s", resultLine.c_str(), describe(posture).c_str(), speed, metricLines.c_str());
   return simExitCode(s, r, loopStatus, recorder.events);
 }
 

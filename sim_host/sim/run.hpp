@@ -5,8 +5,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim_host/plant/kinematic_plant.hpp"
+#include "sim_host/sim/run_metrics.hpp"
 #include "sim_host/sim/trajectory.hpp"
 
 // Builds with MuJoCo (the host) have the physics plant; cross builds only the kinematic one.
@@ -66,6 +68,8 @@ struct SimSummary {
   std::string fallWhat;
   double wallTimeS = 0.0;      // wall time of the whole run loop
   double simTimeS = 0.0;       // simulated time of the run loop
+  RunMetrics metrics;          // ZMP margin and error, torso tilt (result.txt)
+  std::vector<PlacementError> placements;  // each manipulated object, true against planned (result.txt)
 };
 
 // "slip", "occlude", "swap", "heavy", "grip-slip", "bump"; anything else is kNone.

@@ -171,3 +171,5 @@ set_tests_properties(namo_cli.limits_doc PROPERTIES LABELS host)
 namo_add_test(run_dir_test HOST_ONLY SOURCES run_dir_test.cpp LIBS namo_sim)
 # What plots.png shows and its ranges (sim_host/sim/plot_series), without pixels.
 namo_add_test(plot_series_test HOST_ONLY SOURCES plot_series_test.cpp LIBS namo_sim)
+# result.txt's figures (sim_host/sim/run_metrics) on constructed trajectories and plans.
+namo_add_test(run_metrics_test HOST_ONLY SOURCES run_metrics_test.cpp LIBS namo_sim)

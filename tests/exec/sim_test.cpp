@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "port/host/scene_io.hpp"
 #include "sim_host/sim/run.hpp"
 
 namespace namo::sim_host {
@@ -72,6 +73,51 @@ TEST(Sim, Figure1ReachesTheGoalAndReplaysBitIdentically) {
   EXPECT_EQ(live, s.hash);
   EXPECT_EQ(s.hash, kFigure1Seed11Hash) << "actual live hash: 0x" << std::hex << s.hash;
   if (!HasFailure()) std::filesystem::remove_all(dir);  // kept for a look when it failed
+}
+
+// result.txt reports where the moved chair ended against where the plan put
+// it (issue 15): on Figure 1 kinematic the carry follows the plan, so the
+// chair must end within 3 cm and 0.02 rad of it (seed 1: 9 mm, 0.0008 rad),
+// after a planned move of more than 0.5 m; the line's numbers are the run's.
+// Also the ZMP and tilt lines: the kinematic plant's pelvis stays upright.
+TEST(Sim, Figure1ResultTxtCarriesTheChairsFinalPoseNearThePlan) {
+  int code = -1;
+  const SimSummary s = simulate("data/scenes/figure1_chair.scene.json", "fig1_pose", 1, SimFault::kNone, &code, true);
+  EXPECT_EQ(code, 0);
+  std::ifstream in(runDirFor("fig1_pose") + "/result.txt");
+  std::string line, objectLine, zmpLine, tiltLine;
+  while (std::getline(in, line)) {
+    if (line.rfind("object chair final pose: ", 0) == 0) objectLine = line;
+    if (line.rfind("zmp over ", 0) == 0) zmpLine = line;
+    if (line.rfind("torso tilt: largest ", 0) == 0) tiltLine = line;
+  }
+  ASSERT_FALSE(objectLine.empty()) << "no object line in result.txt";
+  EXPECT_FALSE(zmpLine.empty());
+  EXPECT_FALSE(tiltLine.empty());
+  double tx = 0, ty = 0, tyaw = 0, px = 0, py = 0, pyaw = 0, dist = 0, dyaw = 0;
+  ASSERT_EQ(std::sscanf(objectLine.c_str(),
+                        "object chair final pose: true x %lf y %lf yaw %lf rad; planned x %lf y %lf yaw %lf rad; "
+                        "error %lf m %lf rad",
+                        &tx, &ty, &tyaw, &px, &py, &pyaw, &dist, &dyaw),
+            8)
+      << objectLine;
+  EXPECT_EQ(objectLine.find("did not end"), std::string::npos) << objectLine;
+  EXPECT_LT(dist, 0.03) << objectLine;
+  EXPECT_LT(dyaw, 0.02) << objectLine;
+  EXPECT_NEAR(dist, std::hypot(tx - px, ty - py), 2e-4);
+  // The chair's start: its footprint's centroid in the scene (a box).
+  ASSERT_EQ(s.placements.size(), 1u);
+  const PlacementError& e = s.placements[0];
+  EXPECT_NEAR(e.truth.x, tx, 1e-4);
+  EXPECT_NEAR(e.planned.y, py, 1e-4);
+  std::string error;
+  planner::Scene scene;
+  ASSERT_TRUE(port::host::loadSceneFile("data/scenes/figure1_chair.scene.json", scene, error)) << error;
+  const geometry::Vec2 start = geometry::centroid(scene.objects[static_cast<std::size_t>(e.object)].footprint);
+  EXPECT_GT(std::hypot(px - start.x, py - start.y), 0.5) << "the plan moves the chair";
+  EXPECT_GT(s.metrics.zmpTicks, 10000);
+  EXPECT_LT(s.metrics.maxTilt_rad, 1e-6);
+  if (!HasFailure()) std::filesystem::remove_all(runDirFor("fig1_pose"));
 }
 
 // Mesh scenes (issue 16 item 2): every NAMO plan of the run is made on the
