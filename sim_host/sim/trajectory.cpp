@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "core/exec/leg_odometry.hpp"
 
@@ -19,6 +20,16 @@ bool closeOk(std::FILE* f) {
 }
 
 double seconds(std::int64_t us) { return 1e-6 * static_cast<double>(us); }
+
+// The measured ZMP's x (axis 0) or y, empty while the feet carry nothing
+// (zmp_valid 0): the executive's (0, 0) then is no measurement, and drawn
+// it is a spike metres from the robot (issue 15).
+std::string measured(const exec::ExecCommand& c, int axis) {
+  if (!c.zmpValid) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", axis == 0 ? c.zmpMeasured_world.x : c.zmpMeasured_world.y);
+  return buf;
+}
 
 }  // namespace
 
@@ -65,12 +76,12 @@ bool writeTrajectoryCsv(const std::string& path, const std::vector<TrajRow>& row
     const exec::ExecCommand& c = r.c;
     std::fprintf(f,
                  "%.3f,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.9g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                 "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.9g,%.17g,%.17g,%.9g,%.6g,%.6g,%d\n",
+                 "%.17g,%.17g,%.17g,%s,%s,%d,%.17g,%.17g,%.17g,%.17g,%.9g,%.17g,%.17g,%.9g,%.6g,%.6g,%d\n",
                  seconds(c.timeUs), exec::toString(c.phase), static_cast<int>(c.step), c.T_world_torso.x,
                  c.T_world_torso.y, c.T_world_torso.yaw, c.T_odom_torso.x, c.T_odom_torso.y, c.T_odom_torso.yaw,
                  c.pelvisHeight, c.com_world.x, c.com_world.y, c.comPattern_world.x, c.comPattern_world.y,
                  c.comAchieved_world.x, c.comAchieved_world.y, c.zmpReference_world.x, c.zmpReference_world.y,
-                 c.zmpModel_world.x, c.zmpModel_world.y, c.zmpMeasured_world.x, c.zmpMeasured_world.y,
+                 c.zmpModel_world.x, c.zmpModel_world.y, measured(c, 0).c_str(), measured(c, 1).c_str(),
                  c.zmpValid ? 1 : 0, c.balancerOffset_world.x, c.balancerOffset_world.y, c.T_odom_foot[0].x,
                  c.T_odom_foot[0].y, c.footLift[0], c.T_odom_foot[1].x, c.T_odom_foot[1].y, c.footLift[1], c.grip[0],
                  c.grip[1], static_cast<int>(c.heldObject));
