@@ -59,10 +59,12 @@ RunMetrics runMetrics(const control::RobotModel& model, const std::vector<TrajRo
     // signedDistance is negative inside: the margin is its opposite.
     const double margin = -geometry::signedDistance(support, r.c.zmpMeasured_world);
     if (!std::isfinite(margin)) continue;
+    const double referenceMargin = -geometry::signedDistance(support, r.c.zmpReference_world);
     if (m.zmpTicks == 0 || margin < m.minZmpMargin_m) {
       m.minZmpMargin_m = margin;
       m.minZmpMarginUs = r.c.timeUs;
     }
+    if (m.zmpTicks == 0 || referenceMargin < m.minReferenceMargin_m) m.minReferenceMargin_m = referenceMargin;
     if (margin < 0.0) ++m.zmpOutsideTicks;
     const Vec2 e = r.c.zmpMeasured_world - r.c.zmpReference_world;
     sumSq += e.x * e.x + e.y * e.y;
@@ -111,9 +113,10 @@ std::string describeZmp(const RunMetrics& m) {
   if (m.zmpTicks == 0) return "zmp: no tick with the feet carrying the robot";
   std::snprintf(buf, sizeof buf,
                 "zmp over %lld ticks with the feet loaded: smallest margin to the support polygon %.4f m at %.3f s "
-                "(measured ZMP; negative: outside), outside in %lld ticks; RMS error measured vs reference %.4f m",
+                "(measured ZMP; negative: outside), outside in %lld ticks; RMS error measured vs reference %.4f m; "
+                "reference's smallest margin %.4f m",
                 static_cast<long long>(m.zmpTicks), m.minZmpMargin_m, seconds(m.minZmpMarginUs),
-                static_cast<long long>(m.zmpOutsideTicks), m.rmsZmpError_m);
+                static_cast<long long>(m.zmpOutsideTicks), m.rmsZmpError_m, m.minReferenceMargin_m);
   return buf;
 }
 

@@ -27,6 +27,9 @@ struct RunMetrics {
   double minZmpMargin_m = 0.0;
   std::int64_t minZmpMarginUs = -1;
   std::int64_t zmpOutsideTicks = 0;  // of them, ticks with the measured ZMP outside (a lone spike or a roll)
+  // The same margin of the reference ZMP over those ticks [m]: what the
+  // walking pattern left, against which the measured one is read.
+  double minReferenceMargin_m = 0.0;
   // Root mean square of |measured ZMP - reference ZMP| over those ticks [m].
   double rmsZmpError_m = 0.0;
   // Largest tilt of the true pelvis from upright [rad], at maxTiltUs; -1:

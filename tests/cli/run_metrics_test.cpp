@@ -68,6 +68,7 @@ TEST_F(RunMetricsTest, MarginIsTheDistanceInsideTheSupportPolygonAndNegativeOuts
   EXPECT_EQ(out.zmpOutsideTicks, 1);
   EXPECT_NEAR(out.minZmpMargin_m, -0.02, 1e-6);  // the toe edge joins two soles 1e-7 m apart in x
   EXPECT_EQ(out.minZmpMarginUs, 10000);
+  EXPECT_NEAR(out.minReferenceMargin_m, expected, 1e-6);  // the reference stayed in the middle
 }
 
 TEST_F(RunMetricsTest, ALiftedFootLeavesOnlyTheStanceSoleInTheSupportPolygon) {
