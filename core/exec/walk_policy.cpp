@@ -59,9 +59,10 @@ double retreat(const WalkInput& in, const WalkSettings& s, bool fromInside, Walk
   return clearance;
 }
 
-// Steps 2 and 3: the lattice from the path's last pose.
-Status latticeWalk(const WalkInput& in, double startClearance, const WalkSettings& s, WalkWorkspace& ws,
-                   WalkResult& result) {
+// Step 2: the lattice from the path's last pose with the plain disc, first
+// with more clearance where the start and the goal have room.
+Status roomyWalk(const WalkInput& in, double startClearance, const WalkSettings& s, WalkWorkspace& ws,
+                 WalkResult& result) {
   const Pose2 start = result.path_world[result.path_world.size() - 1];
   // Room beyond the plain disc that the start and the goal have (1 mm to
   // spare): a goal beside the next object to grasp leaves none.
@@ -69,21 +70,75 @@ Status latticeWalk(const WalkInput& in, double startClearance, const WalkSetting
   const double goalRoom = locomotion::pointClearance(*in.obstacles, in.target_world.position()) - base;
   const double extra = std::fmin(s.preferredExtraClearance_m, std::fmin(startClearance - base, goalRoom));
   result.margin_m = s.nav.clearanceMargin;
-  Status status = Status::kNoSolution;
-  bool found = false;
   // The full extra, then half of it (a doorway a little narrower), then none.
-  for (double tryExtra = extra; tryExtra > 0.005 && !found; tryExtra *= 0.5) {
+  for (double tryExtra = extra; tryExtra > 0.005; tryExtra *= 0.5) {
     if (query(in, start, in.robotRadius_m, s.nav.clearanceMargin + tryExtra, s, ws, result) == Status::kOk) {
       result.margin_m = s.nav.clearanceMargin + tryExtra;
-      found = true;
-      status = Status::kOk;
+      return Status::kOk;
     }
   }
-  if (!found) status = query(in, start, in.robotRadius_m, s.nav.clearanceMargin, s, ws, result);
-  if (status == Status::kCollision && s.escapeShrink_m > 0.0) {
-    status = query(in, start, in.robotRadius_m - s.escapeShrink_m, s.nav.clearanceMargin, s, ws, result);
-    result.margin_m -= s.escapeShrink_m;
+  return query(in, start, in.robotRadius_m, s.nav.clearanceMargin, s, ws, result);
+}
+
+// Step 3a: from a start inside the plain disc, the shortest straight walk
+// out of it (0.1 m steps at the start's heading, 16 directions, at most
+// kEscapeSteps), every step clear by the escape disc. Ties: the most
+// clearance, then the lowest direction index. True with the steps appended
+// and *clearance the clearance where they end.
+constexpr int kEscapeSteps = 3;
+constexpr int kEscapeDirections = 16;
+bool escapeSteps(const WalkInput& in, const WalkSettings& s, double* clearance, WalkResult& result) {
+  const locomotion::NavObstacles& obs = *in.obstacles;
+  const Pose2 start = result.path_world[result.path_world.size() - 1];
+  const double startClearance = locomotion::pointClearance(obs, start.position());
+  const double plain = clearDisc(in.robotRadius_m, s.nav.clearanceMargin) + 0.001;
+  const double escape = std::fmin(clearDisc(in.robotRadius_m - s.escapeShrink_m, s.nav.clearanceMargin),
+                                  startClearance - 0.001);
+  for (int n = 1; n <= kEscapeSteps; ++n) {
+    int best = -1;
+    double bestClearance = plain;
+    Vec2 bestStep;
+    for (int k = 0; k < kEscapeDirections; ++k) {
+      double sn = 0.0;
+      double cs = 0.0;
+      common::dsincos(start.yaw + 2.0 * common::kPi * k / kEscapeDirections, &sn, &cs);
+      const Vec2 step{locomotion::kBackwardStep * cs, locomotion::kBackwardStep * sn};
+      const Vec2 end = start.position() + step * static_cast<double>(n);
+      const double c = locomotion::pointClearance(obs, end);
+      if (c > bestClearance && locomotion::segmentClear(obs, start.position(), end, escape)) {
+        best = k;
+        bestClearance = c;
+        bestStep = step;
+      }
+    }
+    if (best < 0) continue;
+    for (int i = 1; i <= n; ++i) {
+      const Vec2 p = start.position() + bestStep * static_cast<double>(i);
+      if (result.path_world.pushBack({p.x, p.y, start.yaw}) != Status::kOk) return false;
+    }
+    *clearance = bestClearance;
+    return true;
   }
+  return false;
+}
+
+// Steps 2 and 3: the plain lattice; from inside its disc, escape steps and
+// the plain lattice from there, else the lattice with the smaller disc (the
+// whole walk with it passed a chair at 0.276 m: figure4 heavy seed 6).
+Status latticeWalk(const WalkInput& in, double startClearance, const WalkSettings& s, WalkWorkspace& ws,
+                   WalkResult& result) {
+  Status status = roomyWalk(in, startClearance, s, ws, result);
+  if (status != Status::kCollision || !(s.escapeShrink_m > 0.0)) return status;
+  const std::size_t before = result.path_world.size();
+  double clearance = 0.0;
+  if (escapeSteps(in, s, &clearance, result)) {
+    status = roomyWalk(in, clearance, s, ws, result);
+    if (status == Status::kOk) return status;
+    (void)result.path_world.resize(before);
+  }
+  const Pose2 start = result.path_world[before - 1];
+  status = query(in, start, in.robotRadius_m - s.escapeShrink_m, s.nav.clearanceMargin, s, ws, result);
+  result.margin_m = s.nav.clearanceMargin - s.escapeShrink_m;
   return status;
 }
 

@@ -285,6 +285,20 @@ TEST(Sim, RetreatAfterASlipIntoTheRobotLeadsAwayFromTheObject) {
   EXPECT_EQ(code, 0);
 }
 
+// Figure 4, the chair 50 % heavier (seed 6): least work pulls it towards
+// the robot and releases it 0.304 m from the torso, inside the plain disc.
+// The walk to the goal used to be planned with the 3 cm smaller escape disc
+// the whole way and passed the chair at 0.276 m (426 robot ticks against
+// it); it now steps out of the disc first and keeps the plain disc after.
+TEST(Sim, HeavyChairReleasedBesideTheRobotIsWalkedPastWithoutContact) {
+  int code = -1;
+  const SimSummary s = simulate("data/scenes/figure4_table_chair.scene.json", "fig4_heavy", 6, SimFault::kHeavy, &code);
+  EXPECT_TRUE(s.goalReached) << s.status;
+  EXPECT_EQ(s.robotCollisionTicks, 0);
+  EXPECT_EQ(s.objectCollisionTicks, 0);
+  EXPECT_EQ(code, 0);
+}
+
 // Figure 1: the grip gives way on the chair, the only object in the way,
 // and cannot be taken again. The run ends with a status that says so
 // (no plan without it), exit 5, never `collision` with nothing touched.

@@ -287,27 +287,62 @@ TEST(WalkPolicy, NarrowDoorwayFallsBackToHalfTheExtraThenThePlainMargin) {
   EXPECT_EQ(r.queries, 5);
 }
 
-TEST(WalkPolicy, StartInsideTheMarginEscapesWithTheSmallerDisc) {
+// Every pose of the path from index `from` on clears the plain disc
+// (0.3 - 0.01 + 0.015 = 0.305 m) from every obstacle.
+void expectPlainDiscFrom(const WalkResult& r, std::size_t from) {
+  for (std::size_t i = from; i < r.path_world.size(); ++i) {
+    EXPECT_GE(locomotion::pointClearance(g_obstacles, r.path_world[i].position()), 0.305 - 1e-9) << "pose " << i;
+  }
+}
+
+TEST(WalkPolicy, StartInsideTheMarginStepsOutThenKeepsThePlainDisc) {
   // 0.29 m from the wall: inside the plain disc (0.305 m), outside the
-  // escape disc (0.275 m).
+  // escape disc (0.275 m). One 0.1 m side step (+y) leaves the plain disc
+  // (0.39 m of clearance); the lattice goes on from there with the plain
+  // disc and the full 5 cm more.
   room(0.0, 0.0, 6.0, 4.0);
   WalkSettings s = settings();
   const WalkInput in = input({1.0, 0.29, 0.0}, {4.0, 2.0, 0.0});
   WalkResult r;
   ASSERT_EQ(walk(in, s, r), Status::kOk);
-  EXPECT_EQ(r.queries, 2) << "the plain query, then the escape";
-  EXPECT_NEAR(r.margin_m, 0.015 - 0.03, 1e-12);
+  EXPECT_EQ(r.queries, 2) << "the plain query, then the lattice after the escape step";
+  EXPECT_NEAR(r.margin_m, 0.015 + 0.05, 1e-12);
   expectPose(r.path_world[0], in.start_world, 0.0);
+  expectPose(r.path_world[1], {1.0, 0.39, 0.0}, 1e-12);
   expectPose(r.path_world[r.path_world.size() - 1], in.target_world, 1e-9);
-  // Without the escape query the start's collision is the answer.
+  expectPlainDiscFrom(r, 1);
+  // Without the escape the start's collision is the answer.
   s.escapeShrink_m = 0.0;
   EXPECT_EQ(walk(in, s, r), Status::kCollision);
   EXPECT_EQ(r.queries, 1);
-  // Inside the escape disc too (and no back step can leave it): kCollision.
-  s = settings();
-  WalkInput deep = input({1.0, 0.26, 0.5 * common::kPi}, {4.0, 2.0, 0.0});
-  deep.retreatFirst = true;  // backing into the wall gains nothing
-  EXPECT_EQ(walk(deep, s, r), Status::kCollision);
+}
+
+TEST(WalkPolicy, StartInsideTheMarginBesideATargetAlongTheWallNeverComesBackInside) {
+  // figure4 heavy seed 6: the chair released 0.304 m from the torso, and
+  // the walk planned with the 3 cm smaller disc the whole way passed it at
+  // 0.276 m (426 ticks of contact). Here the target lies along the wall the
+  // start is too close to: the smaller disc's shortest way hugs the wall.
+  room(0.0, 0.0, 6.0, 4.0);
+  const WalkInput in = input({1.0, 0.29, 0.0}, {4.0, 0.5, 0.0});
+  WalkResult r;
+  ASSERT_EQ(walk(in, settings(), r), Status::kOk);
+  expectPose(r.path_world[r.path_world.size() - 1], in.target_world, 1e-9);
+  expectPlainDiscFrom(r, 1);
+}
+
+TEST(WalkPolicy, StartInsideTheEscapeDiscStepsOnlyAwayOrEndsInCollision) {
+  // 0.26 m from the wall, facing away from it: a step straight on leaves
+  // the plain disc without coming nearer to the wall on the way.
+  room(0.0, 0.0, 6.0, 4.0);
+  const WalkSettings s = settings();
+  WalkResult r;
+  ASSERT_EQ(walk(input({1.0, 0.26, 0.5 * common::kPi}, {4.0, 2.0, 0.0}), s, r), Status::kOk);
+  expectPose(r.path_world[1], {1.0, 0.36, 0.5 * common::kPi}, 1e-12);
+  expectPlainDiscFrom(r, 1);
+  // In a 0.5 m slot no step gains room: the escape disc's query, kCollision.
+  room(0.0, 0.0, 6.0, 4.0);
+  addBox(g_obstacles, 0.0, 0.5, 6.0, 4.0);
+  EXPECT_EQ(walk(input({1.0, 0.25, 0.0}, {4.0, 0.25, 0.0}), s, r), Status::kCollision);
   EXPECT_EQ(r.queries, 2);
   EXPECT_EQ(r.path_world.size(), 1u);
 }
