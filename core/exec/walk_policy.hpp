@@ -13,8 +13,12 @@
 //      (limited by what the start and the goal have, so a walk never comes
 //      closer to obstacles than where it starts, where the space allows),
 //      then half of that, then the plain margin;
-//   3. if the start lies a little inside the margin (kCollision: an estimate
-//      after a release, say), the lattice with a disc escapeShrink_m smaller;
+//   3. if the start lies inside the margin (kCollision: an estimate after a
+//      release, say), the shortest straight walk out of it (0.1 m steps at
+//      the start's heading, 16 directions, at most 0.3 m, each clear by the
+//      disc escapeShrink_m smaller and never nearer anything than the start)
+//      and step 2 from there; where no such walk exists or the lattice then
+//      finds no path, the lattice with the smaller disc from the start;
 //   4. with exactTarget, a last small shuffle onto the target pose when the
 //      lattice stopped within its tolerance.
 #pragma once
