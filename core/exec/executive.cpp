@@ -499,16 +499,20 @@ bool Executive::positionForGrasp(const planner::PlanStep& step) {
   return true;
 }
 
-// Standing before a grasp, every frame that sees its object adds to the mean
-// (any other phase or step starts it again).
+// Standing before a grasp, every frame that sees its object adds to the mean;
+// the grasp keeps it (what the hands aim at); any other phase or step starts
+// it again.
 void Executive::viewGraspObject(std::int64_t frameUs) {
   std::int32_t object = -1;
-  if (m_phase == Phase::kSettle && m_progress.havePlan && m_progress.stepIndex < m_ws->plan.steps.size()) {
+  const bool standing = m_phase == Phase::kSettle || m_phase == Phase::kGrasp;
+  if (standing && m_progress.havePlan && m_progress.stepIndex < m_ws->plan.steps.size()) {
     const planner::PlanStep& step = m_ws->plan.steps[m_progress.stepIndex];
     if (step.type == planner::StepType::kManipulate) object = step.object;
   }
   if (object != m_graspView.object) m_graspView = GraspView{object, 0, {}};
-  if (object < 0 || m_world.object(static_cast<std::size_t>(object)).lastSeenUs != frameUs) return;
+  if (object < 0 || m_phase != Phase::kSettle || m_world.object(static_cast<std::size_t>(object)).lastSeenUs != frameUs) {
+    return;
+  }
   const std::size_t i = static_cast<std::size_t>(object);
   m_graspView.pointSum_world = m_graspView.pointSum_world + m_world.object(i).pose.apply(vertexMean(m_scene.objects[i].footprint));
   ++m_graspView.frames;
@@ -522,7 +526,12 @@ Vec2 Executive::graspOffset(std::size_t i) const {
 }
 
 bool Executive::startGrasp(const planner::PlanStep& step) {
-  const Vec2 delta = graspOffset(static_cast<std::size_t>(step.object));
+  const std::size_t object = static_cast<std::size_t>(step.object);
+  const Vec2 delta = graspOffset(object);
+  if (m_graspView.object != step.object || m_graspView.frames == 0) {
+    // Unseen during the settle: the view keeps the estimate aimed at now.
+    m_graspView = GraspView{step.object, 1, m_world.object(object).pose.apply(vertexMean(m_scene.objects[object].footprint))};
+  }
   Eigen::Vector3d contacts[2];
   const std::size_t count = step.contactCount < 2 ? step.contactCount : 2;
   for (std::size_t k = 0; k < count; ++k) {
@@ -840,11 +849,12 @@ bool Executive::graspObjectMoved(Status status) const {
   if (status != Status::kTimeout || !m_progress.havePlan || m_progress.stepIndex >= m_ws->plan.steps.size()) {
     return false;
   }
-  // Farther than grasp positioning lets a contact be from its planned spot:
-  // the hands came down where the object no longer was.
-  double moved = 0.0;
-  (void)objectDrifted(m_ws->plan.steps[m_progress.stepIndex].object, &moved);
-  return moved > m_settings.graspPositioning.regionHalf_m;
+  const std::int32_t object = m_ws->plan.steps[m_progress.stepIndex].object;
+  if (object < 0 || static_cast<std::size_t>(object) >= m_scene.objects.size()) return false;
+  // Tracked farther from where the hands aimed (the settle's mean) than grasp
+  // positioning lets a contact be: the hands came down where it no longer was.
+  const std::size_t i = static_cast<std::size_t>(object);
+  return geometry::norm(objectOffset(i) - graspOffset(i)) > m_settings.graspPositioning.regionHalf_m;
 }
 
 void Executive::tickRelease(BodySample* body) {

@@ -382,7 +382,8 @@ class Executive final : private ArmsListener {
   [[nodiscard]] geometry::Vec2 graspOffset(std::size_t object) const;
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
   // A grasp that timed out (kTimeout) on an object tracked farther from
-  // where the plan expects it than graspPositioning.regionHalf_m.
+  // where the hands aimed (the settle's mean, GraspView) than
+  // graspPositioning.regionHalf_m.
   [[nodiscard]] bool graspObjectMoved(common::Status status) const;
   void startCarry(const BodySample& body);
   void startRelease();
@@ -445,7 +446,8 @@ class Executive final : private ArmsListener {
   // (kSettle): the sum of its reference point over the frames that saw it.
   // A single frame near the robot, whose body hides some of its markers, is
   // off by up to 4 cm (trap_avoidlist seed 1: 3.6 cm, and the grasp missed);
-  // the grasp positions the torso and aims the hands at the mean. 24 B.
+  // the grasp positions the torso and aims the hands at the mean, and keeps
+  // it while the hands come down (what graspObjectMoved compares). 24 B.
   struct GraspView {
     std::int32_t object = -1;
     std::int32_t frames = 0;
