@@ -21,6 +21,10 @@ Vec2 vertexMean(const common::VectorBase<Vec2>& pts) {
   return c * (1.0 / static_cast<double>(pts.size()));
 }
 
+// One bit per scene object (Executive::m_gripLost, m_gripFixed).
+bool objectBit(const std::uint32_t* words, std::size_t i) { return ((words[i / 32] >> (i % 32)) & 1u) != 0; }
+void setObjectBit(std::uint32_t* words, std::size_t i) { words[i / 32] |= 1u << (i % 32); }
+
 void addPose(const Pose2& p, common::Hash64* h) {
   h->add(p.x);
   h->add(p.y);
@@ -113,7 +117,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_carry = Carry{};
   m_sensed = Sensed{};
   m_finalWalks = 0;
-  m_gripLostObject = -1;
+  for (std::size_t w = 0; w < kObjectWords; ++w) m_gripLost[w] = m_gripFixed[w] = 0;
   m_graspView = GraspView{};
   m_nowUs = 0;
   m_phaseStartUs = 0;
@@ -229,9 +233,9 @@ Status Executive::buildPlanScene(double* posed, double* fallbacks) {
   const Status s = solvePlanScene({&m_scene, motion, torsoEstimate()}, ws, r);
   *posed = static_cast<double>(r.meshesPosed);
   *fallbacks = static_cast<double>(r.hullFallbacks);
-  // An object whose grip gave way is planned as fixed: no plan may need it.
-  if (s == Status::kOk && m_gripLostObject >= 0) {
-    m_ws->planScene.objects[static_cast<std::size_t>(m_gripLostObject)].movable = false;
+  // An object the hands could not keep twice is planned as fixed: no plan may need it.
+  for (std::size_t i = 0; s == Status::kOk && i < m_ws->planScene.objects.size(); ++i) {
+    if (objectBit(m_gripFixed, i)) m_ws->planScene.objects[i].movable = false;
   }
   return s;
 }
@@ -820,7 +824,9 @@ void Executive::tickCarry(BodySample* body) {
   const ArmsProgress p =
       m_arms.tickCarry(nominal, m_posture.predictPelvis(body->com_world, body->torsoYaw), m_sensed.arms);
   if (p == ArmsProgress::kGripLost) {
-    m_gripLostObject = m_progress.heldObject;
+    const std::size_t held = static_cast<std::size_t>(m_progress.heldObject);
+    if (objectBit(m_gripLost, held)) setObjectBit(m_gripFixed, held);  // the second time: fixed
+    setObjectBit(m_gripLost, held);
     m_progress.forceReplan = true;
     startRelease();
     stand(body);
@@ -832,9 +838,10 @@ void Executive::tickCarry(BodySample* body) {
 void Executive::tickGrasp(BodySample* body) {
   Status status = Status::kOk;
   const ArmsProgress p = m_arms.tickGrasp(m_sensed.arms, m_posture.lastPelvis(), &status);
-  if (p == ArmsProgress::kFailed && graspObjectMoved(status)) {
-    // Bumped off its contacts while the hands came down: they found
-    // nothing there. Open them and replan from where the object is now.
+  if (p == ArmsProgress::kFailed && (graspFoundNoHoldAgain(status) || graspObjectMoved(status))) {
+    // The grip that gave way found no hold again, or the object was bumped
+    // off its contacts while the hands came down: open them and replan from
+    // where the object is now.
     m_progress.forceReplan = true;
     startRelease();
     stand(body);
@@ -855,6 +862,16 @@ bool Executive::graspObjectMoved(Status status) const {
   // positioning lets a contact be: the hands came down where it no longer was.
   const std::size_t i = static_cast<std::size_t>(object);
   return geometry::norm(objectOffset(i) - graspOffset(i)) > m_settings.graspPositioning.regionHalf_m;
+}
+
+bool Executive::graspFoundNoHoldAgain(Status status) {
+  if (status != Status::kTimeout || !m_progress.havePlan || m_progress.stepIndex >= m_ws->plan.steps.size()) {
+    return false;
+  }
+  const std::int32_t object = m_ws->plan.steps[m_progress.stepIndex].object;
+  if (object < 0 || !objectBit(m_gripLost, static_cast<std::size_t>(object))) return false;
+  setObjectBit(m_gripFixed, static_cast<std::size_t>(object));
+  return true;
 }
 
 void Executive::tickRelease(BodySample* body) {

@@ -385,6 +385,9 @@ class Executive final : private ArmsListener {
   // where the hands aimed (the settle's mean, GraspView) than
   // graspPositioning.regionHalf_m.
   [[nodiscard]] bool graspObjectMoved(common::Status status) const;
+  // A grasp that timed out (kTimeout) on an object whose grip gave way
+  // before: it is marked fixed (m_gripFixedMask).
+  [[nodiscard]] bool graspFoundNoHoldAgain(common::Status status);
   void startCarry(const BodySample& body);
   void startRelease();
   void finishStep();
@@ -439,9 +442,14 @@ class Executive final : private ArmsListener {
   geometry::Pose2 m_expected[limits::kMaxObjects];  // object motion the plan expects now
   geometry::Pose2 m_standOdom;     // standing: the torso's heading (odometry frame)
   int m_finalWalks = 0;
-  // The object a grip gave way on: replans treat it as fixed (a grip that
-  // slipped off once would again), -1 none.
-  std::int32_t m_gripLostObject = -1;
+  // One bit per scene object. Lost: the grip gave way on it once; replans
+  // may plan it again (one more grasp: a grip that slipped may hold when
+  // taken afresh). Fixed: it gave way twice, or the grasp taken again found
+  // no hold; replans treat it as fixed. Embedded (16 objects): 8 B for
+  // both (the single object id they replace was 4 B; the Executive grows 8 B).
+  static constexpr std::size_t kObjectWords = (limits::kMaxObjects + 31) / 32;
+  std::uint32_t m_gripLost[kObjectWords] = {};
+  std::uint32_t m_gripFixed[kObjectWords] = {};
   // The object of the grasp step, seen while the robot stands before it
   // (kSettle): the sum of its reference point over the frames that saw it.
   // A single frame near the robot, whose body hides some of its markers, is

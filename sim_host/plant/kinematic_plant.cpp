@@ -300,6 +300,12 @@ void KinematicPlant::updateHeld() {
     m_hand[h].grip_N = grip;
   }
   if (m_held < 0) {
+    // A slip that a fresh grasp recovers: the fingers take the object again
+    // once both hands have opened (m_manipCount keeps it from giving way twice).
+    if (m_settings.gripSlipOnce && m_gripGoneObject >= 0 && m_hand[0].closure <= m_settings.gripStartClosure &&
+        m_hand[1].closure <= m_settings.gripStartClosure) {
+      m_gripGoneObject = -1;
+    }
     attach();
     return;
   }

@@ -93,6 +93,10 @@ struct PlantSettings {
   PlantFault fault = PlantFault::kNone;
   double slipDistance_m = 0.10;       // slip fault: how far the held object slips ...
   double slipAfterTravel_m = 0.15;    // ... once it has travelled this far (also when a slipping grip gives way)
+  // grip-slip fault: false (namo sim's): the fingers slide off that object
+  // for the rest of the run; true: only until both hands have opened (a
+  // slip that a fresh grasp recovers).
+  bool gripSlipOnce = false;
   double heavyFactor = 1.5;           // heavy fault: true mass / the scene's
   double bumpAt_s = 10.0;             // bump fault: when ...
   double bumpDistance_m = 0.20;       // ... and how far, at most: a bump (a person walking by)

@@ -57,8 +57,10 @@ struct RunOutcome {
 // displaceAfterPlan: moves the chair in the true world right after the
 // first plan, so the plan no longer matches the world.
 // growBounds [m]: pushes the scene's upper bounds out by that much.
+// gripSlipOnce: the plant's grip gives way late in the first carry, and a
+// fresh grasp holds again.
 RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAfterPlan = {}, bool countAllocations = false,
-                      double growBounds = 0.0) {
+                      double growBounds = 0.0, bool gripSlipOnce = false) {
   RunOutcome out;
   EXPECT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
   g_scene.bounds.max.x += growBounds;
@@ -70,6 +72,10 @@ RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAft
   sim_host::PlantSettings ps;
   ps.seed = seed;
   ps.noise = noise;
+  if (gripSlipOnce) {
+    ps.fault = sim_host::PlantFault::kGripSlip;
+    ps.gripSlipOnce = true;
+  }
   EXPECT_EQ(g_plant.configure(g_scene, g_exec.model(), g_exec.initialJoints(), ps), Status::kOk);
   sim_host::TrackerSettings ts;
   ts.seed = seed;
@@ -159,6 +165,20 @@ TEST(Executive, ReplansWhenTheObjectIsNotWherePlanned) {
   const RunOutcome r = runFigure1(7, true, {0.0, -0.12});
   EXPECT_GE(r.replans, 1);
   EXPECT_EQ(r.result.phase, Phase::kDone) << common::toString(r.result.status);
+  EXPECT_LE(r.trueGoalDistance, g_scene.goalTolerance);
+  EXPECT_EQ(r.collisions.robotTicks, 0);
+  EXPECT_EQ(r.collisions.objectTicks, 0);
+}
+
+// The grip gives way on the chair (the only object in the way) late in the
+// first carry. A grip that slipped once may hold when taken afresh: the
+// replan plans the chair again, the second grasp holds and the goal is
+// reached (before, the chair was planned as fixed at once: no_solution).
+TEST(Executive, GripThatGaveWayOnceIsTakenAgainAndTheGoalReached) {
+  const RunOutcome r = runFigure1(7, true, {}, false, 0.0, true);
+  EXPECT_EQ(r.result.phase, Phase::kDone) << common::toString(r.result.status);
+  EXPECT_GE(r.replans, 1);
+  EXPECT_EQ(r.result.manipulations, 2) << "the carry that lost the chair, and the one after the fresh grasp";
   EXPECT_LE(r.trueGoalDistance, g_scene.goalTolerance);
   EXPECT_EQ(r.collisions.robotTicks, 0);
   EXPECT_EQ(r.collisions.objectTicks, 0);

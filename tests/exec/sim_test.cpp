@@ -300,14 +300,17 @@ TEST(Sim, HeavyChairReleasedBesideTheRobotIsWalkedPastWithoutContact) {
 }
 
 // Figure 1: the grip gives way on the chair, the only object in the way,
-// and cannot be taken again. The run ends with a status that says so
-// (no plan without it), exit 5, never `collision` with nothing touched.
+// and cannot be taken again. The replan plans the chair once more; the
+// fresh grasp times out finding no hold, the chair is then fixed, and the
+// run ends with a status that says so (no plan without it), exit 5, never
+// `collision` with nothing touched.
 TEST(Sim, GripThatGaveWayEndsWithAClearStatusNotCollision) {
   for (const std::uint64_t seed : {1u, 2u}) {
     int code = -1;
     const SimSummary s = simulate("data/scenes/figure1_chair.scene.json", "grip_slip", seed, SimFault::kGripSlip, &code);
     EXPECT_FALSE(s.goalReached) << "seed " << seed;
     EXPECT_EQ(s.status, "no_solution") << "seed " << seed;
+    EXPECT_EQ(s.replans, 2) << "seed " << seed << ": after the grip gave way, and after the fresh grasp";
     EXPECT_EQ(s.robotCollisionTicks, 0) << "seed " << seed;
     EXPECT_EQ(s.objectCollisionTicks, 0) << "seed " << seed;
     EXPECT_EQ(code, 5) << "seed " << seed;
