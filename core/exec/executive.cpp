@@ -21,6 +21,10 @@ Vec2 vertexMean(const common::VectorBase<Vec2>& pts) {
   return c * (1.0 / static_cast<double>(pts.size()));
 }
 
+// One bit per scene object (Executive::m_gripLost, m_gripFixed).
+bool objectBit(const std::uint32_t* words, std::size_t i) { return ((words[i / 32] >> (i % 32)) & 1u) != 0; }
+void setObjectBit(std::uint32_t* words, std::size_t i) { words[i / 32] |= 1u << (i % 32); }
+
 void addPose(const Pose2& p, common::Hash64* h) {
   h->add(p.x);
   h->add(p.y);
@@ -113,7 +117,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_carry = Carry{};
   m_sensed = Sensed{};
   m_finalWalks = 0;
-  m_gripLostObject = -1;
+  for (std::size_t w = 0; w < kObjectWords; ++w) m_gripLost[w] = m_gripFixed[w] = 0;
   m_graspView = GraspView{};
   m_nowUs = 0;
   m_phaseStartUs = 0;
@@ -229,9 +233,9 @@ Status Executive::buildPlanScene(double* posed, double* fallbacks) {
   const Status s = solvePlanScene({&m_scene, motion, torsoEstimate()}, ws, r);
   *posed = static_cast<double>(r.meshesPosed);
   *fallbacks = static_cast<double>(r.hullFallbacks);
-  // An object whose grip gave way is planned as fixed: no plan may need it.
-  if (s == Status::kOk && m_gripLostObject >= 0) {
-    m_ws->planScene.objects[static_cast<std::size_t>(m_gripLostObject)].movable = false;
+  // An object the hands could not keep twice is planned as fixed: no plan may need it.
+  for (std::size_t i = 0; s == Status::kOk && i < m_ws->planScene.objects.size(); ++i) {
+    if (objectBit(m_gripFixed, i)) m_ws->planScene.objects[i].movable = false;
   }
   return s;
 }
@@ -499,16 +503,20 @@ bool Executive::positionForGrasp(const planner::PlanStep& step) {
   return true;
 }
 
-// Standing before a grasp, every frame that sees its object adds to the mean
-// (any other phase or step starts it again).
+// Standing before a grasp, every frame that sees its object adds to the mean;
+// the grasp keeps it (what the hands aim at); any other phase or step starts
+// it again.
 void Executive::viewGraspObject(std::int64_t frameUs) {
   std::int32_t object = -1;
-  if (m_phase == Phase::kSettle && m_progress.havePlan && m_progress.stepIndex < m_ws->plan.steps.size()) {
+  const bool standing = m_phase == Phase::kSettle || m_phase == Phase::kGrasp;
+  if (standing && m_progress.havePlan && m_progress.stepIndex < m_ws->plan.steps.size()) {
     const planner::PlanStep& step = m_ws->plan.steps[m_progress.stepIndex];
     if (step.type == planner::StepType::kManipulate) object = step.object;
   }
   if (object != m_graspView.object) m_graspView = GraspView{object, 0, {}};
-  if (object < 0 || m_world.object(static_cast<std::size_t>(object)).lastSeenUs != frameUs) return;
+  if (object < 0 || m_phase != Phase::kSettle || m_world.object(static_cast<std::size_t>(object)).lastSeenUs != frameUs) {
+    return;
+  }
   const std::size_t i = static_cast<std::size_t>(object);
   m_graspView.pointSum_world = m_graspView.pointSum_world + m_world.object(i).pose.apply(vertexMean(m_scene.objects[i].footprint));
   ++m_graspView.frames;
@@ -522,7 +530,12 @@ Vec2 Executive::graspOffset(std::size_t i) const {
 }
 
 bool Executive::startGrasp(const planner::PlanStep& step) {
-  const Vec2 delta = graspOffset(static_cast<std::size_t>(step.object));
+  const std::size_t object = static_cast<std::size_t>(step.object);
+  const Vec2 delta = graspOffset(object);
+  if (m_graspView.object != step.object || m_graspView.frames == 0) {
+    // Unseen during the settle: the view keeps the estimate aimed at now.
+    m_graspView = GraspView{step.object, 1, m_world.object(object).pose.apply(vertexMean(m_scene.objects[object].footprint))};
+  }
   Eigen::Vector3d contacts[2];
   const std::size_t count = step.contactCount < 2 ? step.contactCount : 2;
   for (std::size_t k = 0; k < count; ++k) {
@@ -811,7 +824,9 @@ void Executive::tickCarry(BodySample* body) {
   const ArmsProgress p =
       m_arms.tickCarry(nominal, m_posture.predictPelvis(body->com_world, body->torsoYaw), m_sensed.arms);
   if (p == ArmsProgress::kGripLost) {
-    m_gripLostObject = m_progress.heldObject;
+    const std::size_t held = static_cast<std::size_t>(m_progress.heldObject);
+    if (objectBit(m_gripLost, held)) setObjectBit(m_gripFixed, held);  // the second time: fixed
+    setObjectBit(m_gripLost, held);
     m_progress.forceReplan = true;
     startRelease();
     stand(body);
@@ -823,9 +838,10 @@ void Executive::tickCarry(BodySample* body) {
 void Executive::tickGrasp(BodySample* body) {
   Status status = Status::kOk;
   const ArmsProgress p = m_arms.tickGrasp(m_sensed.arms, m_posture.lastPelvis(), &status);
-  if (p == ArmsProgress::kFailed && graspObjectMoved(status)) {
-    // Bumped off its contacts while the hands came down: they found
-    // nothing there. Open them and replan from where the object is now.
+  if (p == ArmsProgress::kFailed && (graspFoundNoHoldAgain(status) || graspObjectMoved(status))) {
+    // The grip that gave way found no hold again, or the object was bumped
+    // off its contacts while the hands came down: open them and replan from
+    // where the object is now.
     m_progress.forceReplan = true;
     startRelease();
     stand(body);
@@ -840,11 +856,22 @@ bool Executive::graspObjectMoved(Status status) const {
   if (status != Status::kTimeout || !m_progress.havePlan || m_progress.stepIndex >= m_ws->plan.steps.size()) {
     return false;
   }
-  // Farther than grasp positioning lets a contact be from its planned spot:
-  // the hands came down where the object no longer was.
-  double moved = 0.0;
-  (void)objectDrifted(m_ws->plan.steps[m_progress.stepIndex].object, &moved);
-  return moved > m_settings.graspPositioning.regionHalf_m;
+  const std::int32_t object = m_ws->plan.steps[m_progress.stepIndex].object;
+  if (object < 0 || static_cast<std::size_t>(object) >= m_scene.objects.size()) return false;
+  // Tracked farther from where the hands aimed (the settle's mean) than grasp
+  // positioning lets a contact be: the hands came down where it no longer was.
+  const std::size_t i = static_cast<std::size_t>(object);
+  return geometry::norm(objectOffset(i) - graspOffset(i)) > m_settings.graspPositioning.regionHalf_m;
+}
+
+bool Executive::graspFoundNoHoldAgain(Status status) {
+  if (status != Status::kTimeout || !m_progress.havePlan || m_progress.stepIndex >= m_ws->plan.steps.size()) {
+    return false;
+  }
+  const std::int32_t object = m_ws->plan.steps[m_progress.stepIndex].object;
+  if (object < 0 || !objectBit(m_gripLost, static_cast<std::size_t>(object))) return false;
+  setObjectBit(m_gripFixed, static_cast<std::size_t>(object));
+  return true;
 }
 
 void Executive::tickRelease(BodySample* body) {
