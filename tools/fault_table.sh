@@ -10,7 +10,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seeds=12
 bin="$root/build/host/bin/namo"
 plant=()
-faults=(slip occlude swap heavy grip-slip bump)
+faults=(slip occlude swap heavy grip-slip regrip bump)
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;

@@ -57,9 +57,9 @@ void registerCommand_sim(CLI::App& app) {
   cmd->add_flag("-q,--quiet", args->quiet, "no progress line (it is shown only when stderr is a terminal)");
   cmd->add_option("--fault", args->fault,
                   "inject a fault: slip (the held object slips 10 cm), occlude (an object unseen 2 s), swap (two "
-                  "bodies trade a marker), heavy (objects 50 % heavier), grip-slip (the grip gives way), bump (an "
-                  "object pushed 20 cm at 10 s)")
-      ->check(CLI::IsMember({"none", "slip", "occlude", "swap", "heavy", "grip-slip", "bump"}));
+                  "bodies trade a marker), heavy (objects 50 % heavier), grip-slip (the grip gives way for good), regrip "
+                  "(it gives way once), bump (an object pushed 20 cm at 10 s)")
+      ->check(CLI::IsMember({"none", "slip", "occlude", "swap", "heavy", "grip-slip", "bump", "regrip"}));
   cmd->add_option("--plant", args->plant,
                   std::string("the simulated world: mujoco (physics) or kinematic (joints followed exactly); default ") +
                       toString(kDefaultPlant))

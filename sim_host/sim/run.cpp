@@ -208,6 +208,7 @@ PlantFault plantFault(SimFault f) {
     case SimFault::kSlip: return PlantFault::kSlip;
     case SimFault::kHeavy: return PlantFault::kHeavy;
     case SimFault::kGripSlip: return PlantFault::kGripSlip;
+    case SimFault::kRegrip: return PlantFault::kGripSlip;
     case SimFault::kBump: return PlantFault::kBump;
     default: return PlantFault::kNone;
   }
@@ -343,6 +344,7 @@ bool configurePlant(const SimOptions& o, Machine* m, std::string* error) {
     ps.seed = o.seed;
     ps.noise = o.noise;
     ps.fault = plantFault(o.fault);
+    ps.gripSlipOnce = o.fault == SimFault::kRegrip;
     m->plant = &m->kinematic;
     if (m->kinematic.configure(m->scene, m->executive.model(), m->executive.initialJoints(), ps) == Status::kOk) {
       return true;
@@ -746,13 +748,14 @@ const char* toString(SimFault fault) {
     case SimFault::kHeavy: return "heavy";
     case SimFault::kGripSlip: return "grip-slip";
     case SimFault::kBump: return "bump";
+    case SimFault::kRegrip: return "regrip";
   }
   return "?";
 }
 
 SimFault parseFaultName(const std::string& s) {
   for (SimFault f : {SimFault::kSlip, SimFault::kOcclude, SimFault::kSwap, SimFault::kHeavy, SimFault::kGripSlip,
-                     SimFault::kBump}) {
+                     SimFault::kBump, SimFault::kRegrip}) {
     if (s == toString(f)) return f;
   }
   return SimFault::kNone;

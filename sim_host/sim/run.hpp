@@ -20,10 +20,13 @@ namespace namo::sim_host {
 
 // Faults a run can inject: the plant's (slip: the held object slips 10 cm;
 // heavy: objects 50 % heavier than the scene says; grip-slip: the grip
-// gives way during the first carry; bump: an object pushed 20 cm at 10 s)
+// gives way during the first carry and that object cannot be gripped again;
+// regrip: the same slip, but a fresh grasp holds; bump: an object pushed
+// 20 cm at 10 s)
 // or the tracker's (occlude: an object unseen for 2 s; swap: two bodies
 // trade a marker).
-enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap = 3, kHeavy = 4, kGripSlip = 5, kBump = 6 };
+enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap = 3, kHeavy = 4, kGripSlip = 5, kBump = 6,
+                                      kRegrip = 7 };
 [[nodiscard]] const char* toString(SimFault fault);
 
 // The world the firmware drives: MuJoCo's physics, or the kinematic plant
@@ -72,7 +75,7 @@ struct SimSummary {
   std::vector<PlacementError> placements;  // each manipulated object, true against planned (result.txt)
 };
 
-// "slip", "occlude", "swap", "heavy", "grip-slip", "bump"; anything else is kNone.
+// "slip", "occlude", "swap", "heavy", "grip-slip", "bump", "regrip"; anything else is kNone.
 SimFault parseFaultName(const std::string& name);
 
 

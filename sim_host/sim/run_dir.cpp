@@ -107,7 +107,7 @@ bool parseRunInfo(std::string_view text, RunInfo* info, std::string* error) {
       info->noise = value == "1";
     } else if (key == "fault") {
       bool word = !value.empty() && value.size() <= 32;
-      for (const char c : value) word = word && ((c >= 'a' && c <= 'z') || c == '_');
+      for (const char c : value) word = word && ((c >= 'a' && c <= 'z') || c == '_' || c == '-');
       if (!word) {
         *error = where + "fault: expected a fault name, got " + inQuotes(value);
         return false;

@@ -2,6 +2,8 @@
 // their writers write, and refuse anything else naming the file and line.
 #include "sim_host/sim/run_dir.hpp"
 
+#include "sim_host/sim/run.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -34,6 +36,22 @@ TEST(RunDir, RunInfoRoundTripsAndRefusesWhatItDoesNotKnow) {
   EXPECT_EQ(error, "2: noise: expected 0 or 1, got '2'");
   EXPECT_FALSE(parseRunInfo("seed 1 2\n", &back, &error));
   EXPECT_FALSE(parseRunInfo("seed 1\ncolour red\n", &back, &error));
+}
+
+// Every fault `namo sim` writes into run.txt reads back, so every faulty run
+// can be replayed (grip-slip's hyphen was once refused: "expected a fault
+// name").
+TEST(RunDir, EveryFaultNameOfNamoSimReadsBackFromRunTxt) {
+  for (int f = 0; f <= static_cast<int>(SimFault::kRegrip); ++f) {
+    const SimFault fault = static_cast<SimFault>(f);
+    RunInfo back;
+    std::string error;
+    ASSERT_TRUE(parseRunInfo(formatRunInfo(RunInfo{7, true, toString(fault)}), &back, &error)) << error;
+    EXPECT_EQ(back.fault, toString(fault));
+    if (fault != SimFault::kNone) {
+      EXPECT_EQ(parseFaultName(back.fault), fault);
+    }
+  }
 }
 
 // The run directory's scene.json keeps the input's meshes (copied into
