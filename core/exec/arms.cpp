@@ -20,7 +20,7 @@ double clampUnit(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
 
 bool validSettings(const ArmsSettings& s) {
   return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.graspPelvisTime_s >= 0.0 && s.carryReach_m >= 0.0 &&
-         s.carryReachTime_s > 0.0 && s.gripLossTicks >= 0 &&
+         s.carryReachTime_s > 0.0 && s.releaseRetract_m >= 0.0 && s.gripLossTicks >= 0 &&
          s.gripLossFraction >= 0.0;
 }
 
@@ -82,6 +82,8 @@ Status Arms::configure(const control::RobotModel& model, const ArmsSettings& set
   for (Hand& h : m_hand) h = Hand{};
   setFingers();
   m_gripLostTicks = 0;
+  m_carried = false;
+  m_releaseReach = 0.0;
   m_ikWarned = false;
   m_handsOpen = false;
   m_ikWarnings = 0;
@@ -135,6 +137,7 @@ Status Arms::startGrasp(const control::Pose3& T_world_pelvis, const Eigen::Vecto
     h.pending = true;
   }
   m_graspPelvis = T_world_pelvis;
+  m_carried = false;
   // The right hand first (with the waist), then the left with the waist held.
   return startHand(hand(Side::kRight).pending ? Side::kRight : Side::kLeft);
 }
@@ -265,7 +268,9 @@ ArmsProgress Arms::tickGrasp(const ArmsSensors& sensors, const control::Pose3& T
 
 // --- carry -----------------------------------------------------------------
 
-Status Arms::startCarry() {
+// The hands' poses in the pelvis frame from the arm angles, and the
+// fixed-hand controller started from those angles.
+Status Arms::holdPoses() {
   control::JointVector q[2];
   for (Side side : kBoth) {
     const std::size_t i = common::index(side);
@@ -274,14 +279,16 @@ Status Arms::startCarry() {
   }
   control::JointVector qLeftArm = control::JointVector::Zero();
   m_torsoToLeft.gather(m_q, qLeftArm);
+  return m_fixedHands.init(m_pelvisToHand[common::index(Side::kRight)].chain, m_pelvisToTorso.chain,
+                           m_torsoToLeft.chain, q[common::index(Side::kRight)], qLeftArm, m_settings.fixedHands);
+}
+
+Status Arms::startCarry() {
   for (control::Compliance& c : m_compliance) c.reset();
   m_gripLostTicks = 0;
   m_carryTicks = 0;
-  return m_fixedHands.init(m_pelvisToHand[common::index(Side::kRight)].chain, m_pelvisToTorso.chain,
-                           m_torsoToLeft.chain, q[common::index(Side::kRight)], qLeftArm, m_settings.fixedHands) ==
-                 Status::kOk
-             ? Status::kOk
-             : Status::kInvalidArgument;
+  m_carried = true;
+  return holdPoses() == Status::kOk ? Status::kOk : Status::kInvalidArgument;
 }
 
 // Holding hands follow the nominal pelvis, free ones the actual pelvis.
@@ -316,8 +323,7 @@ ArmsProgress Arms::tickCarry(const control::Pose3& nominal, const control::Pose3
   fixedHandTargets(nominal, actual, &targets);
   if (m_settings.carryReach_m > 0.0) {
     ++m_carryTicks;
-    const double ramp = clampUnit(m_carryTicks * m_settings.dt_s / m_settings.carryReachTime_s);
-    const Eigen::Vector3d reach = nominal.R.col(0) * (ramp * m_settings.carryReach_m);
+    const Eigen::Vector3d reach = nominal.R.col(0) * reachNow();
     if (hand(Side::kRight).active) targets.rightOffset_world_m += reach;
     if (hand(Side::kLeft).active) targets.leftOffset_world_m += reach;
   }
@@ -336,29 +342,73 @@ ArmsProgress Arms::tickCarry(const control::Pose3& nominal, const control::Pose3
 
 // --- release ---------------------------------------------------------------
 
+// How far the holding hands reach forward now (carryReach_m over its ramp).
+double Arms::reachNow() const {
+  if (!m_carried || !(m_settings.carryReach_m > 0.0)) return 0.0;
+  return m_settings.carryReach_m * clampUnit(m_carryTicks * m_settings.dt_s / m_settings.carryReachTime_s);
+}
+
 void Arms::startRelease() {
   m_releaseFrom = m_q;
   m_handsOpen = false;
+  m_releaseReach = 0.0;
+  if (!(m_settings.releaseRetract_m > 0.0)) return;
+  m_releaseReach = reachNow();
+  // The poses to draw back from: where the hands are now.
+  if (holdPoses() != Status::kOk) warn(Status::kInvalidArgument, 0.0, 0.0);
+}
+
+double Arms::releaseDuration_s() const {
+  const double T = m_settings.releaseTime_s;
+  if (!(m_settings.releaseRetract_m > 0.0)) return T;
+  return (m_releaseReach > 0.0 ? 0.5 * T : 0.0) + 1.5 * T;
+}
+
+// The hands that hold (or grasped) back_m behind their release poses along
+// the pelvis x, the others kept, solved in the pelvis frame (the robot
+// stands while it releases); the arms go to ready from there.
+void Arms::drawHandsBack(double back_m) {
+  control::FixedHandsTargets targets;
+  control::Pose3* T[2] = {&targets.T_world_left, &targets.T_world_right};
+  for (Side side : kBoth) {
+    const std::size_t i = common::index(side);
+    *T[i] = m_hand[i].T_pelvis_hand;
+    if (m_hand[i].active) T[i]->p.x() -= back_m;
+  }
+  const Status s = m_fixedHands.tick(control::Pose3{}, targets, m_fixedWs, m_fixedOut);
+  m_pelvisToHand[common::index(Side::kRight)].scatter(m_fixedOut.qRight, m_q);
+  m_torsoToLeft.scatter(m_fixedOut.qLeft, m_q);
+  if (s != Status::kOk) warn(s, m_fixedOut.rightPositionError_m, m_fixedOut.leftPositionError_m);
+  m_releaseFrom = m_q;
 }
 
 ArmsProgress Arms::tickRelease(double t) {
   const double T = m_settings.releaseTime_s;
-  const double open = clampUnit(t / (0.5 * T));
-  const double back = clampUnit((t - 0.5 * T) / (0.5 * T));
+  const bool drawn = m_settings.releaseRetract_m > 0.0;
+  // With the draw back: take back the reach (closed), open, draw back, ready.
+  const double u = drawn && m_releaseReach > 0.0 ? 0.5 * T : 0.0;
+  const double open = clampUnit((t - u) / (0.5 * T));
+  const double tBack = drawn ? u + T : 0.5 * T;
+  const double back = clampUnit((t - tBack) / (0.5 * T));
+  if (drawn && t < u) drawHandsBack(m_releaseReach * t / u);
+  if (drawn && t >= u + 0.5 * T && t < tBack) {
+    drawHandsBack(m_releaseReach + m_settings.releaseRetract_m * clampUnit((t - u - 0.5 * T) / (0.5 * T)));
+  }
   for (Hand& h : m_hand) {
     if (h.active) h.close = h.close < 1.0 - open ? h.close : 1.0 - open;
     h.target_world.setZero();
   }
-  m_q = m_releaseFrom + back * (m_ready - m_releaseFrom);
+  if (t >= tBack) m_q = m_releaseFrom + back * (m_ready - m_releaseFrom);
   m_handsOpen = open >= 1.0;
-  if (t >= T) {
+  const double end = releaseDuration_s();
+  if (t >= end) {
     for (Hand& h : m_hand) {
       h.active = false;
       h.close = 0.0;
     }
   }
   setFingers();
-  return t < T ? ArmsProgress::kRunning : ArmsProgress::kDone;
+  return t < end ? ArmsProgress::kRunning : ArmsProgress::kDone;
 }
 
 }  // namespace namo::exec

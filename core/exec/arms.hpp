@@ -7,7 +7,9 @@
 //            spring-damper compliance from the wrist forces; a holding hand
 //            whose grip force drops for a while has lost its object;
 //   release: hands open over the first half of releaseTime_s, then the arms
-//            return to the ready posture.
+//            return to the ready posture; with releaseRetract_m, the holding
+//            hands first take the object back by the carry's reach, and once
+//            open draw straight back before the arms return.
 // The arms own the upper body's joints (waist, arms, fingers) in a model
 // joint vector; the fingers follow each hand's closure (the thumb from open
 // at 0 to its far limit, the other fingers as the URDF's mimic rules say).
@@ -55,6 +57,14 @@ struct ArmsSettings {
   // face 0.3 m before the COM and a knee swinging forward touched it.
   double carryReach_m = 0.0;        // [m], >= 0
   double carryReachTime_s = 1.0;    // [s], > 0
+  // Release with the hands drawn back (0: the joints go straight from the
+  // grasp to ready). > 0: the closed hands first bring the object back by
+  // the carry's reach over half of releaseTime_s (the object ends where
+  // the plan put it), then open, then draw back this far along the pelvis
+  // x over half of releaseTime_s, then the joints go to ready. In physics
+  // the straight joint path swept the open fingers across the chair's face
+  // (50 N at the wrist) and pushed it 10 cm on its casters.
+  double releaseRetract_m = 0.0;    // [m], >= 0
   double dt_s = 0.005;          // the control tick
   // A holding hand whose grip force stays below gripLossFraction of the
   // grasp's finger-force threshold for more than gripLossTicks ticks has
@@ -125,8 +135,9 @@ class Arms {
                                        const control::Pose3& T_world_pelvisActual, const ArmsSensors& sensors);
 
   void startRelease();
-  // t_s: time since startRelease.
+  // t_s: time since startRelease; kDone after releaseDuration_s().
   [[nodiscard]] ArmsProgress tickRelease(double t_s);
+  [[nodiscard]] double releaseDuration_s() const;
 
   // The upper body's joints (waist, arms, fingers; the rest 0), model order.
   [[nodiscard]] const control::ModelJointVector& joints() const { return m_q; }
@@ -162,6 +173,9 @@ class Arms {
   void setFingers();
   void fixedHandTargets(const control::Pose3& nominal, const control::Pose3& actual,
                         control::FixedHandsTargets* targets) const;
+  [[nodiscard]] double reachNow() const;
+  [[nodiscard]] common::Status holdPoses();
+  void drawHandsBack(double back_m);
   void warn(common::Status status, double a, double b);
   [[nodiscard]] Hand& hand(common::Side side) { return m_hand[common::index(side)]; }
 
@@ -189,6 +203,8 @@ class Arms {
   control::IkResult m_ikResult;
   int m_gripLostTicks = 0;
   int m_carryTicks = 0;
+  bool m_carried = false;     // the hands carried since the grasp (their reach is on)
+  double m_releaseReach = 0.0;  // [m] the reach the release takes back
   bool m_ikWarned = false;
   bool m_handsOpen = false;
   std::int32_t m_ikWarnings = 0;

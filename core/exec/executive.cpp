@@ -142,6 +142,7 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   arms.releaseTime_s = settings.releaseTime;
   arms.graspPelvisTime_s = settings.graspPelvisTime;
   arms.carryReach_m = settings.carryReach;
+  arms.releaseRetract_m = settings.releaseRetract;
   for (std::size_t k = 0; settings.armsReady != nullptr && k < 6; ++k) arms.ready[k] = settings.armsReady[k];
   arms.dt_s = settings.preview.dt;
   arms.gripLossFraction = settings.gripLossFraction;

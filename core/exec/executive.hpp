@@ -149,6 +149,7 @@ struct ExecSettings {
   double releaseTime = 1.0;        // [s] opening the hands and returning the arms
   double graspPelvisTime = 0.0;    // [s] ArmsSettings::graspPelvisTime_s (physics: 0.2)
   double carryReach = 0.0;         // [m] ArmsSettings::carryReach_m (physics: 0.08)
+  double releaseRetract = 0.0;     // [m] ArmsSettings::releaseRetract_m (physics: 0.1)
   const JointValue* armsReady = nullptr;  // 6 joints: ArmsSettings::ready (null: its default)
   // After a release the torso stands at the grasp standoff, a few cm outside
   // its safety disc; the next walk first steps straight back this far [m]

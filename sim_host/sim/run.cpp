@@ -303,6 +303,19 @@ void forPhysics(exec::ExecSettings* es) {
   // reach on top of its 7 cm (it compares with the grasp-time offset).
   es->carryReach = 0.08;
   es->heldSlipDistance = 0.07 + es->carryReach;
+  // The release takes the reach back before the hands open (else the chair
+  // stood 8 cm past the plan's pose) and draws the open hands 10 cm back
+  // before the arms return: straight to ready, the fingers swept the chair's
+  // face (50 N at the right wrist) and pushed it 3-15 cm further (Figure 1
+  // seeds 1-12: the chair 9-18 cm past the plan after the first release,
+  // every final walk then stopped or found no path).
+  es->releaseRetract = 0.1;
+  // Walks planned with up to 10 cm more clearance than the margin (not 5):
+  // the free hands hang 0.25 (left) and 0.29-0.32 m (right) beside the COM,
+  // their fingertips at the grasp rail's 0.55 m, and after each release the
+  // fingers caught the chair's rail on the walk around it (Figure 1 seeds
+  // 2-9, 12: the first touch after the release), moving the chair >5 cm.
+  es->preferredExtraClearance = 0.10;
   // No adjusting walks before a grasp: in physics a 4-footstep adjusting
   // walk of 3 cm took 4.9 s and moved the robot 2-5 mm (the soles slide
   // as much as the step asks), so the contact error stayed (Figure 1 seed 1:

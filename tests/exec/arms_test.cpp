@@ -442,6 +442,54 @@ TEST(Arms, ReleaseOpensTheHandsThenReturnsTheArmsToTheReadyPosture) {
   }
 }
 
+// releaseRetract_m: the closed hand first brings the object back by the
+// carry's reach (it ends where the plan put it), then opens, then draws
+// 10 cm straight back along the pelvis x before the joints go to ready;
+// the free hand keeps its pose on the pelvis meanwhile.
+TEST(Arms, ReleaseWithRetractTakesBackTheReachThenDrawsTheOpenHandBack) {
+  const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
+  ArmsSettings settings;
+  settings.carryReach_m = 0.08;
+  settings.releaseRetract_m = 0.1;
+  g_events = Recorder{};
+  ASSERT_EQ(g_arms.configure(robot().model, settings, &g_events), Status::kOk);
+  configure(g_other, g_otherEvents);  // stands ready
+  ASSERT_EQ(graspRightHand(pelvis, contact(pelvis, Side::kRight)), ArmsProgress::kDone);
+  ASSERT_EQ(g_arms.startCarry(), Status::kOk);
+  const Eigen::Vector3d closed = hand(g_arms, pelvis, Side::kRight).p;
+  ArmsSensors sensors;
+  sensors.gripForce_N[common::index(Side::kRight)] = 10.0;
+  for (int k = 0; k < 300; ++k) ASSERT_EQ(g_arms.tickCarry(pelvis, pelvis, sensors), ArmsProgress::kRunning);
+  expectNear(hand(g_arms, pelvis, Side::kRight).p, closed + Eigen::Vector3d(0.08, 0.0, 0.0), 1e-3);
+  const Eigen::Vector3d freeHand = hand(g_arms, pelvis, Side::kLeft).p;
+  const double grip = g_arms.handClose(Side::kRight);
+  g_arms.startRelease();
+  ASSERT_DOUBLE_EQ(g_arms.releaseDuration_s(), 2.0);  // 0.5 back, 0.5 open, 0.5 draw, 0.5 ready
+  for (int k = 1; k <= 400; ++k) {
+    const double t = 0.005 * k;
+    const ArmsProgress p = g_arms.tickRelease(t);
+    ASSERT_EQ(p, k < 400 ? ArmsProgress::kRunning : ArmsProgress::kDone) << "t " << t;
+    const Eigen::Vector3d r = hand(g_arms, pelvis, Side::kRight).p;
+    if (k == 100) {  // the reach taken back, the hand still closed
+      expectNear(r, closed, 2e-3);
+      EXPECT_EQ(g_arms.handClose(Side::kRight), grip);
+      EXPECT_FALSE(g_arms.handsOpen());
+    }
+    if (k == 200) {  // open where it closed
+      expectNear(r, closed, 1e-3);
+      EXPECT_TRUE(g_arms.handsOpen());
+      EXPECT_EQ(g_arms.handClose(Side::kRight), 0.0);
+    }
+    if (k == 300) expectNear(r, closed - Eigen::Vector3d(0.1, 0.0, 0.0), 2e-3);  // drawn back
+    if (k <= 300) expectNear(hand(g_arms, pelvis, Side::kLeft).p, freeHand, 1e-3);
+  }
+  for (std::size_t j = 0; j < robot().model.dof(); ++j) {
+    EXPECT_NEAR(g_arms.joints()(static_cast<int>(j)), g_other.joints()(static_cast<int>(j)), 1e-12)
+        << robot().model.jointName(j);
+  }
+  EXPECT_FALSE(g_arms.holding(Side::kRight));
+}
+
 TEST(Arms, GraspWithoutContactTimesOut) {
   const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
   configure(g_arms, g_events);
