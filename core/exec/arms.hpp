@@ -203,8 +203,8 @@ class Arms {
   control::IkResult m_ikResult;
   int m_gripLostTicks = 0;
   int m_carryTicks = 0;
-  bool m_carried = false;     // the hands carried since the grasp (their reach is on)
   double m_releaseReach = 0.0;  // [m] the reach the release takes back
+  bool m_carried = false;       // the hands carried since the grasp (their reach is on)
   bool m_ikWarned = false;
   bool m_handsOpen = false;
   std::int32_t m_ikWarnings = 0;
