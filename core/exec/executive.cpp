@@ -120,6 +120,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_postureWarned = false;
   for (Pose2& e : m_expected) e = Pose2{};
   m_walkSettings = {settings.nav, settings.releaseRetreat, settings.preferredExtraClearance, settings.escapeShrink};
+  m_walkSettings.straightWhenClear = settings.straightWalks;
   NAMO_TRY(configureParts(templates));
   return standingStart();
 }

@@ -175,6 +175,8 @@ struct ExecSettings {
   // [m] the disc is shrunk by this when the start estimate lies inside the
   // safety margin (after a release, say), to walk out.
   double escapeShrink = 0.03;
+  // WalkSettings::straightWhenClear (physics: true).
+  bool straightWalks = false;
   double maxObjectAge = 1.0;       // [s] an object unseen longer is waited for ...
   double lostTimeout = 6.0;        // [s] ... this long, then the executive fails (kNotSeen)
   // A holding hand whose grip force stays below this fraction of the
