@@ -305,7 +305,7 @@ void forPhysics(exec::ExecSettings* es) {
   // The carry at the heading the robot grasped with (Figure 4 seed 2: the
   // plan's was 1.9 deg off; the first carry tick turned the pelvis by it and
   // jumped the left shoulder yaw 0.76 rad, the feet's load went 1,694 N then
-  // 26 N and the robot fell 2.7 s into the pull).
+  // 26 N in the next 20 ms; with this, 259 to 353 N a foot).
   es->carryAtGraspYaw = true;
   // ... and the walk less the reach, so the object ends where the plan has
   // it (Figure 4 seed 2: the table's pull of 0.6 m moved it 0.48 m, the
@@ -330,6 +330,12 @@ void forPhysics(exec::ExecSettings* es) {
   // table's 0.6 m), and the walk through the opening it made found no path
   // (the lattice ran out of nodes) and NAMO pulled the table again.
   es->namo.walkMargin = 0.10;
+  // A target straight ahead on a clear segment is walked straight: the
+  // lattice reached the table's grasp pose 0.95 m ahead by zigzags with
+  // turns in place of up to 0.5 rad beside the table (all 12 Figure 4
+  // seeds; seed 3: 16 poses, and the right hand hit the table's corner,
+  // 734 N at the wrist, and the robot fell at 12.2 s).
+  es->straightWalks = true;
   es->heldSlipDistance = 0.07 + es->carryReach;
   // No adjusting walks before a grasp: in physics a 4-footstep adjusting
   // walk of 3 cm took 4.9 s and moved the robot 2-5 mm (the soles slide
