@@ -124,7 +124,6 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_postureWarned = false;
   for (Pose2& e : m_expected) e = Pose2{};
   m_walkSettings = {settings.nav, settings.releaseRetreat, settings.preferredExtraClearance, settings.escapeShrink};
-  m_walkSettings.straightWhenClear = settings.straightWalks;
   NAMO_TRY(configureParts(templates));
   return standingStart();
 }
@@ -564,28 +563,19 @@ void Executive::startCarry(const BodySample& body) {
   m_progress.heldObject = step.object;
   if (step.object >= 0 && step.object < 64) m_result.movedMask |= (1ull << static_cast<unsigned>(step.object));
   ++m_result.manipulations;
-  m_carry = Carry{};
-  m_carry.pelvisStart = m_posture.lastPelvis();
-  // carryAtGraspYaw: the heading the pelvis stood at (the hands' nominal pelvis has it).
-  const double yaw = m_settings.carryAtGraspYaw ? planarPose(m_carry.pelvisStart).yaw : a.yaw;
   // Walk the planned displacement from where the torso stands, at the
-  // plan's constant yaw (the action space of rule 5); carryReachInWalk: less
-  // the hands' reach along the heading, which moves the object too.
-  Vec2 d = b.position() - a.position();
-  if (m_settings.carryReachInWalk) {
-    double sy = 0.0;
-    double cy = 0.0;
-    common::dsincos(yaw, &sy, &cy);
-    d = d - Vec2{cy, sy} * m_settings.carryReach;
-  }
+  // plan's constant yaw (the action space of rule 5).
+  const Vec2 d = b.position() - a.position();
+  m_carry = Carry{};
   m_carry.length = geometry::norm(d);
   m_carry.direction = m_carry.length > 1e-9 ? d * (1.0 / m_carry.length) : Vec2{1.0, 0.0};
   m_carry.yaw = a.yaw;
   m_carry.comStart = body.com_world;
+  m_carry.pelvisStart = m_posture.lastPelvis();
   m_carry.objectStart = m_world.object(static_cast<std::size_t>(step.object)).pose;
   m_carry.active = true;
   const Pose2 torso = torsoEstimate();
-  const Status s = straightWalk({torso.x, torso.y, yaw}, d, m_ws->walkResult.path_world);
+  const Status s = straightWalk({torso.x, torso.y, a.yaw}, d, m_ws->walkResult.path_world);
   if (s != Status::kOk) {
     fail(s);
     return;
@@ -719,7 +709,6 @@ Vec2 Executive::zmpMeasured() const { return m_localiser.worldFromOdom().apply(m
 // force as a point mass at each (objects on casters leave it near zero).
 void Executive::heldLoads(common::VectorBase<control::PointLoad>& loads) const {
   loads.clear();
-  if (!m_settings.heldLoadsFromWrists) return;
   for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
     const double fz = m_sensed.arms.wristForce_world[common::index(side)].z();
     if (!m_arms.holding(side) || !(fz < 0.0)) continue;

@@ -150,17 +150,6 @@ struct ExecSettings {
   double graspPelvisTime = 0.0;    // [s] ArmsSettings::graspPelvisTime_s (physics: 0.2)
   double carryReach = 0.0;         // [m] ArmsSettings::carryReach_m (physics: 0.08)
   double releaseRetract = 0.0;     // [m] ArmsSettings::releaseRetract_m (physics: 0.1)
-  // The carry walks at the heading the robot stood at to grasp (true), not
-  // the plan's: the hands' nominal pelvis keeps the grasp's heading, and at
-  // the plan's the pelvis turned by the difference in one tick.
-  bool carryAtGraspYaw = false;
-  // The carry walks its displacement less carryReach along the heading
-  // (true): the reach moves the object too, so it ends where the plan has it.
-  bool carryReachInWalk = false;
-  // The wrists' measured downward forces enter the whole-body COM as loads
-  // at the holding hands (true); false: none, for a grasp that leaves the
-  // object's weight on the floor (physics' planar grip on casters).
-  bool heldLoadsFromWrists = true;
   const JointValue* armsReady = nullptr;  // 6 joints: ArmsSettings::ready (null: its default)
   // After a release the torso stands at the grasp standoff, a few cm outside
   // its safety disc; the next walk first steps straight back this far [m]
@@ -176,8 +165,6 @@ struct ExecSettings {
   // [m] the disc is shrunk by this when the start estimate lies inside the
   // safety margin (after a release, say), to walk out.
   double escapeShrink = 0.03;
-  // WalkSettings::straightWhenClear (physics: true).
-  bool straightWalks = false;
   double maxObjectAge = 1.0;       // [s] an object unseen longer is waited for ...
   double lostTimeout = 6.0;        // [s] ... this long, then the executive fails (kNotSeen)
   // A holding hand whose grip force stays below this fraction of the

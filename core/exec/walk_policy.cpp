@@ -142,25 +142,6 @@ Status latticeWalk(const WalkInput& in, double startClearance, const WalkSetting
   return status;
 }
 
-// straightWhenClear: the target ahead along the start heading, at its yaw,
-// on a segment clear of the plain disc.
-bool straightAhead(const WalkInput& in, const WalkSettings& s) {
-  const Pose2& a = in.start_world;
-  const Vec2 d = in.target_world.position() - a.position();
-  const double len = geometry::norm(d);
-  if (!s.straightWhenClear || !(len > 1e-6)) return false;
-  if (in.goalHasYaw && !(std::fabs(common::wrapAngle(in.target_world.yaw - a.yaw)) <= in.yawTolerance_rad)) {
-    return false;
-  }
-  double sy = 0.0;
-  double cy = 0.0;
-  common::dsincos(a.yaw, &sy, &cy);
-  const double kCos8Deg = 0.990268;  // straightWalk's forward cone
-  if (!((d.x * cy + d.y * sy) / len >= kCos8Deg)) return false;
-  return locomotion::segmentClear(*in.obstacles, a.position(), in.target_world.position(),
-                                  clearDisc(in.robotRadius_m, s.nav.clearanceMargin));
-}
-
 bool validSettings(const WalkSettings& s, const WalkInput& in) {
   return in.obstacles != nullptr && s.retreat_m >= 0.0 && s.retreat_m <= 1.0 &&
          s.preferredExtraClearance_m >= 0.0 && s.preferredExtraClearance_m <= 0.5 && s.escapeShrink_m >= 0.0 &&
@@ -228,14 +209,6 @@ Status retreatWalk(const WalkInput& in_given, const WalkSettings& s, WalkResult&
 Status solveWalk(const WalkInput& in, const WalkSettings& s, WalkWorkspace& ws, WalkResult& result) {
   result = WalkResult{};
   if (!validSettings(s, in)) return Status::kInvalidArgument;
-  if (!in.retreatFirst && straightAhead(in, s)) {
-    NAMO_TRY(straightWalk(in.start_world, in.target_world.position() - in.start_world.position(), result.path_world));
-    result.margin_m = s.nav.clearanceMargin;
-    if (in.exactTarget && std::fabs(common::wrapAngle(in.target_world.yaw - in.start_world.yaw)) > 1e-9) {
-      NAMO_TRY(result.path_world.pushBack(in.target_world));
-    }
-    return Status::kOk;
-  }
   NAMO_TRY(result.path_world.pushBack(in.start_world));
   const double clearance = retreat(in, s, false, result);
   NAMO_TRY(latticeWalk(in, clearance, s, ws, result));

@@ -329,40 +329,6 @@ void forPhysics(exec::ExecSettings* es) {
   // the grasp rail: 11 of 12 such falls). The held-object check allows the
   // reach on top of its 7 cm (it compares with the grasp-time offset).
   es->carryReach = 0.08;
-  // The carry at the heading the robot grasped with (Figure 4 seed 2: the
-  // plan's was 1.9 deg off; the first carry tick turned the pelvis by it and
-  // jumped the left shoulder yaw 0.76 rad, the feet's load went 1,694 N then
-  // 26 N in the next 20 ms; with this, 259 to 353 N a foot).
-  es->carryAtGraspYaw = true;
-  // ... and the walk less the reach, so the object ends where the plan has
-  // it (Figure 4 seed 2: the table's pull of 0.6 m moved it 0.48 m, the
-  // reach pushed it 5 cm forward first; with this 0.56 m).
-  es->carryReachInWalk = true;
-  // No wrist loads in the COM: the planar grip leaves the object's weight on
-  // its casters and the wrists' vertical force is contact chatter (Figure 4
-  // seed 2's pull: -38 to +105 N at 50 Hz); as a load it moved the pelvis
-  // every tick, waist and shoulder pitch rang +-0.04-0.07 rad a tick and the
-  // robot fell 3 s into the pull. Without (and the damped IK below): the
-  // pull of seed 2 ends upright.
-  es->heldLoadsFromWrists = false;
-  // Fixed-hand IK damped (lambda^2 1e-3 m^2, not 1e-10): the two-hand grasp
-  // of the table leaves the left elbow nearly straight, where shoulder,
-  // elbow and wrist yaw nearly share an axis and the undamped solve moved
-  // them +-0.03-0.09 rad a tick (Figure 4 seed 2, the pull's first 2.5 s:
-  // 389 ticks with an arm joint step over 0.02 rad; damped 342; damped and
-  // without wrist loads 79).
-  es->fixedHands.ik.minDamping = 1e-3;
-  // Plans leave 10 cm of corridor beyond the robot, not 5: a pull falls
-  // short (the soles slide, the grip lags; Figure 4 seed 2: 4.3 cm of the
-  // table's 0.6 m), and the walk through the opening it made found no path
-  // (the lattice ran out of nodes) and NAMO pulled the table again.
-  es->namo.walkMargin = 0.10;
-  // A target straight ahead on a clear segment is walked straight: the
-  // lattice reached the table's grasp pose 0.95 m ahead by zigzags with
-  // turns in place of up to 0.5 rad beside the table (all 12 Figure 4
-  // seeds; seed 3: 16 poses, and the right hand hit the table's corner,
-  // 734 N at the wrist, and the robot fell at 12.2 s).
-  es->straightWalks = true;
   es->heldSlipDistance = 0.07 + es->carryReach;
   // The release takes the reach back before the hands open (else the chair
   // stood 8 cm past the plan's pose) and draws the open hands 10 cm back

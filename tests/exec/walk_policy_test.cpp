@@ -371,42 +371,6 @@ TEST(WalkPolicy, ExactTargetAppendsTheShuffleOntoTheTarget) {
   EXPECT_EQ(r.path_world.size(), g_navResult.path.poses_world.size());
 }
 
-// Figure 4's approach: the grasp pose 0.95 m straight ahead, 0.32 m short
-// of the table's face. The lattice's 0.2 m steps reach it only by a detour
-// with turns in place beside the table; straightWhenClear walks it straight
-// at the start's heading (five 0.19 m steps), and not when the way is
-// blocked, the target lies off the heading or asks another yaw.
-TEST(WalkPolicy, StraightWhenClearWalksATargetAheadStraight) {
-  room(0.0, 0.0, 7.0, 5.0);
-  addBox(g_obstacles, 2.3, 1.8, 2.9, 3.2);  // the table
-  WalkSettings s = settings();
-  const WalkInput in = input({1.03, 2.5, 0.0}, {1.98, 2.5, 0.0});
-  WalkResult r;
-  ASSERT_EQ(walk(in, s, r), Status::kOk);
-  double turned = 0.0;
-  for (std::size_t i = 1; i < r.path_world.size(); ++i) {
-    turned += std::fabs(common::wrapAngle(r.path_world[i].yaw - r.path_world[i - 1].yaw));
-  }
-  EXPECT_GT(turned, 0.3);  // the lattice's detour
-  EXPECT_GT(r.queries, 0);
-  s.straightWhenClear = true;
-  ASSERT_EQ(walk(in, s, r), Status::kOk);
-  ASSERT_EQ(r.path_world.size(), 6u);
-  EXPECT_EQ(r.queries, 0);
-  for (std::size_t i = 0; i < r.path_world.size(); ++i) {
-    expectPose(r.path_world[i], {1.03 + 0.19 * static_cast<double>(i), 2.5, 0.0}, 1e-12);
-  }
-  // A box in the way, a target 20 deg off the heading, another yaw: the lattice.
-  addBox(g_obstacles, 1.5, 2.75, 1.6, 3.0);  // 0.25 m beside the line: inside the 0.305 m disc
-  ASSERT_EQ(walk(in, s, r), Status::kOk);
-  EXPECT_GT(r.queries, 0);
-  room(0.0, 0.0, 7.0, 5.0);
-  ASSERT_EQ(walk(input({1.0, 2.0, 0.0}, {1.94, 2.34, 0.0}), s, r), Status::kOk);
-  EXPECT_GT(r.queries, 0);
-  ASSERT_EQ(walk(input({1.0, 2.0, 0.0}, {2.0, 2.0, 0.3}), s, r), Status::kOk);
-  EXPECT_GT(r.queries, 0);
-}
-
 TEST(WalkPolicy, RefusesNonFiniteStartOrTarget) {
   room(0.0, 0.0, 6.0, 4.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
