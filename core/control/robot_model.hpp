@@ -29,6 +29,7 @@
 #include "core/common/status.hpp"
 #include "core/control/kinematics.hpp"
 #include "core/control/robot_model_spec.hpp"
+#include "core/geometry/vec2.hpp"
 
 namespace namo::control {
 
@@ -63,6 +64,14 @@ struct SoleFrame {
   double xMax_m = 0.0;
   double yMin_m = 0.0;
   double yMax_m = 0.0;
+  // The contact face's corners in the sole frame, counter-clockwise from
+  // (xMin, yMin) [m].
+  void corners(geometry::Vec2 out_sole[4]) const {
+    out_sole[0] = {xMin_m, yMin_m};
+    out_sole[1] = {xMax_m, yMin_m};
+    out_sole[2] = {xMax_m, yMax_m};
+    out_sole[3] = {xMin_m, yMax_m};
+  }
 };
 
 // A Chain between two links of the model and, per chain joint, the model

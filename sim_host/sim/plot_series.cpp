@@ -48,8 +48,9 @@ void addSupport(const control::RobotModel& model, const exec::ExecCommand& c, in
     if (c.footLift[s] != 0.0) continue;  // swinging
     const control::SoleFrame& sole = model.sole(static_cast<common::Side>(s));
     const Pose2 T_torso_sole = T_torso_odom.compose(c.T_odom_foot[s]);
-    for (const Vec2 corner : {Vec2{sole.xMin_m, sole.yMin_m}, Vec2{sole.xMax_m, sole.yMin_m},
-                              Vec2{sole.xMax_m, sole.yMax_m}, Vec2{sole.xMin_m, sole.yMax_m}}) {
+    Vec2 corners_sole[4];
+    sole.corners(corners_sole);
+    for (const Vec2 corner : corners_sole) {
       const Vec2 p = T_torso_sole.apply(corner);
       lo = std::min(lo, axis == 0 ? p.x : p.y);
       hi = std::max(hi, axis == 0 ? p.x : p.y);

@@ -37,10 +37,9 @@ Status supportPolygon(const control::RobotModel& model, const exec::ExecCommand&
     if (c.footLift[s] != 0.0) continue;  // swinging
     const control::SoleFrame& sole = model.sole(static_cast<common::Side>(s));
     const Pose2 T_world_sole = T_world_odom.compose(c.T_odom_foot[s]);
-    for (const Vec2 corner : {Vec2{sole.xMin_m, sole.yMin_m}, Vec2{sole.xMax_m, sole.yMin_m},
-                              Vec2{sole.xMax_m, sole.yMax_m}, Vec2{sole.xMin_m, sole.yMax_m}}) {
-      corners[n++] = T_world_sole.apply(corner);
-    }
+    Vec2 corners_sole[4];
+    sole.corners(corners_sole);
+    for (const Vec2 corner : corners_sole) corners[n++] = T_world_sole.apply(corner);
   }
   if (n == 0) return Status::kOk;
   return geometry::convexHull(corners, n, *polygon_world);
