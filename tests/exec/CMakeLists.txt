@@ -35,14 +35,15 @@ if(NAMO_SIM_HOST)
 endif()
 
 if(NAMO_HAVE_MUJOCO AND TARGET namo)
-  # A physics run replays bit for bit without physics: the firmware replays
-  # the recorded sensors and tracker frames. The run's outcome is not the
-  # point here (it may fall, or stop at --max-time 20 s, exit 4 or 5); bad
-  # input or no plan (2, 3) fails the set-up.
+  # Figure 1 in physics reaches the goal with no fall and no collision
+  # (exit 0; a fall, a collision or the goal missed is 5), and the run
+  # replays bit for bit without physics: the firmware replays the recorded
+  # sensors and tracker frames. Seed 10 reached the goal cleanly before and
+  # after the release's draw-back (README: 5 of seeds 1 to 12 do).
   set(_mj_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1_mujoco)
   add_test(NAME namo_cli_sim_mujoco
-    COMMAND bash -c "\"$1\" sim data/scenes/figure1_chair.scene.json --plant mujoco -o \"$2\" --force --seed 11 --quiet --no-pictures --max-time 20; rc=$?; [ $rc -ne 2 ] && [ $rc -ne 3 ]"
-            _ $<TARGET_FILE:namo> ${_mj_dir}
+    COMMAND namo sim data/scenes/figure1_chair.scene.json --plant mujoco -o ${_mj_dir} --force --seed 10 --quiet
+            --no-pictures
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME namo_cli_replay_mujoco COMMAND namo replay ${_mj_dir} --quiet)
   set_tests_properties(namo_cli_sim_mujoco PROPERTIES FIXTURES_SETUP namo_cli_figure1_mujoco LABELS host)
