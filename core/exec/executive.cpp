@@ -283,9 +283,16 @@ bool Executive::objectStale(std::int32_t object) const {
 }
 
 // Where the object's reference point is now, against where the plan expects it [m].
-Vec2 Executive::objectOffset(std::size_t i) const {
-  const Vec2 c = vertexMean(m_scene.objects[i].footprint);
-  return m_world.object(i).pose.apply(c) - m_expected[i].apply(c);
+Vec2 Executive::objectOffset(std::size_t i) const { return trackedPoint(i) - expectedPoint(i); }
+
+// The object's reference point (its footprint's vertex mean) where the
+// tracker has it and where the plan expects it [m, world].
+Vec2 Executive::trackedPoint(std::size_t i) const {
+  return m_world.object(i).pose.apply(vertexMean(m_scene.objects[i].footprint));
+}
+
+Vec2 Executive::expectedPoint(std::size_t i) const {
+  return m_expected[i].apply(vertexMean(m_scene.objects[i].footprint));
 }
 
 bool Executive::objectDrifted(std::int32_t object, double* distance) const {
@@ -519,7 +526,7 @@ void Executive::viewGraspObject(std::int64_t frameUs) {
     return;
   }
   const std::size_t i = static_cast<std::size_t>(object);
-  m_graspView.pointSum_world = m_graspView.pointSum_world + m_world.object(i).pose.apply(vertexMean(m_scene.objects[i].footprint));
+  m_graspView.pointSum_world = m_graspView.pointSum_world + trackedPoint(i);
   ++m_graspView.frames;
 }
 
@@ -527,7 +534,7 @@ void Executive::viewGraspObject(std::int64_t frameUs) {
 Vec2 Executive::graspOffset(std::size_t i) const {
   if (m_graspView.object != static_cast<std::int32_t>(i) || m_graspView.frames == 0) return objectOffset(i);
   const Vec2 mean = m_graspView.pointSum_world * (1.0 / static_cast<double>(m_graspView.frames));
-  return mean - m_expected[i].apply(vertexMean(m_scene.objects[i].footprint));
+  return mean - expectedPoint(i);
 }
 
 bool Executive::startGrasp(const planner::PlanStep& step) {
@@ -535,7 +542,7 @@ bool Executive::startGrasp(const planner::PlanStep& step) {
   const Vec2 delta = graspOffset(object);
   if (m_graspView.object != step.object || m_graspView.frames == 0) {
     // Unseen during the settle: the view keeps the estimate aimed at now.
-    m_graspView = GraspView{step.object, 1, m_world.object(object).pose.apply(vertexMean(m_scene.objects[object].footprint))};
+    m_graspView = GraspView{step.object, 1, trackedPoint(object)};
   }
   Eigen::Vector3d contacts[2];
   const std::size_t count = step.contactCount < 2 ? step.contactCount : 2;
@@ -839,7 +846,10 @@ void Executive::tickCarry(BodySample* body) {
 void Executive::tickGrasp(BodySample* body) {
   Status status = Status::kOk;
   const ArmsProgress p = m_arms.tickGrasp(m_sensed.arms, m_posture.lastPelvis(), &status);
-  if (p == ArmsProgress::kFailed && (graspFoundNoHoldAgain(status) || graspObjectMoved(status))) {
+  const std::int32_t timedOut = p == ArmsProgress::kFailed ? graspTimedOutObject(status) : -1;
+  const bool noHoldAgain = graspFoundNoHoldAgain(timedOut);
+  if (noHoldAgain) setObjectBit(m_gripFixed, static_cast<std::size_t>(timedOut));  // no hold twice: fixed
+  if (noHoldAgain || graspObjectMoved(timedOut)) {
     // The grip that gave way found no hold again, or the object was bumped
     // off its contacts while the hands came down: open them and replan from
     // where the object is now.
@@ -853,26 +863,24 @@ void Executive::tickGrasp(BodySample* body) {
   if (p == ArmsProgress::kDone) startCarry(*body);
 }
 
-bool Executive::graspObjectMoved(Status status) const {
+std::int32_t Executive::graspTimedOutObject(Status status) const {
   if (status != Status::kTimeout || !m_progress.havePlan || m_progress.stepIndex >= m_ws->plan.steps.size()) {
-    return false;
+    return -1;
   }
   const std::int32_t object = m_ws->plan.steps[m_progress.stepIndex].object;
-  if (object < 0 || static_cast<std::size_t>(object) >= m_scene.objects.size()) return false;
+  return object >= 0 && static_cast<std::size_t>(object) < m_scene.objects.size() ? object : -1;
+}
+
+bool Executive::graspObjectMoved(std::int32_t object) const {
+  if (object < 0) return false;
   // Tracked farther from where the hands aimed (the settle's mean) than grasp
   // positioning lets a contact be: the hands came down where it no longer was.
   const std::size_t i = static_cast<std::size_t>(object);
   return geometry::norm(objectOffset(i) - graspOffset(i)) > m_settings.graspPositioning.regionHalf_m;
 }
 
-bool Executive::graspFoundNoHoldAgain(Status status) {
-  if (status != Status::kTimeout || !m_progress.havePlan || m_progress.stepIndex >= m_ws->plan.steps.size()) {
-    return false;
-  }
-  const std::int32_t object = m_ws->plan.steps[m_progress.stepIndex].object;
-  if (object < 0 || !objectBit(m_gripLost, static_cast<std::size_t>(object))) return false;
-  setObjectBit(m_gripFixed, static_cast<std::size_t>(object));
-  return true;
+bool Executive::graspFoundNoHoldAgain(std::int32_t object) const {
+  return object >= 0 && objectBit(m_gripLost, static_cast<std::size_t>(object));
 }
 
 void Executive::tickRelease(BodySample* body) {

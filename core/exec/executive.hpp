@@ -368,6 +368,8 @@ class Executive final : private ArmsListener {
   }
   [[nodiscard]] geometry::Vec2 comMeasured() const;
   [[nodiscard]] geometry::Vec2 objectOffset(std::size_t object) const;
+  [[nodiscard]] geometry::Vec2 trackedPoint(std::size_t object) const;
+  [[nodiscard]] geometry::Vec2 expectedPoint(std::size_t object) const;
   [[nodiscard]] common::Status buildPlanScene(double* posed, double* fallbacks);
   [[nodiscard]] bool replan();
   [[nodiscard]] bool objectDrifted(std::int32_t object, double* distance) const;
@@ -382,13 +384,16 @@ class Executive final : private ArmsListener {
   void viewGraspObject(std::int64_t frameUs);
   [[nodiscard]] geometry::Vec2 graspOffset(std::size_t object) const;
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);
-  // A grasp that timed out (kTimeout) on an object tracked farther from
-  // where the hands aimed (the settle's mean, GraspView) than
+  // The object of the plan step whose grasp failed with status, when that
+  // is a time-out (kTimeout); else -1.
+  [[nodiscard]] std::int32_t graspTimedOutObject(common::Status status) const;
+  // The grasp that timed out on object (-1: none did) found it tracked
+  // farther from where the hands aimed (the settle's mean, GraspView) than
   // graspPositioning.regionHalf_m.
-  [[nodiscard]] bool graspObjectMoved(common::Status status) const;
-  // A grasp that timed out (kTimeout) on an object whose grip gave way
-  // before: it is marked fixed (m_gripFixedMask).
-  [[nodiscard]] bool graspFoundNoHoldAgain(common::Status status);
+  [[nodiscard]] bool graspObjectMoved(std::int32_t object) const;
+  // The grasp that timed out on object (-1: none did) found no hold on an
+  // object whose grip gave way before (tickGrasp then marks it fixed).
+  [[nodiscard]] bool graspFoundNoHoldAgain(std::int32_t object) const;
   void startCarry(const BodySample& body);
   void startRelease();
   void finishStep();
