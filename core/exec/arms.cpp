@@ -358,11 +358,18 @@ void Arms::startRelease() {
   if (holdPoses() != Status::kOk) warn(Status::kInvalidArgument, 0.0, 0.0);
 }
 
-double Arms::releaseDuration_s() const {
-  const double T = m_settings.releaseTime_s;
-  if (!(m_settings.releaseRetract_m > 0.0)) return T;
-  return (m_releaseReach > 0.0 ? 0.5 * T : 0.0) + 1.5 * T;
+ReleaseTimeline Arms::releaseTimeline() const {
+  ReleaseTimeline r;
+  r.T_s = m_settings.releaseTime_s;
+  r.drawn = m_settings.releaseRetract_m > 0.0;
+  r.reachBackEnd_s = r.drawn && m_releaseReach > 0.0 ? 0.5 * r.T_s : 0.0;
+  r.openEnd_s = r.reachBackEnd_s + 0.5 * r.T_s;
+  r.drawBackEnd_s = r.drawn ? r.reachBackEnd_s + r.T_s : 0.5 * r.T_s;
+  r.end_s = r.drawn ? r.reachBackEnd_s + 1.5 * r.T_s : r.T_s;
+  return r;
 }
+
+double Arms::releaseDuration_s() const { return releaseTimeline().end_s; }
 
 // The hands that hold (or grasped) back_m behind their release poses along
 // the pelvis x, the others kept, solved in the pelvis frame (the robot
@@ -383,32 +390,30 @@ void Arms::drawHandsBack(double back_m) {
 }
 
 ArmsProgress Arms::tickRelease(double t) {
-  const double T = m_settings.releaseTime_s;
-  const bool drawn = m_settings.releaseRetract_m > 0.0;
   // With the draw back: take back the reach (closed), open, draw back, ready.
-  const double u = drawn && m_releaseReach > 0.0 ? 0.5 * T : 0.0;
+  const ReleaseTimeline r = releaseTimeline();
+  const double T = r.T_s;
+  const double u = r.reachBackEnd_s;
   const double open = clampUnit((t - u) / (0.5 * T));
-  const double tBack = drawn ? u + T : 0.5 * T;
-  const double back = clampUnit((t - tBack) / (0.5 * T));
-  if (drawn && t < u) drawHandsBack(m_releaseReach * t / u);
-  if (drawn && t >= u + 0.5 * T && t < tBack) {
+  const double back = clampUnit((t - r.drawBackEnd_s) / (0.5 * T));
+  if (r.drawn && t < u) drawHandsBack(m_releaseReach * t / u);
+  if (r.drawn && t >= r.openEnd_s && t < r.drawBackEnd_s) {
     drawHandsBack(m_releaseReach + m_settings.releaseRetract_m * clampUnit((t - u - 0.5 * T) / (0.5 * T)));
   }
   for (Hand& h : m_hand) {
     if (h.active) h.close = h.close < 1.0 - open ? h.close : 1.0 - open;
     h.target_world.setZero();
   }
-  if (t >= tBack) m_q = m_releaseFrom + back * (m_ready - m_releaseFrom);
+  if (t >= r.drawBackEnd_s) m_q = m_releaseFrom + back * (m_ready - m_releaseFrom);
   m_handsOpen = open >= 1.0;
-  const double end = releaseDuration_s();
-  if (t >= end) {
+  if (t >= r.end_s) {
     for (Hand& h : m_hand) {
       h.active = false;
       h.close = 0.0;
     }
   }
   setFingers();
-  return t < end ? ArmsProgress::kRunning : ArmsProgress::kDone;
+  return t < r.end_s ? ArmsProgress::kRunning : ArmsProgress::kDone;
 }
 
 }  // namespace namo::exec

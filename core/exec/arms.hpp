@@ -100,6 +100,21 @@ class ArmsListener {
   ~ArmsListener() = default;
 };
 
+// The release's times from startRelease [s] (one timeline for tickRelease
+// and whoever waits on it): with releaseRetract_m, the closed hands take the
+// carry's reach back until reachBackEnd_s (0 with no reach), open until
+// openEnd_s and draw back until drawBackEnd_s; without, they open until
+// drawBackEnd_s (= openEnd_s, no draw-back). Then the arms go to ready
+// until end_s.
+struct ReleaseTimeline {
+  double T_s = 0.0;             // ArmsSettings::releaseTime_s
+  bool drawn = false;           // releaseRetract_m > 0
+  double reachBackEnd_s = 0.0;
+  double openEnd_s = 0.0;
+  double drawBackEnd_s = 0.0;
+  double end_s = 0.0;
+};
+
 enum class ArmsProgress : std::uint8_t {
   kRunning = 0,
   kDone = 1,      // grasp: every hand closed; release: arms back
@@ -138,6 +153,8 @@ class Arms {
   // t_s: time since startRelease; kDone after releaseDuration_s().
   [[nodiscard]] ArmsProgress tickRelease(double t_s);
   [[nodiscard]] double releaseDuration_s() const;
+  // The current release's timeline (valid from startRelease).
+  [[nodiscard]] ReleaseTimeline releaseTimeline() const;
 
   // The upper body's joints (waist, arms, fingers; the rest 0), model order.
   [[nodiscard]] const control::ModelJointVector& joints() const { return m_q; }
