@@ -883,6 +883,13 @@ bool Executive::graspFoundNoHoldAgain(std::int32_t object) const {
   return object >= 0 && objectBit(m_gripLost, static_cast<std::size_t>(object));
 }
 
+std::int32_t Executive::handGraspObject(common::Side side) const {
+  if (!m_arms.holding(side) || !m_progress.havePlan || m_progress.stepIndex >= m_ws->plan.steps.size()) return -1;
+  const double t_s = 1e-6 * static_cast<double>(m_nowUs - m_phaseStartUs);  // as tickRelease times it
+  if (m_phase == Phase::kRelease && t_s >= m_arms.releaseTimeline().drawBackEnd_s) return -1;
+  return m_ws->plan.steps[m_progress.stepIndex].object;
+}
+
 void Executive::tickRelease(BodySample* body) {
   const ArmsProgress p = m_arms.tickRelease(1e-6 * static_cast<double>(m_nowUs - m_phaseStartUs));
   if (m_arms.handsOpen()) m_progress.heldObject = -1;

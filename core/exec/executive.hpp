@@ -310,6 +310,15 @@ class Executive final : private ArmsListener {
   [[nodiscard]] geometry::Pose2 worldFromOdom() const { return m_localiser.worldFromOdom(); }
   [[nodiscard]] Phase phase() const { return m_phase; }
   [[nodiscard]] const control::RobotModel& model() const { return m_model; }
+  // The scene object a hand is in a grasp of after the last tick, -1 none:
+  // from the start of that hand's grasp sequence (its preshape, then the
+  // approach that seeks the object's face by touch) through the carry until
+  // the release has drawn the open hand back (ReleaseTimeline::drawBackEnd_s;
+  // without releaseRetract, until it is open). Then the arms swing to ready
+  // and a touch is no longer the grasp's. A hand waiting for the other to
+  // close is not in the grasp yet. For a simulation that tells the grasp's
+  // contacts from collisions.
+  [[nodiscard]] std::int32_t handGraspObject(common::Side side) const;
   // The posture of the first command (standing at the start pose): a
   // simulated robot starts in it, so the first tick does not jump.
   [[nodiscard]] const control::ModelJointVector& initialJoints() const { return m_initialJoints; }

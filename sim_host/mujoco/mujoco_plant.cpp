@@ -75,6 +75,8 @@ bool MujocoPlant::configure(const planner::Scene& scene, const control::RobotMod
   m_carryTravel = 0.0;
   m_slipped = false;
   m_faultUs = -1;
+  m_graspOf[0] = m_graspOf[1] = -1;
+  m_freeHand = FreeHandContacts{};
   m_collisions = SimCollisions{};
   m_fall = SimFall{};
   standAtStart(q0);
@@ -520,13 +522,16 @@ void MujocoPlant::setFall(const char* what) {
 }
 
 // A robot link other than a foot or hand on the floor or an object is a
-// fall; a foot on an object or a hand on a static one is a collision, and
-// so are two objects pressed into each other.
+// fall; a foot on an object, a hand on a static one or on a movable one it
+// is not in a grasp of (a free hand shoving it) is a collision, and so are
+// two objects pressed into each other.
 void MujocoPlant::checkContacts() {
   const int robotRoot = m_m->body_rootid[m_pelvisBody];
   bool robotHit = false;
   bool objectHit = false;
   std::int32_t hitWhat = -2;
+  std::int32_t freeHand = -1;  // the first hand on a movable object outside a grasp of it
+  std::int32_t freeHandWhat = -1;
   for (int c = 0; c < m_d->ncon; ++c) {
     const mjContact& con = m_d->contact[c];
     if (con.dist > 0.0) continue;  // a hand within reach, not touching
@@ -547,11 +552,22 @@ void MujocoPlant::checkContacts() {
         setFall(what);
       }
       const bool staticObject = o[1 - k] >= 0 && !m_scene->objects[o[1 - k]].movable;
-      if ((foot && o[1 - k] >= 0) || (handLink && staticObject)) {
+      const int hand = m_handBody[b[k]];
+      const bool freeHandOn = handLink && o[1 - k] >= 0 && !staticObject && m_graspOf[hand] != o[1 - k];
+      if (freeHandOn && freeHand < 0) {
+        freeHand = hand;
+        freeHandWhat = o[1 - k];
+      }
+      if ((foot && o[1 - k] >= 0) || (handLink && staticObject) || freeHandOn) {
         if (!robotHit) hitWhat = o[1 - k];
         robotHit = true;
       }
     }
+  }
+  if (freeHand >= 0 && ++m_freeHand.ticks == 1) {
+    m_freeHand.firstUs = m_nowUs;
+    m_freeHand.firstObject = freeHandWhat;
+    m_freeHand.firstHand = freeHand;
   }
   if (robotHit) ++m_collisions.robotTicks;
   if (objectHit) ++m_collisions.objectTicks;

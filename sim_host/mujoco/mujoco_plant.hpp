@@ -38,7 +38,9 @@
 //
 // Truth: the pelvis, the whole-body COM of the robot, the objects' free
 // bodies; collisions as the kinematic plant counts them (the disc around the
-// COM against the true footprints) plus real contacts between objects; a
+// COM against the true footprints) plus real contacts: a foot on an object,
+// a hand on a static object or on a movable one it is not in a grasp of
+// (setHandGrasp), two objects pressed together; a
 // fall (pelvis below fallPelvisHeight_m, or a link other than the feet and
 // hands touching the floor or an object) is reported (SimPlant::fall).
 // Host only (MuJoCo). Deterministic for a seed on one machine.
@@ -51,6 +53,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/common/side.hpp"
 #include "core/common/status.hpp"
 #include "core/control/robot_model.hpp"
 #include "core/geometry/polygon.hpp"
@@ -168,6 +171,22 @@ class MujocoPlant final : public SimPlant {
   [[nodiscard]] std::int32_t heldObject() const override;
   [[nodiscard]] const SimCollisions& collisions() const override { return m_collisions; }
   [[nodiscard]] std::int64_t faultUs() const override { return m_faultUs; }
+
+  // Which movable object each hand is in a grasp of (-1: none), for the
+  // commands written from now on: touching that object is the grasp's
+  // business; touching any other, or any while free, is a collision. The
+  // port does not carry it (a robot's driver needs no such thing): the
+  // simulation asks the executive (Executive::handGraspObject) before each write.
+  void setHandGrasp(common::Side side, std::int32_t object) { m_graspOf[common::index(side)] = object; }
+  // Ticks a hand touched a movable object outside a grasp of it (counted in
+  // collisions().robotTicks too), the first time and what it touched.
+  struct FreeHandContacts {
+    std::int64_t ticks = 0;
+    std::int64_t firstUs = -1;
+    std::int32_t firstObject = -1;
+    std::int32_t firstHand = -1;  // common::Side index
+  };
+  [[nodiscard]] const FreeHandContacts& freeHandContacts() const { return m_freeHand; }
   [[nodiscard]] const SimFall& fall() const override { return m_fall; }
 
   // The simulation (the filmstrip renders it).
@@ -240,6 +259,8 @@ class MujocoPlant final : public SimPlant {
   geometry::Vec2 m_lastHeldPos;
   bool m_slipped = false;
   std::int64_t m_faultUs = -1;
+  std::int32_t m_graspOf[2] = {-1, -1};       // per hand: the object it is in a grasp of (setHandGrasp)
+  FreeHandContacts m_freeHand;
   SimCollisions m_collisions;
   SimFall m_fall;
 };

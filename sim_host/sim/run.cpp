@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -172,11 +173,32 @@ class RecordingRobotIo final : public port::RobotIo {
     std::fwrite(line.data(), 1, line.size(), m_out);
     return Status::kOk;
   }
-  Status write(const port::RobotCommand& c) override { return m_inner.write(c); }
+  Status write(const port::RobotCommand& c) override {
+#if NAMO_HAVE_MUJOCO
+    // The executive has ticked for this command: which object each hand is
+    // in a grasp of, for the plant's collision count.
+    if (m_physics != nullptr) {
+      for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+        m_physics->setHandGrasp(side, m_executive->handGraspObject(side));
+      }
+    }
+#endif
+    return m_inner.write(c);
+  }
+#if NAMO_HAVE_MUJOCO
+  void tellGrasps(mujoco::MujocoPlant* physics, const exec::Executive* executive) {
+    m_physics = physics;
+    m_executive = executive;
+  }
+#endif
 
  private:
   port::RobotIo& m_inner;
   std::FILE* m_out;
+#if NAMO_HAVE_MUJOCO
+  mujoco::MujocoPlant* m_physics = nullptr;
+  const exec::Executive* m_executive = nullptr;
+#endif
 };
 
 class PlaybackRobotIo final : public port::RobotIo {
@@ -503,6 +525,9 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
 
   port::VirtualClock clock;
   RecordingRobotIo robot(*m->plant, sensorFile);
+#if NAMO_HAVE_MUJOCO
+  if (o.plant == PlantKind::kMujoco) robot.tellGrasps(&m->physics, &m->executive);
+#endif
   std::vector<TrajRow> rows;
   PostureCheck posture;
   firmware::LoopSettings ls;
@@ -634,10 +659,26 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
     std::snprintf(buf, sizeof buf, "; fell at %.2f s: %s", s.fallTimeS, s.fallWhat.c_str());
     fallText = buf;
   }
-  char speed[160];
+  char speed[384];
   std::snprintf(speed, sizeof speed, "plant %s: %.1f s simulated in %.1f s wall (%.1fx real time)", toString(o.plant),
                 s.simTimeS, s.wallTimeS, s.wallTimeS > 0.0 ? s.simTimeS / s.wallTimeS : 0.0);
   const std::string resultLine = std::string(line) + fallText;
+#if NAMO_HAVE_MUJOCO
+  if (o.plant == PlantKind::kMujoco) {
+    // Physics: of the robot's collision ticks, those of a free hand (not in
+    // a grasp of what it touched) on a movable object.
+    const mujoco::MujocoPlant::FreeHandContacts& fh = m->physics.freeHandContacts();
+    char buf[192];
+    if (fh.firstUs >= 0) {
+      std::snprintf(buf, sizeof buf, "\nfree hands on movable objects: %" PRId64 " ticks (first at %.2f s: %s hand on %s)",
+                    fh.ticks, 1e-6 * static_cast<double>(fh.firstUs), fh.firstHand == 0 ? "left" : "right",
+                    m->scene.objects[static_cast<std::size_t>(fh.firstObject)].id.text);
+    } else {
+      std::snprintf(buf, sizeof buf, "\nfree hands on movable objects: 0 ticks");
+    }
+    std::strncat(speed, buf, sizeof speed - std::strlen(speed) - 1);
+  }
+#endif
   s.metrics = runMetrics(m->executive.model(), rows);
   std::string metricLines = describeZmp(s.metrics) + "\n" + describeTilt(s.metrics) + "\n";
   for (std::size_t i = 0; i < recorder.placements.size(); ++i) {

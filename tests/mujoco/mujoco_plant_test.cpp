@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "tests/control/jvrc1_robot.hpp"
@@ -101,6 +102,81 @@ TEST(MujocoPlant, AFallEndsWithItsTimeAndWhatTouched) {
   ASSERT_TRUE(plant.fall().fell);
   EXPECT_GT(plant.fall().timeUs, 0);
   EXPECT_NE(std::string(plant.fall().what), "");
+}
+
+// A movable box (12 cm square, mass 5 kg) on the floor with its top 2 cm
+// above the lowest point of the standing robot's right hand (wrist and
+// fingers), under it: the fingers rest in its top from the first step.
+// A second box far off. Object 0 is the one under the hand.
+void boxUnderTheRightHand(const control::ModelJointVector& q) {
+  emptyScene();
+  MujocoPlant probe;
+  configure(probe, q);
+  const mjModel* m = probe.model();
+  const mjData* d = probe.data();
+  const int wrist = mj_name2id(m, mjOBJ_BODY, "R_WRIST_Y_S");
+  double lowest = 1e9;
+  double x = 0.0;
+  double y = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != wrist) b = m->body_parentid[b];
+    if (b != wrist || m->geom_contype[g] == 0 || !(d->geom_xpos[3 * g + 2] < lowest)) continue;
+    lowest = d->geom_xpos[3 * g + 2];
+    x = d->geom_xpos[3 * g];
+    y = d->geom_xpos[3 * g + 1];
+  }
+  ASSERT_LT(lowest, 1.5);
+  const double half = 0.06;
+  const geometry::Vec2 centres[2] = {{x, y}, {2.0, 1.0}};
+  for (int i = 0; i < 2; ++i) {
+    planner::SceneObject box;
+    std::snprintf(box.id.text, sizeof box.id.text, "box%d", i);
+    box.movable = true;
+    box.mass = 5.0;
+    box.zMin = 0.0;
+    box.zMax = lowest + 0.02;
+    const geometry::Vec2 c = centres[i];
+    for (const geometry::Vec2 corner : {geometry::Vec2{-half, -half}, geometry::Vec2{half, -half},
+                                        geometry::Vec2{half, half}, geometry::Vec2{-half, half}}) {
+      ASSERT_EQ(box.footprint.pushBack(c + corner), Status::kOk);
+    }
+    ASSERT_EQ(g_scene.objects.pushBack(box), Status::kOk);
+  }
+}
+
+// The hand resting on the box for 0.2 s, in a grasp of graspOf (-1 none).
+struct HandOnBox {
+  std::int64_t robotTicks = 0;
+  std::int64_t freeHandTicks = 0;
+};
+HandOnBox restTheHandOnTheBox(const control::ModelJointVector& q, std::int32_t graspOf) {
+  MujocoPlant plant;
+  configure(plant, q);
+  plant.setHandGrasp(common::Side::kRight, graspOf);
+  for (int tick = 0; tick < 40; ++tick) EXPECT_EQ(plant.write(command(q)), Status::kOk);
+  EXPECT_FALSE(plant.fall().fell) << plant.fall().what;
+  return {plant.collisions().robotTicks, plant.freeHandContacts().ticks};
+}
+
+// A hand on a movable object is a collision unless it is in a grasp of that
+// object: a free hand shoving a chair was counted nowhere (Figure 1 physics
+// seed 1: the chair moved 0.70 m after its release with 0 contact ticks).
+TEST(MujocoPlant, AHandOnAMovableObjectCollidesUnlessInAGraspOfIt) {
+  const control::ModelJointVector q = standing();
+  boxUnderTheRightHand(q);
+  const HandOnBox grasping = restTheHandOnTheBox(q, 0);
+  const HandOnBox free = restTheHandOnTheBox(q, -1);
+  const HandOnBox other = restTheHandOnTheBox(q, 1);
+  // In the grasp of the box: the grasp's own contact, not counted (the
+  // robot's disc may still count the box beside it: the same in every case).
+  EXPECT_EQ(grasping.freeHandTicks, 0);
+  // Free, or in a grasp of the other box: every tick counts, on top of the
+  // disc's ticks (the physics is the same, only the count differs).
+  EXPECT_GE(free.freeHandTicks, 35);
+  EXPECT_EQ(free.robotTicks, grasping.robotTicks + free.freeHandTicks);
+  EXPECT_EQ(other.freeHandTicks, free.freeHandTicks);
+  EXPECT_EQ(other.robotTicks, free.robotTicks);
 }
 
 TEST(MujocoPlant, AFolderWithoutTheMjcfIsRefusedByName) {
