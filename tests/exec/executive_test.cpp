@@ -4,6 +4,7 @@
 
 #include <cinttypes>
 #include <cstdio>
+#include <string>
 
 #include "firmware/generated/figure1_scene.hpp"
 #include "firmware/main_loop.hpp"
@@ -237,6 +238,70 @@ TEST(Executive, TrackerSeesEveryBodyOfThePlant) {
       EXPECT_LT(geometry::norm(world.object(i).pose.apply(p) - p), 0.01) << i << " vertex " << k;
     }
   }
+}
+
+}  // namespace
+}  // namespace namo::exec
+
+namespace namo::exec {
+namespace {
+
+// Which object each hand is in a grasp of (what the physics plant takes
+// for the grasp's own contacts): none before the first grasp, the chair in
+// the right hand (one hand for a small object) from the grasp's start
+// through the carry, until the release has drawn the open hand back
+// (opened over 0.5 s, drawn back 10 cm over 0.5 s), then none while the arms swing to ready; the
+// left hand never.
+TEST(Executive, AHandIsInAGraspOfTheChairFromItsGraspUntilItsDrawBackEnds) {
+  const std::uint64_t seed = 7;
+  ASSERT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
+  ASSERT_EQ(sim_host::generateTemplates(g_scene, seed, &g_templates), Status::kOk);
+  CountingSink sink;
+  ExecSettings es;
+  es.releaseRetract = 0.1;  // physics' draw-back (no carry reach: the kinematic plant's run stays as it is)
+  ASSERT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kOk);
+  sim_host::PlantSettings ps;
+  ps.seed = seed;
+  ASSERT_EQ(g_plant.configure(g_scene, g_exec.model(), g_exec.initialJoints(), ps), Status::kOk);
+  sim_host::TrackerSettings ts;
+  ts.seed = seed;
+  ASSERT_EQ(g_tracker.configure(g_scene, g_templates, ts, g_plant), Status::kOk);
+  port::VirtualClock clock;
+  port::NullLogSink log;
+  firmware::LoopSettings ls;
+  ls.maxTicks = 200 * 150;
+  firmware::MainLoop loop(ls, {clock, g_tracker, g_plant, log, &g_exec});
+  std::int32_t chair = -1;
+  for (std::size_t i = 0; i < g_scene.objects.size(); ++i) {
+    if (std::string(g_scene.objects[i].id.text) == "chair") chair = static_cast<std::int32_t>(i);
+  }
+  ASSERT_GE(chair, 0);
+  std::int64_t graspStartUs = -1, releaseStartUs = -1, freedUs = -1;
+  int wrongTicks = 0;
+  while (loop.stats().ticks < ls.maxTicks && !g_exec.finished()) {
+    ASSERT_EQ(loop.tick(), Status::kOk);
+    const std::int64_t t = loop.lastCommand().timeUs;
+    const Phase phase = g_exec.phase();
+    const std::int32_t right = g_exec.handGraspObject(common::Side::kRight);
+    if (g_exec.handGraspObject(common::Side::kLeft) != -1) ++wrongTicks;
+    if (phase == Phase::kGrasp && graspStartUs < 0) graspStartUs = t;
+    if (phase == Phase::kRelease && releaseStartUs < 0) releaseStartUs = t;
+    if (phase == Phase::kRelease && right == -1 && freedUs < 0) freedUs = t;
+    const bool manipulating = phase == Phase::kGrasp || phase == Phase::kCarry || phase == Phase::kRelease;
+    const bool expectChair = manipulating && freedUs < 0;
+    if (right != (expectChair ? chair : -1)) ++wrongTicks;
+    if (freedUs == t) {
+      EXPECT_EQ(loop.lastCommand().grip[common::index(common::Side::kRight)], 0.0);  // open by then
+    }
+  }
+  EXPECT_EQ(g_exec.result().phase, Phase::kDone);
+  EXPECT_EQ(g_exec.result().manipulations, 1);
+  ASSERT_GE(graspStartUs, 0);
+  ASSERT_GE(releaseStartUs, 0);
+  ASSERT_GE(freedUs, 0);
+  EXPECT_EQ(wrongTicks, 0);
+  // Freed when the draw-back ends: 1.0 s into the release (the tick it is reached).
+  EXPECT_NEAR(1e-6 * static_cast<double>(freedUs - releaseStartUs), 1.0, 0.0051);
 }
 
 }  // namespace
