@@ -183,12 +183,28 @@ class RecordingRobotIo final : public port::RobotIo {
       }
     }
 #endif
-    return m_inner.write(c);
+    const Status s = m_inner.write(c);
+#if NAMO_HAVE_MUJOCO
+    if (m_physics != nullptr) countFreeHand();
+#endif
+    return s;
   }
 #if NAMO_HAVE_MUJOCO
   void tellGrasps(mujoco::MujocoPlant* physics, const exec::Executive* executive) {
     m_physics = physics;
     m_executive = executive;
+  }
+  // The free-hand ticks by the executive's phase; kPhases-1: a release past
+  // its draw-back (the arms swinging to ready).
+  static constexpr int kPhases = 9;
+  [[nodiscard]] std::string freeHandByPhase() const {
+    std::string out;
+    for (int i = 0; i < kPhases; ++i) {
+      if (m_freeByPhase[i] == 0) continue;
+      const char* name = i == kPhases - 1 ? "release past the draw-back" : exec::toString(static_cast<exec::Phase>(i));
+      out += (out.empty() ? "; by phase: " : ", ") + std::string(name) + " " + std::to_string(m_freeByPhase[i]);
+    }
+    return out;
   }
 #endif
 
@@ -196,8 +212,20 @@ class RecordingRobotIo final : public port::RobotIo {
   port::RobotIo& m_inner;
   std::FILE* m_out;
 #if NAMO_HAVE_MUJOCO
+  void countFreeHand() {
+    const std::int64_t n = m_physics->freeHandContacts().ticks;
+    if (n == m_freeSeen) return;
+    m_freeSeen = n;
+    const exec::Phase phase = m_executive->phase();
+    const bool swinging = phase == exec::Phase::kRelease &&
+                          m_executive->handGraspObject(common::Side::kLeft) < 0 &&
+                          m_executive->handGraspObject(common::Side::kRight) < 0;
+    ++m_freeByPhase[swinging ? kPhases - 1 : static_cast<int>(phase)];
+  }
   mujoco::MujocoPlant* m_physics = nullptr;
   const exec::Executive* m_executive = nullptr;
+  std::int64_t m_freeSeen = 0;
+  std::int64_t m_freeByPhase[kPhases] = {};
 #endif
 };
 
@@ -677,6 +705,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
       std::snprintf(buf, sizeof buf, "\nfree hands on movable objects: 0 ticks");
     }
     std::strncat(speed, buf, sizeof speed - std::strlen(speed) - 1);
+    std::strncat(speed, robot.freeHandByPhase().c_str(), sizeof speed - std::strlen(speed) - 1);
   }
 #endif
   s.metrics = runMetrics(m->executive.model(), rows);
