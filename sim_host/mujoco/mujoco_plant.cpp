@@ -564,6 +564,7 @@ void MujocoPlant::checkContacts() {
       }
     }
   }
+  if (freeHand >= 0) m_freeHand.lastUs = m_nowUs;
   if (freeHand >= 0 && ++m_freeHand.ticks == 1) {
     m_freeHand.firstUs = m_nowUs;
     m_freeHand.firstObject = freeHandWhat;

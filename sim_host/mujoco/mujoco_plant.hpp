@@ -185,6 +185,7 @@ class MujocoPlant final : public SimPlant {
     std::int64_t firstUs = -1;
     std::int32_t firstObject = -1;
     std::int32_t firstHand = -1;  // common::Side index
+    std::int64_t lastUs = -1;     // the latest such tick
   };
   [[nodiscard]] const FreeHandContacts& freeHandContacts() const { return m_freeHand; }
   [[nodiscard]] const SimFall& fall() const override { return m_fall; }

@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -197,13 +196,24 @@ class RecordingRobotIo final : public port::RobotIo {
   // The free-hand ticks by the executive's phase; kPhases-1: a release past
   // its draw-back (the arms swinging to ready).
   static constexpr int kPhases = 9;
+  [[nodiscard]] static const char* phaseName(int i) {
+    return i == kPhases - 1 ? "release past the draw-back" : exec::toString(static_cast<exec::Phase>(i));
+  }
+  // "; by phase: walk N, ...; spans: T0-T1 s PHASE, ..." (the first kShownSpans
+  // runs of consecutive ticks, with the phase each began in).
   [[nodiscard]] std::string freeHandByPhase() const {
     std::string out;
     for (int i = 0; i < kPhases; ++i) {
       if (m_freeByPhase[i] == 0) continue;
-      const char* name = i == kPhases - 1 ? "release past the draw-back" : exec::toString(static_cast<exec::Phase>(i));
-      out += (out.empty() ? "; by phase: " : ", ") + std::string(name) + " " + std::to_string(m_freeByPhase[i]);
+      out += (out.empty() ? "; by phase: " : ", ") + std::string(phaseName(i)) + " " + std::to_string(m_freeByPhase[i]);
     }
+    char buf[96];
+    for (std::size_t k = 0; k < m_spans.size() && k < kShownSpans; ++k) {
+      std::snprintf(buf, sizeof buf, "%s%.2f-%.2f s %s", k == 0 ? "; spans: " : ", ", 1e-6 * m_spans[k].fromUs,
+                    1e-6 * m_spans[k].toUs, phaseName(m_spans[k].phase));
+      out += buf;
+    }
+    if (m_spans.size() > kShownSpans) out += ", " + std::to_string(m_spans.size() - kShownSpans) + " more";
     return out;
   }
 #endif
@@ -220,8 +230,22 @@ class RecordingRobotIo final : public port::RobotIo {
     const bool swinging = phase == exec::Phase::kRelease &&
                           m_executive->handGraspObject(common::Side::kLeft) < 0 &&
                           m_executive->handGraspObject(common::Side::kRight) < 0;
-    ++m_freeByPhase[swinging ? kPhases - 1 : static_cast<int>(phase)];
+    const int bucket = swinging ? kPhases - 1 : static_cast<int>(phase);
+    ++m_freeByPhase[bucket];
+    const std::int64_t t = m_physics->freeHandContacts().lastUs;
+    if (!m_spans.empty() && t - m_spans.back().toUs <= 5000) {
+      m_spans.back().toUs = t;  // the next tick (5 ms) of the same run
+    } else {
+      m_spans.push_back({t, t, bucket});
+    }
   }
+  struct Span {
+    std::int64_t fromUs = 0;
+    std::int64_t toUs = 0;
+    int phase = 0;
+  };
+  static constexpr std::size_t kShownSpans = 8;
+  std::vector<Span> m_spans;
   mujoco::MujocoPlant* m_physics = nullptr;
   const exec::Executive* m_executive = nullptr;
   std::int64_t m_freeSeen = 0;
@@ -687,10 +711,11 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
     std::snprintf(buf, sizeof buf, "; fell at %.2f s: %s", s.fallTimeS, s.fallWhat.c_str());
     fallText = buf;
   }
-  char speed[384];
-  std::snprintf(speed, sizeof speed, "plant %s: %.1f s simulated in %.1f s wall (%.1fx real time)", toString(o.plant),
+  char speedLine[160];
+  std::snprintf(speedLine, sizeof speedLine, "plant %s: %.1f s simulated in %.1f s wall (%.1fx real time)", toString(o.plant),
                 s.simTimeS, s.wallTimeS, s.wallTimeS > 0.0 ? s.simTimeS / s.wallTimeS : 0.0);
   const std::string resultLine = std::string(line) + fallText;
+  std::string speed = speedLine;  // and, in physics, the free hands' line
 #if NAMO_HAVE_MUJOCO
   if (o.plant == PlantKind::kMujoco) {
     // Physics: of the robot's collision ticks, those of a free hand (not in
@@ -704,8 +729,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
     } else {
       std::snprintf(buf, sizeof buf, "\nfree hands on movable objects: 0 ticks");
     }
-    std::strncat(speed, buf, sizeof speed - std::strlen(speed) - 1);
-    std::strncat(speed, robot.freeHandByPhase().c_str(), sizeof speed - std::strlen(speed) - 1);
+    speed += buf + robot.freeHandByPhase();
   }
 #endif
   s.metrics = runMetrics(m->executive.model(), rows);
@@ -735,7 +759,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
               "%shash.txt,result.txt}\n",
               runDirShown.c_str(),
               !wrotePictures ? "" : (o.plant == PlantKind::kMujoco ? "scene.png,plots.png,filmstrip.png," : "scene.png,plots.png,"));
-  std::printf("%s\n%s\n%s\n%s", resultLine.c_str(), describe(posture).c_str(), speed, metricLines.c_str());
+  std::printf("%s\n%s\n%s\n%s", resultLine.c_str(), describe(posture).c_str(), speed.c_str(), metricLines.c_str());
   return simExitCode(s, r, loopStatus, recorder.events);
 }
 
