@@ -462,8 +462,35 @@ bool Executive::retreatBeforeReplan() {
   return true;
 }
 
+// A walk from standing starts where the feet stand (leg odometry's soles),
+// not where the walks planted them: in physics the soles slide at each
+// lift-off and the planted feet ran up to 17 cm from them over Figure 1's
+// carries, so every walk, planned from the estimate, ended that far from its
+// goal (fault swap seeds 3 and 9: out_of_range after both final walks). The
+// COM asked moves as far, so the joints do not. Not for a carry, whose hands
+// keep their course in the world; a few mm of the kinematic plant's
+// rounding are left as they are.
+Vec2 Executive::replantFeet(Phase phase) {
+  constexpr double kReplant_m = 0.01;
+  if (phase == Phase::kCarry) return Vec2{};
+  const Pose2& T_world_odom = m_localiser.worldFromOdom();
+  Vec2 d_odom;
+  for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
+    const Pose2 sole = planarPose(m_legOdometry.sole(side));
+    d_odom = d_odom + (sole.position() - m_body.planted(common::index(side)).position()) * 0.5;
+  }
+  if (!(geometry::norm(d_odom) > kReplant_m)) return Vec2{};
+  Pose2 feet[2] = {m_body.planted(0), m_body.planted(1)};
+  for (Pose2& f : feet) {
+    f.x += d_odom.x;
+    f.y += d_odom.y;
+  }
+  m_body.placeFeet(feet);
+  return T_world_odom.apply(d_odom) - T_world_odom.apply(Vec2{});
+}
+
 bool Executive::startWalk(Phase phase, const locomotion::Foot* firstSwing) {
-  const Vec2 comNow{m_postureResult.com_world.x(), m_postureResult.com_world.y()};
+  const Vec2 comNow = Vec2{m_postureResult.com_world.x(), m_postureResult.com_world.y()} + replantFeet(phase);
   const Status s = m_body.startWalk(m_ws->walkResult.path_world, m_localiser.worldFromOdom(), comNow, firstSwing);
   if (s != Status::kOk) {
     fail(s);

@@ -388,6 +388,7 @@ class Executive final : private ArmsListener {
   void finishPlan();
   void nextAction();
   [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
+  [[nodiscard]] geometry::Vec2 replantFeet(Phase phase);
   [[nodiscard]] bool startWalk(Phase phase, const locomotion::Foot* firstSwing = nullptr);
   [[nodiscard]] bool positionForGrasp(const planner::PlanStep& step);
   void viewGraspObject(std::int64_t frameUs);

@@ -48,6 +48,17 @@ if(NAMO_HAVE_MUJOCO AND TARGET namo)
   add_test(NAME namo_cli_replay_mujoco COMMAND namo replay ${_mj_dir} --quiet)
   set_tests_properties(namo_cli_sim_mujoco PROPERTIES FIXTURES_SETUP namo_cli_figure1_mujoco LABELS host)
   set_tests_properties(namo_cli_replay_mujoco PROPERTIES FIXTURES_REQUIRED namo_cli_figure1_mujoco LABELS host)
+  # The walks start where the feet stand (Executive::replantFeet): with the
+  # swap fault, seed 3's three carries let the planted feet run 17 cm from
+  # the soles and the run ended out_of_range 0.153 m from the goal after both
+  # final walks. The goal reached is the test (its free hand touches the
+  # chair, so the exit is 5).
+  add_test(NAME namo_cli_sim_mujoco_swap_goal
+    COMMAND namo sim data/scenes/figure1_chair.scene.json --plant mujoco --fault swap
+            -o ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1_mujoco_swap --force --seed 3 --quiet --no-pictures
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(namo_cli_sim_mujoco_swap_goal PROPERTIES PASS_REGULAR_EXPRESSION "figure1_chair: goal reached"
+                       LABELS host)
 endif()
 
 if(NAMO_TARGET STREQUAL "host")
