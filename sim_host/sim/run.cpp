@@ -320,9 +320,26 @@ void forPhysics(exec::ExecSettings* es) {
   // touched wall_door_n as the one-hand carry of the chair went through the
   // 1 m door (Figure 1 seeds 1-12, robot at y 2.6-2.7: 12 falls, none at the
   // goal; with 0: 3 at the goal, 8 falls).
-  static const exec::JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", -0.15}, {"R_ELBOW_P", -0.3},
-                                            {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.0},   {"L_ELBOW_P", -0.3}};
+  // The right shoulder not rolled out either (0, not -0.15 rad): rolled out,
+  // the free right hand stood 0.28 to 0.36 m beside the COM, 6 cm outside
+  // the robot's 0.3 m disc the walks are planned with (the left, at 0,
+  // 0.21 to 0.27 m), and after the first release the free hands pushed the
+  // chair on the walks past it (Figure 1 seeds 1-12: all 11 runs that got
+  // that far, up to 15 cm a touch; then walk_stopped, replans, and the knee
+  // and hip falls on the chair of seeds 2, 3, 4).
+  static const exec::JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.0}, {"R_ELBOW_P", -0.3},
+                                            {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.0}, {"L_ELBOW_P", -0.3}};
   es->armsReady = ready;
+  // The grasp's preshape 12 cm above the contact, not 5 (and its downward
+  // approach allowed 17 cm, not 10): the ready fingertips hang at 0.54 m,
+  // the grasp rail's top height, and with the right hand now in front of the
+  // chair's face rather than beside it, the straight move to a preshape 5 cm
+  // up caught the rail's top and shoved the chair 6 to 8 cm (Figure 1 seeds
+  // 1-12: 12 of 12 first grasps timed out). Measured, seeds 1-12 with the
+  // hand not rolled out: preshape 0.08 m 6 runs at the goal without contact,
+  // 0.10 m 8, 0.11 m 6, 0.12 m 10.
+  es->grasp.preshapeHeight_m = 0.12;
+  es->grasp.approachMaxTravel_m = 0.17;
   // The holding hands reach 8 cm forward over the carry's first second:
   // the grasp leaves the object's face 0.3 m before the COM, and a knee
   // swinging forward touched the chair 2-3 s into the carry (Figure 1 with
