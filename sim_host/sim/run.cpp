@@ -278,6 +278,8 @@ int simExitCode(const SimSummary& s, const exec::ExecResult& r, Status loopStatu
   return kExitExecutionFailed;
 }
 
+}  // namespace
+
 // The executive for a robot whose feet can roll over their edges and whose
 // joints give under load (physics). Measured on Figure 1 and an empty room,
 // seeds 1 to 3: JVRC-1's sole is 8.4 cm wide, and 2 cm inward of its centre
@@ -366,6 +368,8 @@ void forPhysics(exec::ExecSettings* es) {
   // 30.5 mm before, 31.6 mm after two walks).
   es->graspPositioning.maxSteps = 0;
 }
+
+namespace {
 
 // The plant the options ask for, standing in the executive's first posture.
 bool configurePlant(const SimOptions& o, Machine* m, std::string* error) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/exec/executive.hpp"
 #include "sim_host/plant/kinematic_plant.hpp"
 #include "sim_host/sim/run_metrics.hpp"
 #include "sim_host/sim/trajectory.hpp"
@@ -74,6 +75,10 @@ struct SimSummary {
   RunMetrics metrics;          // ZMP margin and error, torso tilt (result.txt)
   std::vector<PlacementError> placements;  // each manipulated object, true against planned (result.txt)
 };
+
+// The executive's settings for physics (`--plant mujoco`): kinematic runs
+// keep the defaults. Each setting's reason and measurements are in run.cpp.
+void forPhysics(exec::ExecSettings* es);
 
 // "slip", "occlude", "swap", "heavy", "grip-slip", "bump", "regrip"; anything else is kNone.
 SimFault parseFaultName(const std::string& name);

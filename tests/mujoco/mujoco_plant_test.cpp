@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
+#include "sim_host/sim/run.hpp"
 #include "tests/control/jvrc1_robot.hpp"
 #include "tests/exec/leg_poses.hpp"
 #include "tests/plant/empty_room.hpp"
@@ -113,6 +115,52 @@ TEST(MujocoPlant, AFolderWithoutTheMjcfIsRefusedByName) {
   EXPECT_NE(error.find("data/robots/no_such_robot"), std::string::npos) << error;
   port::RobotSensors sensors;
   EXPECT_EQ(plant.read(&sensors), Status::kInvalidArgument);
+}
+
+
+// How far beside the COM (pelvis heading) the collision meshes of a hand
+// (the wrist link and its fingers) reach [m], the largest |lateral| offset.
+double handReach(const MujocoPlant& plant, const char* wristBody) {
+  const mjModel* m = plant.model();
+  const mjData* d = plant.data();
+  const int wrist = mj_name2id(m, mjOBJ_BODY, wristBody);
+  const Eigen::Vector3d com = plant.trueCom();
+  const double yaw = plant.trueTorso().yaw;
+  double reach = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != wrist) b = m->body_parentid[b];
+    if (b != wrist || m->geom_type[g] != mjGEOM_MESH || m->geom_contype[g] == 0) continue;
+    const float* v = m->mesh_vert + 3 * m->mesh_vertadr[m->geom_dataid[g]];
+    const mjtNum* R = d->geom_xmat + 9 * g;
+    const mjtNum* p = d->geom_xpos + 3 * g;
+    for (int k = 0; k < m->mesh_vertnum[m->geom_dataid[g]]; ++k) {
+      double w[2];
+      for (int a = 0; a < 2; ++a) w[a] = p[a] + R[3 * a] * v[3 * k] + R[3 * a + 1] * v[3 * k + 1] + R[3 * a + 2] * v[3 * k + 2];
+      const double lateral = -std::sin(yaw) * (w[0] - com.x()) + std::cos(yaw) * (w[1] - com.y());
+      reach = std::fmax(reach, std::fabs(lateral));
+    }
+  }
+  return reach;
+}
+
+// The walks are planned for the robot's 0.3 m disc about the COM; a free
+// hand hanging outside it brushes what the walk passes. With the right
+// shoulder rolled out 0.15 rad its meshes reached 0.36 m and pushed the
+// chair after the release on Figure 1 (11 of 11 runs that got that far).
+TEST(MujocoPlant, PhysicsReadyHandsHangInsideTheRobotsDisc) {
+  emptyScene();
+  exec::ExecSettings es;
+  forPhysics(&es);
+  ASSERT_NE(es.armsReady, nullptr);
+  control::ModelJointVector q = standing();
+  for (int k = 0; k < 6; ++k) robot().set(q, es.armsReady[k].joint, es.armsReady[k].value_rad);
+  MujocoPlant plant;
+  configure(plant, q);
+  const double radius_m = 0.3;
+  const double slack_m = 0.01;  // the lattice clears radius - 1 cm + its margin
+  EXPECT_LT(handReach(plant, "L_WRIST_Y_S"), radius_m - slack_m);
+  EXPECT_LT(handReach(plant, "R_WRIST_Y_S"), radius_m - slack_m);
 }
 
 }  // namespace
