@@ -357,7 +357,7 @@ void forPhysics(exec::ExecSettings* es) {
   // every final walk then stopped or found no path).
   es->releaseRetract = 0.1;
   // Walks planned with up to 10 cm more clearance than the margin (not 5):
-  // the free hands hang 0.25 (left) and 0.29-0.32 m (right) beside the COM,
+  // the free hands hung 0.25 (left) and 0.29-0.32 m (right, rolled out then) beside the COM,
   // their fingertips at the grasp rail's 0.55 m, and after each release the
   // fingers caught the chair's rail on the walk around it (Figure 1 seeds
   // 2-9, 12: the first touch after the release), moving the chair >5 cm.
