@@ -21,7 +21,8 @@ double clampUnit(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
 bool validSettings(const ArmsSettings& s) {
   return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.graspPelvisTime_s >= 0.0 && s.carryReach_m >= 0.0 &&
          s.carryReachTime_s > 0.0 && s.releaseRetract_m >= 0.0 && s.gripLossTicks >= 0 &&
-         s.gripLossFraction >= 0.0;
+         s.gripLossFraction >= 0.0 && s.twoHandIkMinDamping_m2 >= 0.0 &&
+         s.twoHandHoldClosure >= 0.0 && s.twoHandHoldClosure <= 1.0;
 }
 
 }  // namespace
@@ -279,8 +280,12 @@ Status Arms::holdPoses() {
   }
   control::JointVector qLeftArm = control::JointVector::Zero();
   m_torsoToLeft.gather(m_q, qLeftArm);
+  control::FixedHandsSettings fixedHands = m_settings.fixedHands;
+  if (hand(Side::kLeft).active && hand(Side::kRight).active && m_settings.twoHandIkMinDamping_m2 > 0.0) {
+    fixedHands.ik.minDamping = m_settings.twoHandIkMinDamping_m2;
+  }
   return m_fixedHands.init(m_pelvisToHand[common::index(Side::kRight)].chain, m_pelvisToTorso.chain,
-                           m_torsoToLeft.chain, q[common::index(Side::kRight)], qLeftArm, m_settings.fixedHands);
+                           m_torsoToLeft.chain, q[common::index(Side::kRight)], qLeftArm, fixedHands);
 }
 
 Status Arms::startCarry() {
@@ -288,6 +293,10 @@ Status Arms::startCarry() {
   m_gripLostTicks = 0;
   m_carryTicks = 0;
   m_carried = true;
+  if (hand(Side::kLeft).active && hand(Side::kRight).active && m_settings.twoHandHoldClosure > 0.0) {
+    for (Hand& h : m_hand) h.close = std::fmax(h.close, m_settings.twoHandHoldClosure);
+    setFingers();
+  }
   return holdPoses() == Status::kOk ? Status::kOk : Status::kInvalidArgument;
 }
 

@@ -42,6 +42,15 @@ struct JointValue {
 struct ArmsSettings {
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
+  // Fixed-hand IK's lambda^2 floor while both hands hold [m^2] (0:
+  // fixedHands'): a two-hand grasp can leave an elbow nearly straight,
+  // where the undamped solve swings shoulder, elbow and wrist yaw.
+  double twoHandIkMinDamping_m2 = 0.0;
+  // While both hands hold, each closes at least this far, [0, 1] (0: as
+  // the grasp closed it): a grasp ends as soon as the fingers press, and a
+  // hand closed just enough to press a flat face reads no grip once the
+  // carry draws the fingers off it.
+  double twoHandHoldClosure = 0.0;
   control::ComplianceSettings compliance;
   double releaseTime_s = 1.0;   // opening the hands and returning the arms, > 0
   // The pelvis the grasp keeps its world course against follows the

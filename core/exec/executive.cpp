@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "core/common/dmath.hpp"
+#include "core/geometry/hull.hpp"
+#include "core/geometry/intersect.hpp"
 
 namespace namo::exec {
 
@@ -142,6 +144,8 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   ArmsSettings arms;
   arms.grasp = settings.grasp;
   arms.fixedHands = settings.fixedHands;
+  arms.twoHandIkMinDamping_m2 = settings.twoHand.ikMinDamping;
+  arms.twoHandHoldClosure = settings.twoHand.holdClosure;
   arms.compliance = settings.compliance;
   arms.releaseTime_s = settings.releaseTime;
   arms.graspPelvisTime_s = settings.graspPelvisTime;
@@ -403,6 +407,14 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
   in.yawTolerance_rad = last ? m_settings.finalYawTolerance : m_settings.navYawTolerance;
   in.retreatFirst = m_carry.active;
   in.exactTarget = !last;
+  // twoHand.straightApproach: only the walk to a large object's grasp.
+  m_walkSettings.approachBackoff_m = m_carry.twoHands ? m_settings.twoHand.approachBackoff : 0.0;
+  const bool roomier = m_carry.twoHands && m_settings.twoHand.extraClearance >= 0.0;
+  m_walkSettings.preferredExtraClearance_m =
+      roomier ? m_settings.twoHand.extraClearance : m_settings.preferredExtraClearance;
+  m_walkSettings.straightWhenClear = m_settings.twoHand.straightApproach && nextObject >= 0 &&
+                                     m_scene.objects[static_cast<std::size_t>(nextObject)].objectClass ==
+                                         planner::ObjectClass::kLarge;
   emit(EventType::kNavBegin, Status::kOk, target.x, target.y, target.yaw);
   WalkWorkspace ws{m_ws->planning.nav(), m_ws->navResult};
   WalkResult& walk = m_ws->walkResult;
@@ -563,24 +575,60 @@ void Executive::startCarry(const BodySample& body) {
   m_progress.heldObject = step.object;
   if (step.object >= 0 && step.object < 64) m_result.movedMask |= (1ull << static_cast<unsigned>(step.object));
   ++m_result.manipulations;
+  m_carry = Carry{};
+  m_carry.pelvisStart = m_posture.lastPelvis();
+  // twoHand.atGraspYaw: the heading the pelvis stood at (the hands' nominal pelvis has it).
+  m_carry.twoHands = step.contactCount >= 2;
+  const bool atGraspYaw = m_settings.twoHand.atGraspYaw && m_carry.twoHands;
+  const double yaw = atGraspYaw ? planarPose(m_carry.pelvisStart).yaw : a.yaw;
   // Walk the planned displacement from where the torso stands, at the
   // plan's constant yaw (the action space of rule 5).
-  const Vec2 d = b.position() - a.position();
-  m_carry = Carry{};
+  Vec2 d = b.position() - a.position();
+  const Pose2 torso = torsoEstimate();
+  if (m_carry.twoHands && m_settings.twoHand.carryExtra > 0.0) {
+    d = d + carryExtension(step.object, torso.position() + d, d);
+  }
   m_carry.length = geometry::norm(d);
   m_carry.direction = m_carry.length > 1e-9 ? d * (1.0 / m_carry.length) : Vec2{1.0, 0.0};
   m_carry.yaw = a.yaw;
   m_carry.comStart = body.com_world;
-  m_carry.pelvisStart = m_posture.lastPelvis();
   m_carry.objectStart = m_world.object(static_cast<std::size_t>(step.object)).pose;
   m_carry.active = true;
-  const Pose2 torso = torsoEstimate();
-  const Status s = straightWalk({torso.x, torso.y, a.yaw}, d, m_ws->walkResult.path_world);
+  const Status s = straightWalk({torso.x, torso.y, yaw}, d, m_ws->walkResult.path_world);
   if (s != Status::kOk) {
     fail(s);
     return;
   }
   (void)startWalk(Phase::kCarry);
+}
+
+Vec2 Executive::carryExtension(std::int32_t object, const Vec2& torsoEnd, const Vec2& d) {
+  const double len = geometry::norm(d);
+  if (!(len > 1e-6) || object < 0) return Vec2{};
+  const std::size_t o = static_cast<std::size_t>(object);
+  // Everything but the held object, where it is estimated now.
+  Pose2 motion[limits::kMaxObjects];
+  for (std::size_t i = 0; i < m_scene.objects.size(); ++i) motion[i] = m_world.object(i).pose;
+  locomotion::NavObstacles& others = m_ws->obstacles;
+  if (buildNavObstacles(m_scene, motion, object, others) != Status::kOk) return Vec2{};
+  geometry::Polygon held;
+  if (footprintHull(m_scene.objects[o].footprint, motion[o], held) != Status::kOk) return Vec2{};
+  const double disc = m_scene.robot.radius - locomotion::kClearanceSlack_m + m_settings.nav.clearanceMargin;
+  // The full extra, then half of it.
+  for (double extra = m_settings.twoHand.carryExtra; extra > 0.01; extra *= 0.5) {
+    const Vec2 e = d * (extra / len);
+    geometry::Polygon swept;
+    if (geometry::sweptHull(geometry::ConvexView(held), d, d + e, swept) != Status::kOk) continue;
+    bool clear = locomotion::segmentClear(others, torsoEnd, torsoEnd + e, disc);
+    for (std::size_t k = 0; clear && k < swept.size(); ++k) {
+      clear = geometry::insideDistance(others.bounds_world, swept[k]) > 0.0;
+    }
+    for (std::size_t k = 0; clear && k < others.obstacles.size(); ++k) {
+      clear = !geometry::intersectSat(swept, others.obstacles[k].hull_world);
+    }
+    if (clear) return e;
+  }
+  return Vec2{};
 }
 
 void Executive::startRelease() {
@@ -709,6 +757,8 @@ Vec2 Executive::zmpMeasured() const { return m_localiser.worldFromOdom().apply(m
 // force as a point mass at each (objects on casters leave it near zero).
 void Executive::heldLoads(common::VectorBase<control::PointLoad>& loads) const {
   loads.clear();
+  const bool twoHands = m_arms.holding(common::Side::kLeft) && m_arms.holding(common::Side::kRight);
+  if (twoHands && !m_settings.twoHand.wristLoads) return;
   for (common::Side side : {common::Side::kLeft, common::Side::kRight}) {
     const double fz = m_sensed.arms.wristForce_world[common::index(side)].z();
     if (!m_arms.holding(side) || !(fz < 0.0)) continue;

@@ -150,6 +150,37 @@ struct ExecSettings {
   double graspPelvisTime = 0.0;    // [s] ArmsSettings::graspPelvisTime_s (physics: 0.2)
   double carryReach = 0.0;         // [m] ArmsSettings::carryReach_m (physics: 0.08)
   double releaseRetract = 0.0;     // [m] ArmsSettings::releaseRetract_m (physics: 0.1)
+  // Two-hand carries (large objects, both hands holding) only; one-hand
+  // carries and walks elsewhere never see these (off by default).
+  struct TwoHandSettings {
+    // The carry walks at the heading the robot stood at to grasp, not the
+    // plan's: the hands' nominal pelvis keeps the grasp's heading, and at
+    // the plan's the pelvis turned by the difference in one tick.
+    bool atGraspYaw = false;
+    // The wrists' measured downward forces enter the whole-body COM as
+    // loads (true); false: none, for a grasp that leaves the object's
+    // weight on its casters (physics' planar grip).
+    bool wristLoads = true;
+    // The approach walk to such a grasp goes straight when its target lies
+    // straight ahead on a clear segment (WalkSettings::straightWhenClear).
+    bool straightApproach = false;
+    // Fixed-hand IK's lambda^2 floor [m^2] (0: fixedHands' own).
+    double ikMinDamping = 0.0;
+    // [m] WalkSettings::approachBackoff_m for the walks after such a carry
+    // (until the next carry): past the object just placed to the next grasp.
+    double approachBackoff = 0.0;
+    // [m] ExecSettings::preferredExtraClearance for those walks (< 0: the same).
+    double extraClearance = -1.0;
+    // [0, 1] ArmsSettings::twoHandHoldClosure.
+    double holdClosure = 0.0;
+    // [m] the carry walks this much farther than the plan's placement (then
+    // half of it, then none) where the robot's and the object's extra
+    // travel is clear of everything else: the least-work placement leaves
+    // the walk past it 5 cm of corridor beyond the robot's disc, and the
+    // arms hang at the disc's edge.
+    double carryExtra = 0.0;
+  };
+  TwoHandSettings twoHand;
   const JointValue* armsReady = nullptr;  // 6 joints: ArmsSettings::ready (null: its default)
   // After a release the torso stands at the grasp standoff, a few cm outside
   // its safety disc; the next walk first steps straight back this far [m]
@@ -329,6 +360,7 @@ class Executive final : private ArmsListener {
   // The straight path of the current carry (world); reset per carry.
   struct Carry {
     bool active = false;             // the last walk was a carry (retreat first)
+    bool twoHands = false;           // the carry held with both hands (kept until the next)
     geometry::Vec2 comStart;         // the COM when the carry started
     control::Pose3 pelvisStart;      // the pelvis then: the hands' offsets are from it
     geometry::Vec2 direction;        // unit
@@ -390,6 +422,10 @@ class Executive final : private ArmsListener {
   // before: it is marked fixed (m_gripFixedMask).
   [[nodiscard]] bool graspFoundNoHoldAgain(common::Status status);
   void startCarry(const BodySample& body);
+  // twoHand.carryExtra: the extension of the carry displacement d (world)
+  // that is clear, zero when none is.
+  [[nodiscard]] geometry::Vec2 carryExtension(std::int32_t object, const geometry::Vec2& torsoEnd,
+                                              const geometry::Vec2& d);
   void startRelease();
   void finishStep();
   void endWalk();

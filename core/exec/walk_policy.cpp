@@ -142,10 +142,71 @@ Status latticeWalk(const WalkInput& in, double startClearance, const WalkSetting
   return status;
 }
 
+// straightWhenClear: the target ahead along the start heading, at its yaw,
+// on a segment clear of the plain disc.
+bool straightAhead(const WalkInput& in, const WalkSettings& s) {
+  const Pose2& a = in.start_world;
+  const Vec2 d = in.target_world.position() - a.position();
+  const double len = geometry::norm(d);
+  if (!s.straightWhenClear || !(len > 1e-6)) return false;
+  if (in.goalHasYaw && !(std::fabs(common::wrapAngle(in.target_world.yaw - a.yaw)) <= in.yawTolerance_rad)) {
+    return false;
+  }
+  double sy = 0.0;
+  double cy = 0.0;
+  common::dsincos(a.yaw, &sy, &cy);
+  const double kCos8Deg = 0.990268;  // straightWalk's forward cone
+  if (!((d.x * cy + d.y * sy) / len >= kCos8Deg)) return false;
+  return locomotion::segmentClear(*in.obstacles, a.position(), in.target_world.position(),
+                                  clearDisc(in.robotRadius_m, s.nav.clearanceMargin));
+}
+
+// approachBackoff_m: the roomiest point (most clearance) among those that
+// far and twice as far from the target in 8 directions, when roomier than
+// the target; the roomy lattice to it (any heading), then the plain lattice
+// from there to the target (the query the caller appends). Else, or
+// without a path either way, the lattice to the target itself.
+Status viaRoomyWaypoint(const WalkInput& in, double startClearance, const WalkSettings& s, WalkWorkspace& ws,
+                        WalkResult& result) {
+  if (in.exactTarget && s.approachBackoff_m > 0.0) {
+    const locomotion::NavObstacles& obs = *in.obstacles;
+    const std::size_t before = result.path_world.size();
+    WalkInput leg = in;
+    leg.goalHasYaw = false;
+    double best = locomotion::pointClearance(obs, in.target_world.position());
+    bool found = false;
+    for (int k = 0; k < 16; ++k) {  // ties: the first (nearer, then lower angle)
+      double sy = 0.0;
+      double cy = 0.0;
+      common::dsincos(in.target_world.yaw + common::kPi + 0.25 * common::kPi * (k % 8), &sy, &cy);
+      const double r = s.approachBackoff_m * (k < 8 ? 1.0 : 2.0);
+      const Vec2 p = in.target_world.position() + Vec2{cy * r, sy * r};
+      const double c = locomotion::pointClearance(obs, p);
+      if (c > best) {
+        best = c;
+        leg.target_world = {p.x, p.y, in.target_world.yaw};
+        found = true;
+      }
+    }
+    if (found && latticeWalk(leg, startClearance, s, ws, result) == Status::kOk) {
+      const double margin = result.margin_m;
+      const locomotion::NavPath& first = ws.navResult.path;
+      for (std::size_t i = 1; i < first.poses_world.size(); ++i) NAMO_TRY(result.path_world.pushBack(first.poses_world[i]));
+      const Pose2 via = result.path_world[result.path_world.size() - 1];
+      if (query(in, via, in.robotRadius_m, s.nav.clearanceMargin, s, ws, result) == Status::kOk) {
+        result.margin_m = margin;  // the roomy part's; the last leg keeps the plain margin
+        return Status::kOk;
+      }
+    }
+    (void)result.path_world.resize(before);
+  }
+  return latticeWalk(in, startClearance, s, ws, result);
+}
+
 bool validSettings(const WalkSettings& s, const WalkInput& in) {
   return in.obstacles != nullptr && s.retreat_m >= 0.0 && s.retreat_m <= 1.0 &&
          s.preferredExtraClearance_m >= 0.0 && s.preferredExtraClearance_m <= 0.5 && s.escapeShrink_m >= 0.0 &&
-         s.escapeShrink_m < in.robotRadius_m;
+         s.escapeShrink_m < in.robotRadius_m && s.approachBackoff_m >= 0.0 && s.approachBackoff_m <= 0.5;
 }
 
 }  // namespace
@@ -209,9 +270,17 @@ Status retreatWalk(const WalkInput& in_given, const WalkSettings& s, WalkResult&
 Status solveWalk(const WalkInput& in, const WalkSettings& s, WalkWorkspace& ws, WalkResult& result) {
   result = WalkResult{};
   if (!validSettings(s, in)) return Status::kInvalidArgument;
+  if (!in.retreatFirst && straightAhead(in, s)) {
+    NAMO_TRY(straightWalk(in.start_world, in.target_world.position() - in.start_world.position(), result.path_world));
+    result.margin_m = s.nav.clearanceMargin;
+    if (in.exactTarget && std::fabs(common::wrapAngle(in.target_world.yaw - in.start_world.yaw)) > 1e-9) {
+      NAMO_TRY(result.path_world.pushBack(in.target_world));
+    }
+    return Status::kOk;
+  }
   NAMO_TRY(result.path_world.pushBack(in.start_world));
   const double clearance = retreat(in, s, false, result);
-  NAMO_TRY(latticeWalk(in, clearance, s, ws, result));
+  NAMO_TRY(viaRoomyWaypoint(in, clearance, s, ws, result));
   const locomotion::NavPath& lattice = ws.navResult.path;
   // poses_world[0] is the lattice's start, already the path's last pose.
   for (std::size_t i = 1; i < lattice.poses_world.size(); ++i) NAMO_TRY(result.path_world.pushBack(lattice.poses_world[i]));

@@ -21,6 +21,8 @@
 //      finds no path, the lattice with the smaller disc from the start;
 //   4. with exactTarget, a last small shuffle onto the target pose when the
 //      lattice stopped within its tolerance.
+// With straightWhenClear, a target straight ahead on a clear segment skips
+// steps 2 and 3 (no back steps taken first).
 #pragma once
 
 #include <cstdint>
@@ -61,6 +63,18 @@ struct WalkSettings {
   double retreat_m = 0.2;                   // back steps after a release, [0, 1]
   double preferredExtraClearance_m = 0.05;  // [0, 0.5]; 0 plans with the plain margin only
   double escapeShrink_m = 0.03;             // [0, radius); 0: no escape query
+  // A walk whose target lies ahead along the start heading (within 8 deg),
+  // at the start's yaw (within the yaw tolerance), on a segment clear of the
+  // plain disc, is walked straight (straightWalk) instead of by the lattice,
+  // whose 0.2 m steps reach such a target only by zigzags and turns.
+  bool straightWhenClear = false;
+  // [m] 0: off. An exactTarget walk (to a grasp) has no room at its target
+  // for the preferred extra clearance (the object is 0.3 m ahead), so the
+  // whole walk would hug every obstacle at the plain margin. > 0: the
+  // lattice first walks with the extra to the roomiest point this far or
+  // twice as far from the target (8 directions), then with the plain margin
+  // onto the target; without a path that way, the walk as without it.
+  double approachBackoff_m = 0.0;
 };
 
 struct WalkInput {

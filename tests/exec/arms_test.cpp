@@ -47,10 +47,10 @@ Arms g_other;
 Recorder g_events;
 Recorder g_otherEvents;
 
-void configure(Arms& arms, Recorder& rec) {
+void configure(Arms& arms, Recorder& rec, const ArmsSettings& settings = ArmsSettings{}) {
   ASSERT_TRUE(robot().ok);
   rec = Recorder{};
-  ASSERT_EQ(arms.configure(robot().model, ArmsSettings{}, &rec), Status::kOk);
+  ASSERT_EQ(arms.configure(robot().model, settings, &rec), Status::kOk);
 }
 
 double joint(const Arms& arms, const char* name) {
@@ -244,8 +244,9 @@ TEST(Arms, AFilteredGraspPelvisDoesNotPassTickJitterToTheArmButFollowsADrift) {
 
 // Runs a two-hand grasp to its end with the scripted sensors; *rightClosed:
 // the right hand when it closed (as the left one starts).
-void graspBoth(const control::Pose3& pelvis, int* ticks, control::Pose3* rightClosed = nullptr) {
-  configure(g_arms, g_events);
+void graspBoth(const control::Pose3& pelvis, int* ticks, control::Pose3* rightClosed = nullptr,
+               const ArmsSettings& settings = ArmsSettings{}) {
+  configure(g_arms, g_events, settings);
   const Eigen::Vector3d contacts[2] = {contact(pelvis, Side::kLeft), contact(pelvis, Side::kRight)};
   ASSERT_EQ(g_arms.startGrasp(pelvis, contacts, 2), Status::kOk);
   Status status = Status::kOk;
@@ -358,6 +359,32 @@ TEST(Arms, GripLostAfterGripLossTicksOfWeakGrip) {
   EXPECT_EQ(g_arms.tickCarry(pelvis, pelvis, sensors), ArmsProgress::kGripLost);
   ASSERT_EQ(g_events.count, before + 1);
   EXPECT_EQ(g_events.events[before].type, EventType::kGripLost);
+}
+
+// Physics: a grasp ends at the first finger force, the hand closed only
+// just enough to press a flat face (0.4 here); with twoHandHoldClosure a
+// two-hand carry closes both hands further when it starts, a one-hand
+// carry keeps its closure.
+TEST(Arms, TwoHandHoldClosureClosesBothHoldingHandsWhenTheCarryStarts) {
+  const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
+  ArmsSettings settings;
+  settings.twoHandHoldClosure = 0.6;
+  int ticks = 0;
+  graspBoth(pelvis, &ticks, nullptr, settings);
+  for (Side side : {Side::kLeft, Side::kRight}) EXPECT_LT(g_arms.handClose(side), 0.41);
+  ASSERT_EQ(g_arms.startCarry(), Status::kOk);
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    EXPECT_EQ(g_arms.handClose(side), 0.6);
+    expectFingersAt(side, 0.6);
+  }
+  // One hand holding: its closure stays where the grasp left it.
+  configure(g_arms, g_events, settings);
+  ASSERT_EQ(graspRightHand(pelvis, contact(pelvis, Side::kRight)), ArmsProgress::kDone);
+  const double closed = g_arms.handClose(Side::kRight);
+  EXPECT_LT(closed, 0.41);
+  ASSERT_EQ(g_arms.startCarry(), Status::kOk);
+  EXPECT_EQ(g_arms.handClose(Side::kRight), closed);
+  EXPECT_EQ(g_arms.handClose(Side::kLeft), 0.0);
 }
 
 TEST(Arms, OneHandCarryIgnoresTheFreeHandsGrip) {

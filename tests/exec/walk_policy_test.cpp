@@ -258,6 +258,29 @@ TEST(WalkPolicy, RoomyMarginIsLimitedByTheRoomAtTheStartAndTheGoal) {
   EXPECT_NEAR(r.margin_m, 0.015, 1e-12);
 }
 
+// A walk to a grasp pose 0.31 m before a box (its target has no room for
+// the extra clearance) along a wall 0.4 m beside the path: with
+// approachBackoff_m the lattice walks to a roomier point 0.2 or 0.4 m from
+// the target keeping the full 5 cm more from the wall, then onto the
+// target; without, the whole walk keeps the plain margin.
+TEST(WalkPolicy, ApproachBackoffKeepsTheExtraClearanceUpToAGraspPoseAndStepsOntoIt) {
+  WalkSettings s = settings();
+  room(0.0, 0.0, 6.0, 4.0);
+  addBox(g_obstacles, 0.0, 0.0, 6.0, 1.6);  // the wall: y = 1.6
+  addBox(g_obstacles, 4.31, 1.7, 4.8, 2.4);  // the object, 0.31 m ahead of the target
+  const WalkInput in = input({1.0, 2.0, 0.0}, {4.0, 2.0, 0.0});
+  WalkResult r;
+  ASSERT_EQ(walk(in, s, r), Status::kOk);
+  EXPECT_NEAR(r.margin_m, 0.015, 1e-12) << "no room at the target: the plain margin";
+  s.approachBackoff_m = 0.2;
+  ASSERT_EQ(walk(in, s, r), Status::kOk);
+  EXPECT_NEAR(r.margin_m, 0.065, 1e-12);
+  expectPose(r.path_world[r.path_world.size() - 1], in.target_world, 1e-12);
+  for (std::size_t i = 0; i + 1 < r.path_world.size(); ++i) {
+    EXPECT_GE(r.path_world[i].y - 1.6, 0.3 - 0.01 + 0.065 - 1e-9) << "pose " << i;
+  }
+}
+
 // A doorway of half-width w at x = 1.3..1.5 in a corridor; the robot walks
 // straight through it along y = 0.
 void doorway(double w) {
@@ -369,6 +392,42 @@ TEST(WalkPolicy, ExactTargetAppendsTheShuffleOntoTheTarget) {
   ASSERT_EQ(walk(in, s, r), Status::kOk);
   EXPECT_EQ(r.path_world.size(), 6u);
   EXPECT_EQ(r.path_world.size(), g_navResult.path.poses_world.size());
+}
+
+// Figure 4's approach: the grasp pose 0.95 m straight ahead, 0.32 m short
+// of the table's face. The lattice's 0.2 m steps reach it only by a detour
+// with turns in place beside the table; straightWhenClear walks it straight
+// at the start's heading (five 0.19 m steps), and not when the way is
+// blocked, the target lies off the heading or asks another yaw.
+TEST(WalkPolicy, StraightWhenClearWalksATargetAheadStraight) {
+  room(0.0, 0.0, 7.0, 5.0);
+  addBox(g_obstacles, 2.3, 1.8, 2.9, 3.2);  // the table
+  WalkSettings s = settings();
+  const WalkInput in = input({1.03, 2.5, 0.0}, {1.98, 2.5, 0.0});
+  WalkResult r;
+  ASSERT_EQ(walk(in, s, r), Status::kOk);
+  double turned = 0.0;
+  for (std::size_t i = 1; i < r.path_world.size(); ++i) {
+    turned += std::fabs(common::wrapAngle(r.path_world[i].yaw - r.path_world[i - 1].yaw));
+  }
+  EXPECT_GT(turned, 0.3);  // the lattice's detour
+  EXPECT_GT(r.queries, 0);
+  s.straightWhenClear = true;
+  ASSERT_EQ(walk(in, s, r), Status::kOk);
+  ASSERT_EQ(r.path_world.size(), 6u);
+  EXPECT_EQ(r.queries, 0);
+  for (std::size_t i = 0; i < r.path_world.size(); ++i) {
+    expectPose(r.path_world[i], {1.03 + 0.19 * static_cast<double>(i), 2.5, 0.0}, 1e-12);
+  }
+  // A box in the way, a target 20 deg off the heading, another yaw: the lattice.
+  addBox(g_obstacles, 1.5, 2.75, 1.6, 3.0);  // 0.25 m beside the line: inside the 0.305 m disc
+  ASSERT_EQ(walk(in, s, r), Status::kOk);
+  EXPECT_GT(r.queries, 0);
+  room(0.0, 0.0, 7.0, 5.0);
+  ASSERT_EQ(walk(input({1.0, 2.0, 0.0}, {1.94, 2.34, 0.0}), s, r), Status::kOk);
+  EXPECT_GT(r.queries, 0);
+  ASSERT_EQ(walk(input({1.0, 2.0, 0.0}, {2.0, 2.0, 0.3}), s, r), Status::kOk);
+  EXPECT_GT(r.queries, 0);
 }
 
 TEST(WalkPolicy, RefusesNonFiniteStartOrTarget) {
