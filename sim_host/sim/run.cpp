@@ -329,6 +329,59 @@ void forPhysics(exec::ExecSettings* es) {
   // the grasp rail: 11 of 12 such falls). The held-object check allows the
   // reach on top of its 7 cm (it compares with the grasp-time offset).
   es->carryReach = 0.08;
+  // Two-hand carries only (Figure 4's table; Figure 1's one-hand chair
+  // carries keep main's behaviour, which these cost goals there: 5 to 1 of 12).
+  // The carry at the heading the robot grasped with (Figure 4 seed 2: the
+  // plan's was 1.9 deg off; the first carry tick turned the pelvis by it and
+  // jumped the left shoulder yaw 0.76 rad, the feet's load went 1,694 N then
+  // 26 N in the next 20 ms; with this, 259 to 353 N a foot).
+  es->twoHand.atGraspYaw = true;
+  // No wrist loads in the COM: the planar grip leaves the object's weight on
+  // its casters and the wrists' vertical force is contact chatter (Figure 4
+  // seed 2's pull: -38 to +105 N at 50 Hz); as a load it moved the pelvis
+  // every tick, waist and shoulder pitch rang +-0.04-0.07 rad a tick and the
+  // robot fell 3 s into the pull. Without (and the damped IK below): the
+  // pull of seed 2 ends upright.
+  es->twoHand.wristLoads = false;
+  // Fixed-hand IK damped (lambda^2 1e-3 m^2, not 1e-10): the two-hand grasp
+  // of the table leaves the left elbow nearly straight, where shoulder,
+  // elbow and wrist yaw nearly share an axis and the undamped solve moved
+  // them +-0.03-0.09 rad a tick (Figure 4 seed 2, the pull's first 2.5 s:
+  // 389 ticks with an arm joint step over 0.02 rad; damped 342; damped and
+  // without wrist loads 79).
+  es->twoHand.ikMinDamping = 1e-3;
+  // The walk to a two-hand grasp straight when the target is straight ahead
+  // on a clear segment: the lattice reached the table's grasp pose 0.95 m
+  // ahead by zigzags with turns in place of up to 0.5 rad beside the table
+  // (all 12 Figure 4 seeds; seed 3: 16 poses, and the right hand hit the
+  // table's corner, 734 N at the wrist, and the robot fell at 12.2 s).
+  es->twoHand.straightApproach = true;
+  // The table's pull goes up to 40 cm past the plan's placement (where the
+  // robot's and the table's extra travel is clear): the plan leaves the
+  // walk round it 5 cm of corridor beyond the disc (the 0.7 m opening
+  // between the table and wall_s, 0.6 m of robot), with the arms at the
+  // disc's edge. Not NamoSettings::walkMargin 0.10: that also changes
+  // Figure 1's one-hand plans (the chair pushed 1.1 m, not 1.0).
+  es->twoHand.carryExtra = 0.40;
+  // The hands close to at least 0.6 for a two-hand carry: the grasp ended
+  // at the first 4 N of finger force (the left hand at closure 0.30, the
+  // plant's grip threshold), the pull drew the fingers off the table's face
+  // and the grip read 0 N: "grip lost" 0.05 s into the pull (Figure 4
+  // seeds 8 and 11 twice each, then no_solution with the table fixed).
+  es->twoHand.holdClosure = 0.6;
+  // After the table's carry, walks to the next grasp go with the extra
+  // clearance to the roomiest point 0.2 or 0.4 m from the grasp pose, then
+  // onto it: the grasp pose beside the chair has no room for the preferred
+  // clearance, so the whole lattice path round the table and through the
+  // opening kept the plain margin (COM 0.296 m from the table's corner, the
+  // hands 0.28 m beside the COM), the left hand pushed the table 0.28 m and
+  // the robot fell (Figure 4 seed 2, 37.4 s). With it seed 2's walk keeps
+  // 0.115 m of margin, not 0.015.
+  es->twoHand.approachBackoff = 0.20;
+  // ... with up to 20 cm of extra clearance, not 10: JVRC-1's hands hang
+  // 0.26-0.31 m beside the COM with the fingers beyond, and at 10 cm the
+  // right hand still passed 5 cm from the table's face (seed 4).
+  es->twoHand.extraClearance = 0.20;
   es->heldSlipDistance = 0.07 + es->carryReach;
   // The release takes the reach back before the hands open (else the chair
   // stood 8 cm past the plan's pose) and draws the open hands 10 cm back
