@@ -22,7 +22,8 @@ bool validSettings(const ArmsSettings& s) {
   return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.graspPelvisTime_s >= 0.0 && s.carryReach_m >= 0.0 &&
          s.carryReachTime_s > 0.0 && s.releaseRetract_m >= 0.0 && s.gripLossTicks >= 0 &&
          s.gripLossFraction >= 0.0 && s.twoHandIkMinDamping_m2 >= 0.0 &&
-         s.twoHandHoldClosure >= 0.0 && s.twoHandHoldClosure <= 1.0;
+         s.twoHandHoldClosure >= 0.0 && s.twoHandHoldClosure <= 1.0 && std::isfinite(s.twoHandPreshapeHeight_m) &&
+         std::isfinite(s.twoHandApproachMaxTravel_m);
 }
 
 }  // namespace
@@ -143,6 +144,15 @@ Status Arms::startGrasp(const control::Pose3& T_world_pelvis, const Eigen::Vecto
   return startHand(hand(Side::kRight).pending ? Side::kRight : Side::kLeft);
 }
 
+control::GraspSettings Arms::graspSettingsFor(Side side) const {
+  control::GraspSettings gs = m_settings.grasp;
+  const Hand& other = hand(side == Side::kLeft ? Side::kRight : Side::kLeft);
+  if (!(other.pending || other.active)) return gs;
+  if (m_settings.twoHandPreshapeHeight_m >= 0.0) gs.preshapeHeight_m = m_settings.twoHandPreshapeHeight_m;
+  if (m_settings.twoHandApproachMaxTravel_m >= 0.0) gs.approachMaxTravel_m = m_settings.twoHandApproachMaxTravel_m;
+  return gs;
+}
+
 Status Arms::startHand(Side side) {
   Hand& h = hand(side);
   const control::ModelChain& arm = m_pelvisToHand[common::index(side)];
@@ -160,7 +170,7 @@ Status Arms::startHand(Side side) {
   if (dirWorld.norm() < 1e-6) dirWorld = Eigen::Vector3d(1.0, 0.0, 0.0);
   const Eigen::Vector3d dirBase = T_pelvis_world.R * dirWorld;
   arm.gather(m_q, q);
-  const control::GraspSettings& gs = m_settings.grasp;
+  const control::GraspSettings gs = graspSettingsFor(side);
   h.target_world = p_world;
   // Hand orientation: the one a position-only solve reaches at the
   // preshape point from the current arm (the grasp keeps it throughout).

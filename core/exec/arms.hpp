@@ -51,6 +51,11 @@ struct ArmsSettings {
   // hand closed just enough to press a flat face reads no grip once the
   // carry draws the fingers off it.
   double twoHandHoldClosure = 0.0;
+  // A two-hand grasp's preshape height and approach travel [m] (< 0: the
+  // grasp's): a high preshape clears a one-hand grasp's fingers over the
+  // object's rail, but a 15 kg table grasped so fell in its carry.
+  double twoHandPreshapeHeight_m = -1.0;
+  double twoHandApproachMaxTravel_m = -1.0;
   control::ComplianceSettings compliance;
   double releaseTime_s = 1.0;   // opening the hands and returning the arms, > 0
   // The pelvis the grasp keeps its world course against follows the
@@ -193,6 +198,9 @@ class Arms {
   [[nodiscard]] common::Status buildChains(const control::RobotModel& model);
   [[nodiscard]] common::Status buildFingers(const control::RobotModel& model);
   [[nodiscard]] common::Status startHand(common::Side side);
+  // The grasp settings for this hand's grasp: the two-hand ones while the
+  // other hand grasps too.
+  [[nodiscard]] control::GraspSettings graspSettingsFor(common::Side side) const;
   [[nodiscard]] common::Status tickHand(common::Side side, const ArmsSensors& sensors, bool* done);
   void holdRightHand();
   [[nodiscard]] control::Pose3 followPelvis(const control::Pose3& T_world_pelvis) const;
@@ -204,6 +212,7 @@ class Arms {
   void drawHandsBack(double back_m);
   void warn(common::Status status, double a, double b);
   [[nodiscard]] Hand& hand(common::Side side) { return m_hand[common::index(side)]; }
+  [[nodiscard]] const Hand& hand(common::Side side) const { return m_hand[common::index(side)]; }
 
   ArmsSettings m_settings;
   ArmsListener* m_listener = nullptr;

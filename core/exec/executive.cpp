@@ -146,6 +146,8 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   arms.fixedHands = settings.fixedHands;
   arms.twoHandIkMinDamping_m2 = settings.twoHand.ikMinDamping;
   arms.twoHandHoldClosure = settings.twoHand.holdClosure;
+  arms.twoHandPreshapeHeight_m = settings.twoHand.preshapeHeight;
+  arms.twoHandApproachMaxTravel_m = settings.twoHand.approachMaxTravel;
   arms.compliance = settings.compliance;
   arms.releaseTime_s = settings.releaseTime;
   arms.graspPelvisTime_s = settings.graspPelvisTime;

@@ -173,6 +173,9 @@ struct ExecSettings {
     double extraClearance = -1.0;
     // [0, 1] ArmsSettings::twoHandHoldClosure.
     double holdClosure = 0.0;
+    // [m] ArmsSettings::twoHandPreshapeHeight_m, twoHandApproachMaxTravel_m.
+    double preshapeHeight = -1.0;
+    double approachMaxTravel = -1.0;
     // [m] the carry walks this much farther than the plan's placement (then
     // half of it, then none) where the robot's and the object's extra
     // travel is clear of everything else: the least-work placement leaves

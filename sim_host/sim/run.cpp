@@ -416,6 +416,10 @@ void forPhysics(exec::ExecSettings* es) {
   // 0.10 m 8, 0.11 m 6, 0.12 m 10.
   es->grasp.preshapeHeight_m = 0.12;
   es->grasp.approachMaxTravel_m = 0.17;
+  // Not for a two-hand grasp: with it, Figure 4's 15 kg table carry fell in
+  // 8 of 12 seeds 22 to 28 s in (physfig1b's run; the defaults: 0 in the carry).
+  es->twoHand.preshapeHeight = control::GraspSettings{}.preshapeHeight_m;
+  es->twoHand.approachMaxTravel = control::GraspSettings{}.approachMaxTravel_m;
   // The holding hands reach 8 cm forward over the carry's first second:
   // the grasp leaves the object's face 0.3 m before the COM, and a knee
   // swinging forward touched the chair 2-3 s into the carry (Figure 1 with
