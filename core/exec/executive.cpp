@@ -123,7 +123,8 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_phaseStartUs = 0;
   m_postureWarned = false;
   for (Pose2& e : m_expected) e = Pose2{};
-  m_walkSettings = {settings.nav, settings.releaseRetreat, settings.preferredExtraClearance, settings.escapeShrink};
+  m_walkSettings = {settings.nav, settings.releaseRetreat, settings.preferredExtraClearance, settings.escapeShrink,
+                    settings.taperExtraClearance};
   NAMO_TRY(configureParts(templates));
   return standingStart();
 }

@@ -162,6 +162,8 @@ struct ExecSettings {
   // comes closer to obstacles than where it starts, where the space allows;
   // where that finds no path, with the margin alone.
   double preferredExtraClearance = 0.05;
+  // WalkSettings::taperExtraClearance (physics: on).
+  bool taperExtraClearance = false;
   // [m] the disc is shrunk by this when the start estimate lies inside the
   // safety margin (after a release, say), to walk out.
   double escapeShrink = 0.03;

@@ -13,11 +13,18 @@ using geometry::Vec2;
 
 namespace {
 
+// WalkSettings::taperExtraClearance: the extra clearance grows by 0.15 m
+// per m away from the start and the goal, so it is full 0.67 m from a start
+// or goal with 10 cm less room. 0.25 was too steep for the lattice's
+// 15 deg turns: along a wall to a goal 0.33 m off it with the wall's yaw,
+// no path in 42,635 expansions (0.15: 548; walk_policy_test).
+constexpr double kTaperSlope = 0.15;
+
 // What the lattice counts as clear: radius - slack + margin.
 double clearDisc(double radius_m, double margin_m) { return radius_m - locomotion::kClearanceSlack_m + margin_m; }
 
 Status query(const WalkInput& in, const Pose2& start, double radius_m, double margin_m, const WalkSettings& s,
-             WalkWorkspace& ws, WalkResult& result) {
+             WalkWorkspace& ws, WalkResult& result, double taperedExtra_m = 0.0) {
   locomotion::NavQuery q;
   q.start_world = start;
   q.goal_world = in.target_world.position();
@@ -26,6 +33,8 @@ Status query(const WalkInput& in, const Pose2& start, double radius_m, double ma
   q.goalHasYaw = in.goalHasYaw;
   q.goalYaw = in.target_world.yaw;
   q.yawTolerance = in.yawTolerance_rad;
+  q.taperedExtra_m = taperedExtra_m;
+  q.taperSlope = kTaperSlope;
   locomotion::NavSettings nav = s.nav;
   nav.clearanceMargin = margin_m;
   const Status status = locomotion::planNavigation({*in.obstacles, q}, nav, ws.nav, ws.navResult);
@@ -59,6 +68,19 @@ double retreat(const WalkInput& in, const WalkSettings& s, bool fromInside, Walk
   return clearance;
 }
 
+// Step 2 with WalkSettings::taperExtraClearance: the full preferred extra
+// away from the start and the goal, then half of it, then none.
+Status taperedWalk(const WalkInput& in, const Pose2& start, const WalkSettings& s, WalkWorkspace& ws,
+                   WalkResult& result) {
+  for (double tryExtra = s.preferredExtraClearance_m; tryExtra > 0.005; tryExtra *= 0.5) {
+    if (query(in, start, in.robotRadius_m, s.nav.clearanceMargin, s, ws, result, tryExtra) == Status::kOk) {
+      result.margin_m = s.nav.clearanceMargin + tryExtra;
+      return Status::kOk;
+    }
+  }
+  return query(in, start, in.robotRadius_m, s.nav.clearanceMargin, s, ws, result);
+}
+
 // Step 2: the lattice from the path's last pose with the plain disc, first
 // with more clearance where the start and the goal have room.
 Status roomyWalk(const WalkInput& in, double startClearance, const WalkSettings& s, WalkWorkspace& ws,
@@ -70,6 +92,7 @@ Status roomyWalk(const WalkInput& in, double startClearance, const WalkSettings&
   const double goalRoom = locomotion::pointClearance(*in.obstacles, in.target_world.position()) - base;
   const double extra = std::fmin(s.preferredExtraClearance_m, std::fmin(startClearance - base, goalRoom));
   result.margin_m = s.nav.clearanceMargin;
+  if (s.taperExtraClearance) return taperedWalk(in, start, s, ws, result);
   // The full extra, then half of it (a doorway a little narrower), then none.
   for (double tryExtra = extra; tryExtra > 0.005; tryExtra *= 0.5) {
     if (query(in, start, in.robotRadius_m, s.nav.clearanceMargin + tryExtra, s, ws, result) == Status::kOk) {

@@ -11,8 +11,9 @@
 //   2. the 41-action lattice from there, first with up to
 //      preferredExtraClearance_m more clearance than nav.clearanceMargin
 //      (limited by what the start and the goal have, so a walk never comes
-//      closer to obstacles than where it starts, where the space allows),
-//      then half of that, then the plain margin;
+//      closer to obstacles than where it starts, where the space allows;
+//      with taperExtraClearance limited so only near them), then half of
+//      that, then the plain margin;
 //   3. if the start lies inside the margin (kCollision: an estimate after a
 //      release, say), the shortest straight walk out of it (0.1 m steps at
 //      the start's heading, 16 directions, at most 0.3 m, each clear by the
@@ -61,6 +62,11 @@ struct WalkSettings {
   double retreat_m = 0.2;                   // back steps after a release, [0, 1]
   double preferredExtraClearance_m = 0.05;  // [0, 0.5]; 0 plans with the plain margin only
   double escapeShrink_m = 0.03;             // [0, radius); 0: no escape query
+  // Opt-in: the extra clearance is not cut to the start's and the goal's
+  // room for the whole walk but tapers to it near them only
+  // (NavQuery::taperedExtra_m): a goal beside an object no longer brings a
+  // walk along a wall to the plain margin (physics: a shoulder touched it).
+  bool taperExtraClearance = false;
 };
 
 struct WalkInput {

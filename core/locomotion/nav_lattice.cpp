@@ -5,6 +5,7 @@
 
 #include "core/common/dmath.hpp"
 #include "core/common/king_moves.hpp"
+#include "core/geometry/polygon.hpp"
 
 namespace namo::locomotion {
 
@@ -285,6 +286,9 @@ struct Search {
   double gridCell = 0.0;
   std::int64_t gridNx = 0;
   std::int64_t gridNy = 0;
+  // NavQuery::taperedExtra_m: the start's and the goal's room beyond clearance.
+  double startRoom = 0.0;
+  double goalRoom = 0.0;
 
   // Cell index of a point, or -1 outside the grid.
   [[nodiscard]] std::int64_t gridIndex(double x, double y) const {
@@ -292,6 +296,16 @@ struct Search {
     const std::int64_t j = static_cast<std::int64_t>(std::floor((y - gridOrigin.y) / gridCell));
     if (i < 0 || j < 0 || i >= gridNx || j >= gridNy) return -1;
     return j * gridNx + i;
+  }
+  // The disc segment ab must keep: clearance, plus the tapered extra at the
+  // segment's points nearest the start and the goal.
+  [[nodiscard]] double segmentDisc(const Vec2& a, const Vec2& b) const {
+    if (!(query.taperedExtra_m > 0.0)) return clearance;
+    const double fromStart = geometry::distancePointSegment(query.start_world.position(), a, b);
+    const double fromGoal = geometry::distancePointSegment(query.goal_world, a, b);
+    const double extra = std::fmin(query.taperedExtra_m, std::fmin(startRoom + query.taperSlope * fromStart,
+                                                                    goalRoom + query.taperSlope * fromGoal));
+    return clearance + extra;
   }
   // Lower bound on the length still to walk from the grid, [m]; negative
   // when the goal is unreachable from here.
@@ -504,7 +518,8 @@ bool inputValid(const NavQuery& query, const NavSettings& settings) {
   return std::isfinite(query.start_world.x) && std::isfinite(query.start_world.y) &&
          std::isfinite(query.start_world.yaw) && geometry::isFinite(query.goal_world) &&
          std::isfinite(query.goalTolerance) && query.goalTolerance >= 0.0 && std::isfinite(query.robotRadius) &&
-         query.robotRadius >= 0.0 &&
+         query.robotRadius >= 0.0 && query.taperedExtra_m >= 0.0 && query.taperedExtra_m <= 1.0 &&
+         query.taperSlope > 0.0 && query.taperSlope <= 1.0 &&
          (!query.goalHasYaw || (std::isfinite(query.goalYaw) && std::isfinite(query.yawTolerance))) &&
          std::isfinite(settings.cellSize) && settings.cellSize > 0.0 && std::isfinite(settings.gridCellSize) &&
          settings.gridCellSize > 0.0 && std::isfinite(settings.clearanceMargin) &&
@@ -521,6 +536,10 @@ Status Search::start(std::int32_t* hStart) {
   clearance = query.robotRadius - kClearanceSlack_m + settings.clearanceMargin;
   const Vec2 s0 = query.start_world.position();
   if (!segmentClear(obstacles, s0, s0, clearance)) return Status::kCollision;
+  if (query.taperedExtra_m > 0.0) {
+    startRoom = std::fmax(0.0, pointClearance(obstacles, s0) - clearance);
+    goalRoom = std::fmax(0.0, pointClearance(obstacles, query.goal_world) - clearance);
+  }
   for (int b = 0; b < kYawBins; ++b) {
     common::dsincos(common::wrapAngle(query.start_world.yaw + b * kYawBinRad), &ws.sinTable()[b], &ws.cosTable()[b]);
   }
@@ -570,7 +589,9 @@ Status Search::expand(std::int32_t index, double nx, double ny, bool* capacity) 
     }
     std::int32_t idx = slots[slot];
     if (idx != kEmptySlot && (nodes[idx].closed != 0 || nodes[idx].g <= g)) continue;
-    if (a.kind != NavActionKind::kRotate && !segmentClear(obstacles, Vec2{nx, ny}, Vec2{x, y}, clearance)) continue;
+    if (a.kind != NavActionKind::kRotate && !segmentClear(obstacles, Vec2{nx, ny}, Vec2{x, y}, segmentDisc(Vec2{nx, ny}, Vec2{x, y}))) {
+      continue;
+    }
     const std::int32_t h = heuristic(x, y, b);
     if (h < 0) continue;  // cut off from the goal
     if (idx == kEmptySlot) {

@@ -105,6 +105,15 @@ struct NavQuery {
   double goalYaw = 0.0;          // [rad]
   double yawTolerance = 0.035;   // [rad]; must exceed half a bin (0.013) to be reachable
   double robotRadius = 0.3;      // [m]
+  // Opt-in (0: off): every segment keeps up to this much more clearance [m],
+  // tapering to the room the start and the goal have beyond the disc:
+  // required extra = min(taperedExtra_m, startRoom + taperSlope * (distance
+  // from the start), goalRoom + taperSlope * (distance from the goal)), the
+  // distances to the segment's nearest point. A walk can then begin and end
+  // beside an object yet pass walls with room for the sway in between
+  // (clearance is 1-Lipschitz, so a slope up to 1 never walls in a start).
+  double taperedExtra_m = 0.0;
+  double taperSlope = 0.5;       // [m per m], (0, 1]
 };
 
 // What planNavigation plans around and for: the obstacles (caller-owned,

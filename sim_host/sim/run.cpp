@@ -343,6 +343,13 @@ void forPhysics(exec::ExecSettings* es) {
   // fingers caught the chair's rail on the walk around it (Figure 1 seeds
   // 2-9, 12: the first touch after the release), moving the chair >5 cm.
   es->preferredExtraClearance = 0.10;
+  // That extra tapers to the start's and the goal's room near them only
+  // (0.15 m per m), not cut to it for the whole walk: gen_001_m01's goal
+  // 0.336 m from box_0 left the walk along wall_1 1 cm of it, the torso
+  // 0.33 m from the wall, and the left shoulder (0.297 m beside the chest
+  // centre) touched the wall at 8.6 s; tapered, the plan keeps 0.409 m
+  // there (seed 1: the first touch at 15.1 s, the hand at the wall's end).
+  es->taperExtraClearance = true;
   // No adjusting walks before a grasp: in physics a 4-footstep adjusting
   // walk of 3 cm took 4.9 s and moved the robot 2-5 mm (the soles slide
   // as much as the step asks), so the contact error stayed (Figure 1 seed 1:

@@ -258,6 +258,46 @@ TEST(WalkPolicy, RoomyMarginIsLimitedByTheRoomAtTheStartAndTheGoal) {
   EXPECT_NEAR(r.margin_m, 0.015, 1e-12);
 }
 
+// Physics' walks (forPhysics): 10 cm more, tapered. A walk along a wall
+// between a start and a goal 0.33 m from it (2.4 cm of room each): cut to
+// their room, the whole walk hugs the wall at 0.33 m, where JVRC-1's
+// shoulder touched it in the sway; tapered, it keeps the full 10 cm (0.405
+// m) once 0.75 m from both and never asks more than the start has.
+TEST(WalkPolicy, TaperedExtraKeepsTheFullExtraAwayFromATightStartAndGoal) {
+  WalkSettings s = settings();
+  s.preferredExtraClearance_m = 0.10;
+  WalkResult r;
+  room(0.0, 0.0, 6.0, 4.0);
+  const WalkInput in = input({1.0, 0.33, 0.0}, {5.0, 0.33, 0.0});
+  ASSERT_EQ(walk(in, s, r), Status::kOk);
+  EXPECT_NEAR(r.margin_m, 0.015 + 0.024, 1e-9) << "cut to the room at both ends";
+  double lowestMid = 1.0;
+  for (const Pose2& p : r.path_world) {
+    if (p.x > 1.5 && p.x < 4.5) lowestMid = std::fmin(lowestMid, p.y);
+  }
+  EXPECT_LT(lowestMid, 0.36) << "the cut extra lets the walk hug the wall";
+
+  s.taperExtraClearance = true;
+  ASSERT_EQ(walk(in, s, r), Status::kOk);
+  EXPECT_NEAR(r.margin_m, 0.015 + 0.10, 1e-12);
+  EXPECT_EQ(r.queries, 1);
+  ASSERT_GE(r.path_world.size(), 3u);
+  expectPose(r.path_world[0], in.start_world, 0.0);
+  expectPose(r.path_world[r.path_world.size() - 1], in.target_world, 0.0);
+  for (const Pose2& p : r.path_world) {
+    // The disc asked of p's segments (their points nearest the start and
+    // the goal lie at most a 0.2 m step nearer): 0.305 m + min(0.10,
+    // 0.024 + 0.15 d_start, 0.024 + 0.15 d_goal).
+    const double dStart = geometry::norm(p.position() - in.start_world.position());
+    const double dGoal = geometry::norm(p.position() - in.target_world.position());
+    const double extra = std::fmin(0.10, 0.024 + 0.15 * std::fmax(0.0, std::fmin(dStart, dGoal) - 0.2));
+    EXPECT_GE(p.y, 0.305 + extra - 1e-9) << "at x " << p.x;
+    if (dStart > 0.75 && dGoal > 0.75) {
+      EXPECT_GE(p.y, 0.405 - 1e-9) << "at x " << p.x;
+    }
+  }
+}
+
 // A doorway of half-width w at x = 1.3..1.5 in a corridor; the robot walks
 // straight through it along y = 0.
 void doorway(double w) {

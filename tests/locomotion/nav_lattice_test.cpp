@@ -423,6 +423,16 @@ TEST(NavPlanner, BadInputGivesClearStatus) {
   s.heuristicWeight = 0.5;
   rStatus = planNavigation({obs, q}, s, g_ws, r);
   EXPECT_EQ(rStatus, Status::kInvalidArgument);
+  // A tapered extra needs a slope in (0, 1] and an extra in [0, 1] m.
+  NavQuery tapered = q;
+  tapered.taperedExtra_m = 0.1;
+  tapered.taperSlope = 0.0;
+  EXPECT_EQ(planNavigation({obs, tapered}, NavSettings{}, g_ws, r), Status::kInvalidArgument);
+  tapered.taperSlope = 0.5;
+  tapered.taperedExtra_m = -0.1;
+  EXPECT_EQ(planNavigation({obs, tapered}, NavSettings{}, g_ws, r), Status::kInvalidArgument);
+  tapered.taperedExtra_m = NAN;
+  EXPECT_EQ(planNavigation({obs, tapered}, NavSettings{}, g_ws, r), Status::kInvalidArgument);
   geometry::Polygon line;
   (void)line.pushBack({0, 0});
   (void)line.pushBack({1, 1});
