@@ -112,6 +112,9 @@ struct ExecSettings {
   // moves the robot against its plan, and the ZMP against the planned feet
   // is what the balancer can act on. false: leg odometry's soles.
   bool zmpOnPlantedFeet = false;
+  // WalkSettings::taperExtraClearance (physics: on; with
+  // preferredExtraClearance below; here it packs beside the flag above).
+  bool taperExtraClearance = false;
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;
@@ -162,8 +165,6 @@ struct ExecSettings {
   // comes closer to obstacles than where it starts, where the space allows;
   // where that finds no path, with the margin alone.
   double preferredExtraClearance = 0.05;
-  // WalkSettings::taperExtraClearance (physics: on).
-  bool taperExtraClearance = false;
   // [m] the disc is shrunk by this when the start estimate lies inside the
   // safety margin (after a release, say), to walk out.
   double escapeShrink = 0.03;

@@ -17,7 +17,9 @@ namespace {
 // per m away from the start and the goal, so it is full 0.67 m from a start
 // or goal with 10 cm less room. 0.25 was too steep for the lattice's
 // 15 deg turns: along a wall to a goal 0.33 m off it with the wall's yaw,
-// no path in 42,635 expansions (0.15: 548; walk_policy_test).
+// no path in 42,635 expansions (0.15: 548; measured before turns in place
+// were restricted, which also rule that walk out: walk_policy_test frees
+// its yaw).
 constexpr double kTaperSlope = 0.15;
 
 // What the lattice counts as clear: radius - slack + margin.
@@ -34,6 +36,7 @@ Status query(const WalkInput& in, const Pose2& start, double radius_m, double ma
   q.goalYaw = in.target_world.yaw;
   q.yawTolerance = in.yawTolerance_rad;
   q.taperedExtra_m = taperedExtra_m;
+  q.rotateExtra_m = taperedExtra_m;
   q.taperSlope = kTaperSlope;
   locomotion::NavSettings nav = s.nav;
   nav.clearanceMargin = margin_m;

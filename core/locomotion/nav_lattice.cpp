@@ -307,6 +307,11 @@ struct Search {
                                                                     goalRoom + query.taperSlope * fromGoal));
     return clearance + extra;
   }
+  // NavQuery::rotateExtra_m: whether a rotation in place at p is allowed.
+  [[nodiscard]] bool rotationClear(const Vec2& p) const {
+    if (!(query.rotateExtra_m > 0.0) || geometry::norm(p - query.start_world.position()) < 1e-9) return true;
+    return pointClearance(obstacles, p) >= clearance + query.rotateExtra_m;
+  }
   // Lower bound on the length still to walk from the grid, [m]; negative
   // when the goal is unreachable from here.
   [[nodiscard]] double gridBound(double x, double y) const {
@@ -519,7 +524,7 @@ bool inputValid(const NavQuery& query, const NavSettings& settings) {
          std::isfinite(query.start_world.yaw) && geometry::isFinite(query.goal_world) &&
          std::isfinite(query.goalTolerance) && query.goalTolerance >= 0.0 && std::isfinite(query.robotRadius) &&
          query.robotRadius >= 0.0 && query.taperedExtra_m >= 0.0 && query.taperedExtra_m <= 1.0 &&
-         query.taperSlope > 0.0 && query.taperSlope <= 1.0 &&
+         query.taperSlope > 0.0 && query.taperSlope <= 1.0 && query.rotateExtra_m >= 0.0 && query.rotateExtra_m <= 1.0 &&
          (!query.goalHasYaw || (std::isfinite(query.goalYaw) && std::isfinite(query.yawTolerance))) &&
          std::isfinite(settings.cellSize) && settings.cellSize > 0.0 && std::isfinite(settings.gridCellSize) &&
          settings.gridCellSize > 0.0 && std::isfinite(settings.clearanceMargin) &&
@@ -574,8 +579,10 @@ std::int32_t actionCost(const NavSettings& settings, const NavAction& a) {
 Status Search::expand(std::int32_t index, double nx, double ny, bool* capacity) {
   const NavWorkspaceBase::Node n = nodes[index];
   const std::uint16_t depth = static_cast<std::uint16_t>(n.depth + 1);
+  const bool turnHere = rotationClear(Vec2{nx, ny});
   for (std::size_t ai = 0; ai < kNavActionCount; ++ai) {
     const NavAction a = navAction(ai);
+    if (a.kind == NavActionKind::kRotate && !turnHere) continue;
     double x = nx;
     double y = ny;
     advance(a.kind, n.yawBin, &x, &y);

@@ -114,6 +114,10 @@ struct NavQuery {
   // (clearance is 1-Lipschitz, so a slope up to 1 never walls in a start).
   double taperedExtra_m = 0.0;
   double taperSlope = 0.5;       // [m per m], (0, 1]
+  // Opt-in (0: off): a rotation in place anywhere but at the start needs
+  // this much more clearance [m] than the disc: a humanoid turns by stepping
+  // around, and its COM sways some 5 cm while it does (physics).
+  double rotateExtra_m = 0.0;
 };
 
 // What planNavigation plans around and for: the obstacles (caller-owned,

@@ -268,7 +268,10 @@ TEST(WalkPolicy, TaperedExtraKeepsTheFullExtraAwayFromATightStartAndGoal) {
   s.preferredExtraClearance_m = 0.10;
   WalkResult r;
   room(0.0, 0.0, 6.0, 4.0);
-  const WalkInput in = input({1.0, 0.33, 0.0}, {5.0, 0.33, 0.0});
+  // The goal's yaw free: arriving along the wall with the wall's yaw and no
+  // turn in place there is beyond the lattice's 15 deg turns.
+  WalkInput in = input({1.0, 0.33, 0.0}, {5.0, 0.33, 0.0});
+  in.goalHasYaw = false;
   ASSERT_EQ(walk(in, s, r), Status::kOk);
   EXPECT_NEAR(r.margin_m, 0.015 + 0.024, 1e-9) << "cut to the room at both ends";
   double lowestMid = 1.0;
@@ -283,7 +286,7 @@ TEST(WalkPolicy, TaperedExtraKeepsTheFullExtraAwayFromATightStartAndGoal) {
   EXPECT_EQ(r.queries, 1);
   ASSERT_GE(r.path_world.size(), 3u);
   expectPose(r.path_world[0], in.start_world, 0.0);
-  expectPose(r.path_world[r.path_world.size() - 1], in.target_world, 0.0);
+  expectPose(r.path_world[r.path_world.size() - 1], in.target_world, 1e-12);
   for (const Pose2& p : r.path_world) {
     // The disc asked of p's segments (their points nearest the start and
     // the goal lie at most a 0.2 m step nearer): 0.305 m + min(0.10,
@@ -292,6 +295,19 @@ TEST(WalkPolicy, TaperedExtraKeepsTheFullExtraAwayFromATightStartAndGoal) {
     const double dGoal = geometry::norm(p.position() - in.target_world.position());
     const double extra = std::fmin(0.10, 0.024 + 0.15 * std::fmax(0.0, std::fmin(dStart, dGoal) - 0.2));
     EXPECT_GE(p.y, 0.305 + extra - 1e-9) << "at x " << p.x;
+  }
+  // Turns in place (a pose repeated with a new yaw) only at the start or
+  // where the full 10 cm more fits.
+  for (std::size_t i = 1; i + 1 < r.path_world.size(); ++i) {
+    const Pose2& p = r.path_world[i];
+    const Pose2& next = r.path_world[i + 1];
+    if (geometry::norm(next.position() - p.position()) > 1e-9) continue;
+    if (geometry::norm(p.position() - in.start_world.position()) < 1e-9) continue;
+    EXPECT_GE(p.y, 0.405 - 1e-9) << "turn at x " << p.x;
+  }
+  for (const Pose2& p : r.path_world) {
+    const double dStart = geometry::norm(p.position() - in.start_world.position());
+    const double dGoal = geometry::norm(p.position() - in.target_world.position());
     if (dStart > 0.75 && dGoal > 0.75) {
       EXPECT_GE(p.y, 0.405 - 1e-9) << "at x " << p.x;
     }
