@@ -5,26 +5,34 @@
 # figures (smallest ZMP margin to the support polygon, RMS ZMP error, largest
 # torso tilt, the worst moved object's distance from its planned placement,
 # execution time); then a tally. Figures, not pass/fail.
-# Usage: tools/sim_suite.sh [--seed N] [--plant kinematic|mujoco] [--bin PATH] [SCENE.json ...]
-# (--plant passes through to namo sim; its default otherwise)
+# Usage: tools/sim_suite.sh [--seed N] [--plant kinematic|mujoco] [--bin PATH] [--keep DIR] [SCENE.json ...]
+# (--plant passes through to namo sim; its default otherwise; --keep leaves
+# each run's directory in DIR, to see what a fall touched, say)
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seed=1
 plant=()
 bin="$root/build/host/bin/namo"
+keep=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --seed) seed=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --plant) plant=(--plant "$2"); shift 2 ;;
+    --keep) keep=$2; shift 2 ;;
     *) break ;;
   esac
 done
 scenes=("$@")
 [ ${#scenes[@]} -eq 0 ] && scenes=("$root"/data/scenes/*.scene.json)
 [ -x "$bin" ] || { echo "sim_suite: no $bin (build the host preset first)" >&2; exit 2; }
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+if [ -n "$keep" ]; then
+  out=$keep
+  mkdir -p "$out" || exit 2
+else
+  out=$(mktemp -d)
+  trap 'rm -rf "$out"' EXIT
+fi
 total=0 reached=0 clean=0 standing=0 success=0
 stops=""
 echo "| scene | status | goal | no fall | collision-free | exit | ZMP margin min [m] | ZMP RMS error [m] | tilt max [deg] | object vs plan, worst [m] | execution [s] |"
