@@ -124,7 +124,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_postureWarned = false;
   for (Pose2& e : m_expected) e = Pose2{};
   m_walkSettings = {settings.nav, settings.releaseRetreat, settings.preferredExtraClearance, settings.escapeShrink,
-                    settings.taperExtraClearance};
+                    settings.taperExtraClearance, settings.turnWhereExtraFits};
   NAMO_TRY(configureParts(templates));
   return standingStart();
 }

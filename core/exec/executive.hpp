@@ -115,6 +115,7 @@ struct ExecSettings {
   // WalkSettings::taperExtraClearance (physics: on; with
   // preferredExtraClearance below; here it packs beside the flag above).
   bool taperExtraClearance = false;
+  bool turnWhereExtraFits = false;  // WalkSettings::turnWhereExtraFits
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;

@@ -36,7 +36,7 @@ Status query(const WalkInput& in, const Pose2& start, double radius_m, double ma
   q.goalYaw = in.target_world.yaw;
   q.yawTolerance = in.yawTolerance_rad;
   q.taperedExtra_m = taperedExtra_m;
-  q.rotateExtra_m = taperedExtra_m;
+  q.rotateExtra_m = s.turnWhereExtraFits ? taperedExtra_m : 0.0;
   q.taperSlope = kTaperSlope;
   locomotion::NavSettings nav = s.nav;
   nav.clearanceMargin = margin_m;

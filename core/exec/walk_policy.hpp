@@ -66,10 +66,11 @@ struct WalkSettings {
   // room for the whole walk but tapers to it near them only
   // (NavQuery::taperedExtra_m): a goal beside an object no longer brings a
   // walk along a wall to the plain margin (physics: a shoulder touched it).
-  // Such walks also turn in place only where the extra fits, or at their
-  // start (NavQuery::rotateExtra_m): turning beside the next object to
-  // grasp, the swaying hips touched it (physics).
   bool taperExtraClearance = false;
+  // Opt-in, with taperExtraClearance: walks turn in place only where the
+  // extra fits, or at their start (NavQuery::rotateExtra_m): turning beside
+  // the next object to grasp, the swaying hips touched it (physics).
+  bool turnWhereExtraFits = false;
 };
 
 struct WalkInput {

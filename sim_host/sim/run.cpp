@@ -350,6 +350,10 @@ void forPhysics(exec::ExecSettings* es) {
   // centre) touched the wall at 8.6 s; tapered, the plan keeps 0.409 m
   // there (seed 1: the first touch at 15.1 s, the hand at the wall's end).
   es->taperExtraClearance = true;
+  // turnWhereExtraFits stays off: on, it ended the hip touches on the turns
+  // beside the next object (gen100_007_m19, gen_014_m07: falls 12.1 s and
+  // 26.7 s -> 69.7 s and 54.5 s, neither a touch) but took Figure 1 seeds
+  // 1-12 from 4 at the goal without a fall or collision (6, 7, 8, 10) to 2.
   // No adjusting walks before a grasp: in physics a 4-footstep adjusting
   // walk of 3 cm took 4.9 s and moved the robot 2-5 mm (the soles slide
   // as much as the step asks), so the contact error stayed (Figure 1 seed 1:

@@ -281,6 +281,7 @@ TEST(WalkPolicy, TaperedExtraKeepsTheFullExtraAwayFromATightStartAndGoal) {
   EXPECT_LT(lowestMid, 0.36) << "the cut extra lets the walk hug the wall";
 
   s.taperExtraClearance = true;
+  s.turnWhereExtraFits = true;
   ASSERT_EQ(walk(in, s, r), Status::kOk);
   EXPECT_NEAR(r.margin_m, 0.015 + 0.10, 1e-12);
   EXPECT_EQ(r.queries, 1);
