@@ -112,6 +112,10 @@ struct ExecSettings {
   // moves the robot against its plan, and the ZMP against the planned feet
   // is what the balancer can act on. false: leg odometry's soles.
   bool zmpOnPlantedFeet = false;
+  // WalkSettings::taperExtraClearance (physics: on; with
+  // preferredExtraClearance below; here it packs beside the flag above).
+  bool taperExtraClearance = false;
+  bool turnWhereExtraFits = false;  // WalkSettings::turnWhereExtraFits
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
   control::ComplianceSettings compliance;

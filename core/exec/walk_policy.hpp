@@ -11,8 +11,9 @@
 //   2. the 41-action lattice from there, first with up to
 //      preferredExtraClearance_m more clearance than nav.clearanceMargin
 //      (limited by what the start and the goal have, so a walk never comes
-//      closer to obstacles than where it starts, where the space allows),
-//      then half of that, then the plain margin;
+//      closer to obstacles than where it starts, where the space allows;
+//      with taperExtraClearance limited so only near them), then half of
+//      that, then the plain margin;
 //   3. if the start lies inside the margin (kCollision: an estimate after a
 //      release, say), the shortest straight walk out of it (0.1 m steps at
 //      the start's heading, 16 directions, at most 0.3 m, each clear by the
@@ -75,6 +76,15 @@ struct WalkSettings {
   // twice as far from the target (8 directions), then with the plain margin
   // onto the target; without a path that way, the walk as without it.
   double approachBackoff_m = 0.0;
+  // Opt-in: the extra clearance is not cut to the start's and the goal's
+  // room for the whole walk but tapers to it near them only
+  // (NavQuery::taperedExtra_m): a goal beside an object no longer brings a
+  // walk along a wall to the plain margin (physics: a shoulder touched it).
+  bool taperExtraClearance = false;
+  // Opt-in, with taperExtraClearance: walks turn in place only where the
+  // extra fits, or at their start (NavQuery::rotateExtra_m): turning beside
+  // the next object to grasp, the swaying hips touched it (physics).
+  bool turnWhereExtraFits = false;
 };
 
 struct WalkInput {
