@@ -387,6 +387,43 @@ TEST(Arms, TwoHandHoldClosureClosesBothHoldingHandsWhenTheCarryStarts) {
   EXPECT_EQ(g_arms.handClose(Side::kLeft), 0.0);
 }
 
+// The highest the right hand rises above its contact [m] over a grasp of
+// the first `count` contacts (the right hand's, then the left's).
+double rightHandRise(const ArmsSettings& settings, std::size_t count) {
+  const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
+  configure(g_arms, g_events, settings);
+  const Eigen::Vector3d contacts[2] = {contact(pelvis, Side::kRight), contact(pelvis, Side::kLeft)};
+  EXPECT_EQ(g_arms.startGrasp(pelvis, contacts, count), Status::kOk);
+  Status status = Status::kOk;
+  ArmsProgress p = ArmsProgress::kRunning;
+  double rise = -1.0;
+  for (int k = 0; k < 3000 && p == ArmsProgress::kRunning; ++k) {
+    p = g_arms.tickGrasp(touching(g_arms), pelvis, &status);
+    rise = std::fmax(rise, hand(g_arms, pelvis, Side::kRight).p.z() - contacts[0].z());
+  }
+  EXPECT_EQ(p, ArmsProgress::kDone) << static_cast<int>(status);
+  return rise;
+}
+
+// Physics: a one-hand grasp's preshape 12 cm up clears the chair's rail,
+// but Figure 4's table grasped by both hands from 12 cm fell in its carry;
+// the two-hand preshape height applies only when both hands grasp.
+TEST(Arms, TwoHandPreshapeHeightAppliesOnlyWhenBothHandsGrasp) {
+  ArmsSettings high;
+  high.grasp.preshapeHeight_m = 0.12;
+  high.grasp.approachMaxTravel_m = 0.17;
+  ArmsSettings scoped = high;
+  scoped.twoHandPreshapeHeight_m = 0.05;
+  scoped.twoHandApproachMaxTravel_m = 0.10;
+  const double twoHigh = rightHandRise(high, 2);
+  const double twoScoped = rightHandRise(scoped, 2);
+  EXPECT_NEAR(twoHigh - twoScoped, 0.07, 0.01) << twoHigh << " " << twoScoped;
+  EXPECT_EQ(rightHandRise(scoped, 1), rightHandRise(high, 1)) << "a one-hand grasp keeps the grasp's height";
+  ArmsSettings bad = scoped;
+  bad.twoHandPreshapeHeight_m = std::nan("");
+  EXPECT_NE(g_arms.configure(robot().model, bad, &g_events), Status::kOk);
+}
+
 TEST(Arms, OneHandCarryIgnoresTheFreeHandsGrip) {
   const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
   configure(g_arms, g_events);
