@@ -121,14 +121,14 @@ void drawPlan(cairo_t* cr, const SceneView& v, const planner::Plan& plan) {
   }
 }
 
-// Executed: estimated robot (green) and, live, the true one (black); start and goal.
+// Executed: the commanded robot (green) and, live, the true one (black); start and goal.
 void drawExecuted(cairo_t* cr, const SceneView& v, const std::vector<TrajRow>& rows, bool live) {
   for (int pass = 0; pass < (live ? 2 : 1); ++pass) {
     cairo_set_line_width(cr, 1.0);
     if (pass == 0) cairo_set_source_rgb(cr, 0.1, 0.6, 0.1);
     else cairo_set_source_rgb(cr, 0, 0, 0);
     for (std::size_t i = 0; i < rows.size(); i += 10) {
-      const Pose2 p = pass == 0 ? rows[i].estimatedRobot() : rows[i].trueRobot;
+      const Pose2 p = pass == 0 ? rows[i].commandedRobot() : rows[i].trueRobot;
       if (i == 0) cairo_move_to(cr, v.X(p.x), v.Y(p.y));
       else cairo_line_to(cr, v.X(p.x), v.Y(p.y));
     }
@@ -163,7 +163,7 @@ bool writeScenePicture(const std::string& path, const planner::Scene& scene, con
   cairo_set_source_rgb(cr, 0, 0, 0);
   drawFittedText(cr, 20, 22, std::string(scene.name.text) + ": plan and execution", 15, textW);
   drawFittedText(cr, 20, 42,
-                 std::string("plan: walk blue, manipulate red (contacts dots); executed COM: estimate green") +
+                 std::string("plan: walk blue, manipulate red (contacts dots); executed COM: commanded green") +
                      (live ? ", true black" : "") + "; objects: start dashed, end filled; goal magenta",
                  12, textW);
   std::string error;

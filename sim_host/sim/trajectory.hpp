@@ -36,8 +36,11 @@ struct TrajRow {
   double wristForce_N[common::kSideCount] = {};  // magnitude of each wrist sensor's force
   double gripForce_N[common::kSideCount] = {};
 
-  // The executive's estimate of the reference (its COM with the torso heading).
-  [[nodiscard]] geometry::Pose2 estimatedRobot() const {
+  // The commanded reference: the COM the commanded joints achieve, with the
+  // commanded torso heading, in the executive's world frame. Not the
+  // localiser's estimate, which follows the true pelvis within 2 cm in
+  // physics; the command drifts from it (feet land short of asked turns).
+  [[nodiscard]] geometry::Pose2 commandedRobot() const {
     return {c.comAchieved_world.x, c.comAchieved_world.y, c.T_world_torso.yaw};
   }
 };
