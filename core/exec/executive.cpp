@@ -407,7 +407,7 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
     target.x += delta.x;
     target.y += delta.y;
   }
-  buildWorldObstacles();
+  (void)buildWorldObstacles();
   WalkInput in;
   in.obstacles = &m_ws->obstacles;
   in.start_world = torsoEstimate();
@@ -447,10 +447,10 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
 }
 
 // The lattice's obstacles: every object where it is estimated now.
-void Executive::buildWorldObstacles() {
+Status Executive::buildWorldObstacles(std::int32_t excluded) {
   Pose2 motion[limits::kMaxObjects];
   for (std::size_t i = 0; i < m_scene.objects.size(); ++i) motion[i] = m_world.object(i).pose;
-  (void)buildNavObstacles(m_scene, motion, -1, m_ws->obstacles);
+  return buildNavObstacles(m_scene, motion, excluded, m_ws->obstacles);
 }
 
 // A carry that ended early (slip, grip lost) left the torso at the object
@@ -459,7 +459,7 @@ void Executive::buildWorldObstacles() {
 bool Executive::retreatBeforeReplan() {
   if (!m_carry.active) return false;
   m_carry.active = false;
-  buildWorldObstacles();
+  (void)buildWorldObstacles();
   WalkInput in;
   in.obstacles = &m_ws->obstacles;
   in.start_world = torsoEstimate();
@@ -531,7 +531,7 @@ bool Executive::positionForGrasp(const planner::PlanStep& step) {
   in.p_world_contactPlanned = in.p_world_contactPlanned * (1.0 / static_cast<double>(count));
   in.p_world_contact = in.p_world_contactPlanned + graspOffset(static_cast<std::size_t>(step.object));
   in.T_world_torso = torsoEstimate();
-  buildWorldObstacles();
+  (void)buildWorldObstacles();
   in.obstacles = &m_ws->obstacles;
   in.robotRadius_m = m_scene.robot.radius;
   in.clearanceMargin_m = m_settings.nav.clearanceMargin;
@@ -645,12 +645,10 @@ Vec2 Executive::carryExtension(std::int32_t object, const Vec2& torsoEnd, const 
   if (!(len > 1e-6) || object < 0) return Vec2{};
   const std::size_t o = static_cast<std::size_t>(object);
   // Everything but the held object, where it is estimated now.
-  Pose2 motion[limits::kMaxObjects];
-  for (std::size_t i = 0; i < m_scene.objects.size(); ++i) motion[i] = m_world.object(i).pose;
-  locomotion::NavObstacles& others = m_ws->obstacles;
-  if (buildNavObstacles(m_scene, motion, object, others) != Status::kOk) return Vec2{};
+  if (buildWorldObstacles(object) != Status::kOk) return Vec2{};
+  const locomotion::NavObstacles& others = m_ws->obstacles;
   geometry::Polygon held;
-  if (footprintHull(m_scene.objects[o].footprint, motion[o], held) != Status::kOk) return Vec2{};
+  if (footprintHull(m_scene.objects[o].footprint, m_world.object(o).pose, held) != Status::kOk) return Vec2{};
   const double disc = m_scene.robot.radius - locomotion::kClearanceSlack_m + m_settings.nav.clearanceMargin;
   // The full extra, then half of it.
   for (double extra = m_settings.twoHand.carryExtra; extra > 0.01; extra *= 0.5) {

@@ -453,7 +453,9 @@ class Executive final : private ArmsListener {
   void endWalk();
   void watchWalk(double carried_m);
   [[nodiscard]] bool retreatBeforeReplan();
-  void buildWorldObstacles();
+  // Obstacles of every object but `excluded` (-1: none) where the tracker
+  // has it now, into m_ws->obstacles.
+  common::Status buildWorldObstacles(std::int32_t excluded = -1);
   void stopWalk(bool noNewSwing);
 
   // One handler per phase.
