@@ -264,8 +264,7 @@ Status MujocoPlant::write(const port::RobotCommand& command) {
   m_nowUs += m_settings.dtUs;
   updateGrasp();
   slip();
-  checkContacts();
-  checkDisc();
+  checkDisc(checkContacts());
   if (!m_fall.fell && pelvisHeight() < m_settings.fallPelvisHeight_m) {
     char what[96];
     std::snprintf(what, sizeof what, "pelvis at %.2f m", pelvisHeight());
@@ -524,8 +523,8 @@ void MujocoPlant::setFall(const char* what) {
 // A robot link other than a foot or hand on the floor or an object is a
 // fall; a foot on an object, a hand on a static one or on a movable one it
 // is not in a grasp of (a free hand shoving it) is a collision, and so are
-// two objects pressed into each other.
-void MujocoPlant::checkContacts() {
+// two objects pressed into each other. True when the robot collided.
+bool MujocoPlant::checkContacts() {
   const int robotRoot = m_m->body_rootid[m_pelvisBody];
   bool robotHit = false;
   bool objectHit = false;
@@ -579,15 +578,17 @@ void MujocoPlant::checkContacts() {
     m_collisions.firstRobotX = t.x;
     m_collisions.firstRobotY = t.y;
   }
+  return robotHit;
 }
 
 // The kinematic plant's count: the robot disc around the COM against the
-// true footprints (the held object excepted) and the scene's bounds.
-void MujocoPlant::checkDisc() {
+// true footprints (the held object excepted) and the scene's bounds. A tick
+// the contacts already counted (a hand and the disc on the chair) counts once.
+void MujocoPlant::checkDisc(bool counted) {
   const Vec2 t = trueRobot().position();
   const std::int32_t what = discHit(*m_scene, m_hull.data(), *this, heldObject(), t, m_settings.bodyMargin_m,
                                     &m_collisions.minRobotClearance);
-  if (what == -2) return;
+  if (what == -2 || counted) return;
   ++m_collisions.robotTicks;
   if (m_collisions.firstUs < 0) {
     m_collisions.firstUs = m_nowUs;

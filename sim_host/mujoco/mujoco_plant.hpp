@@ -223,8 +223,8 @@ class MujocoPlant final : public SimPlant {
   void attach(int side, std::int32_t object);
   void slip();
   void holdPlanar();
-  void checkContacts();
-  void checkDisc();
+  [[nodiscard]] bool checkContacts();
+  void checkDisc(bool counted);
   void setFall(const char* what);
 
   const planner::Scene* m_scene = nullptr;

@@ -147,14 +147,18 @@ void boxUnderTheRightHand(const control::ModelJointVector& q) {
   }
 }
 
-// The hand resting on the box for 0.2 s, in a grasp of graspOf (-1 none).
+// The hand resting on the box for 0.2 s, in a grasp of graspOf (-1 none);
+// the robot's disc is bodyMargin_m narrower than the scene's 0.3 m.
 struct HandOnBox {
   std::int64_t robotTicks = 0;
   std::int64_t freeHandTicks = 0;
 };
-HandOnBox restTheHandOnTheBox(const control::ModelJointVector& q, std::int32_t graspOf) {
+HandOnBox restTheHandOnTheBox(const control::ModelJointVector& q, std::int32_t graspOf, double bodyMargin_m = 0.05) {
   MujocoPlant plant;
-  configure(plant, q);
+  MujocoPlantSettings settings = quiet();
+  settings.bodyMargin_m = bodyMargin_m;
+  std::string error;
+  EXPECT_TRUE(plant.configure(g_scene, robot().model, q, settings, &error)) << error;
   plant.setHandGrasp(common::Side::kRight, graspOf);
   for (int tick = 0; tick < 40; ++tick) EXPECT_EQ(plant.write(command(q)), Status::kOk);
   EXPECT_FALSE(plant.fall().fell) << plant.fall().what;
@@ -179,6 +183,19 @@ TEST(MujocoPlant, AHandOnAMovableObjectCollidesUnlessInAGraspOfIt) {
   EXPECT_EQ(free.robotTicks, grasping.robotTicks + free.freeHandTicks);
   EXPECT_EQ(other.freeHandTicks, free.freeHandTicks);
   EXPECT_EQ(other.robotTicks, free.robotTicks);
+}
+
+// A tick in which a free hand and the robot's disc both touch the box is one
+// collision tick, not two: robotTicks counts ticks, as the kinematic plant's.
+TEST(MujocoPlant, ATickWithAFreeHandAndTheDiscOnTheBoxCountsOnce) {
+  const control::ModelJointVector q = standing();
+  boxUnderTheRightHand(q);
+  const double wideDisc_m = -0.3;  // a 0.6 m disc: the box is inside it
+  const HandOnBox disc = restTheHandOnTheBox(q, 0, wideDisc_m);
+  const HandOnBox both = restTheHandOnTheBox(q, -1, wideDisc_m);
+  EXPECT_EQ(disc.robotTicks, 40);
+  EXPECT_GE(both.freeHandTicks, 35);
+  EXPECT_EQ(both.robotTicks, 40);
 }
 
 TEST(MujocoPlant, AFolderWithoutTheMjcfIsRefusedByName) {
