@@ -360,6 +360,13 @@ class Executive final : private ArmsListener {
   // The posture of the first command (standing at the start pose): a
   // simulated robot starts in it, so the first tick does not jump.
   [[nodiscard]] const control::ModelJointVector& initialJoints() const { return m_initialJoints; }
+  // The robot's reference pose now: the whole-body COM (x, y; from the
+  // measured joints) with the torso's heading. Plans, walks and the safety
+  // cylinder are about this point (the arms' 16 kg put it 4 to 12 cm in
+  // front of the pelvis).
+  [[nodiscard]] geometry::Pose2 torsoEstimate() const {
+    return m_localiser.torso().compose({m_sensed.comOffset.x, m_sensed.comOffset.y, 0.0});
+  }
 
  private:
   // Progress through the current plan; reset together when a plan is made.
@@ -407,13 +414,6 @@ class Executive final : private ArmsListener {
             double c = 0.0, std::int32_t value = 0);
   void fail(common::Status status);
   void enter(Phase phase);
-  // The robot's reference pose now: the whole-body COM (x, y; from the
-  // measured joints) with the torso's heading. Plans, walks and the safety
-  // cylinder are about this point (the arms' 16 kg put it 4 to 12 cm in
-  // front of the pelvis).
-  [[nodiscard]] geometry::Pose2 torsoEstimate() const {
-    return m_localiser.torso().compose({m_sensed.comOffset.x, m_sensed.comOffset.y, 0.0});
-  }
   [[nodiscard]] geometry::Vec2 comMeasured() const;
   [[nodiscard]] geometry::Vec2 objectOffset(std::size_t object) const;
   [[nodiscard]] geometry::Vec2 trackedPoint(std::size_t object) const;

@@ -289,9 +289,11 @@ PlantFault plantFault(SimFault f) {
 }
 
 // One tick's row: the command, the sensors and, live, the plant's truth.
-TrajRow rowOf(const exec::ExecCommand& c, const port::RobotSensors& sensors, const SimPlant* plant) {
+TrajRow rowOf(const exec::ExecCommand& c, const port::RobotSensors& sensors, const exec::Executive& executive,
+              const SimPlant* plant) {
   TrajRow r;
   r.c = c;
+  r.estimate = executive.torsoEstimate();
   for (int h = 0; h < 2; ++h) {
     r.footLoad_N[h] = sensors.foot[h].force_N[2];
     const double* f = sensors.wrist[h].force_N;
@@ -682,7 +684,7 @@ int runSimulation(const SimOptions& o, SimSummary* summary) {
   std::size_t seenEvents = 0;
   while (loop.stats().ticks < ls.maxTicks) {
     loopStatus = loop.tick();
-    rows.push_back(rowOf(loop.lastCommand(), loop.lastSensors(), m->plant));
+    rows.push_back(rowOf(loop.lastCommand(), loop.lastSensors(), m->executive, m->plant));
     checkPosture(m->executive.model(), loop.lastCommand(), m->checkPoses, &posture);
     captureKeyFrames(recorder.events, &seenEvents, m.get());
     if (loopStatus != Status::kOk || m->plant->fall().fell) break;
@@ -903,7 +905,7 @@ int runReplay(const std::string& runDir, bool progress, std::uint64_t* replayHas
   for (;;) {
     const Status s = loop.tick();
     if (s == Status::kNotFound) break;  // the sensor log ended
-    rows.push_back(rowOf(loop.lastCommand(), loop.lastSensors(), nullptr));
+    rows.push_back(rowOf(loop.lastCommand(), loop.lastSensors(), m->executive, nullptr));
     if (s != Status::kOk && !m->executive.finished()) {
       std::fprintf(stderr, "namo replay: the replay stopped at %.3f s: %s\n", 1e-6 * static_cast<double>(clock.nowUs()),
                    common::toString(s));

@@ -108,11 +108,12 @@ bool writeJointsCsv(const std::string& path, const control::RobotModel& model, c
 bool writeTruthCsv(const std::string& path, const std::vector<TrajRow>& rows) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) return false;
-  // true_* and cmd_*: the robot's reference (the whole-body COM with the
-  // pelvis heading), as the plant knows it and as the executive commands it.
+  // true_*, cmd_* and est_*: the robot's reference (the whole-body COM with
+  // the pelvis heading), as the plant knows it, as the executive commands it
+  // and as the executive estimates it (localiser and measured joints).
   std::fprintf(f, "t,true_x,true_y,true_yaw,cmd_x,cmd_y,cmd_yaw,pelvis_x,pelvis_y,held,held_cx,held_cy,hand_l_x,"
                   "hand_l_y,hand_l_z,hand_r_x,hand_r_y,hand_r_z,com_z,grip_l,grip_r,pelvis_z,tilt,foot_l_N,foot_r_N,wrist_l_N,"
-                  "wrist_r_N,grip_l_N,grip_r_N\n");
+                  "wrist_r_N,grip_l_N,grip_r_N,est_x,est_y,est_yaw\n");
   for (std::size_t i = 0; i < rows.size(); i += 4) {
     const TrajRow& r = rows[i];
     const Eigen::Vector3d& l = r.hand[0];
@@ -120,11 +121,12 @@ bool writeTruthCsv(const std::string& path, const std::vector<TrajRow>& rows) {
     const Pose2 cmd = r.commandedRobot();
     std::fprintf(f,
                  "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,"
-                 "%.4f,%.5f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f\n",
+                 "%.4f,%.5f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.6f,%.6f,%.6f\n",
                  seconds(r.c.timeUs), r.trueRobot.x, r.trueRobot.y, r.trueRobot.yaw, cmd.x, cmd.y, cmd.yaw,
                  r.truePelvis.x, r.truePelvis.y, r.held, r.heldCentroid.x, r.heldCentroid.y, l.x(), l.y(), l.z(), h.x(),
                  h.y(), h.z(), r.trueCom.z(), r.c.grip[0], r.c.grip[1], r.truePelvisZ, r.trueTilt, r.footLoad_N[0],
-                 r.footLoad_N[1], r.wristForce_N[0], r.wristForce_N[1], r.gripForce_N[0], r.gripForce_N[1]);
+                 r.footLoad_N[1], r.wristForce_N[0], r.wristForce_N[1], r.gripForce_N[0], r.gripForce_N[1], r.estimate.x,
+                 r.estimate.y, r.estimate.yaw);
   }
   return closeOk(f);
 }

@@ -25,6 +25,7 @@ struct TrajRow {
   bool live = false;                 // the plant's truth below is known
   geometry::Pose2 trueRobot;         // the reference: whole-body COM with the pelvis heading
   geometry::Pose2 truePelvis;
+  geometry::Pose2 estimate;          // the executive's estimate of the reference (live and replayed)
   geometry::Vec2 heldCentroid;       // true
   std::int32_t held = -1;
   Eigen::Vector3d hand[common::kSideCount] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // true

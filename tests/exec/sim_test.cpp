@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "port/host/scene_io.hpp"
 #include "sim_host/sim/run.hpp"
@@ -118,6 +120,47 @@ TEST(Sim, Figure1ResultTxtCarriesTheChairsFinalPoseNearThePlan) {
   EXPECT_GT(s.metrics.zmpTicks, 10000);
   EXPECT_LT(s.metrics.maxTilt_rad, 1e-6);
   if (!HasFailure()) std::filesystem::remove_all(runDirFor("fig1_pose"));
+}
+
+// truth.csv's est_* columns are the executive's own estimate of the robot,
+// beside the plant's truth: on the kinematic plant the localiser follows the
+// true robot through the whole run (seed 2: within 1 cm), and the robot
+// walks more than 2 m, so constant or misplaced columns fail.
+TEST(Sim, TruthCsvEstimateFollowsTheTrueRobot) {
+  int code = -1;
+  (void)simulate("data/scenes/figure1_chair.scene.json", "fig1_truth", 2, SimFault::kNone, &code, true);
+  EXPECT_EQ(code, 0);
+  std::ifstream in(runDirFor("fig1_truth") + "/truth.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  const auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t cols[6] = {column("true_x"), column("true_y"), column("true_yaw"),
+                               column("est_x"),  column("est_y"),  column("est_yaw")};
+  for (std::size_t c : cols) ASSERT_LT(c, names.size()) << line;
+  int rows = 0;
+  double worst_m = 0.0, worstYaw_rad = 0.0, travel_m = 0.0, x0 = 0.0, y0 = 0.0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::atof(cell.c_str()));
+    ASSERT_EQ(v.size(), names.size()) << line;
+    if (rows++ == 0) x0 = v[cols[0]], y0 = v[cols[1]];
+    worst_m = std::fmax(worst_m, std::hypot(v[cols[3]] - v[cols[0]], v[cols[4]] - v[cols[1]]));
+    worstYaw_rad = std::fmax(worstYaw_rad, std::fabs(std::remainder(v[cols[5]] - v[cols[2]], 2.0 * M_PI)));
+    travel_m = std::fmax(travel_m, std::hypot(v[cols[0]] - x0, v[cols[1]] - y0));
+  }
+  std::printf("truth.csv: %d rows, estimate within %.4f m, %.4f rad; travel %.2f m\n", rows, worst_m, worstYaw_rad,
+              travel_m);
+  EXPECT_GT(rows, 1000);
+  EXPECT_GT(travel_m, 2.0);
+  EXPECT_LT(worst_m, 0.02);
+  EXPECT_LT(worstYaw_rad, 0.02);
+  if (!HasFailure()) std::filesystem::remove_all(runDirFor("fig1_truth"));
 }
 
 // Mesh scenes (issue 16 item 2): every NAMO plan of the run is made on the
