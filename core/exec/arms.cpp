@@ -80,6 +80,9 @@ Status Arms::configure(const control::RobotModel& model, const ArmsSettings& set
     if (!i.ok()) return i.status();
     m_ready(static_cast<int>(i.value())) = j.value_rad;
   }
+  if (settings.readyAfterOneHand[0].joint[0] != '\0') {
+    for (const JointValue& j : settings.readyAfterOneHand) NAMO_TRY(model.findJoint(j.joint).status());
+  }
   m_q = m_ready;
   for (Hand& h : m_hand) h = Hand{};
   setFingers();
@@ -369,6 +372,13 @@ double Arms::reachNow() const {
 
 void Arms::startRelease() {
   m_releaseFrom = m_q;
+  const bool oneHand = m_hand[0].active != m_hand[1].active;
+  if (oneHand && m_settings.readyAfterOneHand[0].joint[0] != '\0') {
+    for (const JointValue& j : m_settings.readyAfterOneHand) {
+      const common::Result<std::size_t> i = m_model->findJoint(j.joint);  // found at configure
+      if (i.ok()) m_ready(static_cast<int>(i.value())) = j.value_rad;
+    }
+  }
   m_handsOpen = false;
   m_releaseReach = 0.0;
   if (!(m_settings.releaseRetract_m > 0.0)) return;

@@ -96,6 +96,11 @@ struct ArmsSettings {
   // little off its path when the walk turns. Joints not named are 0.
   JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", -0.15}, {"R_ELBOW_P", -1.2},
                          {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.15},  {"L_ELBOW_P", -1.2}};
+  // From the first release of a one-hand grasp on, these joints replace
+  // ready's (physics: free hands rolled in for the walk out past the object
+  // just placed, while two-hand grasps and what comes before keep ready).
+  // An empty first joint name: off.
+  JointValue readyAfterOneHand[6] = {};
 };
 
 // What the arms read each tick.

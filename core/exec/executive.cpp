@@ -156,6 +156,9 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   arms.carryReach_m = settings.carryReach;
   arms.releaseRetract_m = settings.releaseRetract;
   for (std::size_t k = 0; settings.armsReady != nullptr && k < 6; ++k) arms.ready[k] = settings.armsReady[k];
+  for (std::size_t k = 0; settings.armsReadyAfterOneHand != nullptr && k < 6; ++k) {
+    arms.readyAfterOneHand[k] = settings.armsReadyAfterOneHand[k];
+  }
   arms.dt_s = settings.preview.dt;
   arms.gripLossFraction = settings.gripLossFraction;
   arms.gripLossTicks = settings.gripLossTicks;

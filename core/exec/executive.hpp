@@ -189,6 +189,8 @@ struct ExecSettings {
   };
   TwoHandSettings twoHand;
   const JointValue* armsReady = nullptr;  // 6 joints: ArmsSettings::ready (null: its default)
+  // 6 joints: ArmsSettings::readyAfterOneHand (null: off).
+  const JointValue* armsReadyAfterOneHand = nullptr;
   // After a release the torso stands at the grasp standoff, a few cm outside
   // its safety disc; the next walk first steps straight back this far [m]
   // (in 0.1 m lattice back steps, as far as the space allows), so turning

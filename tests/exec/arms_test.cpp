@@ -554,6 +554,54 @@ TEST(Arms, ReleaseWithRetractTakesBackTheReachThenDrawsTheOpenHandBack) {
   EXPECT_FALSE(g_arms.holding(Side::kRight));
 }
 
+// Releases to the end (releaseDuration_s, ticked at the control period).
+void releaseFully(Arms& arms) {
+  arms.startRelease();
+  const double T = arms.releaseDuration_s();
+  ArmsProgress p = ArmsProgress::kRunning;
+  for (int k = 0; p == ArmsProgress::kRunning && k < 10000; ++k) p = arms.tickRelease(k * 0.005);
+  ASSERT_EQ(p, ArmsProgress::kDone) << "release of " << T << " s";
+}
+
+// readyAfterOneHand: a two-hand release returns the arms to ready; from the
+// first one-hand release on, its joints replace ready's (physics: the free
+// hands rolled in for the walk out past the chair just placed).
+TEST(Arms, ReadyAfterOneHandReplacesReadyFromTheFirstOneHandRelease) {
+  const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
+  ArmsSettings s;
+  const JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.3},
+                                {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.3}};
+  for (int k = 0; k < 6; ++k) s.readyAfterOneHand[k] = tucked[k];
+  int ticks = 0;
+  graspBoth(pelvis, &ticks, nullptr, s);
+  releaseFully(g_arms);
+  EXPECT_NEAR(joint(g_arms, "L_SHOULDER_R"), 0.15, 1e-12) << "a two-hand release: ready's";
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -1.2, 1e-12);
+  ASSERT_EQ(graspRightHand(pelvis, contact(pelvis, Side::kRight)), ArmsProgress::kDone);
+  releaseFully(g_arms);
+  EXPECT_NEAR(joint(g_arms, "L_SHOULDER_R"), -0.08, 1e-12) << "a one-hand release: readyAfterOneHand's";
+  EXPECT_NEAR(joint(g_arms, "R_SHOULDER_R"), 0.08, 1e-12);
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -0.3, 1e-12);
+  // ... and it stays after a later two-hand release.
+  const Eigen::Vector3d contacts[2] = {contact(pelvis, Side::kLeft), contact(pelvis, Side::kRight)};
+  ASSERT_EQ(g_arms.startGrasp(pelvis, contacts, 2), Status::kOk);
+  Status status = Status::kOk;
+  ArmsProgress p = ArmsProgress::kRunning;
+  for (int k = 0; k < 3000 && p == ArmsProgress::kRunning; ++k) p = g_arms.tickGrasp(touching(g_arms), pelvis, &status);
+  ASSERT_EQ(p, ArmsProgress::kDone);
+  releaseFully(g_arms);
+  EXPECT_NEAR(joint(g_arms, "L_SHOULDER_R"), -0.08, 1e-12);
+  // Off by default: a one-hand release returns to ready.
+  configure(g_arms, g_events);
+  ASSERT_EQ(graspRightHand(pelvis, contact(pelvis, Side::kRight)), ArmsProgress::kDone);
+  releaseFully(g_arms);
+  EXPECT_NEAR(joint(g_arms, "L_SHOULDER_R"), 0.15, 1e-12);
+  // A joint the model lacks is refused at configure.
+  s.readyAfterOneHand[2] = {"NO_SUCH_JOINT", 0.1};
+  Recorder rec;
+  EXPECT_EQ(g_arms.configure(robot().model, s, &rec), Status::kNotFound);
+}
+
 TEST(Arms, GraspWithoutContactTimesOut) {
   const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
   configure(g_arms, g_events);

@@ -239,5 +239,57 @@ TEST(MujocoPlant, PhysicsReadyHandsHangInsideTheRobotsDisc) {
   EXPECT_LT(handReach(plant, "R_WRIST_Y_S"), radius_m - slack_m);
 }
 
+// Whether the body is in the arm below the shoulder body (or is it).
+bool inArm(const mjModel* m, int body, int shoulder) {
+  for (int b = body; b > 0; b = m->body_parentid[b]) {
+    if (b == shoulder) return true;
+  }
+  return false;
+}
+
+// How deep [m] an arm presses into the rest of the robot (0: clear).
+double armBodyDepth(const MujocoPlant& plant) {
+  const mjModel* m = plant.model();
+  const mjData* d = plant.data();
+  const int shoulders[2] = {mj_name2id(m, mjOBJ_BODY, "L_SHOULDER_P_S"), mj_name2id(m, mjOBJ_BODY, "R_SHOULDER_P_S")};
+  const int root = m->body_rootid[mj_name2id(m, mjOBJ_BODY, "PELVIS_S")];
+  double depth = 0.0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    const int b1 = m->geom_bodyid[con.geom1];
+    const int b2 = m->geom_bodyid[con.geom2];
+    if (b1 == 0 || b2 == 0 || m->body_rootid[b1] != root || m->body_rootid[b2] != root) continue;
+    for (int s : shoulders) {
+      if (inArm(m, b1, s) != inArm(m, b2, s)) depth = std::fmax(depth, -con.dist);
+    }
+  }
+  return depth;
+}
+
+// After a one-hand release the physics arms hang rolled in 0.08 rad: on
+// Figure 1's walk out past the placed chair the free left hand, its meshes
+// 0.265 m beside the COM, touched the chair's grasp rail (6 cm out from its
+// outline) in 10 of 12 physics runs. Rolled in, they reach 0.227 m and the
+// wrists rest on the thighs (0.4 mm); further in the thighs push them back
+// out and the thumbs press into them (0.10 rad: 18 mm, reach 0.228 m; 0.12:
+// 5 mm, 0.236 m).
+TEST(MujocoPlant, PhysicsReadyHandsHangRolledInAgainstTheThighs) {
+  emptyScene();
+  exec::ExecSettings es;
+  forPhysics(&es);
+  ASSERT_NE(es.armsReadyAfterOneHand, nullptr);
+  control::ModelJointVector q = standing();
+  for (int k = 0; k < 6; ++k) {
+    robot().set(q, es.armsReadyAfterOneHand[k].joint, es.armsReadyAfterOneHand[k].value_rad);
+  }
+  MujocoPlant plant;
+  configure(plant, q);
+  for (int tick = 0; tick < 200; ++tick) ASSERT_EQ(plant.write(command(q)), Status::kOk);  // 1 s
+  EXPECT_FALSE(plant.fall().fell) << plant.fall().what;
+  EXPECT_LT(armBodyDepth(plant), 0.001);
+  EXPECT_LT(handReach(plant, "L_WRIST_Y_S"), 0.23);
+  EXPECT_LT(handReach(plant, "R_WRIST_Y_S"), 0.23);
+}
+
 }  // namespace
 }  // namespace namo::sim_host::mujoco
