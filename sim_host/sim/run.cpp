@@ -407,22 +407,25 @@ void forPhysics(exec::ExecSettings* es) {
                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.0}, {"L_ELBOW_P", -0.3}};
   es->armsReady = ready;
   // After a one-hand release both shoulders roll in 0.08 rad (left -0.08,
-  // right +0.08): at 0 the free left hand (wrist 0.24 m beside the COM, its
-  // meshes 0.265 m) touched the placed chair's grasp rail, 6 cm out from its
-  // outline, on the walk out of the door past it (Figure 1 seeds 1-12: 10
-  // runs, 27-126 ticks); rolled in, the wrists hang 0.20-0.21 m beside the
-  // COM, resting on the thighs (further in, the thighs push them back out).
-  // Measured, Figure 1 seeds 1-12: seed 10 clean (none was), robot ticks
-  // 302 in all (was 834), 9 at the goal (was 10: seed 3 fell at 68.4 s, a
-  // hip on the chair in a turn beside it by the goal, after no hand touch);
-  // Figure 4 (no one-hand release) unchanged: seed 6's hash is main's.
-  // Rolled in from the start (armsReady) too, Figure 1 seeds 1-12 went 10 ->
-  // 12 at the goal and 834 -> 292 robot ticks, but Figure 4's two-hand table
-  // grasp began from it and seed 6's table slipped 15 cm in the pull, then a
-  // knee fell on it (26.3 s; was at the goal). 0.06 rad from the start:
-  // seed 5 fell and seeds 1-9 had 615 robot ticks (0.08: 224).
-  static const exec::JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.3},
-                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.3}};
+  // right +0.08) and the elbows bend to 0.5 rad: at main's ready the free
+  // left hand (wrist 0.24 m beside the COM, its meshes 0.265 m, down to
+  // 0.54 m) touched the placed chair's grasp rail (0.53-0.55 m high, 6 cm
+  // out from its outline) on the walk out of the door past it (Figure 1
+  // seeds 1-12: 10 runs, 27-126 ticks). Tucked, the meshes reach 0.220 m
+  // beside the COM and hang down to 0.566 m, above the rail; the wrists rest
+  // on the thighs (further in, the thighs push them back out). Figure 1
+  // seeds 1-12: clean 0 -> 2 (seeds 3, 10), goals 10 -> 9 (seed 7 fell at
+  // 44.5 s, the pelvis down after 72 free-hand ticks), falls 2 -> 3 (seeds
+  // 1 and 9 fall before any release, as on main), robot ticks 834 -> 411.
+  // Elbows at 0.3 rad (rolled in only): clean 1, goals 9, falls 3, 302 ticks.
+  // Figure 4 has no one-hand release: unchanged (12 of 12 hashes main's).
+  // Rolled in from the start (armsReady) too, Figure 1 went to 12 goals and
+  // 292 ticks, but Figure 4's two-hand table grasp began from it and seed
+  // 6's table slipped 15 cm in the pull, then a knee fell on it (26.3 s;
+  // main: at the goal). 0.06 rad from the start: seed 5 fell and seeds 1-9
+  // had 615 robot ticks (0.08: 224).
+  static const exec::JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.5},
+                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.5}};
   es->armsReadyAfterOneHand = tucked;
   // The grasp's preshape 12 cm above the contact, not 5 (and its downward
   // approach allowed 17 cm, not 10): the ready fingertips hang at 0.54 m,

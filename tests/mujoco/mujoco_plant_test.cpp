@@ -239,6 +239,27 @@ TEST(MujocoPlant, PhysicsReadyHandsHangInsideTheRobotsDisc) {
   EXPECT_LT(handReach(plant, "R_WRIST_Y_S"), radius_m - slack_m);
 }
 
+// How low the collision meshes of a hand (the wrist link and its fingers)
+// hang [m above the floor].
+double handLowest(const MujocoPlant& plant, const char* wristBody) {
+  const mjModel* m = plant.model();
+  const mjData* d = plant.data();
+  const int wrist = mj_name2id(m, mjOBJ_BODY, wristBody);
+  double lowest = 1e9;
+  for (int g = 0; g < m->ngeom; ++g) {
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != wrist) b = m->body_parentid[b];
+    if (b != wrist || m->geom_type[g] != mjGEOM_MESH || m->geom_contype[g] == 0) continue;
+    const float* v = m->mesh_vert + 3 * m->mesh_vertadr[m->geom_dataid[g]];
+    const mjtNum* R = d->geom_xmat + 9 * g;
+    const mjtNum* p = d->geom_xpos + 3 * g;
+    for (int k = 0; k < m->mesh_vertnum[m->geom_dataid[g]]; ++k) {
+      lowest = std::fmin(lowest, p[2] + R[6] * v[3 * k] + R[7] * v[3 * k + 1] + R[8] * v[3 * k + 2]);
+    }
+  }
+  return lowest;
+}
+
 // Whether the body is in the arm below the shoulder body (or is it).
 bool inArm(const mjModel* m, int body, int shoulder) {
   for (int b = body; b > 0; b = m->body_parentid[b]) {
@@ -266,14 +287,15 @@ double armBodyDepth(const MujocoPlant& plant) {
   return depth;
 }
 
-// After a one-hand release the physics arms hang rolled in 0.08 rad: on
-// Figure 1's walk out past the placed chair the free left hand, its meshes
-// 0.265 m beside the COM, touched the chair's grasp rail (6 cm out from its
-// outline) in 10 of 12 physics runs. Rolled in, they reach 0.227 m and the
-// wrists rest on the thighs (0.4 mm); further in the thighs push them back
-// out and the thumbs press into them (0.10 rad: 18 mm, reach 0.228 m; 0.12:
-// 5 mm, 0.236 m).
-TEST(MujocoPlant, PhysicsReadyHandsHangRolledInAgainstTheThighs) {
+// After a one-hand release the physics arms hang tucked (shoulders rolled
+// in 0.08 rad, elbows at 0.5): on Figure 1's walk out past the placed chair
+// the free left hand at ready (its meshes 0.265 m beside the COM, down to
+// 0.540 m) touched the chair's grasp rail (0.53-0.55 m high, 6 cm out from
+// its outline) in 10 of 12 physics runs. Tucked, they reach 0.220 m and hang
+// down to 0.566 m, and the arms clear the body; rolled in further the
+// thighs push them back out and the thumbs press into them (0.10 rad: 18
+// mm, reach 0.228 m; 0.12: 5 mm, 0.236 m, with the elbows at 0.3).
+TEST(MujocoPlant, PhysicsHandsAfterAOneHandReleaseHangTuckedAboveTheRail) {
   emptyScene();
   exec::ExecSettings es;
   forPhysics(&es);
@@ -287,8 +309,11 @@ TEST(MujocoPlant, PhysicsReadyHandsHangRolledInAgainstTheThighs) {
   for (int tick = 0; tick < 200; ++tick) ASSERT_EQ(plant.write(command(q)), Status::kOk);  // 1 s
   EXPECT_FALSE(plant.fall().fell) << plant.fall().what;
   EXPECT_LT(armBodyDepth(plant), 0.001);
-  EXPECT_LT(handReach(plant, "L_WRIST_Y_S"), 0.23);
-  EXPECT_LT(handReach(plant, "R_WRIST_Y_S"), 0.23);
+  const double railTop_m = SceneModelSettings{}.railContactHeight_m - SceneModelSettings{}.railHandDepth_m;
+  for (const char* wrist : {"L_WRIST_Y_S", "R_WRIST_Y_S"}) {
+    EXPECT_LT(handReach(plant, wrist), 0.23) << wrist;
+    EXPECT_GT(handLowest(plant, wrist), railTop_m + 0.01) << wrist;
+  }
 }
 
 }  // namespace
