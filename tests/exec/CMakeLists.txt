@@ -38,9 +38,10 @@ if(NAMO_HAVE_MUJOCO AND TARGET namo)
   # Figure 1 in physics reaches the goal with no fall (the issue's CI bar),
   # and the run replays bit for bit without physics: the firmware replays
   # the recorded sensors and tracker frames. Not "no collision": since a free
-  # hand on a movable object counts as one, every seed of 1 to 12 shows a
-  # hand brushing the chair on the walk out of the door (seed 10: 99 ticks,
-  # exit 5), so the test reads the result line instead of the exit code.
+  # hand on a movable object counts as one, most seeds of 1 to 12 show a
+  # hand brushing the chair (with the free arms tucked after the release, 9
+  # of 12; seed 10 none and exit 0, but 99 ticks and exit 5 before), so the
+  # test reads the result line instead of the exit code.
   set(_mj_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1_mujoco)
   add_test(NAME namo_cli_sim_mujoco
     COMMAND namo sim data/scenes/figure1_chair.scene.json --plant mujoco -o ${_mj_dir} --force --seed 10 --quiet
