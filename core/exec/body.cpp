@@ -1,5 +1,8 @@
 #include "core/exec/body.hpp"
 
+#include "core/common/dmath.hpp"
+#include "core/exec/leg_odometry.hpp"
+
 namespace namo::exec {
 
 using common::Status;
@@ -44,9 +47,11 @@ Status Body::startWalk(const common::VectorBase<Pose2>& path, const Pose2& T_wor
   return Status::kOk;
 }
 
-// A landed foot is planted where the walk put it; a swinging one moves from
-// where it was planted (in the world now) to its next footstep.
-void Body::moveFeet(const Pose2& T_world_odom, BodySample* out) {
+// A landed foot is planted where the walk put it (turned towards the
+// measured yaw when given); a swinging one moves from where it was planted (in the world now) to its
+// next footstep.
+void Body::moveFeet(const Pose2& T_world_odom, const control::Pose3* T_odom_soleMeasured, double measuredYawShare,
+                    BodySample* out) {
   locomotion::FootPhase phases[2];
   locomotion::footPhasesAt(*m_walk, m_sample.t, m_footsteps, phases);
   const Pose2 T_odom_world = T_world_odom.inverse();
@@ -55,6 +60,10 @@ void Body::moveFeet(const Pose2& T_world_odom, BodySample* out) {
     if (ph.landed && ph.on != m_onStep[side]) {
       m_onStep[side] = ph.on;
       m_planted[side] = T_odom_world.compose(m_walk->footsteps[ph.on].T_world_foot);
+      if (T_odom_soleMeasured != nullptr) {
+        const double miss = common::wrapAngle(planarPose(T_odom_soleMeasured[side]).yaw - m_planted[side].yaw);
+        m_planted[side].yaw = common::wrapAngle(m_planted[side].yaw + measuredYawShare * miss);
+      }
     }
     const Pose2 from = T_world_odom.compose(m_planted[side]);
     out->feet[side].T_world_foot = ph.swinging ? geometry::lerp(from, m_walk->footsteps[ph.to].T_world_foot, ph.s) : from;
@@ -63,12 +72,12 @@ void Body::moveFeet(const Pose2& T_world_odom, BodySample* out) {
 }
 
 bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Vec2& comMeasured, const Pose2& T_world_odom,
-                    BodySample* out) {
+                    BodySample* out, const control::Pose3* T_odom_soleMeasured, double measuredYawShare) {
   if (m_walker.done() || m_walker.tick(&m_sample) != Status::kOk) return false;
   const Vec2 offset = zmpValid ? m_balancer.updateWithCom(zmpMeasured, m_sample.zmpModel_world, comMeasured,
                                                           m_sample.com_world)
                                : m_balancer.offset();
-  moveFeet(T_world_odom, out);
+  moveFeet(T_world_odom, T_odom_soleMeasured, measuredYawShare, out);
   out->walking = true;
   out->com_world = m_sample.com_world + offset;
   out->comPattern_world = m_sample.com_world;

@@ -18,6 +18,7 @@
 
 #include "core/common/fixed_vector.hpp"
 #include "core/common/status.hpp"
+#include "core/control/kinematics.hpp"
 #include "core/geometry/vec2.hpp"
 #include "core/locomotion/balancer.hpp"
 #include "core/locomotion/footsteps.hpp"
@@ -56,9 +57,14 @@ class Body {
                                          const geometry::Pose2& T_world_odom, const geometry::Vec2& comNow_world,
                                          const locomotion::Foot* firstSwing = nullptr);
   // One walking tick; false once the walk is over (nothing is written then).
+  // T_odom_soleMeasured ([0] left, odometry frame; nullptr: none): a foot
+  // that lands is planted where the walk put it but turned measuredYawShare
+  // of the way to the yaw these measure, so the next swing and the torso
+  // start from the real foot's heading (its miss does not carry on).
   [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
                               const geometry::Vec2& comMeasured_world, const geometry::Pose2& T_world_odom,
-                              BodySample* out);
+                              BodySample* out, const control::Pose3* T_odom_soleMeasured = nullptr,
+                              double measuredYawShare = 1.0);
   // Ends the walk under way at its next footstep (locomotion::stopWalk:
   // noNewSwing, none after a foot now swinging); tickWalk then stops when
   // the COM has come to rest over the feet.
@@ -81,7 +87,8 @@ class Body {
   [[nodiscard]] const locomotion::WalkPlan& walk() const { return *m_walk; }
 
  private:
-  void moveFeet(const geometry::Pose2& T_world_odom, BodySample* out);
+  void moveFeet(const geometry::Pose2& T_world_odom, const control::Pose3* T_odom_soleMeasured, double measuredYawShare,
+                BodySample* out);
   geometry::Vec2 glide(const geometry::Vec2& target_world);
 
   locomotion::FootstepSettings m_footsteps;

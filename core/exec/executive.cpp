@@ -42,6 +42,7 @@ bool validSettings(const ExecSettings& s) {
          s.tiltDamping >= 0.0 && std::isfinite(s.tiltTime) && s.tiltTime > 0.0 &&
          std::fabs(s.preview.dt * 1e6 - static_cast<double>(s.controlPeriodUs)) <= 0.5 &&
          std::fabs(s.balancer.dt - s.preview.dt) <= 1e-12 && s.localisationGain > 0.0 && s.localisationGain <= 1.0 &&
+         s.plantMeasuredYaw >= 0.0 && s.plantMeasuredYaw <= 1.0 &&
          s.pelvisHeight > 0.0 && s.settleTime >= 0.0 && s.localisationTime >= 0.0 && s.releaseTime > 0.0 &&
          s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
@@ -821,7 +822,8 @@ void Executive::tickSettle(BodySample* body) {
 }
 
 void Executive::tickWalk(BodySample* body) {
-  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), comMeasured(), m_localiser.worldFromOdom(), body)) {
+  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), comMeasured(), m_localiser.worldFromOdom(), body,
+                       m_settings.plantMeasuredYaw > 0.0 ? m_legOdometry.soles() : nullptr, m_settings.plantMeasuredYaw)) {
     endWalk();
     stand(body);
     return;
@@ -890,7 +892,8 @@ void Executive::watchWalk(double carried_m) {
 }
 
 void Executive::tickCarry(BodySample* body) {
-  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), comMeasured(), m_localiser.worldFromOdom(), body)) {
+  if (!m_body.tickWalk(m_sensed.zmpValid, zmpMeasured(), comMeasured(), m_localiser.worldFromOdom(), body,
+                       m_settings.plantMeasuredYaw > 0.0 ? m_legOdometry.soles() : nullptr, m_settings.plantMeasuredYaw)) {
     endWalk();
     stand(body);
     return;

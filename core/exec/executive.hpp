@@ -115,6 +115,12 @@ struct ExecSettings {
   // WalkSettings::taperExtraClearance (physics: on; with
   // preferredExtraClearance below; here it packs beside the flag above).
   bool taperExtraClearance = false;
+  // A walking foot that lands is planted this share of the way from the
+  // walk's yaw to the yaw leg odometry measured (Body::tickWalk), [0, 1],
+  // 0: as the walk put it. In physics the feet land short of the asked
+  // yaw; planted as asked, the miss carried into every later step and the
+  // torso (0.10 rad on gen_012_m06 seed 1 in 15 s).
+  double plantMeasuredYaw = 0.0;
   bool turnWhereExtraFits = false;  // WalkSettings::turnWhereExtraFits
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;

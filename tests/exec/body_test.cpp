@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "core/common/dmath.hpp"
+#include "core/exec/leg_odometry.hpp"
 
 namespace namo::exec {
 namespace {
@@ -213,6 +214,36 @@ TEST(Body, SwingingFootCorrectsTheDriftOnLanding) {
   expectPose(g_body.planted(side), shifted.inverse().compose(first.T_world_foot), 1e-12);
   const Pose2 oldOdom = kWorldFromOdom.inverse().compose(first.T_world_foot);
   EXPECT_NEAR(geometry::norm(g_body.planted(side).position() - oldOdom.position()), 0.05, 1e-12);
+}
+
+// In physics a landing foot falls short of the asked yaw; planted as asked,
+// the miss carried into every later step and the torso (0.10 rad on
+// gen_012_m06). With leg odometry's soles given, the landed foot is planted
+// at the asked position, turned the given share towards the measured yaw.
+TEST(Body, LandedFootIsPlantedTowardsTheMeasuredYaw) {
+  for (const double share : {0.0, 0.5, 1.0}) {
+    configure();
+    g_body.placeFeet(kFeetOdom);
+    straightPath(kWorldFromOdom, 2);
+    ASSERT_EQ(g_body.startWalk(g_path, kWorldFromOdom, kWorldFromOdom.position()), Status::kOk);
+    const locomotion::Footstep first = g_body.walk().footsteps[2];
+    const std::size_t side = first.foot == locomotion::Foot::kLeft ? 0 : 1;
+    const Pose2 asked_odom = kWorldFromOdom.inverse().compose(first.T_world_foot);
+    const Pose2 short_odom{asked_odom.x + 0.004, asked_odom.y - 0.003, asked_odom.yaw - 0.04};
+    control::Pose3 soles[2] = {flatPose(kFeetOdom[0]), flatPose(kFeetOdom[1])};
+    soles[side] = flatPose(short_odom);
+    BodySample s;
+    int k = 0;
+    for (; k < 2000 && g_body.planted(side).x == kFeetOdom[side].x; ++k) {
+      ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, share > 0.0 ? soles : nullptr, share));
+    }
+    ASSERT_LT(k, 2000) << "the foot never landed";
+    const Pose2 want{asked_odom.x, asked_odom.y, asked_odom.yaw - share * 0.04};
+    expectPose(g_body.planted(side), want, 1e-12);
+    // The next tick commands that foot where it was planted.
+    ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, share > 0.0 ? soles : nullptr, share));
+    expectPose(s.feet[side].T_world_foot, kWorldFromOdom.compose(want), 1e-12);
+  }
 }
 
 TEST(Body, BalancerOffsetMovesTheComAgainstTheZmpError) {
