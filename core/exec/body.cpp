@@ -1,5 +1,7 @@
 #include "core/exec/body.hpp"
 
+#include <cmath>
+
 #include "core/common/dmath.hpp"
 #include "core/exec/leg_odometry.hpp"
 
@@ -24,6 +26,8 @@ Status Body::configure(const locomotion::FootstepSettings& footsteps, const loco
 void Body::placeFeet(const Pose2 (&T_odom_sole)[2]) {
   m_planted[0] = T_odom_sole[0];
   m_planted[1] = T_odom_sole[1];
+  m_plantPending[0] = Pose2{};
+  m_plantPending[1] = Pose2{};
 }
 
 void Body::placeFeetBeside(const Pose2& torso) {
@@ -44,27 +48,63 @@ Status Body::startWalk(const common::VectorBase<Pose2>& path, const Pose2& T_wor
   if (!m_balancer.holdsAcrossPhases()) m_balancer.reset();
   m_onStep[0] = 0;  // planFootsteps: [0] the left foot, [1] the right one as they stand
   m_onStep[1] = 1;
+  m_plantPending[0] = Pose2{};  // the walk starts from the feet as planted now
+  m_plantPending[1] = Pose2{};
   return Status::kOk;
 }
 
-// A landed foot is planted where the walk put it (turned towards the
-// measured yaw when given); a swinging one moves from where it was planted (in the world now) to its
-// next footstep.
-void Body::moveFeet(const Pose2& T_world_odom, const control::Pose3* T_odom_soleMeasured, double measuredYawShare,
-                    BodySample* out) {
+namespace {
+
+// The part of a miss beyond the dead band, times the share.
+double beyond(double miss, double deadBand, double share) {
+  const double size = std::fabs(miss);
+  return size > deadBand ? share * (miss - (miss > 0.0 ? deadBand : -deadBand)) : 0.0;
+}
+
+// The share of the landed foot's miss (measured sole minus where it was
+// planted, odometry frame) to move it by: yaw and position each beyond
+// their dead band.
+Pose2 plantCorrection(const Pose2& planted, const Pose2& measured, const MeasuredPlanting& m) {
+  const double yawMiss = common::wrapAngle(measured.yaw - planted.yaw);
+  const Vec2 miss = measured.position() - planted.position();
+  const double size = geometry::norm(miss);
+  const double moved = beyond(size, m.deadBand_m, m.positionShare);
+  const Vec2 d = size > 0.0 ? miss * (moved / size) : Vec2{};
+  return Pose2{d.x, d.y, beyond(yawMiss, m.deadBand_rad, m.yawShare)};
+}
+
+}  // namespace
+
+// The pending correction moves into the planted foot linearly, to be all
+// in easeTime_s after the landing (one control period's part per tick).
+void Body::easePlanted(std::size_t side, double easeTime_s) {
+  Pose2& left = m_plantPending[side];
+  if (left.x == 0.0 && left.y == 0.0 && left.yaw == 0.0) return;
+  const double remaining_s = m_walk->footsteps[m_onStep[side]].tLand + easeTime_s - m_sample.t;
+  const double part = remaining_s > m_gains->dt ? m_gains->dt / remaining_s : 1.0;
+  const Pose2 step{left.x * part, left.y * part, left.yaw * part};
+  m_planted[side] = Pose2{m_planted[side].x + step.x, m_planted[side].y + step.y,
+                          common::wrapAngle(m_planted[side].yaw + step.yaw)};
+  left = part < 1.0 ? Pose2{left.x - step.x, left.y - step.y, left.yaw - step.yaw} : Pose2{};
+}
+
+// A landed foot is planted where the walk put it, then eased towards the
+// measured sole when given; a swinging one moves from where it was planted
+// (in the world now) to its next footstep.
+void Body::moveFeet(const Pose2& T_world_odom, const MeasuredPlanting* measured, BodySample* out) {
   locomotion::FootPhase phases[2];
   locomotion::footPhasesAt(*m_walk, m_sample.t, m_footsteps, phases);
   const Pose2 T_odom_world = T_world_odom.inverse();
+  const bool correct = measured != nullptr && measured->T_odom_sole != nullptr;
   for (std::size_t side = 0; side < 2; ++side) {
     const locomotion::FootPhase& ph = phases[side];
     if (ph.landed && ph.on != m_onStep[side]) {
       m_onStep[side] = ph.on;
       m_planted[side] = T_odom_world.compose(m_walk->footsteps[ph.on].T_world_foot);
-      if (T_odom_soleMeasured != nullptr) {
-        const double miss = common::wrapAngle(planarPose(T_odom_soleMeasured[side]).yaw - m_planted[side].yaw);
-        m_planted[side].yaw = common::wrapAngle(m_planted[side].yaw + measuredYawShare * miss);
-      }
+      m_plantPending[side] =
+          correct ? plantCorrection(m_planted[side], planarPose(measured->T_odom_sole[side]), *measured) : Pose2{};
     }
+    easePlanted(side, correct ? measured->easeTime_s : 0.0);
     const Pose2 from = T_world_odom.compose(m_planted[side]);
     out->feet[side].T_world_foot = ph.swinging ? geometry::lerp(from, m_walk->footsteps[ph.to].T_world_foot, ph.s) : from;
     out->feet[side].lift_m = ph.swinging ? ph.lift_m : 0.0;
@@ -72,12 +112,12 @@ void Body::moveFeet(const Pose2& T_world_odom, const control::Pose3* T_odom_sole
 }
 
 bool Body::tickWalk(bool zmpValid, const Vec2& zmpMeasured, const Vec2& comMeasured, const Pose2& T_world_odom,
-                    BodySample* out, const control::Pose3* T_odom_soleMeasured, double measuredYawShare) {
+                    BodySample* out, const MeasuredPlanting* measured) {
   if (m_walker.done() || m_walker.tick(&m_sample) != Status::kOk) return false;
   const Vec2 offset = zmpValid ? m_balancer.updateWithCom(zmpMeasured, m_sample.zmpModel_world, comMeasured,
                                                           m_sample.com_world)
                                : m_balancer.offset();
-  moveFeet(T_world_odom, T_odom_soleMeasured, measuredYawShare, out);
+  moveFeet(T_world_odom, measured, out);
   out->walking = true;
   out->com_world = m_sample.com_world + offset;
   out->comPattern_world = m_sample.com_world;

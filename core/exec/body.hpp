@@ -27,6 +27,19 @@
 
 namespace namo::exec {
 
+// How a landing foot is planted from leg odometry's soles (Body::tickWalk).
+// In physics the feet land short of the asked yaw and position; planted as
+// asked, the miss carried into every later step and the torso (the IK
+// builds the pelvis from the planted, not the real, stance foot).
+struct MeasuredPlanting {
+  const control::Pose3* T_odom_sole = nullptr;  // [0] left, odometry frame; nullptr: planted as asked
+  double yawShare = 0.0;       // [0, 1] of the yaw miss beyond deadBand_rad
+  double positionShare = 0.0;  // [0, 1] of the position miss beyond deadBand_m
+  double deadBand_rad = 0.0;   // >= 0: the part of the miss left as asked
+  double deadBand_m = 0.0;     // >= 0
+  double easeTime_s = 0.0;     // >= 0: the correction is eased in linearly over this after touch-down (0: at once)
+};
+
 // What the body wants in one tick.
 struct BodySample {
   bool walking = false;                 // the COM follows the walk's pattern (else it stands)
@@ -57,14 +70,13 @@ class Body {
                                          const geometry::Pose2& T_world_odom, const geometry::Vec2& comNow_world,
                                          const locomotion::Foot* firstSwing = nullptr);
   // One walking tick; false once the walk is over (nothing is written then).
-  // T_odom_soleMeasured ([0] left, odometry frame; nullptr: none): a foot
-  // that lands is planted where the walk put it but turned measuredYawShare
-  // of the way to the yaw these measure, so the next swing and the torso
-  // start from the real foot's heading (its miss does not carry on).
+  // measured (nullptr or no soles: none): a foot that lands is planted
+  // where the walk put it, then moved its shares of the way to the sole
+  // leg odometry measures, so the next swing and the torso start from the
+  // real foot (its miss does not carry on).
   [[nodiscard]] bool tickWalk(bool zmpValid, const geometry::Vec2& zmpMeasured_world,
                               const geometry::Vec2& comMeasured_world, const geometry::Pose2& T_world_odom,
-                              BodySample* out, const control::Pose3* T_odom_soleMeasured = nullptr,
-                              double measuredYawShare = 1.0);
+                              BodySample* out, const MeasuredPlanting* measured = nullptr);
   // Ends the walk under way at its next footstep (locomotion::stopWalk:
   // noNewSwing, none after a foot now swinging); tickWalk then stops when
   // the COM has come to rest over the feet.
@@ -87,8 +99,8 @@ class Body {
   [[nodiscard]] const locomotion::WalkPlan& walk() const { return *m_walk; }
 
  private:
-  void moveFeet(const geometry::Pose2& T_world_odom, const control::Pose3* T_odom_soleMeasured, double measuredYawShare,
-                BodySample* out);
+  void moveFeet(const geometry::Pose2& T_world_odom, const MeasuredPlanting* measured, BodySample* out);
+  void easePlanted(std::size_t side, double easeTime_s);
   geometry::Vec2 glide(const geometry::Vec2& target_world);
 
   locomotion::FootstepSettings m_footsteps;
@@ -99,6 +111,7 @@ class Body {
   locomotion::WalkSample m_sample;
   geometry::Pose2 m_planted[2];   // odometry frame
   std::size_t m_onStep[2] = {};   // the footstep each foot is planted on (this walk)
+  geometry::Pose2 m_plantPending[2];  // measured correction not yet eased into m_planted (48 B)
   // The commanded COM and its rate, carried from the walk into standing.
   geometry::Vec2 m_com_world;
   geometry::Vec2 m_comRate_world;  // [m/s]

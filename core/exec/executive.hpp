@@ -121,6 +121,15 @@ struct ExecSettings {
   // yaw; planted as asked, the miss carried into every later step and the
   // torso (0.10 rad on gen_012_m06 seed 1 in 15 s).
   double plantMeasuredYaw = 0.0;
+  // The same for the landed foot's position, [0, 1] (0: as the walk put it).
+  double plantMeasuredPosition = 0.0;
+  // The part of the yaw / position miss left as asked (>= 0), and the time
+  // over which the rest is eased in after touch-down (>= 0; 0: at once).
+  double plantDeadBand_rad = 0.0;
+  double plantDeadBand_m = 0.0;
+  double plantEaseTime = 0.0;
+  // Whether carries plant towards the measured feet too.
+  bool plantMeasuredInCarry = true;
   bool turnWhereExtraFits = false;  // WalkSettings::turnWhereExtraFits
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;
@@ -434,6 +443,7 @@ class Executive final : private ArmsListener {
   void nextAction();
   [[nodiscard]] bool startNavigate(const geometry::Pose2& target, bool last, std::int32_t nextObject);
   [[nodiscard]] geometry::Vec2 replantFeet(Phase phase);
+  [[nodiscard]] MeasuredPlanting measuredPlanting(bool carry) const;
   [[nodiscard]] bool startWalk(Phase phase, const locomotion::Foot* firstSwing = nullptr);
   [[nodiscard]] bool positionForGrasp(const planner::PlanStep& step);
   void viewGraspObject(std::int64_t frameUs);

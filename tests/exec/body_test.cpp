@@ -216,34 +216,101 @@ TEST(Body, SwingingFootCorrectsTheDriftOnLanding) {
   EXPECT_NEAR(geometry::norm(g_body.planted(side).position() - oldOdom.position()), 0.05, 1e-12);
 }
 
+// The first footstep of a two-pose walk, its side, and where it was asked
+// in the odometry frame.
+struct FirstStep {
+  std::size_t side = 0;
+  Pose2 asked_odom;
+};
+
+FirstStep startShortWalk() {
+  configure();
+  g_body.placeFeet(kFeetOdom);
+  straightPath(kWorldFromOdom, 2);
+  EXPECT_EQ(g_body.startWalk(g_path, kWorldFromOdom, kWorldFromOdom.position()), Status::kOk);
+  const locomotion::Footstep first = g_body.walk().footsteps[2];
+  return {first.foot == locomotion::Foot::kLeft ? 0u : 1u, kWorldFromOdom.inverse().compose(first.T_world_foot)};
+}
+
+// Ticks until the first footstep's foot has landed (its planted pose changed); the ticks taken.
+int tickUntilLanded(const FirstStep& f, const MeasuredPlanting* m, BodySample* s) {
+  int k = 0;
+  for (; k < 2000 && g_body.planted(f.side).x == kFeetOdom[f.side].x; ++k) {
+    if (!g_body.tickWalk(false, {}, {}, kWorldFromOdom, s, m)) return 2000;
+  }
+  return k;
+}
+
 // In physics a landing foot falls short of the asked yaw; planted as asked,
 // the miss carried into every later step and the torso (0.10 rad on
 // gen_012_m06). With leg odometry's soles given, the landed foot is planted
 // at the asked position, turned the given share towards the measured yaw.
 TEST(Body, LandedFootIsPlantedTowardsTheMeasuredYaw) {
   for (const double share : {0.0, 0.5, 1.0}) {
-    configure();
-    g_body.placeFeet(kFeetOdom);
-    straightPath(kWorldFromOdom, 2);
-    ASSERT_EQ(g_body.startWalk(g_path, kWorldFromOdom, kWorldFromOdom.position()), Status::kOk);
-    const locomotion::Footstep first = g_body.walk().footsteps[2];
-    const std::size_t side = first.foot == locomotion::Foot::kLeft ? 0 : 1;
-    const Pose2 asked_odom = kWorldFromOdom.inverse().compose(first.T_world_foot);
-    const Pose2 short_odom{asked_odom.x + 0.004, asked_odom.y - 0.003, asked_odom.yaw - 0.04};
+    const FirstStep f = startShortWalk();
+    const Pose2 short_odom{f.asked_odom.x + 0.004, f.asked_odom.y - 0.003, f.asked_odom.yaw - 0.04};
     control::Pose3 soles[2] = {flatPose(kFeetOdom[0]), flatPose(kFeetOdom[1])};
-    soles[side] = flatPose(short_odom);
+    soles[f.side] = flatPose(short_odom);
+    MeasuredPlanting m;
+    m.T_odom_sole = soles;
+    m.yawShare = share;
     BodySample s;
-    int k = 0;
-    for (; k < 2000 && g_body.planted(side).x == kFeetOdom[side].x; ++k) {
-      ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, share > 0.0 ? soles : nullptr, share));
-    }
-    ASSERT_LT(k, 2000) << "the foot never landed";
-    const Pose2 want{asked_odom.x, asked_odom.y, asked_odom.yaw - share * 0.04};
-    expectPose(g_body.planted(side), want, 1e-12);
+    ASSERT_LT(tickUntilLanded(f, &m, &s), 2000) << "the foot never landed";
+    const Pose2 want{f.asked_odom.x, f.asked_odom.y, f.asked_odom.yaw - share * 0.04};
+    expectPose(g_body.planted(f.side), want, 1e-12);
     // The next tick commands that foot where it was planted.
-    ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, share > 0.0 ? soles : nullptr, share));
-    expectPose(s.feet[side].T_world_foot, kWorldFromOdom.compose(want), 1e-12);
+    ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, &m));
+    expectPose(s.feet[f.side].T_world_foot, kWorldFromOdom.compose(want), 1e-12);
   }
+}
+
+// The complete, gentle correction: the position miss too, only the part of
+// each miss beyond its dead band, eased in linearly over easeTime_s after
+// touch-down rather than in the landing tick.
+TEST(Body, LandedFootEasesTowardsTheMeasuredSoleBeyondTheDeadBand) {
+  const FirstStep f = startShortWalk();
+  const Pose2 short_odom{f.asked_odom.x - 0.04, f.asked_odom.y + 0.03, f.asked_odom.yaw - 0.05};  // 5 cm, 0.05 rad
+  control::Pose3 soles[2] = {flatPose(kFeetOdom[0]), flatPose(kFeetOdom[1])};
+  soles[f.side] = flatPose(short_odom);
+  MeasuredPlanting m;
+  m.T_odom_sole = soles;
+  m.yawShare = 1.0;
+  m.positionShare = 0.5;
+  m.deadBand_rad = 0.01;
+  m.deadBand_m = 0.01;
+  m.easeTime_s = 0.4;
+  BodySample s;
+  ASSERT_LT(tickUntilLanded(f, &m, &s), 2000) << "the foot never landed";
+  // The whole correction: yaw 0.05 - 0.01 rad, position half of 5 - 1 cm along the miss.
+  const Pose2 full{f.asked_odom.x - 0.016, f.asked_odom.y + 0.012, f.asked_odom.yaw - 0.04};
+  const Pose2 landed = g_body.planted(f.side);
+  const double first = (f.asked_odom.yaw - landed.yaw) / 0.04;
+  EXPECT_GT(first, 0.0);
+  EXPECT_LT(first, 0.1) << "eased, not at once";
+  const int easeTicks = static_cast<int>(0.4 / g_gains.dt + 0.5);
+  for (int k = 1; k < easeTicks / 2; ++k) ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, &m));
+  const double half = (f.asked_odom.yaw - g_body.planted(f.side).yaw) / 0.04;
+  EXPECT_NEAR(half, 0.5, 0.06) << "linear";
+  for (int k = easeTicks / 2; k < easeTicks + 2; ++k) ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, &m));
+  expectPose(g_body.planted(f.side), full, 1e-12);
+  expectPose(s.feet[f.side].T_world_foot, kWorldFromOdom.compose(full), 1e-12);
+}
+
+// Inside the dead bands nothing moves.
+TEST(Body, LandedFootMissInsideTheDeadBandIsLeftAsAsked) {
+  const FirstStep f = startShortWalk();
+  control::Pose3 soles[2] = {flatPose(kFeetOdom[0]), flatPose(kFeetOdom[1])};
+  soles[f.side] = flatPose({f.asked_odom.x + 0.006, f.asked_odom.y, f.asked_odom.yaw + 0.008});
+  MeasuredPlanting m;
+  m.T_odom_sole = soles;
+  m.yawShare = 1.0;
+  m.positionShare = 1.0;
+  m.deadBand_rad = 0.01;
+  m.deadBand_m = 0.01;
+  BodySample s;
+  ASSERT_LT(tickUntilLanded(f, &m, &s), 2000) << "the foot never landed";
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, &m));
+  expectPose(g_body.planted(f.side), f.asked_odom, 1e-15);
 }
 
 TEST(Body, BalancerOffsetMovesTheComAgainstTheZmpError) {
