@@ -119,9 +119,11 @@ struct ExecSettings {
   // walk's yaw to the yaw leg odometry measured (Body::tickWalk), [0, 1],
   // 0: as the walk put it. In physics the feet land short of the asked
   // yaw; planted as asked, the miss carried into every later step and the
-  // torso (0.10 rad on gen_012_m06 seed 1 in 15 s).
+  // torso (0.10 rad on gen_012_m06 seed 1 in 15 s). Physics: 1, eased in
+  // over plantEaseTime 0.8 s, not in carries (forPhysics has the figures).
   double plantMeasuredYaw = 0.0;
-  // The same for the landed foot's position, [0, 1] (0: as the walk put it).
+  // The same for the landed foot's position, [0, 1] (0: as the walk put it;
+  // physics too: at once, every Figure 1 and 4 run fell within 9 s).
   double plantMeasuredPosition = 0.0;
   // The part of the yaw / position miss left as asked (>= 0), and the time
   // over which the rest is eased in after touch-down (>= 0; 0: at once).

@@ -416,6 +416,17 @@ void forPhysics(exec::ExecSettings* es) {
   // 0.10 m 8, 0.11 m 6, 0.12 m 10.
   es->grasp.preshapeHeight_m = 0.12;
   es->grasp.approachMaxTravel_m = 0.17;
+  // A landed foot is planted turned to the yaw leg odometry measures, eased in
+  // over 0.8 s after touch-down (the other foot's swing), not in carries: the
+  // feet land ~3 % short of each asked turn, and planted as asked the miss
+  // carried into the later steps and the torso. Measured, seeds 1-12 of
+  // Figures 1 and 4 (goals / falls; command-vs-true yaw RMS mean): off
+  // 10+1 / 2+10 (0.021, 0.032 rad); this 8+9 / 4+3 (0.021, 0.017 rad); at
+  // touch-down 9+5 / 3+7; eased in carries too 9+6 / 3+6; the position too
+  // (eased) 1 goal of 12 on Figure 4, and at touch-down every run fell in 9 s.
+  es->plantMeasuredYaw = 1.0;
+  es->plantEaseTime = 0.8;
+  es->plantMeasuredInCarry = false;
   // Not for a two-hand grasp: with it, Figure 4's 15 kg table carry fell in
   // 8 of 12 seeds 22 to 28 s in (physfig1b's run; the defaults: 0 in the carry).
   es->twoHand.preshapeHeight = control::GraspSettings{}.preshapeHeight_m;
