@@ -4,6 +4,7 @@
 
 #include <cinttypes>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "firmware/generated/figure1_scene.hpp"
@@ -199,6 +200,23 @@ TEST(Executive, RefusesInconsistentSettings) {
     es = ExecSettings{};
     *v = -0.1;  // foot tilt control: a gain, damping or time below 0
     EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
+  }
+  // Planting towards the measured feet: shares past 1 or below 0, negative
+  // or non-finite dead bands and ease times.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double* v : {&es.plantMeasuredYaw, &es.plantMeasuredPosition}) {
+    for (const double bad : {-0.1, 1.1, nan}) {
+      es = ExecSettings{};
+      *v = bad;
+      EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
+    }
+  }
+  for (double* v : {&es.plantDeadBand_rad, &es.plantDeadBand_m, &es.plantEaseTime}) {
+    for (const double bad : {-0.1, nan, std::numeric_limits<double>::infinity()}) {
+      es = ExecSettings{};
+      *v = bad;
+      EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
+    }
   }
   TrackingTemplates wrong = g_templates;
   wrong.objectCount = 1;
