@@ -35,13 +35,12 @@ if(NAMO_SIM_HOST)
 endif()
 
 if(NAMO_HAVE_MUJOCO AND TARGET namo)
-  # Figure 1 in physics reaches the goal with no fall (the issue's CI bar),
-  # and the run replays bit for bit without physics: the firmware replays
-  # the recorded sensors and tracker frames. Not "no collision": since a free
-  # hand on a movable object counts as one, most seeds of 1 to 12 show a
-  # hand brushing the chair (with the free arms tucked after the release, 9
-  # of 12; seed 10 none and exit 0, but 99 ticks and exit 5 before), so the
-  # test reads the result line instead of the exit code.
+  # Figure 1 in physics reaches the goal with no fall and no collision
+  # (exit 0; a free hand on a movable object counts as one), and the run
+  # replays bit for bit without physics: the firmware replays the recorded
+  # sensors and tracker frames. Seed 10 is one of the 6 of seeds 1-12 that
+  # are clean since the landed feet are planted at the measured yaw and the
+  # free arms tuck after the release (before: goal with 99 free-hand ticks).
   set(_mj_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1_mujoco)
   add_test(NAME namo_cli_sim_mujoco
     COMMAND namo sim data/scenes/figure1_chair.scene.json --plant mujoco -o ${_mj_dir} --force --seed 10 --quiet
@@ -49,13 +48,14 @@ if(NAMO_HAVE_MUJOCO AND TARGET namo)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME namo_cli_replay_mujoco COMMAND namo replay ${_mj_dir} --quiet)
   set_tests_properties(namo_cli_sim_mujoco PROPERTIES FIXTURES_SETUP namo_cli_figure1_mujoco LABELS host
-                       PASS_REGULAR_EXPRESSION "figure1_chair: goal reached" FAIL_REGULAR_EXPRESSION "fell at")
+                       FAIL_REGULAR_EXPRESSION "fell at")
   set_tests_properties(namo_cli_replay_mujoco PROPERTIES FIXTURES_REQUIRED namo_cli_figure1_mujoco LABELS host)
   # The walks start where the feet stand (Executive::replantFeet): with the
   # swap fault, seed 3's three carries let the planted feet run 17 cm from
   # the soles and the run ended out_of_range 0.153 m from the goal after both
-  # final walks. The goal reached is the test (its free hand touches the
-  # chair, so the exit is 5).
+  # final walks. The goal reached is the test, not the exit code (since the
+  # yaw planting and the tucked arms the run is clean, exit 0; before, a free
+  # hand touched the chair, exit 5).
   add_test(NAME namo_cli_sim_mujoco_swap_goal
     COMMAND namo sim data/scenes/figure1_chair.scene.json --plant mujoco --fault swap
             -o ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1_mujoco_swap --force --seed 3 --quiet --no-pictures
