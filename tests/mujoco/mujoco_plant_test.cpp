@@ -211,15 +211,13 @@ TEST(MujocoPlant, AFolderWithoutTheMjcfIsRefusedByName) {
 }
 
 
-// How far beside the COM (pelvis heading) the collision meshes of a hand
-// (the wrist link and its fingers) reach [m], the largest |lateral| offset.
-double handReach(const MujocoPlant& plant, const char* wristBody) {
+// Calls f(x, y, z) for every vertex [m, world] of the collision meshes of a
+// hand (the wrist link and its fingers).
+template <class F>
+void forEachHandVertex(const MujocoPlant& plant, const char* wristBody, F&& f) {
   const mjModel* m = plant.model();
   const mjData* d = plant.data();
   const int wrist = mj_name2id(m, mjOBJ_BODY, wristBody);
-  const Eigen::Vector3d com = plant.trueCom();
-  const double yaw = plant.trueTorso().yaw;
-  double reach = 0.0;
   for (int g = 0; g < m->ngeom; ++g) {
     int b = m->geom_bodyid[g];
     while (b > 0 && b != wrist) b = m->body_parentid[b];
@@ -228,13 +226,40 @@ double handReach(const MujocoPlant& plant, const char* wristBody) {
     const mjtNum* R = d->geom_xmat + 9 * g;
     const mjtNum* p = d->geom_xpos + 3 * g;
     for (int k = 0; k < m->mesh_vertnum[m->geom_dataid[g]]; ++k) {
-      double w[2];
-      for (int a = 0; a < 2; ++a) w[a] = p[a] + R[3 * a] * v[3 * k] + R[3 * a + 1] * v[3 * k + 1] + R[3 * a + 2] * v[3 * k + 2];
-      const double lateral = -std::sin(yaw) * (w[0] - com.x()) + std::cos(yaw) * (w[1] - com.y());
-      reach = std::fmax(reach, std::fabs(lateral));
+      double w[3];
+      for (int a = 0; a < 3; ++a) w[a] = p[a] + R[3 * a] * v[3 * k] + R[3 * a + 1] * v[3 * k + 1] + R[3 * a + 2] * v[3 * k + 2];
+      f(w[0], w[1], w[2]);
     }
   }
+}
+
+// How far beside the COM (pelvis heading) the collision meshes of a hand
+// reach [m], the largest |lateral| offset.
+double handReach(const MujocoPlant& plant, const char* wristBody) {
+  const Eigen::Vector3d com = plant.trueCom();
+  const double yaw = plant.trueTorso().yaw;
+  double reach = 0.0;
+  forEachHandVertex(plant, wristBody, [&](double x, double y, double) {
+    reach = std::fmax(reach, std::fabs(-std::sin(yaw) * (x - com.x()) + std::cos(yaw) * (y - com.y())));
+  });
   return reach;
+}
+
+// The executive's settings for physics (sim_host/sim/run.hpp).
+exec::ExecSettings physicsSettings() {
+  exec::ExecSettings es;
+  forPhysics(&es);
+  return es;
+}
+
+// The plant in the empty room with the robot standing with these 6 arm
+// joints (physics settings); q: the posture.
+void standWithArms(const exec::JointValue* arms, MujocoPlant& plant, control::ModelJointVector* q) {
+  emptyScene();
+  ASSERT_NE(arms, nullptr);
+  *q = standing();
+  for (int k = 0; k < 6; ++k) robot().set(*q, arms[k].joint, arms[k].value_rad);
+  configure(plant, *q);
 }
 
 // The walks are planned for the robot's 0.3 m disc about the COM; a free
@@ -242,38 +267,19 @@ double handReach(const MujocoPlant& plant, const char* wristBody) {
 // shoulder rolled out 0.15 rad its meshes reached 0.36 m and pushed the
 // chair after the release on Figure 1 (11 of 11 runs that got that far).
 TEST(MujocoPlant, PhysicsReadyHandsHangInsideTheRobotsDisc) {
-  emptyScene();
-  exec::ExecSettings es;
-  forPhysics(&es);
-  ASSERT_NE(es.armsReady, nullptr);
-  control::ModelJointVector q = standing();
-  for (int k = 0; k < 6; ++k) robot().set(q, es.armsReady[k].joint, es.armsReady[k].value_rad);
   MujocoPlant plant;
-  configure(plant, q);
+  control::ModelJointVector q;
+  standWithArms(physicsSettings().armsReady, plant, &q);
   const double radius_m = 0.3;
   const double slack_m = 0.01;  // the lattice clears radius - 1 cm + its margin
   EXPECT_LT(handReach(plant, "L_WRIST_Y_S"), radius_m - slack_m);
   EXPECT_LT(handReach(plant, "R_WRIST_Y_S"), radius_m - slack_m);
 }
 
-// How low the collision meshes of a hand (the wrist link and its fingers)
-// hang [m above the floor].
+// How low the collision meshes of a hand hang [m above the floor].
 double handLowest(const MujocoPlant& plant, const char* wristBody) {
-  const mjModel* m = plant.model();
-  const mjData* d = plant.data();
-  const int wrist = mj_name2id(m, mjOBJ_BODY, wristBody);
   double lowest = 1e9;
-  for (int g = 0; g < m->ngeom; ++g) {
-    int b = m->geom_bodyid[g];
-    while (b > 0 && b != wrist) b = m->body_parentid[b];
-    if (b != wrist || m->geom_type[g] != mjGEOM_MESH || m->geom_contype[g] == 0) continue;
-    const float* v = m->mesh_vert + 3 * m->mesh_vertadr[m->geom_dataid[g]];
-    const mjtNum* R = d->geom_xmat + 9 * g;
-    const mjtNum* p = d->geom_xpos + 3 * g;
-    for (int k = 0; k < m->mesh_vertnum[m->geom_dataid[g]]; ++k) {
-      lowest = std::fmin(lowest, p[2] + R[6] * v[3 * k] + R[7] * v[3 * k + 1] + R[8] * v[3 * k + 2]);
-    }
-  }
+  forEachHandVertex(plant, wristBody, [&](double, double, double z) { lowest = std::fmin(lowest, z); });
   return lowest;
 }
 
@@ -313,16 +319,9 @@ double armBodyDepth(const MujocoPlant& plant) {
 // thighs push them back out and the thumbs press into them (0.10 rad: 18
 // mm, reach 0.228 m; 0.12: 5 mm, 0.236 m, with the elbows at 0.3).
 TEST(MujocoPlant, PhysicsHandsAfterAOneHandReleaseHangTuckedAboveTheRail) {
-  emptyScene();
-  exec::ExecSettings es;
-  forPhysics(&es);
-  ASSERT_NE(es.armsReadyAfterOneHand, nullptr);
-  control::ModelJointVector q = standing();
-  for (int k = 0; k < 6; ++k) {
-    robot().set(q, es.armsReadyAfterOneHand[k].joint, es.armsReadyAfterOneHand[k].value_rad);
-  }
   MujocoPlant plant;
-  configure(plant, q);
+  control::ModelJointVector q;
+  standWithArms(physicsSettings().armsReadyAfterOneHand, plant, &q);
   for (int tick = 0; tick < 200; ++tick) ASSERT_EQ(plant.write(command(q)), Status::kOk);  // 1 s
   EXPECT_FALSE(plant.fall().fell) << plant.fall().what;
   EXPECT_LT(armBodyDepth(plant), 0.001);
