@@ -18,6 +18,17 @@ constexpr Side kBoth[2] = {Side::kLeft, Side::kRight};
 
 double clampUnit(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
 
+// Sets the named joints of q (ArmsSettings::ready's form); a name the model
+// lacks is refused, the joints before it already set.
+Status setJoints(const control::RobotModel& model, const JointValue (&joints)[6], control::ModelJointVector& q) {
+  for (const JointValue& j : joints) {
+    const common::Result<std::size_t> i = model.findJoint(j.joint);
+    if (!i.ok()) return i.status();
+    q(static_cast<int>(i.value())) = j.value_rad;
+  }
+  return Status::kOk;
+}
+
 bool validSettings(const ArmsSettings& s) {
   return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.graspPelvisTime_s >= 0.0 && s.carryReach_m >= 0.0 &&
          s.carryReachTime_s > 0.0 && s.releaseRetract_m >= 0.0 && s.gripLossTicks >= 0 &&
@@ -75,13 +86,10 @@ Status Arms::configure(const control::RobotModel& model, const ArmsSettings& set
   NAMO_TRY(buildChains(model));
   NAMO_TRY(buildFingers(model));
   m_ready.setZero();
-  for (const JointValue& j : settings.ready) {
-    const common::Result<std::size_t> i = model.findJoint(j.joint);
-    if (!i.ok()) return i.status();
-    m_ready(static_cast<int>(i.value())) = j.value_rad;
-  }
+  NAMO_TRY(setJoints(model, settings.ready, m_ready));
   if (settings.readyAfterOneHand[0].joint[0] != '\0') {
-    for (const JointValue& j : settings.readyAfterOneHand) NAMO_TRY(model.findJoint(j.joint).status());
+    control::ModelJointVector check = m_ready;  // the names checked here, set at a release
+    NAMO_TRY(setJoints(model, settings.readyAfterOneHand, check));
   }
   m_q = m_ready;
   for (Hand& h : m_hand) h = Hand{};
@@ -374,10 +382,7 @@ void Arms::startRelease() {
   m_releaseFrom = m_q;
   const bool oneHand = m_hand[0].active != m_hand[1].active;
   if (oneHand && m_settings.readyAfterOneHand[0].joint[0] != '\0') {
-    for (const JointValue& j : m_settings.readyAfterOneHand) {
-      const common::Result<std::size_t> i = m_model->findJoint(j.joint);  // found at configure
-      if (i.ok()) m_ready(static_cast<int>(i.value())) = j.value_rad;
-    }
+    (void)setJoints(*m_model, m_settings.readyAfterOneHand, m_ready);  // found at configure
   }
   m_handsOpen = false;
   m_releaseReach = 0.0;

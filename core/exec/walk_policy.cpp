@@ -71,34 +71,30 @@ double retreat(const WalkInput& in, const WalkSettings& s, bool fromInside, Walk
   return clearance;
 }
 
-// Step 2 with WalkSettings::taperExtraClearance: the full preferred extra
-// away from the start and the goal, then half of it, then none.
-Status taperedWalk(const WalkInput& in, const Pose2& start, const WalkSettings& s, WalkWorkspace& ws,
-                   WalkResult& result) {
-  for (double tryExtra = s.preferredExtraClearance_m; tryExtra > 0.005; tryExtra *= 0.5) {
-    if (query(in, start, in.robotRadius_m, s.nav.clearanceMargin, s, ws, result, tryExtra) == Status::kOk) {
-      result.margin_m = s.nav.clearanceMargin + tryExtra;
-      return Status::kOk;
-    }
-  }
-  return query(in, start, in.robotRadius_m, s.nav.clearanceMargin, s, ws, result);
+// The extra clearance a walk tries first without WalkSettings::taperExtraClearance:
+// the preferred one cut to the room beyond the plain disc that the start and
+// the goal have (1 mm to spare): a goal beside the next object to grasp
+// leaves none.
+double roomAtEnds(const WalkInput& in, double startClearance, const WalkSettings& s) {
+  const double base = in.robotRadius_m - locomotion::kClearanceSlack_m + 0.001 + s.nav.clearanceMargin;
+  const double goalRoom = locomotion::pointClearance(*in.obstacles, in.target_world.position()) - base;
+  return std::fmin(s.preferredExtraClearance_m, std::fmin(startClearance - base, goalRoom));
 }
 
 // Step 2: the lattice from the path's last pose with the plain disc, first
-// with more clearance where the start and the goal have room.
+// with more clearance: the full extra, then half of it (a doorway a little
+// narrower), then none. Tapered (WalkSettings::taperExtraClearance), the
+// full preferred extra away from the start and the goal; else on the whole
+// walk, cut to their room.
 Status roomyWalk(const WalkInput& in, double startClearance, const WalkSettings& s, WalkWorkspace& ws,
                  WalkResult& result) {
   const Pose2 start = result.path_world[result.path_world.size() - 1];
-  // Room beyond the plain disc that the start and the goal have (1 mm to
-  // spare): a goal beside the next object to grasp leaves none.
-  const double base = in.robotRadius_m - locomotion::kClearanceSlack_m + 0.001 + s.nav.clearanceMargin;
-  const double goalRoom = locomotion::pointClearance(*in.obstacles, in.target_world.position()) - base;
-  const double extra = std::fmin(s.preferredExtraClearance_m, std::fmin(startClearance - base, goalRoom));
+  const bool taper = s.taperExtraClearance;
+  const double extra = taper ? s.preferredExtraClearance_m : roomAtEnds(in, startClearance, s);
   result.margin_m = s.nav.clearanceMargin;
-  if (s.taperExtraClearance) return taperedWalk(in, start, s, ws, result);
-  // The full extra, then half of it (a doorway a little narrower), then none.
   for (double tryExtra = extra; tryExtra > 0.005; tryExtra *= 0.5) {
-    if (query(in, start, in.robotRadius_m, s.nav.clearanceMargin + tryExtra, s, ws, result) == Status::kOk) {
+    const double margin_m = taper ? s.nav.clearanceMargin : s.nav.clearanceMargin + tryExtra;
+    if (query(in, start, in.robotRadius_m, margin_m, s, ws, result, taper ? tryExtra : 0.0) == Status::kOk) {
       result.margin_m = s.nav.clearanceMargin + tryExtra;
       return Status::kOk;
     }
