@@ -38,24 +38,44 @@ double pointClearance(const NavObstacles& set, const Vec2& p) {
   return best;
 }
 
-bool segmentClear(const NavObstacles& set, const Vec2& a, const Vec2& b, double clearance) {
+namespace {
+
+// Whether segment ab keeps discOf(i) from obstacle i and boundsDisc inside
+// the bounds; maxDisc bounds every discOf(i) for the box test.
+template <class DiscOf>
+bool segmentClearBy(const NavObstacles& set, const Vec2& a, const Vec2& b, double boundsDisc, double maxDisc,
+                    DiscOf discOf) {
   if (set.hasBounds) {
     // Distance to a side is linear along the segment: the endpoints decide.
-    if (geometry::insideDistance(set.bounds_world, a) < clearance) return false;
-    if (geometry::insideDistance(set.bounds_world, b) < clearance) return false;
+    if (geometry::insideDistance(set.bounds_world, a) < boundsDisc) return false;
+    if (geometry::insideDistance(set.bounds_world, b) < boundsDisc) return false;
   }
-  const double minX = std::fmin(a.x, b.x) - clearance;
-  const double maxX = std::fmax(a.x, b.x) + clearance;
-  const double minY = std::fmin(a.y, b.y) - clearance;
-  const double maxY = std::fmax(a.y, b.y) + clearance;
-  for (const ConvexObstacle& o : set.obstacles) {
+  const double minX = std::fmin(a.x, b.x) - maxDisc;
+  const double maxX = std::fmax(a.x, b.x) + maxDisc;
+  const double minY = std::fmin(a.y, b.y) - maxDisc;
+  const double maxY = std::fmax(a.y, b.y) + maxDisc;
+  for (std::size_t i = 0; i < set.obstacles.size(); ++i) {
+    const ConvexObstacle& o = set.obstacles[i];
     if (o.box_world.min.x > maxX || o.box_world.max.x < minX || o.box_world.min.y > maxY ||
         o.box_world.max.y < minY) {
       continue;
     }
-    if (geometry::segmentRegionDistance(o.hull_world, a, b) < clearance) return false;
+    if (geometry::segmentRegionDistance(o.hull_world, a, b) < discOf(i)) return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool segmentClear(const NavObstacles& set, const Vec2& a, const Vec2& b, double clearance) {
+  return segmentClearBy(set, a, b, clearance, clearance, [clearance](std::size_t) { return clearance; });
+}
+
+bool segmentClearEach(const NavObstacles& set, const Vec2& a, const Vec2& b, const double* clearance_m,
+                      double boundsClearance_m) {
+  double maxDisc = 0.0;
+  for (std::size_t i = 0; i < set.obstacles.size(); ++i) maxDisc = std::fmax(maxDisc, clearance_m[i]);
+  return segmentClearBy(set, a, b, boundsClearance_m, maxDisc, [clearance_m](std::size_t i) { return clearance_m[i]; });
 }
 
 }  // namespace namo::locomotion

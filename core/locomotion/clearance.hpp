@@ -43,4 +43,10 @@ struct NavObstacles {
 [[nodiscard]] bool segmentClear(const NavObstacles& set, const geometry::Vec2& a,
                                 const geometry::Vec2& b, double clearance);
 
+// The same with a clearance per obstacle: clearance_m[i] [m] from
+// set.obstacles[i] (set.obstacles.size() entries), boundsClearance_m inside
+// the bounds.
+[[nodiscard]] bool segmentClearEach(const NavObstacles& set, const geometry::Vec2& a, const geometry::Vec2& b,
+                                    const double* clearance_m, double boundsClearance_m);
+
 }  // namespace namo::locomotion

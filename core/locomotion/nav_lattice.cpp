@@ -286,9 +286,14 @@ struct Search {
   double gridCell = 0.0;
   std::int64_t gridNx = 0;
   std::int64_t gridNy = 0;
-  // NavQuery::taperedExtra_m: the start's and the goal's room beyond clearance.
-  double startRoom = 0.0;
-  double goalRoom = 0.0;
+  // NavQuery::taperedExtra_m: the start's and the goal's room beyond
+  // clearance, from each obstacle (and the bounds), and the discs of the
+  // segment being checked.
+  double startRoom[limits::kMaxNavObstacles] = {};
+  double goalRoom[limits::kMaxNavObstacles] = {};
+  double boundsStartRoom = 0.0;
+  double boundsGoalRoom = 0.0;
+  mutable double disc[limits::kMaxNavObstacles] = {};
 
   // Cell index of a point, or -1 outside the grid.
   [[nodiscard]] std::int64_t gridIndex(double x, double y) const {
@@ -297,16 +302,29 @@ struct Search {
     if (i < 0 || j < 0 || i >= gridNx || j >= gridNy) return -1;
     return j * gridNx + i;
   }
-  // The disc segment ab must keep: clearance, plus the tapered extra at the
-  // segment's points nearest the start and the goal.
-  [[nodiscard]] double segmentDisc(const Vec2& a, const Vec2& b) const {
-    if (!(query.taperedExtra_m > 0.0)) return clearance;
+  // The tapered extra [m] for an obstacle whose rooms at the start and the
+  // goal are given, at a segment fromStart and fromGoal away from them.
+  [[nodiscard]] double taperedExtra(double roomStart, double roomGoal, double fromStart, double fromGoal) const {
+    return std::fmin(query.taperedExtra_m,
+                     std::fmin(roomStart + query.taperSlope * fromStart, roomGoal + query.taperSlope * fromGoal));
+  }
+  // Whether segment ab keeps clearance, plus the tapered extra at the
+  // segment's points nearest the start and the goal. The taper is per
+  // obstacle: a goal beside the object to grasp loosens that object only,
+  // not a wall the walk passes on its way (physics: a shoulder touched a
+  // wall corner the walk passed 0.30 m from, 0.4 m before a grasp pose
+  // 0.39 m from the corner).
+  [[nodiscard]] bool segmentKeepsClear(const Vec2& a, const Vec2& b) const {
+    if (!(query.taperedExtra_m > 0.0)) return segmentClear(obstacles, a, b, clearance);
     const double fromStart = geometry::distancePointSegment(query.start_world.position(), a, b);
     const double fromGoal = geometry::distancePointSegment(query.goal_world, a, b);
-    const double extra = std::fmin(query.taperedExtra_m, std::fmin(startRoom + query.taperSlope * fromStart,
-                                                                    goalRoom + query.taperSlope * fromGoal));
-    return clearance + extra;
+    for (std::size_t i = 0; i < obstacles.obstacles.size(); ++i) {
+      disc[i] = clearance + taperedExtra(startRoom[i], goalRoom[i], fromStart, fromGoal);
+    }
+    const double boundsDisc = clearance + taperedExtra(boundsStartRoom, boundsGoalRoom, fromStart, fromGoal);
+    return segmentClearEach(obstacles, a, b, disc, boundsDisc);
   }
+  void measureRooms();
   // NavQuery::rotateExtra_m: whether a rotation in place at p is allowed.
   [[nodiscard]] bool rotationClear(const Vec2& p) const {
     if (!(query.rotateExtra_m > 0.0) || geometry::norm(p - query.start_world.position()) < 1e-9) return true;
@@ -534,6 +552,21 @@ bool inputValid(const NavQuery& query, const NavSettings& settings) {
          std::fabs(query.goal_world.x) <= 1e4 && std::fabs(query.goal_world.y) <= 1e4;
 }
 
+// NavQuery::taperedExtra_m: the room beyond clearance the start and the goal
+// have from each obstacle and from the bounds.
+void Search::measureRooms() {
+  const Vec2 s0 = query.start_world.position();
+  for (std::size_t i = 0; i < obstacles.obstacles.size(); ++i) {
+    const geometry::Polygon& hull = obstacles.obstacles[i].hull_world;
+    startRoom[i] = std::fmax(0.0, geometry::regionDistance(hull, s0) - clearance);
+    goalRoom[i] = std::fmax(0.0, geometry::regionDistance(hull, query.goal_world) - clearance);
+  }
+  if (obstacles.hasBounds) {
+    boundsStartRoom = std::fmax(0.0, geometry::insideDistance(obstacles.bounds_world, s0) - clearance);
+    boundsGoalRoom = std::fmax(0.0, geometry::insideDistance(obstacles.bounds_world, query.goal_world) - clearance);
+  }
+}
+
 // Clearance, trig tables, hash slots, heuristic grid and the root node.
 // kCollision when the start is not clear, kNoSolution when the grid cuts
 // it off from the goal.
@@ -541,10 +574,7 @@ Status Search::start(std::int32_t* hStart) {
   clearance = query.robotRadius - kClearanceSlack_m + settings.clearanceMargin;
   const Vec2 s0 = query.start_world.position();
   if (!segmentClear(obstacles, s0, s0, clearance)) return Status::kCollision;
-  if (query.taperedExtra_m > 0.0) {
-    startRoom = std::fmax(0.0, pointClearance(obstacles, s0) - clearance);
-    goalRoom = std::fmax(0.0, pointClearance(obstacles, query.goal_world) - clearance);
-  }
+  if (query.taperedExtra_m > 0.0) measureRooms();
   for (int b = 0; b < kYawBins; ++b) {
     common::dsincos(common::wrapAngle(query.start_world.yaw + b * kYawBinRad), &ws.sinTable()[b], &ws.cosTable()[b]);
   }
@@ -596,7 +626,7 @@ Status Search::expand(std::int32_t index, double nx, double ny, bool* capacity) 
     }
     std::int32_t idx = slots[slot];
     if (idx != kEmptySlot && (nodes[idx].closed != 0 || nodes[idx].g <= g)) continue;
-    if (a.kind != NavActionKind::kRotate && !segmentClear(obstacles, Vec2{nx, ny}, Vec2{x, y}, segmentDisc(Vec2{nx, ny}, Vec2{x, y}))) {
+    if (a.kind != NavActionKind::kRotate && !segmentKeepsClear(Vec2{nx, ny}, Vec2{x, y})) {
       continue;
     }
     const std::int32_t h = heuristic(x, y, b);

@@ -530,4 +530,31 @@ TEST(WalkPolicy, RefusesBadInputAndSettings) {
 }
 
 }  // namespace
+// The taper is per obstacle: a grasp pose 0.31 m from its object has no
+// room from it, but 0.40 m from a wall corner it has 10 cm of room from the
+// wall, and the walk keeps that much from the corner on its way in (with
+// the goal's least room for every obstacle it passed the corner 0.35 m
+// off, and in physics a shoulder touched such a corner).
+TEST(WalkPolicy, TaperedExtraFromAWallIsTheGoalsRoomFromThatWall) {
+  WalkSettings s = settings();
+  s.preferredExtraClearance_m = 0.10;
+  s.taperExtraClearance = true;
+  room(0.0, 0.0, 6.0, 4.0);
+  addBox(g_obstacles, 4.31, 1.7, 4.8, 2.4);  // the object, 0.31 m ahead of the target
+  addBox(g_obstacles, 3.7, 0.0, 3.8, 1.65);  // a wall whose corner is 0.403 m from the target
+  const WalkInput in = input({1.0, 2.0, 0.0}, {4.0, 2.0, 0.0});
+  WalkResult r;
+  ASSERT_EQ(walk(in, s, r), Status::kOk);
+  expectPose(r.path_world[r.path_world.size() - 1], in.target_world, 1e-12);
+  const Vec2 corner{3.8, 1.65};
+  const double goalRoom = geometry::norm(in.target_world.position() - corner) - 0.305;
+  double nearest = 1.0;
+  for (std::size_t i = 0; i + 1 < r.path_world.size(); ++i) {
+    const Pose2& a = r.path_world[i];
+    const Pose2& b = r.path_world[i + 1];
+    nearest = std::fmin(nearest, geometry::distancePointSegment(corner, a.position(), b.position()));
+  }
+  EXPECT_GE(nearest, 0.305 + std::fmin(0.10, goalRoom) - 1e-9);
+}
+
 }  // namespace namo::exec
