@@ -80,7 +80,7 @@ struct GraspBuilder {
   }
 
   Status add(const Grasp& g) {
-    if (!pointClear(ctx, g.torso, object, ctx.pathNeed)) return Status::kOk;
+    if (!pointClear(ctx, g.torso, object, ctx.pathNeed + set.graspRoom)) return Status::kOk;
     const double reach = ctx.scene->robot.reach;
     for (std::uint8_t i = 0; i < g.contactCount; ++i) {
       const Vec2 c{g.contacts[i].x, g.contacts[i].y};

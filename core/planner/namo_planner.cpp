@@ -32,7 +32,8 @@ bool settingsValid(const NamoSettings& s, double radius) {
          std::isfinite(s.obstacleWeight) && s.obstacleWeight >= 0.0 && s.obstacleWeight <= kMaxObstacleWeight &&
          std::isfinite(s.cellMargin) && std::isfinite(s.pathSlack) && std::isfinite(s.objectClearance) &&
          std::isfinite(s.walkWorkPerMetre) && s.walkWorkPerMetre >= 0.0 && std::isfinite(s.defaultMass) &&
-         s.defaultMass >= 0.0 && std::isfinite(s.walkMargin) && s.walkMargin >= 0.0;
+         s.defaultMass >= 0.0 && std::isfinite(s.walkMargin) && s.walkMargin >= 0.0 && s.graspRoom >= 0.0 &&
+         s.graspRoom <= 1.0;
 }
 
 Status setUpObjects(const Scene& scene, NamoFixedState& fx) {

@@ -40,6 +40,11 @@ struct NamoSettings {
   double handSeparation = 0.4;   // [m] between the two contacts (large objects)
   double handHeight = 0.7;       // [m] contact z, clamped to the object's height
   double standoffStep = 0.01;    // [m] grasp torso moved back from the contact until clear
+  // Opt-in (0: off): a grasp pose keeps this much more [m] than a path's
+  // clearance from everything but the object it grasps. Physics: JVRC-1's
+  // shoulder, reaching, passes the 0.3 m disc (grasp poses 0.36-0.39 m from
+  // a wall's corner: the shoulder touched it and the robot fell).
+  double graspRoom = 0.0;
   double manipStep = 0.1;        // [m] placements are tried every manipStep
   double maxManipDistance = 3.0; // [m] longest push or pull
   // Work of walking [J/m], the first term of a placement's work: JVRC-1's

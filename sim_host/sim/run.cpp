@@ -460,6 +460,10 @@ void forPhysics(exec::ExecSettings* es) {
   // the grasp rail: 11 of 12 such falls). The held-object check allows the
   // reach on top of its 7 cm (it compares with the grasp-time offset).
   es->carryReach = 0.08;
+  // Grasp poses keep 10 cm more from everything but their object: the
+  // reaching shoulder passed the 0.3 m disc and touched a wall's corner
+  // 0.36-0.39 m from the COM (suite gen_007_m04, gen_002_m01: falls).
+  es->namo.graspRoom = 0.10;
   // Two-hand carries only (Figure 4's table; Figure 1's one-hand chair
   // carries keep main's behaviour, which these cost goals there: 5 to 1 of 12).
   // The carry at the heading the robot grasped with (Figure 4 seed 2: the

@@ -215,6 +215,39 @@ TEST(ManipSearch, ChairIsPushedThroughTheDoorway) {
   EXPECT_GT(m.placementsTried, 0);
 }
 
+// The grasp poses' least distance [m] to any object but the chair, and how
+// many of the last call's grasps come nearer than `near`.
+std::int32_t graspsNearOthers(const World& w, double near, double* least) {
+  std::int32_t count = 0;
+  *least = 1e9;
+  for (std::size_t g = 0; g < w.ctx.manip->graspCount; ++g) {
+    double d = 1e9;
+    for (std::size_t j = 0; j < w.ctx.objectCount; ++j) {
+      if (j != 2) d = std::fmin(d, geometry::regionDistance(w.ctx.ref(j), w.ctx.manip->grasps[g].torso));
+    }
+    *least = std::fmin(*least, d);
+    if (d < near) ++count;
+  }
+  return count;
+}
+
+// NamoSettings::graspRoom (physics): grasp poses keep that much more than a
+// path's clearance from the walls beside the chair's doorway.
+TEST(ManipSearch, GraspRoomKeepsGraspPosesOffTheOtherObjects) {
+  World w;
+  test::figure1(*w.scene);
+  ASSERT_EQ(w.heuristic(), Status::kOk);
+  Manipulation m;
+  ASSERT_EQ(manipSearch(w.target(), w.settings, w.ctx, m), Status::kOk);
+  const double need = w.ctx.pathNeed + 0.10;
+  double least = 0.0;
+  EXPECT_GT(graspsNearOthers(w, need, &least), 0) << "without it some grasp pose stands nearer a wall";
+  w.settings.graspRoom = 0.10;
+  ASSERT_EQ(manipSearch(w.target(), w.settings, w.ctx, m), Status::kOk);
+  EXPECT_GT(w.ctx.manip->graspCount, 0u);
+  EXPECT_EQ(graspsNearOthers(w, need, &least), 0) << "least " << least;
+}
+
 TEST(ManipSearch, TableIsPulledWithTwoHandsOnItsCentroidLine) {
   World w;
   test::figure4(*w.scene);
