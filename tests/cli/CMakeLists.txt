@@ -93,6 +93,10 @@ if(NAMO_HAVE_MUJOCO)
     -- ${_namo} sim ${_fig1} -o ${_scratch}/sim_never --plant mujoco --fault heavy)
   namo_cli(sim.mujoco_no_mjcf --stderr "^namo sim: error: .*no/such/robot: not a JVRC-1 MJCF folder" --no-stdout 2
     -- ${_namo} sim ${_fig1} -o ${_scratch}/sim_never --plant mujoco --mjcf no/such/robot)
+  # namosim's scene is for a 7 cm disc: JVRC-1's shoulder starts in a wall.
+  namo_cli(sim.mujoco_start_in_a_wall
+    --stderr "^namo sim: error: .*JVRC-1 at the start pose touches wall_[a-z_0-9]+ with [A-Z_]+ \\(scene robot.radius 0.073 m\\)" --no-stdout 2
+    -- ${_namo} sim data/scenes/namosim_minimal_stilman_2005.scene.json -o ${_scratch}/sim_never --plant mujoco)
 endif()
 
 # --- walk: checks its plan first ------------------------------------------
