@@ -84,7 +84,8 @@ bool MujocoPlant::configure(const planner::Scene& scene, const control::RobotMod
 }
 
 // A scene made for a smaller robot (namosim's 7 cm disc) can put JVRC-1's
-// body inside a wall at the start: say so instead of a fall at 0.01 s.
+// body inside a wall at the start: say so instead of a fall at 0.01 s. A
+// hand or foot on an object would be a collision, not a fall: not refused.
 bool MujocoPlant::startIsFree(std::string* error) const {
   for (int c = 0; c < m_d->ncon; ++c) {
     const mjContact& con = m_d->contact[c];
@@ -94,6 +95,7 @@ bool MujocoPlant::startIsFree(std::string* error) const {
       const int body = m_m->geom_bodyid[g[k]];
       const std::int32_t o = objectOfGeom(g[1 - k]);
       if (m_m->body_rootid[body] != m_m->body_rootid[m_pelvisBody] || body == 0 || o < 0) continue;
+      if (m_footBody[body] >= 0 || m_handBody[body] >= 0) continue;
       char what[160];
       std::snprintf(what, sizeof what, "JVRC-1 at the start pose touches %s with %s (scene robot.radius %.3f m)",
                     m_scene->objects[static_cast<std::size_t>(o)].id.text, mj_id2name(m_m, mjOBJ_BODY, body),
