@@ -273,9 +273,17 @@ bool Executive::replan() {
     fail(built);
     return false;
   }
-  const Status s = planner::planNamo(m_ws->planScene, m_settings.namo, m_ws->planning.namo(), m_ws->plan);
+  Status s = planner::planNamo(m_ws->planScene, m_settings.namo, m_ws->planning.namo(), m_ws->plan);
   ++m_result.plans;
   m_result.planExpansions += m_ws->plan.stats.expansions;
+  if (s == Status::kNoSolution && m_settings.namo.graspRoom > 0.0) {
+    // Grasp poses with room beside them are a preference: without it, any
+    // the checker allows (physics: two_doors_stool_chair_mesh's replan).
+    planner::NamoSettings tight = m_settings.namo;
+    tight.graspRoom = 0.0;
+    s = planner::planNamo(m_ws->planScene, tight, m_ws->planning.namo(), m_ws->plan);
+    m_result.planExpansions += m_ws->plan.stats.expansions;
+  }
   m_progress.havePlan = false;
   // A start the planner cannot move out of the margin touched nothing: not a collision.
   const Status reported = s == Status::kCollision ? Status::kWedged : s;
