@@ -34,7 +34,7 @@ bool validSettings(const ArmsSettings& s) {
          s.carryReachTime_s > 0.0 && s.releaseRetract_m >= 0.0 && s.gripLossTicks >= 0 &&
          s.gripLossFraction >= 0.0 && s.twoHandIkMinDamping_m2 >= 0.0 &&
          s.twoHandHoldClosure >= 0.0 && s.twoHandHoldClosure <= 1.0 && std::isfinite(s.twoHandPreshapeHeight_m) &&
-         std::isfinite(s.twoHandApproachMaxTravel_m);
+         std::isfinite(s.twoHandApproachMaxTravel_m) && s.readyRate_radps > 0.0;
 }
 
 }  // namespace
@@ -91,6 +91,9 @@ Status Arms::configure(const control::RobotModel& model, const ArmsSettings& set
     control::ModelJointVector check = m_ready;  // the names checked here, set at a release
     NAMO_TRY(setJoints(model, settings.readyAfterOneHand, check));
   }
+  m_readyTucked = false;
+  m_nextHands = 0;
+  m_afterTwoHand = false;
   m_q = m_ready;
   for (Hand& h : m_hand) h = Hand{};
   setFingers();
@@ -378,10 +381,38 @@ double Arms::reachNow() const {
   return m_settings.carryReach_m * clampUnit(m_carryTicks * m_settings.dt_s / m_settings.carryReachTime_s);
 }
 
+void Arms::setNextGrasp(std::size_t hands) {
+  m_nextHands = static_cast<std::uint8_t>(hands > 2 ? 2 : hands);
+  chooseReady();
+}
+
+// readyByNextGrasp's choice (the joints found at configure).
+void Arms::chooseReady() {
+  const bool tucked = m_nextHands != 2 && !m_afterTwoHand && m_settings.readyAfterOneHand[0].joint[0] != '\0';
+  if (!m_settings.readyByNextGrasp || tucked == m_readyTucked) return;
+  m_readyTucked = tucked;
+  m_ready.setZero();
+  (void)setJoints(*m_model, m_settings.ready, m_ready);
+  if (tucked) (void)setJoints(*m_model, m_settings.readyAfterOneHand, m_ready);
+}
+
+void Arms::tickIdle() {
+  if (!m_settings.readyByNextGrasp || m_hand[0].active || m_hand[1].active) return;
+  const double step = m_settings.readyRate_radps * m_settings.dt_s;
+  for (int j = 0; j < m_q.size(); ++j) {
+    const double d = m_ready(j) - m_q(j);
+    m_q(j) = d > step ? m_q(j) + step : (d < -step ? m_q(j) - step : m_ready(j));
+  }
+  setFingers();
+}
+
 void Arms::startRelease() {
   m_releaseFrom = m_q;
   const bool oneHand = m_hand[0].active != m_hand[1].active;
-  if (oneHand && m_settings.readyAfterOneHand[0].joint[0] != '\0') {
+  if (m_settings.readyByNextGrasp) {
+    m_afterTwoHand = m_hand[0].active && m_hand[1].active;
+    chooseReady();
+  } else if (oneHand && m_settings.readyAfterOneHand[0].joint[0] != '\0') {
     (void)setJoints(*m_model, m_settings.readyAfterOneHand, m_ready);  // found at configure
   }
   m_handsOpen = false;

@@ -101,6 +101,20 @@ struct ArmsSettings {
   // just placed, while two-hand grasps and what comes before keep ready).
   // An empty first joint name: off.
   JointValue readyAfterOneHand[6] = {};
+  // The ready posture by the next grasp instead (readyAfterOneHand then
+  // names the tucked joints; off: false): tucked before a one-hand grasp
+  // or none, ready before a two-hand one and from a two-hand release to the
+  // next one-hand release; chosen at each release and while standing or
+  // walking between manipulations, where the joints move to it at
+  // readyRate_radps. Physics, Figure 1 (one-hand chair): at ready the free
+  // right hand brushed the chair on the approach walk (seeds 1, 2, 11).
+  // Figure 4 (the table with two hands, then the chair): tucked after the
+  // table, 4 of 12 seeds fell with a hip on the chair at the end of the
+  // walk to it (ready: 2), and its grasp of the chair begun tucked closed
+  // with the elbow 0.16 rad more bent and the elbow struck the chair in
+  // the push (3 of 12).
+  bool readyByNextGrasp = false;
+  double readyRate_radps = 0.5;  // [rad/s] > 0
 };
 
 // What the arms read each tick.
@@ -168,6 +182,13 @@ class Arms {
   [[nodiscard]] ArmsProgress tickCarry(const control::Pose3& T_world_pelvisNominal,
                                        const control::Pose3& T_world_pelvisActual, const ArmsSensors& sensors);
 
+  // What the next grasp is (readyByNextGrasp): its hand count, 0 for none.
+  // Chooses the ready posture the next release and tickIdle go to.
+  void setNextGrasp(std::size_t hands);
+  // One tick while no hand grasps, holds or releases (readyByNextGrasp):
+  // every upper-body joint at most readyRate_radps x dt_s closer to ready.
+  void tickIdle();
+
   void startRelease();
   // t_s: time since startRelease; kDone after releaseDuration_s().
   [[nodiscard]] ArmsProgress tickRelease(double t_s);
@@ -208,6 +229,7 @@ class Arms {
   [[nodiscard]] control::GraspSettings graspSettingsFor(common::Side side) const;
   [[nodiscard]] common::Status tickHand(common::Side side, const ArmsSensors& sensors, bool* done);
   void holdRightHand();
+  void chooseReady();
   [[nodiscard]] control::Pose3 followPelvis(const control::Pose3& T_world_pelvis) const;
   void setFingers();
   void fixedHandTargets(const control::Pose3& nominal, const control::Pose3& actual,
@@ -241,6 +263,11 @@ class Arms {
   control::FixedHandsOutput m_fixedOut;
   control::IkWorkspace m_ikWs;
   control::IkResult m_ikResult;
+  // readyByNextGrasp: m_ready is the tucked posture; the next grasp's
+  // hands; the last release was two-handed.
+  bool m_readyTucked = false;
+  std::uint8_t m_nextHands = 0;
+  bool m_afterTwoHand = false;
   int m_gripLostTicks = 0;
   int m_carryTicks = 0;
   double m_releaseReach = 0.0;  // [m] the reach the release takes back

@@ -163,6 +163,8 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   for (std::size_t k = 0; settings.armsReadyAfterOneHand != nullptr && k < 6; ++k) {
     arms.readyAfterOneHand[k] = settings.armsReadyAfterOneHand[k];
   }
+  arms.readyByNextGrasp = settings.armsReadyByNextGrasp;
+  arms.readyRate_radps = settings.armsReadyRate;
   arms.dt_s = settings.preview.dt;
   arms.gripLossFraction = settings.gripLossFraction;
   arms.gripLossTicks = settings.gripLossTicks;
@@ -674,7 +676,17 @@ Vec2 Executive::carryExtension(std::int32_t object, const Vec2& torsoEnd, const 
   return Vec2{};
 }
 
+std::size_t Executive::nextGraspHands(std::size_t from) const {
+  if (!m_progress.havePlan) return 0;
+  for (std::size_t k = from; k < m_ws->plan.steps.size(); ++k) {
+    const planner::PlanStep& step = m_ws->plan.steps[k];
+    if (step.type == planner::StepType::kManipulate) return step.contactCount;
+  }
+  return 0;
+}
+
 void Executive::startRelease() {
+  m_arms.setNextGrasp(nextGraspHands(m_progress.stepIndex + 1));
   m_arms.startRelease();
   enter(Phase::kRelease);
   holdStand(torsoEstimate());
@@ -1075,6 +1087,13 @@ Status Executive::tick(const ExecSensors& sensors, ExecCommand* command) {
     case Phase::kIdle:
     case Phase::kDone:
     case Phase::kFailed: stand(&body); break;
+  }
+  // Between manipulations the arms go to the ready posture the next grasp wants.
+  // (Before the first plan the arms stay as they are.)
+  const bool between = m_phase == Phase::kSettle || m_phase == Phase::kWalk || m_phase == Phase::kDone;
+  if (m_progress.havePlan && between) {
+    m_arms.setNextGrasp(nextGraspHands(m_progress.stepIndex));
+    m_arms.tickIdle();
   }
   (void)solvePosture(body);
   fillCommand(body, command);

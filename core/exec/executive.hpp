@@ -208,6 +208,9 @@ struct ExecSettings {
   const JointValue* armsReady = nullptr;  // 6 joints: ArmsSettings::ready (null: its default)
   // 6 joints: ArmsSettings::readyAfterOneHand (null: off).
   const JointValue* armsReadyAfterOneHand = nullptr;
+  // ArmsSettings::readyByNextGrasp, readyRate_radps [rad/s].
+  bool armsReadyByNextGrasp = false;
+  double armsReadyRate = 0.5;
   // After a release the torso stands at the grasp standoff, a few cm outside
   // its safety disc; the next walk first steps straight back this far [m]
   // (in 0.1 m lattice back steps, as far as the space allows), so turning
@@ -484,6 +487,8 @@ class Executive final : private ArmsListener {
   void tickCarry(BodySample* body);
   void tickGrasp(BodySample* body);
   void tickRelease(BodySample* body);
+  // The hand count of the plan's first grasp from step `from` on (0: none).
+  [[nodiscard]] std::size_t nextGraspHands(std::size_t from) const;
   void stand(BodySample* body);
   void holdStand(const geometry::Pose2& T_world_torso);
   [[nodiscard]] common::Status configureParts(const TrackingTemplates& templates);

@@ -602,6 +602,76 @@ TEST(Arms, ReadyAfterOneHandReplacesReadyFromTheFirstOneHandRelease) {
   EXPECT_EQ(g_arms.configure(robot().model, s, &rec), Status::kNotFound);
 }
 
+// readyByNextGrasp: between manipulations the arms go to the tucked
+// posture unless the next grasp is two-handed, at most readyRate_radps a
+// second per joint; a one-hand release ends in the posture the next grasp
+// wants; a two-hand release ends at ready, which holds until the next
+// one-hand release (physics: the free hands at ready brushed the chair on
+// Figure 1's approach; tucked after Figure 4's table, more falls).
+TEST(Arms, ReadyByNextGraspTucksUnlessTheNextGraspIsTwoHandedAtTheRateLimit) {
+  const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
+  ArmsSettings s;
+  const JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.5},
+                                {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.5}};
+  for (int k = 0; k < 6; ++k) s.readyAfterOneHand[k] = tucked[k];
+  s.readyByNextGrasp = true;
+  s.readyRate_radps = 0.5;
+  configure(g_arms, g_events, s);
+  g_arms.setNextGrasp(2);
+  g_arms.tickIdle();
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -1.2, 1e-12) << "two hands next: ready";
+  g_arms.setNextGrasp(1);
+  const double step = 0.5 * s.dt_s;
+  double before = joint(g_arms, "R_ELBOW_P");
+  int ticks = 0;
+  for (; ticks < 1000 && joint(g_arms, "R_ELBOW_P") != -0.5; ++ticks) {
+    g_arms.tickIdle();
+    EXPECT_LE(std::fabs(joint(g_arms, "R_ELBOW_P") - before), step + 1e-12) << "tick " << ticks;
+    before = joint(g_arms, "R_ELBOW_P");
+  }
+  EXPECT_NEAR(ticks, 0.7 / step, 1.0) << "0.7 rad at 0.5 rad/s (the last tick rounding's)";
+  EXPECT_NEAR(joint(g_arms, "L_SHOULDER_R"), -0.08, 1e-12);
+  EXPECT_NEAR(joint(g_arms, "R_SHOULDER_R"), 0.08, 1e-12);
+  EXPECT_EQ(joint(g_arms, "R_UTHUMB"), 0.0) << "the fingers stay open";
+  // A one-hand release before a two-hand grasp ends at ready, not tucked.
+  ASSERT_EQ(graspRightHand(pelvis, contact(pelvis, Side::kRight)), ArmsProgress::kDone);
+  g_arms.setNextGrasp(2);
+  releaseFully(g_arms);
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -1.2, 1e-12);
+  EXPECT_NEAR(joint(g_arms, "L_SHOULDER_R"), 0.15, 1e-12);
+  // A two-hand release ends at ready even before a one-hand grasp, and
+  // ready holds until a one-hand release.
+  int graspTicks = 0;
+  graspBoth(pelvis, &graspTicks, nullptr, s);
+  g_arms.setNextGrasp(1);
+  releaseFully(g_arms);
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -1.2, 1e-12);
+  for (int k = 0; k < 400; ++k) {
+    g_arms.setNextGrasp(k < 200 ? 1 : 0);
+    g_arms.tickIdle();
+  }
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -1.2, 1e-12) << "after a two-hand release";
+  ASSERT_EQ(graspRightHand(pelvis, contact(pelvis, Side::kRight)), ArmsProgress::kDone);
+  g_arms.setNextGrasp(0);
+  releaseFully(g_arms);
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -0.5, 1e-12) << "a one-hand release, no grasp next";
+  EXPECT_NEAR(joint(g_arms, "L_SHOULDER_R"), -0.08, 1e-12);
+  // Holding, the idle tick leaves the arms alone.
+  ASSERT_EQ(graspRightHand(pelvis, contact(pelvis, Side::kRight)), ArmsProgress::kDone);
+  const control::ModelJointVector held = g_arms.joints();
+  g_arms.setNextGrasp(2);
+  g_arms.tickIdle();
+  EXPECT_EQ(g_arms.joints(), held);
+  // Off (the default): setNextGrasp and tickIdle change nothing.
+  configure(g_arms, g_events);
+  g_arms.setNextGrasp(1);
+  g_arms.tickIdle();
+  EXPECT_EQ(joint(g_arms, "R_ELBOW_P"), -1.2);
+  s.readyRate_radps = 0.0;
+  Recorder rec;
+  EXPECT_EQ(g_arms.configure(robot().model, s, &rec), Status::kInvalidArgument);
+}
+
 TEST(Arms, GraspWithoutContactTimesOut) {
   const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
   configure(g_arms, g_events);

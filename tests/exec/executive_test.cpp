@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -320,6 +321,59 @@ TEST(Executive, AHandIsInAGraspOfTheChairFromItsGraspUntilItsDrawBackEnds) {
   EXPECT_EQ(wrongTicks, 0);
   // Freed when the draw-back ends: 1.0 s into the release (the tick it is reached).
   EXPECT_NEAR(1e-6 * static_cast<double>(freedUs - releaseStartUs), 1.0, 0.0051);
+}
+
+// armsReadyByNextGrasp (physics' arms): on Figure 1 (one one-hand grasp)
+// the free arms tuck at the rate limit once the plan is made, walk tucked
+// to the chair, begin its grasp tucked and end its release tucked.
+TEST(Executive, ArmsWalkTuckedToAOneHandGraspAndMoveAtTheirRateBetween) {
+  const std::uint64_t seed = 7;
+  ASSERT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
+  ASSERT_EQ(sim_host::generateTemplates(g_scene, seed, &g_templates), Status::kOk);
+  CountingSink sink;
+  ExecSettings es;
+  static const JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.5},
+                                       {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.5}};
+  es.armsReadyAfterOneHand = tucked;
+  es.armsReadyByNextGrasp = true;
+  es.armsReadyRate = 0.5;
+  ASSERT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kOk);
+  sim_host::PlantSettings ps;
+  ps.seed = seed;
+  ASSERT_EQ(g_plant.configure(g_scene, g_exec.model(), g_exec.initialJoints(), ps), Status::kOk);
+  sim_host::TrackerSettings ts;
+  ts.seed = seed;
+  ASSERT_EQ(g_tracker.configure(g_scene, g_templates, ts, g_plant), Status::kOk);
+  port::VirtualClock clock;
+  port::NullLogSink log;
+  firmware::LoopSettings ls;
+  ls.maxTicks = 200 * 150;
+  firmware::MainLoop loop(ls, {clock, g_tracker, g_plant, log, &g_exec});
+  const int elbow = static_cast<int>(g_exec.model().findJoint("R_ELBOW_P").valueOr(0));
+  const double ready = ArmsSettings{}.ready[2].value_rad;  // R_ELBOW_P
+  double last = ready;
+  double walkedTuckedS = 0.0, fastestBetween = 0.0, atGraspStart = 0.0;
+  bool grasped = false, released = false;
+  while (loop.stats().ticks < ls.maxTicks && !g_exec.finished()) {
+    ASSERT_EQ(loop.tick(), Status::kOk);
+    const Phase phase = g_exec.phase();
+    const double q = loop.lastCommand().jointTarget(elbow);
+    if (phase == Phase::kGrasp && !grasped) atGraspStart = q;
+    if (phase == Phase::kGrasp) grasped = true;
+    if (phase == Phase::kRelease) released = true;
+    const bool between = phase == Phase::kWalk || phase == Phase::kSettle;
+    if (between && !grasped && q == -0.5) walkedTuckedS += 0.005;
+    if (between) fastestBetween = std::fmax(fastestBetween, std::fabs(q - last) / 0.005);
+    last = q;
+  }
+  EXPECT_EQ(g_exec.result().phase, Phase::kDone);
+  EXPECT_EQ(g_exec.result().manipulations, 1);
+  EXPECT_GT(walkedTuckedS, 5.0) << "the walk to the chair, tucked";
+  EXPECT_EQ(atGraspStart, -0.5) << "the grasp begins tucked";
+  EXPECT_TRUE(released);
+  EXPECT_EQ(last, -0.5) << "tucked after the release, at the goal";
+  EXPECT_GT(fastestBetween, 0.4) << "the tuck moved at its rate";
+  EXPECT_LE(fastestBetween, 0.5 + 1e-9);
 }
 
 }  // namespace
