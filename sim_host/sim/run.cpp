@@ -408,8 +408,28 @@ void forPhysics(exec::ExecSettings* es) {
   static const exec::JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.0}, {"R_ELBOW_P", -0.3},
                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.0}, {"L_ELBOW_P", -0.3}};
   es->armsReady = ready;
-  // After a one-hand release both shoulders roll in 0.08 rad (left -0.08,
-  // right +0.08) and the elbows bend to 0.5 rad: at main's ready the free
+  // The tucked free arms (below: shoulders rolled in 0.10 rad, elbows at
+  // 0.8) are the ready posture between manipulations before a one-hand
+  // grasp or none (armsReadyByNextGrasp), ready's before a two-hand grasp
+  // and from a two-hand release to the next one-hand release, the joints
+  // moved at 1.5 rad/s (the 0.5 rad elbow change in 0.33 s, while the
+  // first walk starts). Figure 1 at ready brushed the chair with the free
+  // right hand on the approach walk (seeds 1, 2, 11 at 10-11 s). Elbows at
+  // 0.8, not 0.5: after the chair's release the tucked right hand (wrist
+  // 0.21 m beside the COM) passed over the chair's 6 cm rail on the walk
+  // out (the walk keeps the COM 0.21-0.32 m from the chair's outline, the
+  // wrist 0.01-0.11 m), its fingertips 1.3 cm above the rail's top
+  // (Figure 4 seeds 1, 2, 3, 7, 8, 11: 17-110 ticks); at 0.8 the meshes
+  // hang down to 0.630 m (8 cm above) and reach 0.215 m beside the COM.
+  // Physics seeds 1-12, goals / clean / falls (main: Figure 1 8/6/4,
+  // Figure 4 9/1/2): this Figure 1 11/8/1, Figure 4 7/2/5 (seeds 3, 7, 9
+  // fell at 97-99 s, after the chair's release and a replan; main: clean,
+  // goal, wedged). Elbows at 0.5, roll 0.08, 0.5 rad/s: Figure 1 12/6/0,
+  // Figure 4 9/1/2 (main's outcome on all 12). Tucked after the table too:
+  // Figure 4 4/1/8 (hips on the chair at the end of the walk to it, elbows
+  // on it in the push). Every grasp begun from ready: Figure 1 8/3/4.
+  // Before: after a one-hand release both shoulders rolled in 0.08 rad
+  // and the elbows bent to 0.5 rad: at main's ready the free
   // left hand (wrist 0.24 m beside the COM, its meshes 0.265 m, down to
   // 0.54 m) touched the placed chair's grasp rail (0.53-0.55 m high, 6 cm
   // out from its outline) on the walk out of the door past it (Figure 1
@@ -426,9 +446,11 @@ void forPhysics(exec::ExecSettings* es) {
   // 6's table slipped 15 cm in the pull, then a knee fell on it (26.3 s;
   // main: at the goal). 0.06 rad from the start: seed 5 fell and seeds 1-9
   // had 615 robot ticks (0.08: 224).
-  static const exec::JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.5},
-                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.5}};
+  static const exec::JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.10}, {"R_ELBOW_P", -0.8},
+                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.10}, {"L_ELBOW_P", -0.8}};
   es->armsReadyAfterOneHand = tucked;
+  es->armsReadyByNextGrasp = true;
+  es->armsReadyRate = 1.5;
   // The grasp's preshape 12 cm above the contact, not 5 (and its downward
   // approach allowed 17 cm, not 10): the ready fingertips hang at 0.54 m,
   // the grasp rail's top height, and with the right hand now in front of the

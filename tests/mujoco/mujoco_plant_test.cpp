@@ -310,14 +310,16 @@ double armBodyDepth(const MujocoPlant& plant) {
   return depth;
 }
 
-// After a one-hand release the physics arms hang tucked (shoulders rolled
-// in 0.08 rad, elbows at 0.5): on Figure 1's walk out past the placed chair
-// the free left hand at ready (its meshes 0.265 m beside the COM, down to
-// 0.540 m) touched the chair's grasp rail (0.53-0.55 m high, 6 cm out from
-// its outline) in 10 of 12 physics runs. Tucked, they reach 0.220 m and hang
-// down to 0.566 m, and the arms clear the body; rolled in further the
-// thighs push them back out and the thumbs press into them (0.10 rad: 18
-// mm, reach 0.228 m; 0.12: 5 mm, 0.236 m, with the elbows at 0.3).
+// Before one-hand grasps and after one-hand releases the physics arms hang
+// tucked (shoulders rolled in 0.10 rad, elbows at 0.8): on Figure 1's walk
+// out past the placed chair the free left hand at ready (its meshes 0.265 m
+// beside the COM, down to 0.540 m) touched the chair's grasp rail (0.53-0.55
+// m high, 6 cm out from its outline) in 10 of 12 physics runs, and with the
+// elbows at 0.5 (down to 0.566 m) the right hand still passed 1.3 cm over the
+// rail after Figure 4's chair release. Tucked, they reach 0.215 m and hang
+// down to 0.630 m, and the arms clear the body; with the elbows at 0.3 and
+// the shoulders rolled in further the thighs push them back out and the
+// thumbs press into them (0.10 rad: 18 mm, reach 0.228 m; 0.12: 5 mm, 0.236 m).
 TEST(MujocoPlant, PhysicsHandsAfterAOneHandReleaseHangTuckedAboveTheRail) {
   MujocoPlant plant;
   control::ModelJointVector q;
@@ -327,8 +329,8 @@ TEST(MujocoPlant, PhysicsHandsAfterAOneHandReleaseHangTuckedAboveTheRail) {
   EXPECT_LT(armBodyDepth(plant), 0.001);
   const double railTop_m = SceneModelSettings{}.railContactHeight_m - SceneModelSettings{}.railHandDepth_m;
   for (const char* wrist : {"L_WRIST_Y_S", "R_WRIST_Y_S"}) {
-    EXPECT_LT(handReach(plant, wrist), 0.23) << wrist;
-    EXPECT_GT(handLowest(plant, wrist), railTop_m + 0.01) << wrist;
+    EXPECT_LT(handReach(plant, wrist), 0.22) << wrist;
+    EXPECT_GT(handLowest(plant, wrist), railTop_m + 0.06) << wrist;
   }
 }
 
