@@ -87,11 +87,10 @@ Status Arms::configure(const control::RobotModel& model, const ArmsSettings& set
   NAMO_TRY(buildFingers(model));
   m_ready.setZero();
   NAMO_TRY(setJoints(model, settings.ready, m_ready));
-  if (settings.readyAfterOneHand[0].joint[0] != '\0') {
-    control::ModelJointVector check = m_ready;  // the names checked here, set at a release
-    NAMO_TRY(setJoints(model, settings.readyAfterOneHand, check));
-  }
-  m_readyTucked = false;
+  control::ModelJointVector check = m_ready;  // the names checked here, set later
+  if (settings.readyAfterOneHand[0].joint[0] != '\0') NAMO_TRY(setJoints(model, settings.readyAfterOneHand, check));
+  if (settings.readyBeforeOneHand[0].joint[0] != '\0') NAMO_TRY(setJoints(model, settings.readyBeforeOneHand, check));
+  m_readyKind = 0;
   m_nextHands = 0;
   m_afterTwoHand = false;
   m_q = m_ready;
@@ -389,11 +388,13 @@ void Arms::setNextGrasp(std::size_t hands) {
 // readyByNextGrasp's choice (the joints found at configure).
 void Arms::chooseReady() {
   const bool tucked = m_nextHands != 2 && !m_afterTwoHand && m_settings.readyAfterOneHand[0].joint[0] != '\0';
-  if (!m_settings.readyByNextGrasp || tucked == m_readyTucked) return;
-  m_readyTucked = tucked;
+  const bool before = tucked && m_nextHands == 1 && m_settings.readyBeforeOneHand[0].joint[0] != '\0';
+  const std::uint8_t kind = before ? 2 : (tucked ? 1 : 0);
+  if (!m_settings.readyByNextGrasp || kind == m_readyKind) return;
+  m_readyKind = kind;
   m_ready.setZero();
   (void)setJoints(*m_model, m_settings.ready, m_ready);
-  if (tucked) (void)setJoints(*m_model, m_settings.readyAfterOneHand, m_ready);
+  if (kind != 0) (void)setJoints(*m_model, before ? m_settings.readyBeforeOneHand : m_settings.readyAfterOneHand, m_ready);
 }
 
 void Arms::tickIdle() {

@@ -115,6 +115,11 @@ struct ArmsSettings {
   // the push (3 of 12).
   bool readyByNextGrasp = false;
   double readyRate_radps = 0.5;  // [rad/s] > 0
+  // readyByNextGrasp: before a one-hand grasp these joints replace
+  // readyAfterOneHand's (empty first name: readyAfterOneHand's). Physics:
+  // hands low and back for the walk up to the chair (higher, the forearms
+  // reach forward and brushed it), above its rail for the walk away.
+  JointValue readyBeforeOneHand[6] = {};
 };
 
 // What the arms read each tick.
@@ -263,9 +268,9 @@ class Arms {
   control::FixedHandsOutput m_fixedOut;
   control::IkWorkspace m_ikWs;
   control::IkResult m_ikResult;
-  // readyByNextGrasp: m_ready is the tucked posture; the next grasp's
-  // hands; the last release was two-handed.
-  bool m_readyTucked = false;
+  // readyByNextGrasp: which posture m_ready is; the next grasp's hands;
+  // the last release was two-handed.
+  std::uint8_t m_readyKind = 0;  // 0 ready, 1 tucked, 2 tucked before a one-hand grasp
   std::uint8_t m_nextHands = 0;
   bool m_afterTwoHand = false;
   int m_gripLostTicks = 0;

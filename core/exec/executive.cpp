@@ -165,6 +165,9 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   }
   arms.readyByNextGrasp = settings.armsReadyByNextGrasp;
   arms.readyRate_radps = settings.armsReadyRate;
+  for (std::size_t k = 0; settings.armsReadyBeforeOneHand != nullptr && k < 6; ++k) {
+    arms.readyBeforeOneHand[k] = settings.armsReadyBeforeOneHand[k];
+  }
   arms.dt_s = settings.preview.dt;
   arms.gripLossFraction = settings.gripLossFraction;
   arms.gripLossTicks = settings.gripLossTicks;

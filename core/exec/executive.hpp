@@ -211,6 +211,8 @@ struct ExecSettings {
   // ArmsSettings::readyByNextGrasp, readyRate_radps [rad/s].
   bool armsReadyByNextGrasp = false;
   double armsReadyRate = 0.5;
+  // 6 joints: ArmsSettings::readyBeforeOneHand (null: off).
+  const JointValue* armsReadyBeforeOneHand = nullptr;
   // After a release the torso stands at the grasp standoff, a few cm outside
   // its safety disc; the next walk first steps straight back this far [m]
   // (in 0.1 m lattice back steps, as far as the space allows), so turning

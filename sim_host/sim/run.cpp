@@ -408,24 +408,25 @@ void forPhysics(exec::ExecSettings* es) {
   static const exec::JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.0}, {"R_ELBOW_P", -0.3},
                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.0}, {"L_ELBOW_P", -0.3}};
   es->armsReady = ready;
-  // The tucked free arms (below: shoulders rolled in 0.10 rad, elbows at
-  // 0.8) are the ready posture between manipulations before a one-hand
-  // grasp or none (armsReadyByNextGrasp), ready's before a two-hand grasp
-  // and from a two-hand release to the next one-hand release, the joints
-  // moved at 1.5 rad/s (the 0.5 rad elbow change in 0.33 s, while the
-  // first walk starts). Figure 1 at ready brushed the chair with the free
-  // right hand on the approach walk (seeds 1, 2, 11 at 10-11 s). Elbows at
-  // 0.8, not 0.5: after the chair's release the tucked right hand (wrist
-  // 0.21 m beside the COM) passed over the chair's 6 cm rail on the walk
-  // out (the walk keeps the COM 0.21-0.32 m from the chair's outline, the
-  // wrist 0.01-0.11 m), its fingertips 1.3 cm above the rail's top
-  // (Figure 4 seeds 1, 2, 3, 7, 8, 11: 17-110 ticks); at 0.8 the meshes
-  // hang down to 0.630 m (8 cm above) and reach 0.215 m beside the COM.
+  // Between manipulations the free arms take the posture the plan's next
+  // grasp wants (armsReadyByNextGrasp), moved at 1.5 rad/s: ready's before
+  // a two-hand grasp and from a two-hand release to the next one-hand
+  // release; before a one-hand grasp rolled in 0.08 rad with the elbows at
+  // 0.5 (beforeOneHand); after a one-hand release with none to follow
+  // rolled in 0.10 with the elbows at 0.8 (tucked, below). At ready Figure
+  // 1's free right hand brushed the chair on the approach walk (seeds 1, 2,
+  // 11 at 10-11 s); tucked at 0.8 it still did (seeds 1, 2, 11 at 11-13 s:
+  // the hands further forward), at 0.5 not on 1 and 2. After the chair's
+  // release the hand tucked at 0.5 (wrist 0.21 m beside the COM, fingertips
+  // down to 0.566 m) passed 1.3 cm over the chair's 0.55 m rail on the walk
+  // out (the walk keeps the COM 0.21-0.32 m from the chair's outline); at
+  // 0.8 the meshes hang down to 0.630 m and reach 0.215 m beside the COM.
   // Physics seeds 1-12, goals / clean / falls (main: Figure 1 8/6/4,
-  // Figure 4 9/1/2): this Figure 1 11/8/1, Figure 4 7/2/5 (seeds 3, 7, 9
-  // fell at 97-99 s, after the chair's release and a replan; main: clean,
-  // goal, wedged). Elbows at 0.5, roll 0.08, 0.5 rad/s: Figure 1 12/6/0,
-  // Figure 4 9/1/2 (main's outcome on all 12). Tucked after the table too:
+  // Figure 4 9/1/2): this Figure 1 12/11/0, Figure 4 7/2/5 (seeds 3, 7, 9
+  // fell at 97-99 s after the chair's release and a replan, the robot
+  // between the chair and corridor_n; main: clean, goal, wedged). The 0.5
+  // posture throughout (0.5 rad/s): 12/6/0 and 9/1/2 (main's outcomes);
+  // the 0.8 throughout: 11/8/1 and 7/2/5. Tucked after the table too:
   // Figure 4 4/1/8 (hips on the chair at the end of the walk to it, elbows
   // on it in the push). Every grasp begun from ready: Figure 1 8/3/4.
   // Before: after a one-hand release both shoulders rolled in 0.08 rad
@@ -451,6 +452,9 @@ void forPhysics(exec::ExecSettings* es) {
   es->armsReadyAfterOneHand = tucked;
   es->armsReadyByNextGrasp = true;
   es->armsReadyRate = 1.5;
+  static const exec::JointValue beforeOneHand[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.5},
+                                                    {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.5}};
+  es->armsReadyBeforeOneHand = beforeOneHand;
   // The grasp's preshape 12 cm above the contact, not 5 (and its downward
   // approach allowed 17 cm, not 10): the ready fingertips hang at 0.54 m,
   // the grasp rail's top height, and with the right hand now in front of the

@@ -662,6 +662,22 @@ TEST(Arms, ReadyByNextGraspTucksUnlessTheNextGraspIsTwoHandedAtTheRateLimit) {
   g_arms.setNextGrasp(2);
   g_arms.tickIdle();
   EXPECT_EQ(g_arms.joints(), held);
+  // readyBeforeOneHand: its joints before a one-hand grasp, readyAfterOneHand's before none.
+  const JointValue beforeOne[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.05}, {"R_ELBOW_P", -0.4},
+                                   {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.05}, {"L_ELBOW_P", -0.4}};
+  for (int k = 0; k < 6; ++k) s.readyBeforeOneHand[k] = beforeOne[k];
+  configure(g_arms, g_events, s);
+  for (int k = 0; k < 400; ++k) {
+    g_arms.setNextGrasp(1);
+    g_arms.tickIdle();
+  }
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -0.4, 1e-12) << "before a one-hand grasp";
+  EXPECT_NEAR(joint(g_arms, "L_SHOULDER_R"), -0.05, 1e-12);
+  for (int k = 0; k < 400; ++k) {
+    g_arms.setNextGrasp(0);
+    g_arms.tickIdle();
+  }
+  EXPECT_NEAR(joint(g_arms, "R_ELBOW_P"), -0.5, 1e-12) << "no grasp next";
   // Off (the default): setNextGrasp and tickIdle change nothing.
   configure(g_arms, g_events);
   g_arms.setNextGrasp(1);
