@@ -408,8 +408,29 @@ void forPhysics(exec::ExecSettings* es) {
   static const exec::JointValue ready[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.0}, {"R_ELBOW_P", -0.3},
                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", 0.0}, {"L_ELBOW_P", -0.3}};
   es->armsReady = ready;
-  // After a one-hand release both shoulders roll in 0.08 rad (left -0.08,
-  // right +0.08) and the elbows bend to 0.5 rad: at main's ready the free
+  // Between manipulations the free arms take the posture the plan's next
+  // grasp wants (armsReadyByNextGrasp), moved at 1.5 rad/s: ready's before
+  // a two-hand grasp and from a two-hand release to the next one-hand
+  // release; before a one-hand grasp rolled in 0.08 rad with the elbows at
+  // 0.5 (beforeOneHand); after a one-hand release with none to follow
+  // rolled in 0.10 with the elbows at 0.8 (tucked, below). At ready Figure
+  // 1's free right hand brushed the chair on the approach walk (seeds 1, 2,
+  // 11 at 10-11 s); tucked at 0.8 it still did (seeds 1, 2, 11 at 11-13 s:
+  // the hands further forward), at 0.5 not on 1 and 2. After the chair's
+  // release the hand tucked at 0.5 (wrist 0.21 m beside the COM, fingertips
+  // down to 0.566 m) passed 1.3 cm over the chair's 0.55 m rail on the walk
+  // out (the walk keeps the COM 0.21-0.32 m from the chair's outline); at
+  // 0.8 the meshes hang down to 0.630 m and reach 0.215 m beside the COM.
+  // Physics seeds 1-12, goals / clean / falls (main: Figure 1 8/6/4,
+  // Figure 4 9/1/2): this Figure 1 12/11/0, Figure 4 7/2/5 (seeds 3, 7, 9
+  // fell at 97-99 s after the chair's release and a replan, the robot
+  // between the chair and corridor_n; main: clean, goal, wedged). The 0.5
+  // posture throughout (0.5 rad/s): 12/6/0 and 9/1/2 (main's outcomes);
+  // the 0.8 throughout: 11/8/1 and 7/2/5. Tucked after the table too:
+  // Figure 4 4/1/8 (hips on the chair at the end of the walk to it, elbows
+  // on it in the push). Every grasp begun from ready: Figure 1 8/3/4.
+  // Before: after a one-hand release both shoulders rolled in 0.08 rad
+  // and the elbows bent to 0.5 rad: at main's ready the free
   // left hand (wrist 0.24 m beside the COM, its meshes 0.265 m, down to
   // 0.54 m) touched the placed chair's grasp rail (0.53-0.55 m high, 6 cm
   // out from its outline) on the walk out of the door past it (Figure 1
@@ -426,9 +447,14 @@ void forPhysics(exec::ExecSettings* es) {
   // 6's table slipped 15 cm in the pull, then a knee fell on it (26.3 s;
   // main: at the goal). 0.06 rad from the start: seed 5 fell and seeds 1-9
   // had 615 robot ticks (0.08: 224).
-  static const exec::JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.5},
-                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.5}};
+  static const exec::JointValue tucked[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.10}, {"R_ELBOW_P", -0.8},
+                                             {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.10}, {"L_ELBOW_P", -0.8}};
   es->armsReadyAfterOneHand = tucked;
+  es->armsReadyByNextGrasp = true;
+  es->armsReadyRate = 1.5;
+  static const exec::JointValue beforeOneHand[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.5},
+                                                    {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.5}};
+  es->armsReadyBeforeOneHand = beforeOneHand;
   // The grasp's preshape 12 cm above the contact, not 5 (and its downward
   // approach allowed 17 cm, not 10): the ready fingertips hang at 0.54 m,
   // the grasp rail's top height, and with the right hand now in front of the
