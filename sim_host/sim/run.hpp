@@ -32,9 +32,11 @@ enum class SimFault : std::uint8_t { kNone = 0, kSlip = 1, kOcclude = 2, kSwap =
 
 // The world the firmware drives: MuJoCo's physics, or the kinematic plant
 // (the robot follows its joint targets exactly; ARM builds, quick tests).
+// Physics is the default wherever MuJoCo is built in: it is the stand-in for
+// the real robot; the ARM builds have only the kinematic plant.
 enum class PlantKind : std::uint8_t { kMujoco = 0, kKinematic = 1 };
 [[nodiscard]] const char* toString(PlantKind plant);
-inline constexpr PlantKind kDefaultPlant = PlantKind::kKinematic;
+inline constexpr PlantKind kDefaultPlant = NAMO_HAVE_MUJOCO ? PlantKind::kMujoco : PlantKind::kKinematic;
 
 struct SimOptions {
   std::string scenePath;

@@ -74,12 +74,12 @@ namo_cli(render.bad_extension --stderr "must end in .svg or .png" 2 -- ${_namo} 
 
 # --- sim: 0 goal, 2 bad input, 3 no plan, 4 --max-time, 5 execution failed --
 namo_cli(sim.no_plan --stdout "goal NOT reached \\(no_solution" 3
-  -- ${_namo} sim tests/planner/scenes/unsolvable_static_chair.scene.json -o ${_scratch}/sim_no_plan --force -q --no-pictures)
+  -- ${_namo} sim tests/planner/scenes/unsolvable_static_chair.scene.json -o ${_scratch}/sim_no_plan --force --plant kinematic -q --no-pictures)
 namo_cli(sim.max_time --stdout "goal NOT reached \\(timeout" 4
-  -- ${_namo} sim ${_fig1} -o ${_scratch}/sim_max_time --force -q --no-pictures --max-time 2)
+  -- ${_namo} sim ${_fig1} -o ${_scratch}/sim_max_time --force --plant kinematic -q --no-pictures --max-time 2)
 # A chair 5 cm tall: the plan moves it, but no hand reaches that low.
 namo_cli(sim.execution_failed --stdout "goal NOT reached \\(not_converged" 5
-  -- ${_namo} sim ${_scenes}/low_chair.scene.json -o ${_scratch}/sim_low_chair --force -q --no-pictures --max-time 100)
+  -- ${_namo} sim ${_scenes}/low_chair.scene.json -o ${_scratch}/sim_low_chair --force --plant kinematic -q --no-pictures --max-time 100)
 namo_cli(sim.max_time_negative --stderr "^namo sim: error: --max-time: '-1' is not a number in \\[1, 7200\\]" --no-stdout 2
   -- ${_namo} sim ${_fig1} -o ${_scratch}/sim_never --max-time -1)
 namo_cli(sim.seed_not_a_number --stderr "^namo sim: error: .*--seed = banana" --no-stdout 2

@@ -27,7 +27,7 @@ if(NAMO_SIM_HOST)
   # must say they skip them and still write the rest.
   set(_run_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1)
   add_test(NAME namo_cli_sim
-    COMMAND namo sim data/scenes/figure1_chair.scene.json -o ${_run_dir} --force --seed 11 --quiet
+    COMMAND namo sim data/scenes/figure1_chair.scene.json -o ${_run_dir} --plant kinematic --force --seed 11 --quiet
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME namo_cli_replay COMMAND namo replay ${_run_dir} --quiet)
   set_tests_properties(namo_cli_sim PROPERTIES FIXTURES_SETUP namo_cli_figure1 LABELS ${NAMO_TARGET})

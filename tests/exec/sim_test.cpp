@@ -43,6 +43,7 @@ SimSummary simulate(const std::string& scene, const std::string& name, std::uint
                     SimFault fault = SimFault::kNone, int* exitCode = nullptr,
                     bool keep = false) {
   SimOptions o;
+  o.plant = PlantKind::kKinematic;  // these tests pin the kinematic plant's runs and hashes
   o.scenePath = scene;
   o.runDir = runDirFor(name);
   std::filesystem::remove_all(o.runDir);
