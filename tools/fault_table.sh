@@ -3,13 +3,15 @@
 # seeds 1..N and prints one table row per scene and fault: how many runs
 # reached the goal, how many were collision-free, how the others stopped
 # (status: count), and how many run directories lack a file a run writes.
-# Figures, not pass/fail.
+# Figures, not pass/fail. The plant is kinematic unless --plant says
+# otherwise (588 physics runs would take hours; --fault heavy is not
+# modelled in physics).
 # Usage: tools/fault_table.sh [--seeds N] [--bin PATH] [--plant NAME] [--faults "slip bump ..."] [SCENE.json ...]
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seeds=12
 bin="$root/build/host/bin/namo"
-plant=()
+plant=(--plant kinematic)
 faults=(slip occlude swap heavy grip-slip regrip bump)
 while [ $# -gt 0 ]; do
   case "$1" in
