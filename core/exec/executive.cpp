@@ -45,7 +45,7 @@ bool validSettings(const ExecSettings& s) {
          s.plantMeasuredYaw >= 0.0 && s.plantMeasuredYaw <= 1.0 && s.plantMeasuredPosition >= 0.0 &&
          s.plantMeasuredPosition <= 1.0 && s.plantDeadBand_rad >= 0.0 && std::isfinite(s.plantDeadBand_rad) &&
          s.plantDeadBand_m >= 0.0 && std::isfinite(s.plantDeadBand_m) && s.plantEaseTime >= 0.0 &&
-         std::isfinite(s.plantEaseTime) &&
+         std::isfinite(s.plantEaseTime) && s.graspStandBack >= 0.0 && s.graspStandBack <= 0.1 &&
          s.pelvisHeight > 0.0 && s.settleTime >= 0.0 && s.localisationTime >= 0.0 && s.releaseTime > 0.0 &&
          s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
@@ -409,10 +409,14 @@ void Executive::nextAction() {
 bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t nextObject) {
   Pose2 target = target_in;
   if (nextObject >= 0) {
-    // Follow the object's small measured offset from where the plan put it.
+    // Follow the object's small measured offset from where the plan put it,
+    // graspStandBack behind the pose (the walk's torso ends that far ahead).
     const Vec2 delta = objectOffset(static_cast<std::size_t>(nextObject));
-    target.x += delta.x;
-    target.y += delta.y;
+    double sy = 0.0;
+    double cy = 0.0;
+    common::dsincos(target.yaw, &sy, &cy);
+    target.x += delta.x - m_settings.graspStandBack * cy;
+    target.y += delta.y - m_settings.graspStandBack * sy;
   }
   (void)buildWorldObstacles();
   WalkInput in;

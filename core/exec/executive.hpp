@@ -170,6 +170,11 @@ struct ExecSettings {
   double releaseTime = 1.0;        // [s] opening the hands and returning the arms
   double graspPelvisTime = 0.0;    // [s] ArmsSettings::graspPelvisTime_s (physics: 0.2)
   double carryReach = 0.0;         // [m] ArmsSettings::carryReach_m (physics: 0.08)
+  // [m] a walk to a grasp aims this far behind the grasp pose along its
+  // heading, [0, 0.1]: with FootstepSettings::zmpForward the walk's last
+  // COM, and so the torso, stands that far ahead of the feet planted at the
+  // target (physics: 3 cm, and the true torso 2 cm more).
+  double graspStandBack = 0.0;
   double releaseRetract = 0.0;     // [m] ArmsSettings::releaseRetract_m (physics: 0.1)
   // Two-hand carries (large objects, both hands holding) only; one-hand
   // carries and walks elsewhere never see these (off by default).

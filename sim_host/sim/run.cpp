@@ -543,6 +543,17 @@ void forPhysics(exec::ExecSettings* es) {
   // as much as the step asks), so the contact error stayed (Figure 1 seed 1:
   // 30.5 mm before, 31.6 mm after two walks).
   es->graspPositioning.maxSteps = 0;
+  // Walks to a grasp aim 3 cm behind the plan's grasp pose: with zmpForward
+  // 3 cm a walk's last COM, and the commanded torso with it, stands 3 cm
+  // ahead of its target, the true torso 4.6 cm (Figure 4 seed 4's walk to
+  // the chair). Beside the chair's corner that grasp pose is 0.305 m from
+  // it, and the hips touched it with the torso 0.26-0.28 m off (seeds 4 and
+  // 8 fell at 65.3 and 64.8 s); in Figure 1 the right hand on its way to
+  // the preshape hit the chair (seed 3: 103 N, the chair pushed 3-4 cm, the
+  // grip below the rail, held_slipped in the carry, a knee fall). Seeds
+  // 1-12, clean / goals / falls: Figure 1 6/8/4 -> 7/9/3, Figure 4 1/9/2
+  // (and one wedged) -> 0/9/3; at 5 cm Figure 1 had 7 falls, in the carry.
+  es->graspStandBack = 0.03;
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "core/common/dmath.hpp"
 #include "firmware/generated/figure1_scene.hpp"
 #include "firmware/main_loop.hpp"
 #include "sim_host/plant/kinematic_plant.hpp"
@@ -29,10 +30,14 @@ class CountingSink final : public EventSink {
     ++count;
     if (e.type == EventType::kReplan) ++replans;
     if (e.type == EventType::kGoalReached) goal = true;
+    if (e.type == EventType::kNavBegin && navBegins == 0) firstNavTarget = {e.a, e.b, e.c};
+    if (e.type == EventType::kNavBegin) ++navBegins;
   }
   int count = 0;
   int replans = 0;
   bool goal = false;
+  int navBegins = 0;
+  geometry::Pose2 firstNavTarget;  // the first walk's target (Figure 1: to the chair's grasp)
 };
 
 // Static: the workspaces are large (as on the firmware).
@@ -54,6 +59,7 @@ struct RunOutcome {
   int events = 0;
   int replans = 0;
   std::size_t allocations = 0;
+  geometry::Pose2 firstNavTarget;
 };
 
 // displaceAfterPlan: moves the chair in the true world right after the
@@ -62,14 +68,13 @@ struct RunOutcome {
 // gripSlipOnce: the plant's grip gives way late in the first carry, and a
 // fresh grasp holds again.
 RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAfterPlan = {}, bool countAllocations = false,
-                      double growBounds = 0.0, bool gripSlipOnce = false) {
+                      double growBounds = 0.0, bool gripSlipOnce = false, const ExecSettings& es = ExecSettings{}) {
   RunOutcome out;
   EXPECT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
   g_scene.bounds.max.x += growBounds;
   g_scene.bounds.max.y += growBounds;
   EXPECT_EQ(sim_host::generateTemplates(g_scene, seed, &g_templates), Status::kOk);
   CountingSink sink;
-  const ExecSettings es;
   EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kOk);
   sim_host::PlantSettings ps;
   ps.seed = seed;
@@ -116,6 +121,7 @@ RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAft
   out.chairMoved = geometry::norm(g_plant.objectCentroid(static_cast<std::size_t>(chair)) - chair0);
   out.events = sink.count;
   out.replans = sink.replans;
+  out.firstNavTarget = sink.firstNavTarget;
   return out;
 }
 
@@ -186,6 +192,26 @@ TEST(Executive, GripThatGaveWayOnceIsTakenAgainAndTheGoalReached) {
   EXPECT_EQ(r.collisions.objectTicks, 0);
 }
 
+// ExecSettings::graspStandBack: the walk to the chair's grasp aims 5 cm
+// behind the plan's grasp pose along its heading (physics: where the
+// walk's last COM, 3 cm ahead of the feet, and the true torso then stand),
+// and the run still reaches the goal with the chair moved, without a touch.
+TEST(Executive, GraspStandBackAimsTheWalkToAGraspBehindThePlansPose) {
+  const RunOutcome plain = runFigure1(7, true);
+  ExecSettings es;
+  es.graspStandBack = 0.05;
+  const RunOutcome back = runFigure1(7, true, {}, false, 0.0, false, es);
+  const geometry::Pose2 a = plain.firstNavTarget;
+  const geometry::Pose2 b = back.firstNavTarget;
+  EXPECT_NEAR(b.yaw, a.yaw, 1e-12);
+  EXPECT_NEAR(b.x, a.x - 0.05 * common::dcos(a.yaw), 1e-9);
+  EXPECT_NEAR(b.y, a.y - 0.05 * common::dsin(a.yaw), 1e-9);
+  EXPECT_EQ(back.result.phase, Phase::kDone) << toString(back.result.phase);
+  EXPECT_LE(back.trueGoalDistance, g_scene.goalTolerance);
+  EXPECT_GT(back.chairMoved, 0.5);
+  EXPECT_EQ(back.collisions.robotTicks, 0);
+}
+
 TEST(Executive, RefusesInconsistentSettings) {
   ASSERT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
   ASSERT_EQ(sim_host::generateTemplates(g_scene, 1, &g_templates), Status::kOk);
@@ -217,6 +243,12 @@ TEST(Executive, RefusesInconsistentSettings) {
       *v = bad;
       EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
     }
+  }
+  // The stand-back before a grasp outside [0, 0.1] m or not finite.
+  for (const double bad : {-0.01, 0.25, nan}) {
+    es = ExecSettings{};
+    es.graspStandBack = bad;
+    EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
   }
   TrackingTemplates wrong = g_templates;
   wrong.objectCount = 1;
