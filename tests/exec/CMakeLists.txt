@@ -38,18 +38,30 @@ if(NAMO_HAVE_MUJOCO AND TARGET namo)
   # Figure 1 in physics reaches the goal with no fall and no collision
   # (exit 0; a free hand on a movable object counts as one), and the run
   # replays bit for bit without physics: the firmware replays the recorded
-  # sensors and tracker frames. Seed 10 is one of the 6 of seeds 1-12 that
-  # are clean since the landed feet are planted at the measured yaw and the
-  # free arms tuck after the release (before: goal with 99 free-hand ticks).
+  # sensors and tracker frames. Seed 1 is one of the 9 of seeds 1-12 that
+  # are clean since the arms take the next grasp's posture and the walks to a
+  # grasp stand 3 cm back (before: 6 clean, seed 1 fell at 35.3 s).
   set(_mj_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1_mujoco)
   add_test(NAME namo_cli_sim_mujoco
-    COMMAND namo sim data/scenes/figure1_chair.scene.json --plant mujoco -o ${_mj_dir} --force --seed 10 --quiet
+    COMMAND namo sim data/scenes/figure1_chair.scene.json --plant mujoco -o ${_mj_dir} --force --seed 1 --quiet
             --no-pictures
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME namo_cli_replay_mujoco COMMAND namo replay ${_mj_dir} --quiet)
   set_tests_properties(namo_cli_sim_mujoco PROPERTIES FIXTURES_SETUP namo_cli_figure1_mujoco LABELS host
                        FAIL_REGULAR_EXPRESSION "fell at")
   set_tests_properties(namo_cli_replay_mujoco PROPERTIES FIXTURES_REQUIRED namo_cli_figure1_mujoco LABELS host)
+  # The README's main job (tools/run_main.sh): Figure 4 in physics, seed 2,
+  # table then chair, clean (one of 3 clean seeds of 1-12), and its replay.
+  set(_mj4_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure4_mujoco)
+  add_test(NAME namo_cli_sim_mujoco_figure4
+    COMMAND namo sim data/scenes/figure4_table_chair.scene.json --plant mujoco -o ${_mj4_dir} --force --seed 2
+            --quiet --no-pictures
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME namo_cli_replay_mujoco_figure4 COMMAND namo replay ${_mj4_dir} --quiet)
+  set_tests_properties(namo_cli_sim_mujoco_figure4 PROPERTIES FIXTURES_SETUP namo_cli_figure4_mujoco LABELS host
+                       FAIL_REGULAR_EXPRESSION "fell at")
+  set_tests_properties(namo_cli_replay_mujoco_figure4 PROPERTIES FIXTURES_REQUIRED namo_cli_figure4_mujoco
+                       LABELS host)
   # The walks start where the feet stand (Executive::replantFeet): with the
   # swap fault, seed 3's three carries let the planted feet run 17 cm from
   # the soles and the run ended out_of_range 0.153 m from the goal after both
