@@ -63,6 +63,31 @@ struct RunOutcome {
   geometry::Pose2 firstNavTarget;
 };
 
+// The kinematic plant and the tracker on g_scene for `seed` (noise on),
+// after g_exec is configured.
+void configureWorld(std::uint64_t seed) {
+  sim_host::PlantSettings ps;
+  ps.seed = seed;
+  ASSERT_EQ(g_plant.configure(g_scene, g_exec.model(), g_exec.initialJoints(), ps), Status::kOk);
+  sim_host::TrackerSettings ts;
+  ts.seed = seed;
+  ASSERT_EQ(g_tracker.configure(g_scene, g_templates, ts, g_plant), Status::kOk);
+}
+
+// configureWorld(seed) and a 150 s main loop over g_exec, the plant and the
+// tracker.
+struct TestRun {
+  explicit TestRun(std::uint64_t seed) { configureWorld(seed); }
+  port::VirtualClock clock;
+  port::NullLogSink log;
+  firmware::LoopSettings settings = [] {
+    firmware::LoopSettings ls;
+    ls.maxTicks = 200 * 150;
+    return ls;
+  }();
+  firmware::MainLoop loop{settings, {clock, g_tracker, g_plant, log, &g_exec}};
+};
+
 // displaceAfterPlan: moves the chair in the true world right after the
 // first plan, so the plan no longer matches the world.
 // growBounds [m]: pushes the scene's upper bounds out by that much.
@@ -311,17 +336,7 @@ TEST(Executive, AHandIsInAGraspOfTheChairFromItsGraspUntilItsDrawBackEnds) {
   ExecSettings es;
   es.releaseRetract = 0.1;  // physics' draw-back (no carry reach: the kinematic plant's run stays as it is)
   ASSERT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kOk);
-  sim_host::PlantSettings ps;
-  ps.seed = seed;
-  ASSERT_EQ(g_plant.configure(g_scene, g_exec.model(), g_exec.initialJoints(), ps), Status::kOk);
-  sim_host::TrackerSettings ts;
-  ts.seed = seed;
-  ASSERT_EQ(g_tracker.configure(g_scene, g_templates, ts, g_plant), Status::kOk);
-  port::VirtualClock clock;
-  port::NullLogSink log;
-  firmware::LoopSettings ls;
-  ls.maxTicks = 200 * 150;
-  firmware::MainLoop loop(ls, {clock, g_tracker, g_plant, log, &g_exec});
+  TestRun run(seed);
   std::int32_t chair = -1;
   for (std::size_t i = 0; i < g_scene.objects.size(); ++i) {
     if (std::string(g_scene.objects[i].id.text) == "chair") chair = static_cast<std::int32_t>(i);
@@ -329,9 +344,9 @@ TEST(Executive, AHandIsInAGraspOfTheChairFromItsGraspUntilItsDrawBackEnds) {
   ASSERT_GE(chair, 0);
   std::int64_t graspStartUs = -1, releaseStartUs = -1, freedUs = -1;
   int wrongTicks = 0;
-  while (loop.stats().ticks < ls.maxTicks && !g_exec.finished()) {
-    ASSERT_EQ(loop.tick(), Status::kOk);
-    const std::int64_t t = loop.lastCommand().timeUs;
+  while (run.loop.stats().ticks < run.settings.maxTicks && !g_exec.finished()) {
+    ASSERT_EQ(run.loop.tick(), Status::kOk);
+    const std::int64_t t = run.loop.lastCommand().timeUs;
     const Phase phase = g_exec.phase();
     const std::int32_t right = g_exec.handGraspObject(common::Side::kRight);
     if (g_exec.handGraspObject(common::Side::kLeft) != -1) ++wrongTicks;
@@ -342,7 +357,7 @@ TEST(Executive, AHandIsInAGraspOfTheChairFromItsGraspUntilItsDrawBackEnds) {
     const bool expectChair = manipulating && freedUs < 0;
     if (right != (expectChair ? chair : -1)) ++wrongTicks;
     if (freedUs == t) {
-      EXPECT_EQ(loop.lastCommand().grip[common::index(common::Side::kRight)], 0.0);  // open by then
+      EXPECT_EQ(run.loop.lastCommand().grip[common::index(common::Side::kRight)], 0.0);  // open by then
     }
   }
   EXPECT_EQ(g_exec.result().phase, Phase::kDone);
@@ -370,26 +385,16 @@ TEST(Executive, ArmsWalkTuckedToAOneHandGraspAndMoveAtTheirRateBetween) {
   es.armsReadyByNextGrasp = true;
   es.armsReadyRate = 0.5;
   ASSERT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kOk);
-  sim_host::PlantSettings ps;
-  ps.seed = seed;
-  ASSERT_EQ(g_plant.configure(g_scene, g_exec.model(), g_exec.initialJoints(), ps), Status::kOk);
-  sim_host::TrackerSettings ts;
-  ts.seed = seed;
-  ASSERT_EQ(g_tracker.configure(g_scene, g_templates, ts, g_plant), Status::kOk);
-  port::VirtualClock clock;
-  port::NullLogSink log;
-  firmware::LoopSettings ls;
-  ls.maxTicks = 200 * 150;
-  firmware::MainLoop loop(ls, {clock, g_tracker, g_plant, log, &g_exec});
+  TestRun run(seed);
   const int elbow = static_cast<int>(g_exec.model().findJoint("R_ELBOW_P").valueOr(0));
   const double ready = ArmsSettings{}.ready[2].value_rad;  // R_ELBOW_P
   double last = ready;
   double walkedTuckedS = 0.0, fastestBetween = 0.0, atGraspStart = 0.0;
   bool grasped = false, released = false;
-  while (loop.stats().ticks < ls.maxTicks && !g_exec.finished()) {
-    ASSERT_EQ(loop.tick(), Status::kOk);
+  while (run.loop.stats().ticks < run.settings.maxTicks && !g_exec.finished()) {
+    ASSERT_EQ(run.loop.tick(), Status::kOk);
     const Phase phase = g_exec.phase();
-    const double q = loop.lastCommand().jointTarget(elbow);
+    const double q = run.loop.lastCommand().jointTarget(elbow);
     if (phase == Phase::kGrasp && !grasped) atGraspStart = q;
     if (phase == Phase::kGrasp) grasped = true;
     if (phase == Phase::kRelease) released = true;
