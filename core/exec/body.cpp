@@ -64,7 +64,7 @@ double beyond(double miss, double deadBand, double share) {
 // The share of the landed foot's miss (measured sole minus where it was
 // planted, odometry frame) to move it by: yaw and position each beyond
 // their dead band.
-Pose2 plantCorrection(const Pose2& planted, const Pose2& measured, const MeasuredPlanting& m) {
+Pose2 plantCorrection(const Pose2& planted, const Pose2& measured, const PlantingSettings& m) {
   const double yawMiss = common::wrapAngle(measured.yaw - planted.yaw);
   const Vec2 miss = measured.position() - planted.position();
   const double size = geometry::norm(miss);
@@ -74,6 +74,12 @@ Pose2 plantCorrection(const Pose2& planted, const Pose2& measured, const Measure
 }
 
 }  // namespace
+
+bool validPlanting(const PlantingSettings& s) {
+  return s.yawShare >= 0.0 && s.yawShare <= 1.0 && s.positionShare >= 0.0 && s.positionShare <= 1.0 &&
+         s.deadBand_rad >= 0.0 && std::isfinite(s.deadBand_rad) && s.deadBand_m >= 0.0 && std::isfinite(s.deadBand_m) &&
+         s.easeTime_s >= 0.0 && std::isfinite(s.easeTime_s);
+}
 
 // The pending correction moves into the planted foot linearly, to be all
 // in easeTime_s after the landing (one control period's part per tick).
@@ -102,9 +108,9 @@ void Body::moveFeet(const Pose2& T_world_odom, const MeasuredPlanting* measured,
       m_onStep[side] = ph.on;
       m_planted[side] = T_odom_world.compose(m_walk->footsteps[ph.on].T_world_foot);
       m_plantPending[side] =
-          correct ? plantCorrection(m_planted[side], planarPose(measured->T_odom_sole[side]), *measured) : Pose2{};
+          correct ? plantCorrection(m_planted[side], planarPose(measured->T_odom_sole[side]), measured->settings) : Pose2{};
     }
-    easePlanted(side, correct ? measured->easeTime_s : 0.0);
+    easePlanted(side, correct ? measured->settings.easeTime_s : 0.0);
     const Pose2 from = T_world_odom.compose(m_planted[side]);
     out->feet[side].T_world_foot = ph.swinging ? geometry::lerp(from, m_walk->footsteps[ph.to].T_world_foot, ph.s) : from;
     out->feet[side].lift_m = ph.swinging ? ph.lift_m : 0.0;

@@ -31,13 +31,20 @@ namespace namo::exec {
 // In physics the feet land short of the asked yaw and position; planted as
 // asked, the miss carried into every later step and the torso (the IK
 // builds the pelvis from the planted, not the real, stance foot).
-struct MeasuredPlanting {
-  const control::Pose3* T_odom_sole = nullptr;  // [0] left, odometry frame; nullptr: planted as asked
-  double yawShare = 0.0;       // [0, 1] of the yaw miss beyond deadBand_rad
+// Physics (forPhysics): the yaw share 1, eased in over 0.8 s; the position
+// share 0 (at once, every Figure 1 and 4 run fell within 9 s).
+struct PlantingSettings {
+  double yawShare = 0.0;       // [0, 1] of the yaw miss beyond deadBand_rad (0: as the walk put it)
   double positionShare = 0.0;  // [0, 1] of the position miss beyond deadBand_m
   double deadBand_rad = 0.0;   // >= 0: the part of the miss left as asked
   double deadBand_m = 0.0;     // >= 0
   double easeTime_s = 0.0;     // >= 0: the correction is eased in linearly over this after touch-down (0: at once)
+};
+[[nodiscard]] bool validPlanting(const PlantingSettings& s);
+
+struct MeasuredPlanting {
+  const control::Pose3* T_odom_sole = nullptr;  // [0] left, odometry frame; nullptr: planted as asked
+  PlantingSettings settings;
 };
 
 // What the body wants in one tick.

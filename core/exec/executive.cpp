@@ -42,10 +42,7 @@ bool validSettings(const ExecSettings& s) {
          s.tiltDamping >= 0.0 && std::isfinite(s.tiltTime) && s.tiltTime > 0.0 &&
          std::fabs(s.preview.dt * 1e6 - static_cast<double>(s.controlPeriodUs)) <= 0.5 &&
          std::fabs(s.balancer.dt - s.preview.dt) <= 1e-12 && s.localisationGain > 0.0 && s.localisationGain <= 1.0 &&
-         s.plantMeasuredYaw >= 0.0 && s.plantMeasuredYaw <= 1.0 && s.plantMeasuredPosition >= 0.0 &&
-         s.plantMeasuredPosition <= 1.0 && s.plantDeadBand_rad >= 0.0 && std::isfinite(s.plantDeadBand_rad) &&
-         s.plantDeadBand_m >= 0.0 && std::isfinite(s.plantDeadBand_m) && s.plantEaseTime >= 0.0 &&
-         std::isfinite(s.plantEaseTime) && s.graspStandBack >= 0.0 && s.graspStandBack <= 0.1 &&
+         validPlanting(s.planting) && s.graspStandBack >= 0.0 && s.graspStandBack <= 0.1 &&
          s.pelvisHeight > 0.0 && s.settleTime >= 0.0 && s.localisationTime >= 0.0 && s.releaseTime > 0.0 &&
          s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
@@ -858,14 +855,10 @@ void Executive::tickSettle(BodySample* body) {
 // carry, when carries take them).
 MeasuredPlanting Executive::measuredPlanting(bool carry) const {
   MeasuredPlanting m;
-  const bool on = m_settings.plantMeasuredYaw > 0.0 || m_settings.plantMeasuredPosition > 0.0;
-  if (!on || (carry && !m_settings.plantMeasuredInCarry)) return m;
+  const PlantingSettings& p = m_settings.planting;
+  if (!(p.yawShare > 0.0 || p.positionShare > 0.0) || (carry && !m_settings.plantingInCarry)) return m;
   m.T_odom_sole = m_legOdometry.soles();
-  m.yawShare = m_settings.plantMeasuredYaw;
-  m.positionShare = m_settings.plantMeasuredPosition;
-  m.deadBand_rad = m_settings.plantDeadBand_rad;
-  m.deadBand_m = m_settings.plantDeadBand_m;
-  m.easeTime_s = m_settings.plantEaseTime;
+  m.settings = p;
   return m;
 }
 

@@ -115,23 +115,13 @@ struct ExecSettings {
   // WalkSettings::taperExtraClearance (physics: on; with
   // preferredExtraClearance below; here it packs beside the flag above).
   bool taperExtraClearance = false;
-  // A walking foot that lands is planted this share of the way from the
-  // walk's yaw to the yaw leg odometry measured (Body::tickWalk), [0, 1],
-  // 0: as the walk put it. In physics the feet land short of the asked
-  // yaw; planted as asked, the miss carried into every later step and the
-  // torso (0.10 rad on gen_012_m06 seed 1 in 15 s). Physics: 1, eased in
-  // over plantEaseTime 0.8 s, not in carries (forPhysics has the figures).
-  double plantMeasuredYaw = 0.0;
-  // The same for the landed foot's position, [0, 1] (0: as the walk put it;
-  // physics too: at once, every Figure 1 and 4 run fell within 9 s).
-  double plantMeasuredPosition = 0.0;
-  // The part of the yaw / position miss left as asked (>= 0), and the time
-  // over which the rest is eased in after touch-down (>= 0; 0: at once).
-  double plantDeadBand_rad = 0.0;
-  double plantDeadBand_m = 0.0;
-  double plantEaseTime = 0.0;
-  // Whether carries plant towards the measured feet too.
-  bool plantMeasuredInCarry = true;
+  // A walking foot that lands is planted part of the way towards the sole
+  // leg odometry measured (Body::tickWalk, PlantingSettings). In physics the
+  // feet land short of the asked yaw; planted as asked, the miss carried
+  // into every later step and the torso (0.10 rad on gen_012_m06 seed 1 in
+  // 15 s). plantingInCarry: carries too.
+  PlantingSettings planting;
+  bool plantingInCarry = true;
   bool turnWhereExtraFits = false;  // WalkSettings::turnWhereExtraFits
   control::GraspSettings grasp;
   control::FixedHandsSettings fixedHands;

@@ -473,9 +473,9 @@ void forPhysics(exec::ExecSettings* es) {
   // 10+1 / 2+10 (0.021, 0.032 rad); this 8+9 / 4+3 (0.021, 0.017 rad); at
   // touch-down 9+5 / 3+7; eased in carries too 9+6 / 3+6; the position too
   // (eased) 1 goal of 12 on Figure 4, and at touch-down every run fell in 9 s.
-  es->plantMeasuredYaw = 1.0;
-  es->plantEaseTime = 0.8;
-  es->plantMeasuredInCarry = false;
+  es->planting.yawShare = 1.0;
+  es->planting.easeTime_s = 0.8;
+  es->plantingInCarry = false;
   // Not for a two-hand grasp: with it, Figure 4's 15 kg table carry fell in
   // 8 of 12 seeds 22 to 28 s in (physfig1b's run; the defaults: 0 in the carry).
   es->twoHand.preshapeHeight = control::GraspSettings{}.preshapeHeight_m;

@@ -253,7 +253,7 @@ TEST(Body, LandedFootIsPlantedTowardsTheMeasuredYaw) {
     soles[f.side] = flatPose(short_odom);
     MeasuredPlanting m;
     m.T_odom_sole = soles;
-    m.yawShare = share;
+    m.settings.yawShare = share;
     BodySample s;
     ASSERT_LT(tickUntilLanded(f, &m, &s), 2000) << "the foot never landed";
     const Pose2 want{f.asked_odom.x, f.asked_odom.y, f.asked_odom.yaw - share * 0.04};
@@ -272,8 +272,9 @@ TEST(Body, LandedFootEasesTowardsTheMeasuredSoleBeyondTheDeadBand) {
   const Pose2 short_odom{f.asked_odom.x - 0.04, f.asked_odom.y + 0.03, f.asked_odom.yaw - 0.05};  // 5 cm, 0.05 rad
   control::Pose3 soles[2] = {flatPose(kFeetOdom[0]), flatPose(kFeetOdom[1])};
   soles[f.side] = flatPose(short_odom);
-  MeasuredPlanting m{.T_odom_sole = soles, .yawShare = 1.0, .positionShare = 0.5, .deadBand_rad = 0.01,
-                     .deadBand_m = 0.01, .easeTime_s = 0.4};
+  MeasuredPlanting m{.T_odom_sole = soles,
+                     .settings = {.yawShare = 1.0, .positionShare = 0.5, .deadBand_rad = 0.01, .deadBand_m = 0.01,
+                                  .easeTime_s = 0.4}};
   BodySample s;
   ASSERT_LT(tickUntilLanded(f, &m, &s), 2000) << "the foot never landed";
   // The whole correction: yaw 0.05 - 0.01 rad, position half of 5 - 1 cm along the miss.
@@ -296,8 +297,8 @@ TEST(Body, LandedFootMissInsideTheDeadBandIsLeftAsAsked) {
   const FirstStep f = startShortWalk();
   control::Pose3 soles[2] = {flatPose(kFeetOdom[0]), flatPose(kFeetOdom[1])};
   soles[f.side] = flatPose({f.asked_odom.x + 0.006, f.asked_odom.y, f.asked_odom.yaw + 0.008});
-  MeasuredPlanting m{.T_odom_sole = soles, .yawShare = 1.0, .positionShare = 1.0, .deadBand_rad = 0.01,
-                     .deadBand_m = 0.01};
+  MeasuredPlanting m{.T_odom_sole = soles,
+                     .settings = {.yawShare = 1.0, .positionShare = 1.0, .deadBand_rad = 0.01, .deadBand_m = 0.01}};
   BodySample s;
   ASSERT_LT(tickUntilLanded(f, &m, &s), 2000) << "the foot never landed";
   for (int k = 0; k < 10; ++k) ASSERT_TRUE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s, &m));

@@ -256,14 +256,14 @@ TEST(Executive, RefusesInconsistentSettings) {
   // Planting towards the measured feet: shares past 1 or below 0, negative
   // or non-finite dead bands and ease times.
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (double* v : {&es.plantMeasuredYaw, &es.plantMeasuredPosition}) {
+  for (double* v : {&es.planting.yawShare, &es.planting.positionShare}) {
     for (const double bad : {-0.1, 1.1, nan}) {
       es = ExecSettings{};
       *v = bad;
       EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
     }
   }
-  for (double* v : {&es.plantDeadBand_rad, &es.plantDeadBand_m, &es.plantEaseTime}) {
+  for (double* v : {&es.planting.deadBand_rad, &es.planting.deadBand_m, &es.planting.easeTime_s}) {
     for (const double bad : {-0.1, nan, std::numeric_limits<double>::infinity()}) {
       es = ExecSettings{};
       *v = bad;
