@@ -76,35 +76,27 @@ bool MujocoPlant::configure(const planner::Scene& scene, const control::RobotMod
   m_slipped = false;
   m_faultUs = -1;
   m_graspOf[0] = m_graspOf[1] = -1;
-  m_freeHand = FreeHandContacts{};
-  m_collisions = SimCollisions{};
-  m_fall = SimFall{};
   standAtStart(q0);
-  return startIsFree(error);
+  return startIsFree(error);  // also zeroes the contact counts and the fall
 }
 
 // A scene made for a smaller robot (namosim's 7 cm disc) can put JVRC-1's
 // body inside a wall at the start: say so instead of a fall at 0.01 s. A
 // hand or foot on an object would be a collision, not a fall: not refused.
-bool MujocoPlant::startIsFree(std::string* error) const {
-  for (int c = 0; c < m_d->ncon; ++c) {
-    const mjContact& con = m_d->contact[c];
-    if (con.dist > 0.0) continue;
-    const int g[2] = {con.geom1, con.geom2};
-    for (int k = 0; k < 2; ++k) {
-      const int body = m_m->geom_bodyid[g[k]];
-      const std::int32_t o = objectOfGeom(g[1 - k]);
-      if (m_m->body_rootid[body] != m_m->body_rootid[m_pelvisBody] || body == 0 || o < 0) continue;
-      if (m_footBody[body] >= 0 || m_handBody[body] >= 0) continue;
-      char what[160];
-      std::snprintf(what, sizeof what, "JVRC-1 at the start pose touches %s with %s (scene robot.radius %.3f m)",
-                    m_scene->objects[static_cast<std::size_t>(o)].id.text, mj_id2name(m_m, mjOBJ_BODY, body),
-                    m_scene->robot.radius);
-      *error = what;
-      return false;
-    }
+// The counts start from zero either way.
+bool MujocoPlant::startIsFree(std::string* error) {
+  (void)checkContacts();  // the fall rule, on the robot standing at its start
+  const bool fell = m_fall.fell;
+  if (fell) {
+    char what[160];
+    std::snprintf(what, sizeof what, "JVRC-1 at the start pose: %s (scene robot.radius %.3f m)", m_fall.what,
+                  m_scene->robot.radius);
+    *error = what;
   }
-  return true;
+  m_freeHand = FreeHandContacts{};
+  m_collisions = SimCollisions{};
+  m_fall = SimFall{};
+  return !fell;
 }
 
 // Model joints to MJCF joints by name, each with its motor and gains.

@@ -214,7 +214,7 @@ class MujocoPlant final : public SimPlant {
 
   [[nodiscard]] bool mapJoints(std::string* error);
   [[nodiscard]] bool mapBodies(std::string* error);
-  [[nodiscard]] bool startIsFree(std::string* error) const;
+  [[nodiscard]] bool startIsFree(std::string* error);
   void standAtStart(const control::ModelJointVector& q);
   void servo(double alpha);
   void readFt(const FtSensor& sensor, port::Wrench* out);

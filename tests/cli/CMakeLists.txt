@@ -95,7 +95,7 @@ if(NAMO_HAVE_MUJOCO)
     -- ${_namo} sim ${_fig1} -o ${_scratch}/sim_never --plant mujoco --mjcf no/such/robot)
   # namosim's scene is for a 7 cm disc: JVRC-1's shoulder starts in a wall.
   namo_cli(sim.mujoco_start_in_a_wall
-    --stderr "^namo sim: error: .*JVRC-1 at the start pose touches wall_[a-z_0-9]+ with [A-Z_]+ \\(scene robot.radius 0.073 m\\)" --no-stdout 2
+    --stderr "^namo sim: error: .*JVRC-1 at the start pose: [A-Z_]+ touched wall_[a-z_0-9]+ \\(scene robot.radius 0.073 m\\)" --no-stdout 2
     -- ${_namo} sim data/scenes/namosim_minimal_stilman_2005.scene.json -o ${_scratch}/sim_never --plant mujoco)
 endif()
 
