@@ -44,7 +44,8 @@ bool validSettings(const ExecSettings& s) {
          std::fabs(s.balancer.dt - s.preview.dt) <= 1e-12 && s.localisationGain > 0.0 && s.localisationGain <= 1.0 &&
          validPlanting(s.planting) && s.graspStandBack >= 0.0 && s.graspStandBack <= 0.1 &&
          s.pelvisHeight > 0.0 && s.settleTime >= 0.0 && s.localisationTime >= 0.0 && s.releaseTime > 0.0 &&
-         s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 &&
+         s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 && s.goalAcceptMargin >= 0.0 &&
+         s.goalRoomShift >= 0.0 && s.goalRoomShift <= 0.1 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
          s.preferredExtraClearance >= 0.0 && s.preferredExtraClearance <= 0.5 && s.escapeShrink >= 0.0 &&
          s.gripLossFraction >= 0.0 && s.gripLossTicks >= 0 && std::isfinite(s.heldSlipDistance) &&
@@ -364,7 +365,13 @@ void Executive::finishPlan() {
   const Pose2 t = torsoEstimate();
   const double d = geometry::norm(t.position() - m_scene.goal);
   m_result.goalDistance = d;
-  if (d <= m_scene.goalTolerance) {
+  // goalAcceptMargin while final walks are left, at most what keeps the
+  // accepted distance beyond the final walk's own tolerance (a walk from
+  // inside that would not move).
+  const double tol = m_scene.goalTolerance;
+  const double most = (1.0 - m_settings.finalToleranceFraction) * tol;
+  const double margin = m_finalWalks < m_settings.maxFinalWalks ? std::fmin(m_settings.goalAcceptMargin, most) : 0.0;
+  if (d <= tol - margin) {
     m_phase = Phase::kDone;
     m_result.phase = m_phase;
     m_result.endUs = m_nowUs;
@@ -439,6 +446,9 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
   in.yawTolerance_rad = last ? m_settings.finalYawTolerance : m_settings.navYawTolerance;
   in.retreatFirst = m_carry.active;
   in.exactTarget = !last;
+  // goalRoomShift: the first walk to the goal only; a final walk after it
+  // aims at the goal itself.
+  m_walkSettings.goalRoomShift_m = last && m_finalWalks == 0 ? m_settings.goalRoomShift : 0.0;
   // twoHand.straightApproach: only the walk to a large object's grasp.
   m_walkSettings.approachBackoff_m = m_carry.twoHands ? m_settings.twoHand.approachBackoff : 0.0;
   const bool roomier = m_carry.twoHands && m_settings.twoHand.extraClearance >= 0.0;

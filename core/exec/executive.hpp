@@ -145,6 +145,15 @@ struct ExecSettings {
   // Walks to the goal after the plan's last step when drift left the robot
   // short of it; then kFailed with kOutOfRange.
   int maxFinalWalks = 2;
+  // [m] >= 0: the goal counts as reached when the estimate is this much
+  // inside the scene's tolerance (at most down to the final walk's own,
+  // finalToleranceFraction of it), else a final walk follows, while
+  // maxFinalWalks are left (then the tolerance itself): the
+  // estimate itself is a few cm off (physics: Figure 4 seed 6 ended 0.09996
+  // m from the goal by its estimate, 0.1003 m by the truth).
+  double goalAcceptMargin = 0.0;
+  // [m] WalkSettings::goalRoomShift_m for the walks to the goal.
+  double goalRoomShift = 0.0;
   // An object farther than this from where the plan expects it [m] (or
   // turned by more than replanYaw [rad]) invalidates the rest of the plan.
   double replanDistance = 0.05;

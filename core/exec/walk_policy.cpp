@@ -225,8 +225,36 @@ Status viaRoomyWaypoint(const WalkInput& in, double startClearance, const WalkSe
   return latticeWalk(in, startClearance, s, ws, result);
 }
 
+// goalRoomShift_m: the roomiest of the points that far and half as far from
+// a goal with less room than the preferred extra (ties: the first, nearer
+// then lower angle); true with the input aimed at it.
+bool shiftToRoom(const WalkSettings& s, WalkInput& in) {
+  if (in.exactTarget || !(s.goalRoomShift_m > 0.0)) return false;
+  const locomotion::NavObstacles& obs = *in.obstacles;
+  const Vec2 goal = in.target_world.position();
+  double best = locomotion::pointClearance(obs, goal);
+  if (!(best < clearDisc(in.robotRadius_m, s.nav.clearanceMargin) + s.preferredExtraClearance_m)) return false;
+  bool found = false;
+  for (int k = 0; k < 16; ++k) {
+    double sy = 0.0;
+    double cy = 0.0;
+    common::dsincos(0.25 * common::kPi * (k % 8), &sy, &cy);
+    const double r = s.goalRoomShift_m * (k < 8 ? 0.5 : 1.0);
+    const Vec2 p = goal + Vec2{cy * r, sy * r};
+    const double c = locomotion::pointClearance(obs, p);
+    if (c > best) {
+      best = c;
+      in.target_world.x = p.x;
+      in.target_world.y = p.y;
+      found = true;
+    }
+  }
+  return found;
+}
+
 bool validSettings(const WalkSettings& s, const WalkInput& in) {
-  return in.obstacles != nullptr && s.retreat_m >= 0.0 && s.retreat_m <= 1.0 &&
+  return in.obstacles != nullptr && s.retreat_m >= 0.0 && s.retreat_m <= 1.0 && s.goalRoomShift_m >= 0.0 &&
+         s.goalRoomShift_m <= 0.1 &&
          s.preferredExtraClearance_m >= 0.0 && s.preferredExtraClearance_m <= 0.5 && s.escapeShrink_m >= 0.0 &&
          s.escapeShrink_m < in.robotRadius_m && s.approachBackoff_m >= 0.0 && s.approachBackoff_m <= 0.5;
 }
@@ -289,9 +317,11 @@ Status retreatWalk(const WalkInput& in_given, const WalkSettings& s, WalkResult&
   return Status::kOk;
 }
 
-Status solveWalk(const WalkInput& in, const WalkSettings& s, WalkWorkspace& ws, WalkResult& result) {
+Status solveWalk(const WalkInput& given, const WalkSettings& s, WalkWorkspace& ws, WalkResult& result) {
   result = WalkResult{};
-  if (!validSettings(s, in)) return Status::kInvalidArgument;
+  if (!validSettings(s, given)) return Status::kInvalidArgument;
+  WalkInput in = given;
+  const bool shifted = shiftToRoom(s, in);
   if (!in.retreatFirst && straightAhead(in, s)) {
     NAMO_TRY(straightWalk(in.start_world, in.target_world.position() - in.start_world.position(), result.path_world));
     result.margin_m = s.nav.clearanceMargin;
@@ -302,7 +332,8 @@ Status solveWalk(const WalkInput& in, const WalkSettings& s, WalkWorkspace& ws, 
   }
   NAMO_TRY(result.path_world.pushBack(in.start_world));
   const double clearance = retreat(in, s, false, result);
-  NAMO_TRY(viaRoomyWaypoint(in, clearance, s, ws, result));
+  // A shifted goal is no grasp: no roomy waypoint before it.
+  NAMO_TRY(shifted ? latticeWalk(in, clearance, s, ws, result) : viaRoomyWaypoint(in, clearance, s, ws, result));
   const locomotion::NavPath& lattice = ws.navResult.path;
   // poses_world[0] is the lattice's start, already the path's last pose.
   for (std::size_t i = 1; i < lattice.poses_world.size(); ++i) NAMO_TRY(result.path_world.pushBack(lattice.poses_world[i]));

@@ -22,6 +22,8 @@
 //      finds no path, the lattice with the smaller disc from the start;
 //   4. with exactTarget, a last small shuffle onto the target pose when the
 //      lattice stopped within its tolerance.
+// With goalRoomShift_m, a walk to a goal with little room aims at a roomier
+// point a few cm away (goalRoomShift_m below).
 // With straightWhenClear, a target straight ahead on a clear segment skips
 // steps 2 and 3 (no back steps taken first).
 #pragma once
@@ -85,6 +87,15 @@ struct WalkSettings {
   // extra fits, or at their start (NavQuery::rotateExtra_m): turning beside
   // the next object to grasp, the swaying hips touched it (physics).
   bool turnWhereExtraFits = false;
+  // [m] [0, 0.1], 0: off. A walk that may end anywhere within its tolerance
+  // (not exactTarget: the goal) whose target has less room than the
+  // preferred extra clearance aims at the roomiest point this far or half as
+  // far from it (8 directions) instead, within the same tolerance (no
+  // shuffle onto it: a side step towards the object swayed the torso 6 cm
+  // past it). Physics: JVRC-1's free hand hangs 0.22-0.24 m beside the
+  // torso, and a goal 0.32 m from a placed chair let it brush the chair on
+  // the final steps.
+  double goalRoomShift_m = 0.0;
 };
 
 struct WalkInput {

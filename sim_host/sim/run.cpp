@@ -564,6 +564,16 @@ void forPhysics(exec::ExecSettings* es) {
   // centre) touched the wall at 8.6 s; tapered, the plan keeps 0.409 m
   // there (seed 1: the first touch at 15.1 s, the hand at the wall's end).
   es->taperExtraClearance = true;
+  // The walk to the goal aims up to 4 cm off it where the goal has less room
+  // than the preferred clearance: Figure 1's goal is 0.32 m from where the
+  // placed chair ends (4-10 cm past the plan), and the free left hand, 0.22
+  // to 0.24 m beside the torso, brushed the chair's rail on the last steps
+  // (seeds 5, 8, 10: 11-23 ticks at 45-46 s).
+  es->goalRoomShift = 0.04;
+  // The goal counts as reached 2 cm inside its tolerance by the estimate
+  // (then a short walk more): the estimate runs 1-2 cm off the truth, and
+  // Figure 4 seed 6 ended 0.09996 m off by it, 0.1003 m by the truth.
+  es->goalAcceptMargin = 0.02;
   // turnWhereExtraFits stays off: on, it ended the hip touches on the turns
   // beside the next object (gen100_007_m19, gen_014_m07: falls 12.1 s and
   // 26.7 s -> 69.7 s and 54.5 s, neither a touch) but took Figure 1 seeds

@@ -59,6 +59,7 @@ struct RunOutcome {
   double chairMoved = 0.0;
   int events = 0;
   int replans = 0;
+  int navBegins = 0;
   std::size_t allocations = 0;
   geometry::Pose2 firstNavTarget;
 };
@@ -147,6 +148,7 @@ RunOutcome runFigure1(std::uint64_t seed, bool noise, geometry::Vec2 displaceAft
   out.chairMoved = geometry::norm(g_plant.objectCentroid(static_cast<std::size_t>(chair)) - chair0);
   out.events = sink.count;
   out.replans = sink.replans;
+  out.navBegins = sink.navBegins;
   out.firstNavTarget = sink.firstNavTarget;
   return out;
 }
@@ -236,6 +238,34 @@ TEST(Executive, GraspStandBackAimsTheWalkToAGraspBehindThePlansPose) {
   EXPECT_LE(back.trueGoalDistance, g_scene.goalTolerance);
   EXPECT_GT(back.chairMoved, 0.5);
   EXPECT_EQ(back.collisions.robotTicks, 0);
+}
+
+// ExecSettings::goalAcceptMargin: the goal counts as reached only that far
+// inside its tolerance by the estimate; a run that stopped nearer the edge
+// (kinematic Figure 1 ends 0.047-0.052 m off, the final walk's tolerance
+// being 0.05 m) walks to the goal once more and ends inside the margin.
+TEST(Executive, GoalAcceptMarginWalksOnceMoreFromNearTheToleranceEdge) {
+  ExecSettings es;
+  es.goalAcceptMargin = 0.05;  // accept 0.05 m of the 0.1 m
+  int edgeRuns = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const RunOutcome plain = runFigure1(seed, true);
+    const RunOutcome strict = runFigure1(seed, true, {}, false, 0.0, false, es);
+    std::printf("seed %" PRIu64 ": estimate %.4f m in %d walks, with the margin %.4f m in %d\n", seed,
+                plain.result.goalDistance, plain.navBegins, strict.result.goalDistance, strict.navBegins);
+    ASSERT_EQ(plain.result.phase, Phase::kDone);
+    ASSERT_EQ(strict.result.phase, Phase::kDone) << toString(strict.result.phase);
+    EXPECT_LE(strict.trueGoalDistance, g_scene.goalTolerance);
+    EXPECT_EQ(strict.collisions.robotTicks, 0);
+    if (plain.result.goalDistance <= 0.05) {
+      EXPECT_EQ(strict.hash, plain.hash) << "inside the margin: nothing changes";
+      continue;
+    }
+    ++edgeRuns;
+    EXPECT_GT(strict.navBegins, plain.navBegins);
+    EXPECT_LE(strict.result.goalDistance, 0.05);
+  }
+  EXPECT_GE(edgeRuns, 1) << "no seed ended near the edge: the test shows nothing";
 }
 
 TEST(Executive, RefusesInconsistentSettings) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/common/dmath.hpp"
@@ -555,6 +556,38 @@ TEST(WalkPolicy, TaperedExtraFromAWallIsTheGoalsRoomFromThatWall) {
     nearest = std::fmin(nearest, geometry::distancePointSegment(corner, a.position(), b.position()));
   }
   EXPECT_GE(nearest, 0.305 + std::fmin(0.10, goalRoom) - 1e-9);
+}
+
+// WalkSettings::goalRoomShift_m: a goal 0.32 m before a box (1.5 cm of room
+// beyond the plain disc, under the 5 cm extra) is walked to the roomiest point
+// 2 or 4 cm from it, here 4 cm back from the box; the walk ends farther from
+// the box than without, within the lattice's tolerance of that point. A goal
+// with room for the extra is walked to as without.
+TEST(WalkPolicy, GoalRoomShiftEndsTheWalkToATightGoalFartherFromTheBox) {
+  WalkSettings s = settings();
+  room(0.0, 0.0, 6.0, 4.0);
+  addBox(g_obstacles, 4.32, 1.7, 4.8, 2.3);
+  WalkInput in = input({1.0, 2.0, 0.0}, {4.0, 2.0, 0.0});
+  in.goalHasYaw = false;
+  in.exactTarget = false;
+  WalkResult plain;
+  ASSERT_EQ(walk(in, s, plain), Status::kOk);
+  s.goalRoomShift_m = 0.04;
+  WalkResult shifted;
+  ASSERT_EQ(walk(in, s, shifted), Status::kOk);
+  const Pose2 a = plain.path_world[plain.path_world.size() - 1];
+  const Pose2 b = shifted.path_world[shifted.path_world.size() - 1];
+  std::printf("end x %.4f m, shifted %.4f m\n", a.x, b.x);
+  EXPECT_LT(b.x, a.x - 0.02) << "farther from the box's face at x = 4.32";
+  EXPECT_LE(geometry::norm(b.position() - Vec2{3.96, 2.0}), in.goalTolerance_m + 1e-9);
+  // In the open: the same walk.
+  in.target_world = {3.0, 3.0, 0.0};
+  s.goalRoomShift_m = 0.0;
+  ASSERT_EQ(walk(in, s, plain), Status::kOk);
+  s.goalRoomShift_m = 0.04;
+  ASSERT_EQ(walk(in, s, shifted), Status::kOk);
+  ASSERT_EQ(shifted.path_world.size(), plain.path_world.size());
+  for (std::size_t i = 0; i < plain.path_world.size(); ++i) expectPose(shifted.path_world[i], plain.path_world[i], 0.0);
 }
 
 }  // namespace namo::exec
