@@ -32,15 +32,28 @@ if(NAMO_SIM_HOST)
   add_test(NAME namo_cli_replay COMMAND namo replay ${_run_dir} --quiet)
   set_tests_properties(namo_cli_sim PROPERTIES FIXTURES_SETUP namo_cli_figure1 LABELS ${NAMO_TARGET})
   set_tests_properties(namo_cli_replay PROPERTIES FIXTURES_REQUIRED namo_cli_figure1 LABELS ${NAMO_TARGET})
+  # The host stage's physics run directories (Figure 1 seed 1, Figure 4
+  # seed 2, below) replayed by this target's `namo replay`: the firmware
+  # recomputes every command from the recorded sensors and tracker frames and
+  # must give the host's live hash bit for bit. The README's test command
+  # runs the host stage first; alone, these report the missing directory.
+  if(NOT NAMO_TARGET STREQUAL "host")
+    foreach(_run figure1_mujoco figure4_mujoco)
+      set(_host_run ${PROJECT_SOURCE_DIR}/build/host/tests/exec/namo_cli_${_run})
+      add_test(NAME namo_cli_replay_host_${_run} COMMAND namo replay ${_host_run} --quiet)
+      set_tests_properties(namo_cli_replay_host_${_run} PROPERTIES REQUIRED_FILES ${_host_run}/hash.txt
+                           LABELS ${NAMO_TARGET})
+    endforeach()
+  endif()
 endif()
 
 if(NAMO_HAVE_MUJOCO AND TARGET namo)
   # Figure 1 in physics reaches the goal with no fall and no collision
   # (exit 0; a free hand on a movable object counts as one), and the run
   # replays bit for bit without physics: the firmware replays the recorded
-  # sensors and tracker frames. Seed 1 is one of the 9 of seeds 1-12 that
-  # are clean since the arms take the next grasp's posture and the walks to a
-  # grasp stand 3 cm back (before: 6 clean, seed 1 fell at 35.3 s).
+  # sensors and tracker frames. Seeds 1-12 are all clean since the walk to
+  # the goal aims where it has room (before: 9; seed 1 clean since the arms
+  # take the next grasp's posture and the walks to a grasp stand 3 cm back).
   set(_mj_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure1_mujoco)
   add_test(NAME namo_cli_sim_mujoco
     COMMAND namo sim data/scenes/figure1_chair.scene.json --plant mujoco -o ${_mj_dir} --force --seed 1 --quiet
