@@ -45,7 +45,7 @@ bool validSettings(const ExecSettings& s) {
          validPlanting(s.planting) && s.graspStandBack >= 0.0 && s.graspStandBack <= 0.1 &&
          s.pelvisHeight > 0.0 && s.settleTime >= 0.0 && s.localisationTime >= 0.0 && s.releaseTime > 0.0 &&
          s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 && s.goalAcceptMargin >= 0.0 &&
-         s.goalRoomShift >= 0.0 && s.goalRoomShift <= 0.1 &&
+         s.goalRoomShift >= 0.0 && s.goalRoomShift <= 0.1 && s.graspRewalkBeyond >= 0.0 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
          s.preferredExtraClearance >= 0.0 && s.preferredExtraClearance <= 0.5 && s.escapeShrink >= 0.0 &&
          s.gripLossFraction >= 0.0 && s.gripLossTicks >= 0 && std::isfinite(s.heldSlipDistance) &&
@@ -471,6 +471,7 @@ bool Executive::startNavigate(const Pose2& target_in, bool last, std::int32_t ne
   if (s != Status::kOk) return false;
   m_carry.active = false;
   if (walk.path_world.size() < 2) {
+    if (m_progress.graspAdjusting) return false;  // a walk again with nothing to walk: grasp from here
     finishStep();
     return true;
   }
@@ -576,13 +577,28 @@ bool Executive::positionForGrasp(const planner::PlanStep& step) {
          m_progress.graspSteps);
   }
   if (!step2) {
+    if (s == Status::kOk && rewalkToGrasp(step, geometry::norm(r.error_torso))) return true;
     m_progress.graspSteps = 0;
+    m_progress.graspRewalked = false;
     return false;
   }
   ++m_progress.graspSteps;
   m_progress.graspAdjusting = true;
   (void)startWalk(Phase::kWalk);  // a failure has failed the run
   return true;
+}
+
+// graspRewalkBeyond: the walk to the grasp pose once more, from the
+// estimate, when the contact is that far off; true when it has started.
+bool Executive::rewalkToGrasp(const planner::PlanStep& step, double error_m) {
+  if (!(m_settings.graspRewalkBeyond > 0.0) || m_progress.graspRewalked || !(error_m > m_settings.graspRewalkBeyond)) {
+    return false;
+  }
+  m_progress.graspRewalked = true;
+  m_progress.graspAdjusting = true;  // its end settles and looks again
+  if (startNavigate(m_ws->plan.poses[step.firstPose], false, step.object)) return true;
+  m_progress.graspAdjusting = false;
+  return false;
 }
 
 // Standing before a grasp, every frame that sees its object adds to the mean;

@@ -129,6 +129,12 @@ struct ExecSettings {
   // Before each grasp, up to maxSteps short walks that bring the contact
   // into the plan's grasp region (paper 6.5.1; maxSteps 0: none).
   GraspPositioningSettings graspPositioning;
+  // [m] 0: off. A walk to a grasp that ended with the contact farther than
+  // this from its planned spot (the torso estimate against the plan's grasp
+  // pose) is walked again by the lattice, once per grasp, before the grasp:
+  // long walks drift (physics suite: 7-18 cm after 40-55 s walks, and the
+  // grasp then timed out or fell).
+  double graspRewalkBeyond = 0.0;
   perception::LabelSettings label;
   LegOdometrySettings legOdometry;
   control::WholeBodySettings wholeBody;
@@ -407,6 +413,7 @@ class Executive final : private ArmsListener {
     std::int64_t waitStartUs = -1;   // waiting for an object to be seen again
     std::int32_t graspSteps = 0;     // grasp positioning: adjusting walks made for the next grasp
     bool graspAdjusting = false;     // the walk under way is one of them (ends in kSettle)
+    bool graspRewalked = false;      // graspRewalkBeyond's walk made for the next grasp
   };
   // The straight path of the current carry (world); reset per carry.
   struct Carry {
@@ -459,6 +466,7 @@ class Executive final : private ArmsListener {
   [[nodiscard]] MeasuredPlanting measuredPlanting(bool carry) const;
   [[nodiscard]] bool startWalk(Phase phase, const locomotion::Foot* firstSwing = nullptr);
   [[nodiscard]] bool positionForGrasp(const planner::PlanStep& step);
+  [[nodiscard]] bool rewalkToGrasp(const planner::PlanStep& step, double error_m);
   void viewGraspObject(std::int64_t frameUs);
   [[nodiscard]] geometry::Vec2 graspOffset(std::size_t object) const;
   [[nodiscard]] bool startGrasp(const planner::PlanStep& step);

@@ -583,6 +583,11 @@ void forPhysics(exec::ExecSettings* es) {
   // as much as the step asks), so the contact error stayed (Figure 1 seed 1:
   // 30.5 mm before, 31.6 mm after two walks).
   es->graspPositioning.maxSteps = 0;
+  // But a walk to a grasp that ended 7.5 cm or more off is walked again by
+  // the lattice: long walks drift (suite seed 1: 7-18 cm after 40-55 s
+  // walks, gen100_005_m16 and gen100_007_m19's grasps then timed out);
+  // Figures 1 and 4 end within 6.9 cm.
+  es->graspRewalkBeyond = 0.075;
   // Walks to a grasp aim 3 cm behind the plan's grasp pose: with zmpForward
   // 3 cm a walk's last COM, and the commanded torso with it, stands 3 cm
   // ahead of its target, the true torso 4.6 cm (Figure 4 seed 4's walk to

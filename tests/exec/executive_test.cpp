@@ -268,6 +268,29 @@ TEST(Executive, GoalAcceptMarginWalksOnceMoreFromNearTheToleranceEdge) {
   EXPECT_GE(edgeRuns, 1) << "no seed ended near the edge: the test shows nothing";
 }
 
+// ExecSettings::graspRewalkBeyond: a walk to a grasp that ended with the
+// contact farther off than that is walked once more before the grasp. The
+// kinematic walk ends a few mm off, so at 1 mm the chair's grasp gets one
+// such walk (one more walk begun, not two) and the run goes on as before:
+// one carry, the chair moved, the goal, no touch.
+TEST(Executive, GraspRewalkWalksOnceMoreToAGraspPoseWhenTheContactIsOff) {
+  const RunOutcome plain = runFigure1(7, true);
+  ExecSettings es;
+  es.graspRewalkBeyond = 0.001;
+  const RunOutcome again = runFigure1(7, true, {}, false, 0.0, false, es);
+  std::printf("walks begun %d, with the re-walk %d\n", plain.navBegins, again.navBegins);
+  EXPECT_EQ(again.navBegins, plain.navBegins + 1);
+  EXPECT_NE(again.hash, plain.hash);
+  EXPECT_EQ(again.result.phase, Phase::kDone) << toString(again.result.phase);
+  EXPECT_EQ(again.result.manipulations, 1);
+  EXPECT_GT(again.chairMoved, 0.5);
+  EXPECT_LE(again.trueGoalDistance, g_scene.goalTolerance);
+  EXPECT_EQ(again.collisions.robotTicks, 0);
+  // Off (0), or the contact within the threshold: no walk more.
+  es.graspRewalkBeyond = 0.5;
+  EXPECT_EQ(runFigure1(7, true, {}, false, 0.0, false, es).hash, plain.hash);
+}
+
 TEST(Executive, RefusesInconsistentSettings) {
   ASSERT_EQ(firmware::generated::figure1Scene(&g_scene), Status::kOk);
   ASSERT_EQ(sim_host::generateTemplates(g_scene, 1, &g_templates), Status::kOk);
