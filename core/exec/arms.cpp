@@ -102,6 +102,7 @@ Status Arms::configure(const control::RobotModel& model, const ArmsSettings& set
   m_ikWarned = false;
   m_handsOpen = false;
   m_ikWarnings = 0;
+  m_holdFree = false;
   return Status::kOk;
 }
 
@@ -153,6 +154,15 @@ Status Arms::startGrasp(const control::Pose3& T_world_pelvis, const Eigen::Vecto
   }
   m_graspPelvis = T_world_pelvis;
   m_carried = false;
+  m_holdFree = m_settings.holdFreeHand && count == 1;
+  if (m_holdFree) {
+    const control::ModelChain& left = m_pelvisToHand[common::index(Side::kLeft)];
+    control::JointVector q = control::JointVector::Zero();
+    control::Pose3 T;
+    left.gather(m_q, q);
+    m_holdFree = left.chain.forward(q, T) == Status::kOk;
+    m_p_pelvis_freeHand = T.p;
+  }
   // The right hand first (with the waist), then the left with the waist held.
   return startHand(hand(Side::kRight).pending ? Side::kRight : Side::kLeft);
 }
@@ -225,6 +235,25 @@ void Arms::holdRightHand() {
   right.scatter(m_ikResult.q, m_q);
 }
 
+// The free left hand back at its pelvis-frame position on the waist the
+// right hand's solve left (position only: the arm's redundancy keeps it
+// near its seed).
+void Arms::holdFreeHand() {
+  control::JointVector qWaist = control::JointVector::Zero();
+  m_pelvisToTorso.gather(m_q, qWaist);
+  control::Pose3 T_pelvis_torso;
+  if (m_pelvisToTorso.chain.forward(qWaist, T_pelvis_torso) != Status::kOk) return;
+  control::IkTarget t;
+  t.mode = control::IkMode::kPosition;
+  t.T_base_tip.p = T_pelvis_torso.inverse().apply(m_p_pelvis_freeHand);
+  control::JointVector q = control::JointVector::Zero();
+  m_torsoToLeft.gather(m_q, q);
+  if (control::solveIk({m_torsoToLeft.chain, t, q}, m_settings.grasp.trackingIk, m_ikWs, m_ikResult) != Status::kOk) {
+    ++m_ikWarnings;
+  }
+  m_torsoToLeft.scatter(m_ikResult.q, m_q);
+}
+
 Status Arms::tickHand(Side side, const ArmsSensors& sensors, bool* done) {
   const std::size_t i = common::index(side);
   control::GraspInput in;
@@ -279,6 +308,7 @@ ArmsProgress Arms::tickGrasp(const ArmsSensors& sensors, const control::Pose3& T
     }
     if (!done) allDone = false;
   }
+  if (m_holdFree && !hand(Side::kLeft).active) holdFreeHand();
   setFingers();
   if (!allDone) return ArmsProgress::kRunning;
   if (hand(Side::kLeft).pending) {

@@ -115,6 +115,14 @@ struct ArmsSettings {
   // the push (3 of 12).
   bool readyByNextGrasp = false;
   double readyRate_radps = 0.5;  // [rad/s] > 0
+  // While the right hand alone grasps, the free left hand keeps the
+  // position in the pelvis frame it had when the grasp began (the left arm
+  // re-solved each tick on the waist the right hand's solve moves; false:
+  // the left arm's joints stay). Physics, Figure 4 seed 9: reaching the
+  // chair turned the waist 0.66 rad and rolled it 0.42, the free left hand
+  // swung 0.28 m behind the COM and its fingers struck corridor_n (1,040 N
+  // at the wrist as the push began, then a fall).
+  bool holdFreeHand = false;
   // readyByNextGrasp: before a one-hand grasp these joints replace
   // readyAfterOneHand's (empty first name: readyAfterOneHand's). Physics:
   // hands low and back for the walk up to the chair (higher, the forearms
@@ -234,6 +242,7 @@ class Arms {
   [[nodiscard]] control::GraspSettings graspSettingsFor(common::Side side) const;
   [[nodiscard]] common::Status tickHand(common::Side side, const ArmsSensors& sensors, bool* done);
   void holdRightHand();
+  void holdFreeHand();
   void chooseReady();
   [[nodiscard]] control::Pose3 followPelvis(const control::Pose3& T_world_pelvis) const;
   void setFingers();
@@ -261,6 +270,8 @@ class Arms {
   Hand m_hand[common::kSideCount];
   control::Pose3 m_graspPelvis;           // the pelvis while grasping (world)
   control::Pose3 m_T_pelvis_rightHold;    // the closed right hand while the left grasps
+  Eigen::Vector3d m_p_pelvis_freeHand = Eigen::Vector3d::Zero();  // holdFreeHand's target
+  bool m_holdFree = false;                // holdFreeHand applies to this grasp
   control::GraspSequence m_grasp[common::kSideCount];
   control::Compliance m_compliance[common::kSideCount];
   control::FixedHandsController m_fixedHands;

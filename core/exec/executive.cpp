@@ -162,6 +162,7 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   }
   arms.readyByNextGrasp = settings.armsReadyByNextGrasp;
   arms.readyRate_radps = settings.armsReadyRate;
+  arms.holdFreeHand = settings.holdFreeHand;
   for (std::size_t k = 0; settings.armsReadyBeforeOneHand != nullptr && k < 6; ++k) {
     arms.readyBeforeOneHand[k] = settings.armsReadyBeforeOneHand[k];
   }

@@ -206,6 +206,7 @@ struct ExecSettings {
   // ArmsSettings::readyByNextGrasp, readyRate_radps [rad/s].
   bool armsReadyByNextGrasp = false;
   double armsReadyRate = 0.5;
+  bool holdFreeHand = false;  // ArmsSettings::holdFreeHand (physics: true)
   // 6 joints: ArmsSettings::readyBeforeOneHand (null: off).
   const JointValue* armsReadyBeforeOneHand = nullptr;
   // After a release the torso stands at the grasp standoff, a few cm outside

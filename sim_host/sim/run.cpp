@@ -455,6 +455,12 @@ void forPhysics(exec::ExecSettings* es) {
   static const exec::JointValue beforeOneHand[6] = {{"R_SHOULDER_P", 0.0}, {"R_SHOULDER_R", 0.08}, {"R_ELBOW_P", -0.5},
                                                     {"L_SHOULDER_P", 0.0}, {"L_SHOULDER_R", -0.08}, {"L_ELBOW_P", -0.5}};
   es->armsReadyBeforeOneHand = beforeOneHand;
+  // A one-hand grasp keeps the free left hand where it hung in the pelvis
+  // frame: the right hand's reach to Figure 4's chair turned the waist 0.66
+  // rad and rolled it 0.42, the free hand swung 0.28 m behind the COM and
+  // up to 0.8 m, and its fingers struck corridor_n as the push began
+  // (seed 9: 1,040 N at the left wrist at 77.1 s, the feet unloaded, fell).
+  es->holdFreeHand = true;
   // The grasp's preshape 12 cm above the contact, not 5 (and its downward
   // approach allowed 17 cm, not 10): the ready fingertips hang at 0.54 m,
   // the grasp rail's top height, and with the right hand now in front of the

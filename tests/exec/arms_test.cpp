@@ -197,6 +197,41 @@ TEST(Arms, GraspKeepsItsWorldCourseWhileThePelvisMoves) {
   EXPECT_EQ(g_arms.handTarget(Side::kRight), c) << "the target stays the contact in the world";
 }
 
+// holdFreeHand: a right-hand grasp of a contact straight ahead of the
+// pelvis turns the waist; without the setting the free left arm keeps its
+// joints and its hand swings with the torso, with it the left hand stays
+// where it hung in the pelvis frame (physics, Figure 4 seed 9: swung 0.28 m
+// behind the COM, its fingers struck the wall behind the robot).
+TEST(Arms, HoldFreeHandKeepsTheFreeHandInThePelvisFrameWhileTheWaistTurns) {
+  const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
+  const Eigen::Vector3d c = pelvis.apply({0.45, 0.0, -0.02});
+  ArmsSettings held;
+  held.holdFreeHand = true;
+  configure(g_arms, g_events);
+  configure(g_other, g_otherEvents, held);
+  const Eigen::Vector3d start = hand(g_arms, pelvis, Side::kLeft).p;
+  ASSERT_EQ(g_arms.startGrasp(pelvis, &c, 1), Status::kOk);
+  ASSERT_EQ(g_other.startGrasp(pelvis, &c, 1), Status::kOk);
+  const ArmsSensors none;
+  Status status = Status::kOk;
+  double swungOff = 0.0;
+  double heldOff = 0.0;
+  double waistYaw = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    ASSERT_EQ(g_arms.tickGrasp(none, pelvis, &status), ArmsProgress::kRunning);
+    ASSERT_EQ(g_other.tickGrasp(none, pelvis, &status), ArmsProgress::kRunning);
+    swungOff = std::max(swungOff, (hand(g_arms, pelvis, Side::kLeft).p - start).norm());
+    heldOff = std::max(heldOff, (hand(g_other, pelvis, Side::kLeft).p - start).norm());
+    waistYaw = std::max(waistYaw, std::fabs(joint(g_other, "WAIST_Y")));
+  }
+  std::printf("[arms] waist yaw up to %.3f rad: the free hand moved %.3g m with its joints kept, %.3g m held\n",
+              waistYaw, swungOff, heldOff);
+  EXPECT_GT(waistYaw, 0.1) << "the reach turns the waist";
+  EXPECT_GT(swungOff, 0.05) << "without the setting the free hand swings with the torso";
+  EXPECT_LT(heldOff, 0.005);
+  expectNear(hand(g_other, pelvis, Side::kRight).p, hand(g_arms, pelvis, Side::kRight).p, 1e-12);
+}
+
 TEST(Arms, AFilteredGraspPelvisDoesNotPassTickJitterToTheArmButFollowsADrift) {
   // The balancing pelvis in physics steps back and forth every tick; a grasp
   // that follows it at once passes each step to the arm's joints (the loop
