@@ -31,6 +31,7 @@ Status setJoints(const control::RobotModel& model, const JointValue (&joints)[6]
 
 bool validSettings(const ArmsSettings& s) {
   return s.releaseTime_s > 0.0 && s.dt_s > 0.0 && s.graspPelvisTime_s >= 0.0 && s.carryReach_m >= 0.0 &&
+         s.holdFreeHandFrom_m >= 0.0 &&
          s.carryReachTime_s > 0.0 && s.releaseRetract_m >= 0.0 && s.gripLossTicks >= 0 &&
          s.gripLossFraction >= 0.0 && s.twoHandIkMinDamping_m2 >= 0.0 &&
          s.twoHandHoldClosure >= 0.0 && s.twoHandHoldClosure <= 1.0 && std::isfinite(s.twoHandPreshapeHeight_m) &&
@@ -154,7 +155,9 @@ Status Arms::startGrasp(const control::Pose3& T_world_pelvis, const Eigen::Vecto
   }
   m_graspPelvis = T_world_pelvis;
   m_carried = false;
-  m_holdFree = m_settings.holdFreeHand && count == 1;
+  const Eigen::Vector3d reach = T_world_pelvis.inverse().apply(contacts_world[0]);
+  const double from = m_settings.holdFreeHandFrom_m;
+  m_holdFree = m_settings.holdFreeHand && count == 1 && reach.x() * reach.x() + reach.y() * reach.y() >= from * from;
   if (m_holdFree) {
     const control::ModelChain& left = m_pelvisToHand[common::index(Side::kLeft)];
     control::JointVector q = control::JointVector::Zero();

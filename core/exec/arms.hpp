@@ -123,6 +123,11 @@ struct ArmsSettings {
   // swung 0.28 m behind the COM and its fingers struck corridor_n (1,040 N
   // at the wrist as the push began, then a fall).
   bool holdFreeHand = false;
+  // [m] >= 0: holdFreeHand only for a contact at least this far from the
+  // pelvis in the floor plane (a reach that turns the waist far). Physics
+  // 0.40: Figure 1's chair contact, 0.32 m ahead, lost 2 clean runs of 12
+  // with the hold.
+  double holdFreeHandFrom_m = 0.0;
   // readyByNextGrasp: before a one-hand grasp these joints replace
   // readyAfterOneHand's (empty first name: readyAfterOneHand's). Physics:
   // hands low and back for the walk up to the chair (higher, the forearms

@@ -164,6 +164,7 @@ Status Executive::configureParts(const TrackingTemplates& templates) {
   arms.readyByNextGrasp = settings.armsReadyByNextGrasp;
   arms.readyRate_radps = settings.armsReadyRate;
   arms.holdFreeHand = settings.holdFreeHand;
+  arms.holdFreeHandFrom_m = settings.holdFreeHandFrom;
   for (std::size_t k = 0; settings.armsReadyBeforeOneHand != nullptr && k < 6; ++k) {
     arms.readyBeforeOneHand[k] = settings.armsReadyBeforeOneHand[k];
   }

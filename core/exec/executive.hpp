@@ -222,6 +222,7 @@ struct ExecSettings {
   bool armsReadyByNextGrasp = false;
   double armsReadyRate = 0.5;
   bool holdFreeHand = false;  // ArmsSettings::holdFreeHand (physics: true)
+  double holdFreeHandFrom = 0.0;  // [m] ArmsSettings::holdFreeHandFrom_m (physics: 0.40)
   // 6 joints: ArmsSettings::readyBeforeOneHand (null: off).
   const JointValue* armsReadyBeforeOneHand = nullptr;
   // After a release the torso stands at the grasp standoff, a few cm outside

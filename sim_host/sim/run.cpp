@@ -461,6 +461,10 @@ void forPhysics(exec::ExecSettings* es) {
   // up to 0.8 m, and its fingers struck corridor_n as the push began
   // (seed 9: 1,040 N at the left wrist at 77.1 s, the feet unloaded, fell).
   es->holdFreeHand = true;
+  // Only for a contact 0.40 m or more from the pelvis: Figure 1's chair
+  // contact, 0.32 m ahead, turns the waist little, and held there its free
+  // hand touched the chair in 2 runs of 12 (seeds 7 and 9) that were clean.
+  es->holdFreeHandFrom = 0.40;
   // The grasp's preshape 12 cm above the contact, not 5 (and its downward
   // approach allowed 17 cm, not 10): the ready fingertips hang at 0.54 m,
   // the grasp rail's top height, and with the right hand now in front of the

@@ -64,7 +64,7 @@ if(NAMO_HAVE_MUJOCO AND TARGET namo)
                        FAIL_REGULAR_EXPRESSION "fell at")
   set_tests_properties(namo_cli_replay_mujoco PROPERTIES FIXTURES_REQUIRED namo_cli_figure1_mujoco LABELS host)
   # The README's main job (tools/run_main.sh): Figure 4 in physics, seed 2,
-  # table then chair, clean (one of 3 clean seeds of 1-12), and its replay.
+  # table then chair, clean (one of 4 clean seeds of 1-12), and its replay.
   set(_mj4_dir ${CMAKE_CURRENT_BINARY_DIR}/namo_cli_figure4_mujoco)
   add_test(NAME namo_cli_sim_mujoco_figure4
     COMMAND namo sim data/scenes/figure4_table_chair.scene.json --plant mujoco -o ${_mj4_dir} --force --seed 2

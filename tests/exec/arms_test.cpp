@@ -202,7 +202,7 @@ TEST(Arms, GraspKeepsItsWorldCourseWhileThePelvisMoves) {
 // joints and its hand swings with the torso, with it the left hand stays
 // where it hung in the pelvis frame (physics, Figure 4 seed 9: swung 0.28 m
 // behind the COM, its fingers struck the wall behind the robot).
-TEST(Arms, HoldFreeHandKeepsTheFreeHandInThePelvisFrameWhileTheWaistTurns) {
+TEST(Arms, HoldFreeHandKeepsTheFreeHandInThePelvisFrameWhileTheWaistTurnsForAFarContact) {
   const control::Pose3 pelvis = pelvisAt(0.0, 0.0, 0.0);
   const Eigen::Vector3d c = pelvis.apply({0.45, 0.0, -0.02});
   ArmsSettings held;
@@ -230,6 +230,17 @@ TEST(Arms, HoldFreeHandKeepsTheFreeHandInThePelvisFrameWhileTheWaistTurns) {
   EXPECT_GT(swungOff, 0.05) << "without the setting the free hand swings with the torso";
   EXPECT_LT(heldOff, 0.005);
   expectNear(hand(g_other, pelvis, Side::kRight).p, hand(g_arms, pelvis, Side::kRight).p, 1e-12);
+  // holdFreeHandFrom_m beyond the contact's 0.45 m: not held, as without.
+  held.holdFreeHandFrom_m = 0.46;
+  configure(g_arms, g_events);
+  configure(g_other, g_otherEvents, held);
+  ASSERT_EQ(g_arms.startGrasp(pelvis, &c, 1), Status::kOk);
+  ASSERT_EQ(g_other.startGrasp(pelvis, &c, 1), Status::kOk);
+  for (int k = 0; k < 400; ++k) {
+    ASSERT_EQ(g_arms.tickGrasp(none, pelvis, &status), ArmsProgress::kRunning);
+    ASSERT_EQ(g_other.tickGrasp(none, pelvis, &status), ArmsProgress::kRunning);
+  }
+  expectNear(hand(g_other, pelvis, Side::kLeft).p, hand(g_arms, pelvis, Side::kLeft).p, 1e-12);
 }
 
 TEST(Arms, AFilteredGraspPelvisDoesNotPassTickJitterToTheArmButFollowsADrift) {
