@@ -143,6 +143,11 @@ Status Body::stopWalk(bool noNewSwing) {
   return m_walker.planChanged();
 }
 
+Status Body::shiftWalk(const Vec2& offset_world) {
+  NAMO_TRY(locomotion::shiftWalk(m_sample.t, offset_world, m_footsteps, m_walk));
+  return m_walker.planChanged();
+}
+
 // Footsteps [0], [1] are the feet at the start; footstep i + 1 stands beside path pose i.
 std::size_t Body::nextPathPose() const {
   std::size_t landed = 0;

@@ -88,6 +88,10 @@ class Body {
   // noNewSwing, none after a foot now swinging); tickWalk then stops when
   // the COM has come to rest over the feet.
   [[nodiscard]] common::Status stopWalk(bool noNewSwing);
+  // Moves the footsteps of the walk under way that have not begun to swing,
+  // and the ZMP reference over them, by offset_world (locomotion::shiftWalk):
+  // the preview COM turns towards them gently.
+  [[nodiscard]] common::Status shiftWalk(const geometry::Vec2& offset_world);
   // The torso path poses still ahead: the walk's footsteps that have not
   // landed belong to path poses from this index on.
   [[nodiscard]] std::size_t nextPathPose() const;

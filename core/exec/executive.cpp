@@ -44,7 +44,9 @@ bool validSettings(const ExecSettings& s) {
          std::fabs(s.balancer.dt - s.preview.dt) <= 1e-12 && s.localisationGain > 0.0 && s.localisationGain <= 1.0 &&
          validPlanting(s.planting) && s.graspStandBack >= 0.0 && s.graspStandBack <= 0.1 &&
          s.pelvisHeight > 0.0 && s.settleTime >= 0.0 && s.localisationTime >= 0.0 && s.releaseTime > 0.0 &&
-         s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 &&
+         s.maxReplans >= 0 && s.walkReaimStep >= 0.0 && std::isfinite(s.walkReaimStep) &&
+         s.walkReaimDeadBand >= 0.0 && std::isfinite(s.walkReaimDeadBand) && s.maxFinalWalks >= 0 &&
+         s.finalToleranceFraction > 0.0 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
          s.preferredExtraClearance >= 0.0 && s.preferredExtraClearance <= 0.5 && s.escapeShrink >= 0.0 &&
          s.gripLossFraction >= 0.0 && s.gripLossTicks >= 0 && std::isfinite(s.heldSlipDistance) &&
@@ -534,6 +536,7 @@ bool Executive::startWalk(Phase phase, const locomotion::Foot* firstSwing) {
     return false;
   }
   enter(phase);
+  m_reaim = Reaim{};
   emit(EventType::kWalkBegin, Status::kOk, static_cast<double>(m_ws->walk.footsteps.size()), m_ws->walk.duration);
   return true;
 }
@@ -870,7 +873,42 @@ void Executive::tickWalk(BodySample* body) {
     stand(body);
     return;
   }
+  reaimWalk();
   watchWalk(0.0);
+}
+
+// The estimated COM minus the commanded one, low-passed over two steps (the
+// sway averages out), grows as the soles slide; at each landing the
+// footsteps still to swing move against its growth since the walk began
+// (beyond walkReaimDeadBand), by at most walkReaimStep a landing, and only
+// across the torso's heading: along it the true COM lags the commanded one
+// while walking, and that part, re-aimed, put the walks' ends past their
+// targets (Figure 4's hips on the chair), so the true torso keeps to the
+// planned path sideways, where the walls are.
+void Executive::reaimWalk() {
+  if (!(m_settings.walkReaimStep > 0.0) || m_progress.walkStopping) return;
+  constexpr double kFilterTime_s = 1.6;
+  const Vec2 v = torsoEstimate().position() - Vec2{m_postureResult.com_world.x(), m_postureResult.com_world.y()};
+  const std::size_t landed = m_body.nextPathPose();
+  if (m_reaim.landed == 0) {
+    m_reaim.base = v;
+    m_reaim.filtered = v;
+    m_reaim.landed = landed;
+    return;
+  }
+  m_reaim.filtered = m_reaim.filtered + (v - m_reaim.filtered) * (m_settings.preview.dt / kFilterTime_s);
+  if (landed == m_reaim.landed) return;
+  m_reaim.landed = landed;
+  const Vec2 growth = m_reaim.filtered - m_reaim.base;
+  const double grown = geometry::norm(growth);
+  const double beyond = grown > m_settings.walkReaimDeadBand ? 1.0 - m_settings.walkReaimDeadBand / grown : 0.0;
+  const double yaw = torsoEstimate().yaw;
+  const Vec2 across{-common::dsin(yaw), common::dcos(yaw)};
+  Vec2 step = across * geometry::dot(growth * -beyond - m_reaim.applied, across);
+  const double size = geometry::norm(step);
+  if (size > m_settings.walkReaimStep) step = step * (m_settings.walkReaimStep / size);
+  if (m_body.shiftWalk(step) != Status::kOk) return;  // left as it was
+  m_reaim.applied = m_reaim.applied + step;
 }
 
 // The walk under way ends at its next footstep, then NAMO replans.

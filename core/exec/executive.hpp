@@ -150,6 +150,16 @@ struct ExecSettings {
   double replanDistance = 0.05;
   double replanYaw = 0.1;
   int maxReplans = 8;              // then kFailed with kBudgetExhausted
+  // Opt-in (0: off) [m]: walks are re-aimed at each footstep landing by up
+  // to this much towards where the commanded COM must go so the estimated
+  // one follows the path (Body::shiftWalk on the footsteps not yet
+  // swinging). Physics: the soles slide at each lift-off and over a 40-90 s
+  // walk the commanded COM ran 10-18 cm from the true one, which the
+  // estimate tracked within 2 cm; shoulders and hips then touched walls.
+  double walkReaimStep = 0.0;
+  // [m] >= 0: only the drift's growth beyond this is re-aimed against (the
+  // short walks' few cm are left as the other settings were tuned with).
+  double walkReaimDeadBand = 0.0;
   double pelvisHeight = 0.72;      // [m] of PELVIS_S above the floor while walking
   double localisationGain = 0.2;   // per tracker frame in which the robot is seen
   // The applied correction follows the tracker's estimate through a first-
@@ -399,6 +409,14 @@ class Executive final : private ArmsListener {
     std::int32_t graspSteps = 0;     // grasp positioning: adjusting walks made for the next grasp
     bool graspAdjusting = false;     // the walk under way is one of them (ends in kSettle)
   };
+  // Re-aiming the walk under way (ExecSettings::walkReaimStep); reset per walk.
+  // 56 B.
+  struct Reaim {
+    geometry::Vec2 base;        // estimated minus commanded COM on the walk's first tick [m]
+    geometry::Vec2 filtered;    // the same, low-passed over the walk [m]
+    geometry::Vec2 applied;     // the walk's footsteps moved by this so far [m]
+    std::size_t landed = 0;     // Body::nextPathPose() at the last re-aim (0: first tick to come)
+  };
   // The straight path of the current carry (world); reset per carry.
   struct Carry {
     bool active = false;             // the last walk was a carry (retreat first)
@@ -477,6 +495,7 @@ class Executive final : private ArmsListener {
   // has it now, into m_ws->obstacles.
   common::Status buildWorldObstacles(std::int32_t excluded = -1);
   void stopWalk(bool noNewSwing);
+  void reaimWalk();
 
   // One handler per phase.
   void tickSettle(BodySample* body);
@@ -510,6 +529,7 @@ class Executive final : private ArmsListener {
   Body m_body;
   Posture m_posture;
   PostureResult m_postureResult;
+  Reaim m_reaim;
   Arms m_arms;
   Sensed m_sensed;
   control::ModelJointVector m_initialJoints = control::ModelJointVector::Zero();

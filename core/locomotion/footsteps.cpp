@@ -157,6 +157,29 @@ Status stopWalk(double t, bool noNewSwing, const FootstepSettings& s, WalkPlan* 
   return Status::kOk;
 }
 
+Status shiftWalk(double t, const Vec2& offset, const FootstepSettings& s, WalkPlan* plan) {
+  if (plan == nullptr || plan->footsteps.size() < 2 || plan->phases.size() != plan->footsteps.size() ||
+      !geometry::isFinite(offset)) {
+    return Status::kInvalidArgument;
+  }
+  const std::size_t n = plan->footsteps.size();
+  // Footstep k >= 2 swings during phases[k - 1]'s hold; phases[k] holds the
+  // ZMP on it (k >= 2), the last phase between the last two feet.
+  std::size_t k = 2;
+  while (k < n && plan->footsteps[k].tLand <= t) ++k;
+  if (k < n && t > plan->phases[k - 1].tHoldStart) ++k;  // swinging: it lands where it was going
+  if (k >= n) return Status::kOk;
+  for (std::size_t j = k; j < n; ++j) {
+    plan->footsteps[j].T_world_foot.x += offset.x;
+    plan->footsteps[j].T_world_foot.y += offset.y;
+  }
+  for (std::size_t j = k; j + 1 < n; ++j) plan->phases[j].zmp_world = plan->phases[j].zmp_world + offset;
+  const Vec2 ahead{s.zmpForward, 0.0};
+  plan->phases[n - 1].zmp_world =
+      (plan->footsteps[n - 1].T_world_foot.apply(ahead) + plan->footsteps[n - 2].T_world_foot.apply(ahead)) * 0.5;
+  return Status::kOk;
+}
+
 namespace {
 
 // Index of the last phase with tHoldStart <= t (0 if none).

@@ -96,6 +96,15 @@ struct WalkPlan {
 // kInvalidArgument for a plan with no footsteps.
 [[nodiscard]] common::Status stopWalk(double t, bool noNewSwing, const FootstepSettings& settings, WalkPlan* plan);
 
+// Re-aims a walk under way (t [s] from its start) by offset_world: every
+// footstep that has not begun its swing by t, and the ZMP reference over
+// them, moves by the offset; the swinging foot, the feet standing and the
+// reference up to that swing's landing stay (the preview only sees a
+// changed future). kOk and no change when no footstep is left to move;
+// kInvalidArgument for a plan with no footsteps or a non-finite offset.
+[[nodiscard]] common::Status shiftWalk(double t, const geometry::Vec2& offset_world, const FootstepSettings& settings,
+                                       WalkPlan* plan);
+
 // Where one foot is at a moment of a walk.
 struct FootState {
   geometry::Pose2 T_world_foot;  // sole centre, heading

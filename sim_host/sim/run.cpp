@@ -584,6 +584,13 @@ void forPhysics(exec::ExecSettings* es) {
   // 1-12, clean / goals / falls: Figure 1 6/8/4 -> 7/9/3, Figure 4 1/9/2
   // (and one wedged) -> 0/9/3; at 5 cm Figure 1 had 7 falls, in the carry.
   es->graspStandBack = 0.03;
+  // Walks re-aimed at each landing, up to 2 cm a step, against the growth of
+  // the estimated-minus-commanded COM (the soles slide at each lift-off;
+  // suite walks of 40-90 s ran 10-18 cm from the commanded torso and the
+  // shoulders and hips touched walls). NAMO_REAIM overrides (measurement).
+  es->walkReaimStep = 0.02;
+  if (const char* r = std::getenv("NAMO_REAIM")) es->walkReaimStep = std::atof(r);
+  if (const char* r = std::getenv("NAMO_REAIM_DB")) es->walkReaimDeadBand = std::atof(r);
 }
 
 namespace {

@@ -436,5 +436,38 @@ TEST(Body, RefusesANonFiniteStart) {
   EXPECT_FALSE(g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s)) << "no walk was started";
 }
 
+// A walk re-aimed 2 s in ends with its feet planted the offset away from
+// the unshifted walk's, and the commanded COM never jumps (the preview turns
+// towards the new footsteps: its largest tick step within 10 % of the
+// unshifted walk's, 2.1 mm).
+TEST(Body, ShiftedWalkEndsOffsetWithoutAJumpInTheCom) {
+  const Vec2 offset{0.0, 0.03};
+  Pose2 endFeet[2][2];
+  double worstStep[2] = {};
+  for (int run = 0; run < 2; ++run) {
+    configure();
+    g_body.placeFeet(kFeetOdom);
+    straightPath(kWorldFromOdom, 6);
+    ASSERT_EQ(g_body.startWalk(g_path, kWorldFromOdom, kWorldFromOdom.position()), Status::kOk);
+    BodySample s;
+    Vec2 last;
+    int ticks = 0;
+    while (g_body.tickWalk(false, {}, {}, kWorldFromOdom, &s)) {
+      if (ticks > 0) worstStep[run] = std::max(worstStep[run], geometry::norm(s.com_world - last));
+      last = s.com_world;
+      if (run == 1 && ticks == 400) {
+        ASSERT_EQ(g_body.shiftWalk(offset), Status::kOk);
+      }
+      ++ticks;
+    }
+    for (std::size_t side = 0; side < 2; ++side) endFeet[run][side] = kWorldFromOdom.compose(g_body.planted(side));
+  }
+  EXPECT_LT(worstStep[1], 1.1 * worstStep[0]);
+  for (std::size_t side = 0; side < 2; ++side) {
+    EXPECT_NEAR(endFeet[1][side].x - endFeet[0][side].x, offset.x, 1e-9);
+    EXPECT_NEAR(endFeet[1][side].y - endFeet[0][side].y, offset.y, 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace namo::exec

@@ -276,6 +276,14 @@ TEST(Executive, RefusesInconsistentSettings) {
     es.graspStandBack = bad;
     EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
   }
+  // Walk re-aiming: a negative or non-finite step bound or dead band.
+  for (double* v : {&es.walkReaimStep, &es.walkReaimDeadBand}) {
+    for (const double bad : {-0.01, nan, std::numeric_limits<double>::infinity()}) {
+      es = ExecSettings{};
+      *v = bad;
+      EXPECT_EQ(g_exec.configure(g_scene, g_templates, es, &g_ws, &sink), Status::kInvalidArgument);
+    }
+  }
   TrackingTemplates wrong = g_templates;
   wrong.objectCount = 1;
   EXPECT_EQ(g_exec.configure(g_scene, wrong, ExecSettings{}, &g_ws, &sink), Status::kInvalidArgument);

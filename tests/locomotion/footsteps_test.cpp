@@ -332,5 +332,52 @@ TEST(Footsteps, StopWalkLeavesAWalkThatEndsAnywayAndRefusesNoPlan) {
   EXPECT_EQ(stopWalk(0.0, false, s, nullptr), Status::kInvalidArgument);
 }
 
+// A walk re-aimed while its footstep 4 swings: footstep 4 lands where it
+// was going and the reference up to its landing is unchanged (the preview
+// sees only the future change); every later footstep and the reference held
+// over them move by the offset, so the walk ends offset too.
+TEST(Footsteps, ShiftWalkMovesOnlyTheFootstepsNotYetSwinging) {
+  FootstepSettings s;
+  s.zmpForward = 0.03;
+  const WalkPlan full = straightWalk(8, s);
+  WalkPlan shifted = full;
+  const geometry::Vec2 offset{-0.02, 0.015};
+  const double t = full.footsteps[4].tLand - 0.3;
+  ASSERT_EQ(shiftWalk(t, offset, s, &shifted), Status::kOk);
+  ASSERT_EQ(shifted.footsteps.size(), full.footsteps.size());
+  for (std::size_t i = 0; i < full.footsteps.size(); ++i) {
+    const geometry::Vec2 moved =
+        shifted.footsteps[i].T_world_foot.position() - full.footsteps[i].T_world_foot.position();
+    const geometry::Vec2 want = i <= 4 ? geometry::Vec2{} : offset;
+    EXPECT_NEAR(moved.x, want.x, 1e-12) << i;
+    EXPECT_NEAR(moved.y, want.y, 1e-12) << i;
+    EXPECT_EQ(shifted.footsteps[i].tLand, full.footsteps[i].tLand);
+  }
+  for (double u = 0.0; u <= full.footsteps[4].tLand; u += 0.01) {
+    EXPECT_EQ(zmpReferenceAt(shifted, u).x, zmpReferenceAt(full, u).x) << u;
+    EXPECT_EQ(zmpReferenceAt(shifted, u).y, zmpReferenceAt(full, u).y) << u;
+  }
+  const geometry::Vec2 endMoved = zmpReferenceAt(shifted, full.duration) - zmpReferenceAt(full, full.duration);
+  EXPECT_NEAR(endMoved.x, offset.x, 1e-12);
+  EXPECT_NEAR(endMoved.y, offset.y, 1e-12);
+  EXPECT_EQ(shifted.duration, full.duration);
+}
+
+TEST(Footsteps, ShiftWalkLeavesAWalkWithNoStepToComeAndRefusesBadInput) {
+  const FootstepSettings s;
+  const WalkPlan full = straightWalk(3, s);
+  const std::size_t n = full.footsteps.size();
+  WalkPlan late = full;
+  // The closing step in the air: nothing left to move.
+  ASSERT_EQ(shiftWalk(full.footsteps[n - 1].tLand - 0.1, {0.05, 0.0}, s, &late), Status::kOk);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(late.footsteps[i].T_world_foot.x, full.footsteps[i].T_world_foot.x);
+  EXPECT_EQ(zmpReferenceAt(late, full.duration).x, zmpReferenceAt(full, full.duration).x);
+  WalkPlan bad = full;
+  EXPECT_EQ(shiftWalk(0.0, {std::nan(""), 0.0}, s, &bad), Status::kInvalidArgument);
+  WalkPlan empty;
+  EXPECT_EQ(shiftWalk(0.0, {0.01, 0.0}, s, &empty), Status::kInvalidArgument);
+  EXPECT_EQ(shiftWalk(0.0, {0.01, 0.0}, s, nullptr), Status::kInvalidArgument);
+}
+
 }  // namespace
 }  // namespace namo::locomotion
