@@ -880,13 +880,11 @@ void Executive::tickWalk(BodySample* body) {
 // The estimated COM minus the commanded one, low-passed over two steps (the
 // sway averages out), grows as the soles slide; at each landing the
 // footsteps still to swing move against its growth since the walk began
-// (beyond walkReaimDeadBand), by at most walkReaimStep a landing, and only
-// across the torso's heading: along it the true COM lags the commanded one
-// while walking, and that part, re-aimed, put the walks' ends past their
-// targets (Figure 4's hips on the chair), so the true torso keeps to the
-// planned path sideways, where the walls are.
+// (beyond walkReaimDeadBand), by at most walkReaimStep a landing, so the
+// true torso keeps to the planned path.
 void Executive::reaimWalk() {
   if (!(m_settings.walkReaimStep > 0.0) || m_progress.walkStopping) return;
+  if (m_settings.walkReaimFreePlansOnly && !freePlan()) return;
   constexpr double kFilterTime_s = 1.6;
   const Vec2 v = torsoEstimate().position() - Vec2{m_postureResult.com_world.x(), m_postureResult.com_world.y()};
   const std::size_t landed = m_body.nextPathPose();
@@ -902,13 +900,20 @@ void Executive::reaimWalk() {
   const Vec2 growth = m_reaim.filtered - m_reaim.base;
   const double grown = geometry::norm(growth);
   const double beyond = grown > m_settings.walkReaimDeadBand ? 1.0 - m_settings.walkReaimDeadBand / grown : 0.0;
-  const double yaw = torsoEstimate().yaw;
-  const Vec2 across{-common::dsin(yaw), common::dcos(yaw)};
-  Vec2 step = across * geometry::dot(growth * -beyond - m_reaim.applied, across);
+  Vec2 step = growth * -beyond - m_reaim.applied;
   const double size = geometry::norm(step);
   if (size > m_settings.walkReaimStep) step = step * (m_settings.walkReaimStep / size);
   if (m_body.shiftWalk(step) != Status::kOk) return;  // left as it was
   m_reaim.applied = m_reaim.applied + step;
+}
+
+// Nothing manipulated yet and none in the plan: the walks go to the goal.
+bool Executive::freePlan() const {
+  if (m_result.manipulations > 0) return false;
+  for (const planner::PlanStep& step : m_ws->plan.steps) {
+    if (step.type == planner::StepType::kManipulate) return false;
+  }
+  return true;
 }
 
 // The walk under way ends at its next footstep, then NAMO replans.

@@ -160,6 +160,10 @@ struct ExecSettings {
   // [m] >= 0: only the drift's growth beyond this is re-aimed against (the
   // short walks' few cm are left as the other settings were tuned with).
   double walkReaimDeadBand = 0.0;
+  // Only while nothing has been manipulated and the plan manipulates nothing
+  // (physics: re-aimed, the walks among and after manipulations fell more,
+  // Figure 4 seeds 1-12).
+  bool walkReaimFreePlansOnly = false;
   double pelvisHeight = 0.72;      // [m] of PELVIS_S above the floor while walking
   double localisationGain = 0.2;   // per tracker frame in which the robot is seen
   // The applied correction follows the tracker's estimate through a first-
@@ -496,6 +500,7 @@ class Executive final : private ArmsListener {
   common::Status buildWorldObstacles(std::int32_t excluded = -1);
   void stopWalk(bool noNewSwing);
   void reaimWalk();
+  [[nodiscard]] bool freePlan() const;
 
   // One handler per phase.
   void tickSettle(BodySample* body);

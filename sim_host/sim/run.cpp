@@ -589,8 +589,7 @@ void forPhysics(exec::ExecSettings* es) {
   // suite walks of 40-90 s ran 10-18 cm from the commanded torso and the
   // shoulders and hips touched walls). NAMO_REAIM overrides (measurement).
   es->walkReaimStep = 0.02;
-  if (const char* r = std::getenv("NAMO_REAIM")) es->walkReaimStep = std::atof(r);
-  if (const char* r = std::getenv("NAMO_REAIM_DB")) es->walkReaimDeadBand = std::atof(r);
+  es->walkReaimFreePlansOnly = true;
 }
 
 namespace {
