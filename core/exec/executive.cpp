@@ -122,6 +122,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_carry = Carry{};
   m_sensed = Sensed{};
   m_finalWalks = 0;
+  m_graspBegun = false;
   for (std::size_t w = 0; w < kObjectWords; ++w) m_gripLost[w] = m_gripFixed[w] = 0;
   m_graspView = GraspView{};
   m_nowUs = 0;
@@ -208,6 +209,7 @@ void Executive::emit(EventType type, Status status, double a, double b, double c
 }
 
 void Executive::onArmsEvent(EventType type, Status status, double a, double b, double c, std::int32_t value) {
+  if (type == EventType::kGraspBegin) m_graspBegun = true;
   emit(type, status, a, b, c, value);
 }
 
@@ -907,9 +909,9 @@ void Executive::reaimWalk() {
   m_reaim.applied = m_reaim.applied + step;
 }
 
-// Nothing manipulated yet and none in the plan: the walks go to the goal.
+// No grasp begun yet and none in the plan: the walks go to the goal.
 bool Executive::freePlan() const {
-  if (m_result.manipulations > 0) return false;
+  if (m_graspBegun) return false;
   for (const planner::PlanStep& step : m_ws->plan.steps) {
     if (step.type == planner::StepType::kManipulate) return false;
   }

@@ -160,9 +160,10 @@ struct ExecSettings {
   // [m] >= 0: only the drift's growth beyond this is re-aimed against (the
   // short walks' few cm are left as the other settings were tuned with).
   double walkReaimDeadBand = 0.0;
-  // Only while nothing has been manipulated and the plan manipulates nothing
-  // (physics: re-aimed, the walks among and after manipulations fell more,
-  // Figure 4 seeds 1-12).
+  // Only until the run's first grasp begins, and while the plan manipulates
+  // nothing (physics: re-aimed, the walks among and after manipulations
+  // fell more: Figure 4 seeds 1-12, 3 falls -> 6; gen100_013_m27, re-aimed
+  // on the walk to the goal after a grasp that timed out, fell).
   bool walkReaimFreePlansOnly = false;
   double pelvisHeight = 0.72;      // [m] of PELVIS_S above the floor while walking
   double localisationGain = 0.2;   // per tracker frame in which the robot is seen
@@ -535,6 +536,7 @@ class Executive final : private ArmsListener {
   Posture m_posture;
   PostureResult m_postureResult;
   Reaim m_reaim;
+  bool m_graspBegun = false;  // a grasp has begun in this run (walkReaimFreePlansOnly)
   Arms m_arms;
   Sensed m_sensed;
   control::ModelJointVector m_initialJoints = control::ModelJointVector::Zero();

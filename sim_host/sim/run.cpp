@@ -584,10 +584,19 @@ void forPhysics(exec::ExecSettings* es) {
   // 1-12, clean / goals / falls: Figure 1 6/8/4 -> 7/9/3, Figure 4 1/9/2
   // (and one wedged) -> 0/9/3; at 5 cm Figure 1 had 7 falls, in the carry.
   es->graspStandBack = 0.03;
-  // Walks re-aimed at each landing, up to 2 cm a step, against the growth of
-  // the estimated-minus-commanded COM (the soles slide at each lift-off;
-  // suite walks of 40-90 s ran 10-18 cm from the commanded torso and the
-  // shoulders and hips touched walls). NAMO_REAIM overrides (measurement).
+  // Walks re-aimed at each landing, up to 2 cm a landing, against the growth
+  // of the estimated-minus-commanded COM (low-passed over 1.6 s): the soles
+  // slide at each lift-off, and on gen100_009_m22's 61 s walk the commanded
+  // torso ran 19 cm from the true one, which the estimate tracked within
+  // 2 cm; a shoulder touched a wall. Only until the first grasp begins, in
+  // plans that move nothing. Suite, seed 1: gen100_001_m11 and
+  // gen100_009_m22 fell (shoulders on walls at 20.7, 42.1 s) -> clean goals.
+  // On every walk: those two and gen_015_m08 to the goal, but Figure 1
+  // seeds 1-12 clean 9 -> 6 and Figure 4 goals 8 -> 6, falls 3 -> 6 (seed 2
+  // fell at the end of the walk to the chair); across the heading only
+  // Figure 4 0 clean / 3 goals / 9 falls; beyond a 4 cm dead band Figure 4
+  // 6 goals / 6 falls and gen100_001 fell (3 cm too); after a grasp that
+  // timed out, gen100_013_m27's walk to the goal fell.
   es->walkReaimStep = 0.02;
   es->walkReaimFreePlansOnly = true;
 }

@@ -177,6 +177,22 @@ TEST(Executive, SameInputsGiveTheSameBitsAndTheGoldenHash) {
   EXPECT_NE(a.hash, c.hash) << "the seed must change the run";
 }
 
+// Walk re-aiming (ExecSettings::walkReaimStep) limited to plans that move
+// nothing leaves Figure 1, whose plan moves the chair, as it was (the golden
+// run); on every walk the plant's drift gets re-aimed against and the run
+// changes, still reaching the goal.
+TEST(Executive, WalkReaimingWaitsForPlansThatMoveNothing) {
+  ExecSettings es;
+  es.walkReaimStep = 0.02;
+  es.walkReaimFreePlansOnly = true;
+  const RunOutcome onlyFree = runFigure1(7, true, {}, false, 0.0, false, es);
+  EXPECT_EQ(onlyFree.hash, kGoldenFigure1Hash) << std::hex << "0x" << onlyFree.hash;
+  es.walkReaimFreePlansOnly = false;
+  const RunOutcome every = runFigure1(7, true, {}, false, 0.0, false, es);
+  EXPECT_NE(every.hash, kGoldenFigure1Hash);
+  EXPECT_EQ(every.result.phase, Phase::kDone) << toString(every.result.phase);
+}
+
 // 6 m x 6 m is more than NamoWorkspace25 holds at 5 cm: the executive
 // plans on a coarser grid, as `namo plan` does, instead of failing with
 // capacity_exceeded.
