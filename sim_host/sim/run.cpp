@@ -590,7 +590,8 @@ void forPhysics(exec::ExecSettings* es) {
   // torso ran 19 cm from the true one, which the estimate tracked within
   // 2 cm; a shoulder touched a wall. Only until the first grasp begins, in
   // plans that move nothing. Suite, seed 1: gen100_001_m11 and
-  // gen100_009_m22 fell (shoulders on walls at 20.7, 42.1 s) -> clean goals.
+  // gen100_009_m22 fell (shoulders on walls at 20.7, 42.1 s) -> clean goals,
+  // gen100_012_m26 goal with 174 robot ticks -> clean.
   // On every walk: those two and gen_015_m08 to the goal, but Figure 1
   // seeds 1-12 clean 9 -> 6 and Figure 4 goals 8 -> 6, falls 3 -> 6 (seed 2
   // fell at the end of the walk to the chair); across the heading only
