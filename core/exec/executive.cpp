@@ -44,8 +44,10 @@ bool validSettings(const ExecSettings& s) {
          std::fabs(s.balancer.dt - s.preview.dt) <= 1e-12 && s.localisationGain > 0.0 && s.localisationGain <= 1.0 &&
          validPlanting(s.planting) && s.graspStandBack >= 0.0 && s.graspStandBack <= 0.1 &&
          s.pelvisHeight > 0.0 && s.settleTime >= 0.0 && s.localisationTime >= 0.0 && s.releaseTime > 0.0 &&
-         s.maxReplans >= 0 && s.maxFinalWalks >= 0 && s.finalToleranceFraction > 0.0 && s.goalAcceptMargin >= 0.0 &&
-         s.goalRoomShift >= 0.0 && s.goalRoomShift <= 0.1 && s.graspRewalkBeyond >= 0.0 &&
+         s.maxReplans >= 0 && s.walkReaimStep >= 0.0 && std::isfinite(s.walkReaimStep) &&
+         s.walkReaimDeadBand >= 0.0 && std::isfinite(s.walkReaimDeadBand) && s.maxFinalWalks >= 0 &&
+         s.finalToleranceFraction > 0.0 && s.goalAcceptMargin >= 0.0 && s.goalRoomShift >= 0.0 &&
+         s.goalRoomShift <= 0.1 && s.graspRewalkBeyond >= 0.0 &&
          s.finalToleranceFraction <= 1.0 && s.releaseRetreat >= 0.0 && s.releaseRetreat <= 1.0 &&
          s.preferredExtraClearance >= 0.0 && s.preferredExtraClearance <= 0.5 && s.escapeShrink >= 0.0 &&
          s.gripLossFraction >= 0.0 && s.gripLossTicks >= 0 && std::isfinite(s.heldSlipDistance) &&
@@ -121,6 +123,7 @@ Status Executive::configure(const planner::Scene& scene, const TrackingTemplates
   m_carry = Carry{};
   m_sensed = Sensed{};
   m_finalWalks = 0;
+  m_graspBegun = false;
   for (std::size_t w = 0; w < kObjectWords; ++w) m_gripLost[w] = m_gripFixed[w] = 0;
   m_graspView = GraspView{};
   m_nowUs = 0;
@@ -209,6 +212,7 @@ void Executive::emit(EventType type, Status status, double a, double b, double c
 }
 
 void Executive::onArmsEvent(EventType type, Status status, double a, double b, double c, std::int32_t value) {
+  if (type == EventType::kGraspBegin) m_graspBegun = true;
   emit(type, status, a, b, c, value);
 }
 
@@ -547,6 +551,7 @@ bool Executive::startWalk(Phase phase, const locomotion::Foot* firstSwing) {
     return false;
   }
   enter(phase);
+  m_reaim = Reaim{};
   emit(EventType::kWalkBegin, Status::kOk, static_cast<double>(m_ws->walk.footsteps.size()), m_ws->walk.duration);
   return true;
 }
@@ -898,7 +903,47 @@ void Executive::tickWalk(BodySample* body) {
     stand(body);
     return;
   }
+  reaimWalk();
   watchWalk(0.0);
+}
+
+// The estimated COM minus the commanded one, low-passed over two steps (the
+// sway averages out), grows as the soles slide; at each landing the
+// footsteps still to swing move against its growth since the walk began
+// (beyond walkReaimDeadBand), by at most walkReaimStep a landing, so the
+// true torso keeps to the planned path.
+void Executive::reaimWalk() {
+  if (!(m_settings.walkReaimStep > 0.0) || m_progress.walkStopping) return;
+  if (m_settings.walkReaimFreePlansOnly && !freePlan()) return;
+  constexpr double kFilterTime_s = 1.6;
+  const Vec2 v = torsoEstimate().position() - Vec2{m_postureResult.com_world.x(), m_postureResult.com_world.y()};
+  const std::size_t landed = m_body.nextPathPose();
+  if (m_reaim.landed == 0) {
+    m_reaim.base = v;
+    m_reaim.filtered = v;
+    m_reaim.landed = landed;
+    return;
+  }
+  m_reaim.filtered = m_reaim.filtered + (v - m_reaim.filtered) * (m_settings.preview.dt / kFilterTime_s);
+  if (landed == m_reaim.landed) return;
+  m_reaim.landed = landed;
+  const Vec2 growth = m_reaim.filtered - m_reaim.base;
+  const double grown = geometry::norm(growth);
+  const double beyond = grown > m_settings.walkReaimDeadBand ? 1.0 - m_settings.walkReaimDeadBand / grown : 0.0;
+  Vec2 step = growth * -beyond - m_reaim.applied;
+  const double size = geometry::norm(step);
+  if (size > m_settings.walkReaimStep) step = step * (m_settings.walkReaimStep / size);
+  if (m_body.shiftWalk(step) != Status::kOk) return;  // left as it was
+  m_reaim.applied = m_reaim.applied + step;
+}
+
+// No grasp begun yet and none in the plan: the walks go to the goal.
+bool Executive::freePlan() const {
+  if (m_graspBegun) return false;
+  for (const planner::PlanStep& step : m_ws->plan.steps) {
+    if (step.type == planner::StepType::kManipulate) return false;
+  }
+  return true;
 }
 
 // The walk under way ends at its next footstep, then NAMO replans.
