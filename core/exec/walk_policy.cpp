@@ -183,6 +183,27 @@ bool straightAhead(const WalkInput& in, const WalkSettings& s) {
                                   clearDisc(in.robotRadius_m, s.nav.clearanceMargin));
 }
 
+// The roomiest (most clearance) of the points r and 2 r from centre in 8
+// directions from yaw0, when roomier than *best (ties: the first, nearer
+// then lower angle); true with *best and *p set to it.
+bool roomiestAround(const locomotion::NavObstacles& obs, Vec2 centre, double yaw0, double r, double* best, Vec2* p) {
+  bool found = false;
+  for (int k = 0; k < 16; ++k) {
+    double sy = 0.0;
+    double cy = 0.0;
+    common::dsincos(yaw0 + 0.25 * common::kPi * (k % 8), &sy, &cy);
+    const double d = k < 8 ? r : 2.0 * r;
+    const Vec2 q = centre + Vec2{cy * d, sy * d};
+    const double c = locomotion::pointClearance(obs, q);
+    if (c > *best) {
+      *best = c;
+      *p = q;
+      found = true;
+    }
+  }
+  return found;
+}
+
 // approachBackoff_m: the roomiest point (most clearance) among those that
 // far and twice as far from the target in 8 directions, when roomier than
 // the target; the roomy lattice to it (any heading), then the plain lattice
@@ -196,20 +217,10 @@ Status viaRoomyWaypoint(const WalkInput& in, double startClearance, const WalkSe
     WalkInput leg = in;
     leg.goalHasYaw = false;
     double best = locomotion::pointClearance(obs, in.target_world.position());
-    bool found = false;
-    for (int k = 0; k < 16; ++k) {  // ties: the first (nearer, then lower angle)
-      double sy = 0.0;
-      double cy = 0.0;
-      common::dsincos(in.target_world.yaw + common::kPi + 0.25 * common::kPi * (k % 8), &sy, &cy);
-      const double r = s.approachBackoff_m * (k < 8 ? 1.0 : 2.0);
-      const Vec2 p = in.target_world.position() + Vec2{cy * r, sy * r};
-      const double c = locomotion::pointClearance(obs, p);
-      if (c > best) {
-        best = c;
-        leg.target_world = {p.x, p.y, in.target_world.yaw};
-        found = true;
-      }
-    }
+    Vec2 p;
+    const bool found = roomiestAround(obs, in.target_world.position(), in.target_world.yaw + common::kPi,
+                                      s.approachBackoff_m, &best, &p);
+    if (found) leg.target_world = {p.x, p.y, in.target_world.yaw};
     if (found && latticeWalk(leg, startClearance, s, ws, result) == Status::kOk) {
       const double margin = result.margin_m;
       const locomotion::NavPath& first = ws.navResult.path;
@@ -234,22 +245,11 @@ bool shiftToRoom(const WalkSettings& s, WalkInput& in) {
   const Vec2 goal = in.target_world.position();
   double best = locomotion::pointClearance(obs, goal);
   if (!(best < clearDisc(in.robotRadius_m, s.nav.clearanceMargin) + s.preferredExtraClearance_m)) return false;
-  bool found = false;
-  for (int k = 0; k < 16; ++k) {
-    double sy = 0.0;
-    double cy = 0.0;
-    common::dsincos(0.25 * common::kPi * (k % 8), &sy, &cy);
-    const double r = s.goalRoomShift_m * (k < 8 ? 0.5 : 1.0);
-    const Vec2 p = goal + Vec2{cy * r, sy * r};
-    const double c = locomotion::pointClearance(obs, p);
-    if (c > best) {
-      best = c;
-      in.target_world.x = p.x;
-      in.target_world.y = p.y;
-      found = true;
-    }
-  }
-  return found;
+  Vec2 p;
+  if (!roomiestAround(obs, goal, 0.0, 0.5 * s.goalRoomShift_m, &best, &p)) return false;
+  in.target_world.x = p.x;
+  in.target_world.y = p.y;
+  return true;
 }
 
 bool validSettings(const WalkSettings& s, const WalkInput& in) {
